@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.20)
+project(walkcycle VERSION 0.1 LANGUAGES CXX)
+
+# One build for the whole product: solver (+ walk-solve), raytrace (+ walk-render),
+# preview (walk-preview), tests and benchmarks. Release by default: the renderer is the
+# product, and a Debug path tracer is too slow to judge anything by.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+option(WALK_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(WALK_BUILD_RENDER "Build raytrace/ and walk-render (Embree, OIIO)" ON)
+option(WALK_BUILD_PREVIEW "Build preview/ and walk-preview (freeglut, OpenGL)" ON)
+option(WALK_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(solver)
+if(WALK_BUILD_RENDER AND EXISTS ${CMAKE_SOURCE_DIR}/raytrace/CMakeLists.txt)
+  add_subdirectory(raytrace)
+endif()
+if(WALK_BUILD_PREVIEW AND EXISTS ${CMAKE_SOURCE_DIR}/preview/CMakeLists.txt)
+  add_subdirectory(preview)
+endif()
+if(WALK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

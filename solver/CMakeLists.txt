@@ -1,0 +1,23 @@
+# The solver: figures, IK, the fall, the four states, the state machine, the timeline,
+# shapes, exports and lessons. Links no graphics.
+add_library(walk_solver STATIC
+  input_error.cpp
+  figure.cpp
+  params.cpp
+  pseudo_inverse.cpp
+  ik.cpp
+  fall.cpp
+  pose.cpp
+  timeline.cpp
+  states.cpp
+  walk.cpp
+  shapes.cpp
+  export.cpp
+  cli_walk.cpp
+  lesson.cpp
+)
+target_include_directories(walk_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(walk_solver PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus CLI11::CLI11)
+
+add_executable(walk-solve walk_solve.cpp)
+target_link_libraries(walk-solve PRIVATE walk_solver CLI11::CLI11)

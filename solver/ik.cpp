@@ -1,0 +1,22 @@
+#include "ik.h"
+
+#include "input_error.h"
+
+namespace walk {
+
+const char* ik_mode_name(IkMode mode) {
+  return mode == IkMode::Exact ? "exact" : "seed";
+}
+
+IkMode parse_ik_mode(const std::string& name) {
+  if (name == "exact") return IkMode::Exact;
+  if (name == "seed") return IkMode::Seed;
+  throw InputError("--ik = '" + name + "' is not an IK mode (allowed: exact, seed)");
+}
+
+Mat2 inverse_of(const Svd2& svd, const IkSettings& settings) {
+  return settings.damping > 0 ? damped_inverse(svd, settings.damping)
+                              : pseudo_inverse(svd, settings.sv_threshold);
+}
+
+}  // namespace walk

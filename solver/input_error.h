@@ -1,0 +1,30 @@
+// Bad input is reported, never crashed on: every check throws InputError with one line
+// that names the file/line (where there is one), the key, the value and the allowed range.
+// The CLIs catch it, print it, and exit with status 2.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace walk {
+
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The candidate closest to `word` by edit distance, or "" when none is close enough to
+// be a plausible typo (used for "did you mean ...?").
+std::string nearest_name(std::string_view word, const std::vector<std::string>& candidates);
+
+// Formats a double for messages without trailing noise ("0.5", "1e-09", "90").
+std::string format_number(double value);
+
+// Writes `contents` to `path` atomically: to a temporary name in the same folder, then
+// rename(2). A crash or an error never leaves a half-written file at `path`.
+// Throws InputError naming the path when it cannot be written.
+void write_file_atomically(const std::string& path, std::string_view contents);
+
+}  // namespace walk
