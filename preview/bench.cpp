@@ -1,0 +1,39 @@
+#include "preview/bench.h"
+
+#include <GL/freeglut.h>
+
+#include <chrono>
+
+#include "preview/frame_draw.h"
+#include "preview/gl_context.h"
+#include "preview/hud_text.h"
+#include "preview/offscreen.h"
+
+namespace preview {
+
+std::string run_bench(ViewState& state, const PreviewOptions& options) {
+  const FrameDrawer drawer;
+  const Size size = options.size;
+  const OffscreenTarget target(size.width, size.height, options.samples);
+  for (int i = 0; i < 10; ++i) glutMainLoopEvent();  // let the window map first
+  auto draw_one = [&] {
+    state.player.step_frames(state.timeline(), 1);  // a new pose every frame, as in playback
+    target.bind();
+    drawer.draw(state, size.width, size.height);
+    target.show_in_window();
+    glutSwapBuffers();
+    glFinish();
+  };
+  draw_one();  // warm-up: the first frame compiles shaders in the driver
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < options.bench_frames; ++i) draw_one();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return printf_string(
+      "walk-preview bench: %.1f fps (%d frames in %.2f s, %dx%d, %s, %d samples, %s, %s)",
+      options.bench_frames / seconds, options.bench_frames, seconds, size.width, size.height,
+      std::string(walk::figure_name(state.session.spec().figure)).c_str(), target.samples(),
+      drawer.text().kind(), gl_renderer_name().c_str());
+}
+
+}  // namespace preview

@@ -1,0 +1,157 @@
+#include "preview/controller.h"
+
+#include "solver/input_error.h"
+
+namespace preview {
+
+namespace {
+
+// A change of the walk: solve, keep the player at the same place, or say why not.
+void change_walk(ViewState& state, const std::function<void(walk::WalkSpec&)>& edit,
+                 const std::string& what) {
+  const walk::Timeline before = state.timeline();
+  if (const auto refused = state.session.change(edit)) {
+    state.notice = "refused: " + *refused;
+    return;
+  }
+  state.player.follow(before, state.timeline());
+  state.notice = what;
+}
+
+// A parameter moved by `delta` in its written unit (degrees, metres, frames), checked
+// by the solver's own table so the reason names the allowed range.
+void nudge_param(ViewState& state, const char* name, double delta) {
+  const walk::ParamSpec* spec = walk::find_param(name);
+  const double value = walk::written_value(*spec, state.session.spec().params) + delta;
+  change_walk(
+      state, [&](walk::WalkSpec& s) { walk::set_param(s.params, name, value, "key"); },
+      std::string(name) + " = " + walk::format_number(value) + " " + spec->unit);
+}
+
+void switch_figure(ViewState& state, walk::FigureKind figure) {
+  change_walk(
+      state,
+      [figure](walk::WalkSpec& s) {
+        s.figure = figure;
+        s.params = walk::default_params(figure);
+      },
+      std::string("figure ") + std::string(walk::figure_name(figure)));
+}
+
+}  // namespace
+
+void apply(ViewState& state, Action action) {
+  Player& player = state.player;
+  const walk::Timeline& timeline = state.timeline();
+  switch (action) {
+    case Action::TogglePlay:
+      player.toggle_play(timeline);
+      break;
+    case Action::NextFrame:
+      player.step_frames(timeline, 1);
+      break;
+    case Action::PreviousFrame:
+      player.step_frames(timeline, -1);
+      break;
+    case Action::NextState:
+      player.next_state(timeline);
+      break;
+    case Action::PreviousState:
+      player.previous_state(timeline);
+      break;
+    case Action::Start:
+      player.to_start();
+      break;
+    case Action::End:
+      player.to_end(timeline);
+      break;
+    case Action::Slower:
+      player.slower();
+      break;
+    case Action::Faster:
+      player.faster();
+      break;
+    case Action::ToggleLoop:
+      player.toggle_loop();
+      break;
+    case Action::FigureMonster:
+      switch_figure(state, walk::FigureKind::Monster);
+      break;
+    case Action::FigureMonster2:
+      switch_figure(state, walk::FigureKind::Monster2);
+      break;
+    case Action::FigureSnowman:
+      switch_figure(state, walk::FigureKind::Snowman);
+      break;
+    case Action::FigureStick:
+      switch_figure(state, walk::FigureKind::Stick);
+      break;
+    case Action::ToggleIkMode: {
+      const bool exact = state.session.spec().ik == walk::IkMode::Exact;
+      state.session.set_ik_mode(exact ? walk::IkMode::Seed : walk::IkMode::Exact);
+      state.notice = std::string("IK mode ") + walk::ik_mode_name(state.session.spec().ik);
+      break;
+    }
+    case Action::ToggleCompare:
+      state.compare = !state.compare;
+      break;
+    case Action::ViewOrbit:
+      state.camera.mode = ViewMode::Orbit;
+      break;
+    case Action::ViewSide:
+      state.camera.mode = ViewMode::Side;
+      break;
+    case Action::ViewFront:
+      state.camera.mode = ViewMode::Front;
+      break;
+    case Action::ResetCamera:
+      state.camera.reset();
+      break;
+    case Action::ZoomIn:
+      state.camera.zoom_by(1.15);
+      break;
+    case Action::ZoomOut:
+      state.camera.zoom_by(1 / 1.15);
+      break;
+    case Action::Theta1Down:
+      nudge_param(state, "theta1", -5);
+      break;
+    case Action::Theta1Up:
+      nudge_param(state, "theta1", +5);
+      break;
+    case Action::StepDown:
+      nudge_param(state, "s", -0.05);
+      break;
+    case Action::StepUp:
+      nudge_param(state, "s", +0.05);
+      break;
+    case Action::FramesDown:
+      nudge_param(state, "N", -5);
+      break;
+    case Action::FramesUp:
+      nudge_param(state, "N", +5);
+      break;
+    case Action::ToggleFall: {
+      const bool quadratic = state.session.spec().fall == walk::FallModel::Quadratic;
+      const auto next = quadratic ? walk::FallModel::Pendulum : walk::FallModel::Quadratic;
+      change_walk(
+          state, [next](walk::WalkSpec& s) { s.fall = next; },
+          std::string("fall ") + walk::fall_model_name(next));
+      break;
+    }
+    case Action::Screenshot:
+      state.requests.screenshot = true;
+      break;
+    case Action::Render:
+      state.requests.render = true;
+      break;
+    case Action::ToggleHelp:
+      state.help = !state.help;
+      break;
+    case Action::Quit:
+      state.requests.quit = true;
+      break;
+  }
+}
+
+}  // namespace preview

@@ -1,0 +1,24 @@
+// The words and numbers of the head-up panel, as lines of text: what a class reads about
+// the frame on the screen. Pure, so tests can check it without a window.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "solver/timeline.h"
+
+namespace preview {
+
+enum class LineStyle { Title, Heading, Body, Dim };
+
+struct HudLine {
+  std::string text;
+  LineStyle style = LineStyle::Body;
+};
+
+std::vector<HudLine> hud_lines(const walk::Timeline& timeline, const walk::Frame& frame);
+
+// printf-style formatting for the few numbers the panels show.
+std::string printf_string(const char* format, ...) __attribute__((format(printf, 1, 2)));
+
+}  // namespace preview

@@ -1,0 +1,108 @@
+// walk-preview: the class view of a walk cycle (see docs/preview.md).
+//
+//   walk-preview [--figure NAME] [--lesson F] [--steps K] [--ik M] [--fall F] [--set N=V]...
+//                [--snapshot FILE.png [--frame K | --at STATE:FRACTION] [--size WxH]]
+//                [--keys K1,K2,...] [--print-status] [--print-joints] [--bench-fps N]
+#include <cstdio>
+#include <iostream>
+
+#include "preview/bench.h"
+#include "preview/controller.h"
+#include "preview/display_check.h"
+#include "preview/frame_draw.h"
+#include "preview/gl_context.h"
+#include "preview/options.h"
+#include "preview/snapshot.h"
+#include "preview/status_json.h"
+#include "preview/window.h"
+#include "solver/input_error.h"
+
+namespace {
+
+using namespace preview;
+
+// The frame --frame or --at asks for (the walk's start otherwise).
+int start_frame(const PreviewOptions& options, const walk::Timeline& timeline) {
+  const int frames = static_cast<int>(timeline.frames.size());
+  if (options.frame) {
+    if (*options.frame >= frames) {
+      throw walk::InputError("--frame " + std::to_string(*options.frame) +
+                             " is out of range; allowed [0, " + std::to_string(frames - 1) +
+                             "] for this walk");
+    }
+    return *options.frame;
+  }
+  if (options.at.empty()) return 0;
+  const size_t colon = options.at.find(':');
+  if (colon == std::string::npos) {
+    throw walk::InputError("--at '" + options.at + "' is not STATE:FRACTION (e.g. step:0.5)");
+  }
+  const walk::StateKind state = walk::parse_state(options.at.substr(0, colon));
+  double fraction = 0;
+  try {
+    size_t used = 0;
+    fraction = std::stod(options.at.substr(colon + 1), &used);
+    if (used != options.at.size() - colon - 1) throw std::invalid_argument("trailing");
+  } catch (const std::logic_error&) {
+    throw walk::InputError("--at '" + options.at +
+                           "': the fraction is not a number; allowed [0, 1]");
+  }
+  return timeline.at_state(state, fraction).index;
+}
+
+int run(int argc, char** argv) {
+  const PreviewOptions options = parse_options(argc, argv);
+  if (options.help_shown) return 0;
+  ViewState state{Session(walk::make_walk_spec(options.walk))};
+  state.flat = options.flat;
+  state.camera.mode = options.view;
+  if (!options.walk.lesson.empty()) state.lesson = LessonPanel::load(options.walk.lesson);
+  state.player.seek(start_frame(options, state.timeline()));
+  for (const Action action :
+       options.keys.empty() ? std::vector<Action>{} : parse_key_list(options.keys)) {
+    apply(state, action);
+  }
+  const bool needs_window =
+      !options.snapshot.empty() || options.bench_frames > 0 || !options.print_status;
+  if (!needs_window) {
+    std::cout << status_json(state) << std::endl;
+    return 0;
+  }
+  if (!display_available()) {
+    std::cerr << "walk-preview: no display (DISPLAY is unset or cannot be opened); "
+                 "for pictures without one, run it under xvfb-run -a\n";
+    return 2;
+  }
+  open_gl_window(argv[0], options.size.width, options.size.height, "walk-preview");
+  if (options.bench_frames > 0) {
+    std::cout << run_bench(state, options) << std::endl;
+    return 0;
+  }
+  if (!options.snapshot.empty()) {
+    const FrameDrawer drawer;
+    write_snapshot(drawer, state, options.size, options.samples, options.snapshot);
+    if (options.print_joints) {
+      std::cout << joints_json(drawer.joint_pixels(state, options.size.width, options.size.height))
+                << std::endl;
+    }
+    if (options.print_status) std::cout << status_json(state) << std::endl;
+    return 0;
+  }
+  run_window(state, options);
+  if (options.print_status) std::cout << status_json(state) << std::endl;
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const walk::InputError& e) {
+    std::cerr << "walk-preview: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "walk-preview: internal error: " << e.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,39 @@
+// walk-preview's command line: the shared walk options (--figure, --steps, --ik, --fall,
+// --set, --lesson) and the preview's own. Bad input is a walk::InputError naming the
+// option, the value and what is allowed.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "preview/camera.h"
+#include "solver/cli_walk.h"
+
+namespace preview {
+
+struct Size {
+  int width = 1280, height = 720;
+};
+
+struct PreviewOptions {
+  walk::WalkOptions walk;
+  std::string snapshot;      // write this PNG and exit
+  std::optional<int> frame;  // --frame K
+  std::string at;            // --at STATE:FRACTION
+  Size size;
+  std::string keys;  // replayed before anything is shown
+  bool print_status = false;
+  bool print_joints = false;
+  bool flat = false;
+  int bench_frames = 0;  // --bench-fps N: draw N frames, print the rate
+  ViewMode view = ViewMode::Orbit;
+  int samples = 4;          // multisampling of the picture
+  bool help_shown = false;  // --help was asked for and printed
+};
+
+// Throws walk::InputError for bad input; prints the help and sets help_shown for --help.
+PreviewOptions parse_options(int argc, char** argv);
+
+Size parse_size(const std::string& text);
+
+}  // namespace preview

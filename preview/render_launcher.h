@@ -1,0 +1,34 @@
+// `r`: the current frame sent to walk-render (the path tracer beside this program) as a
+// separate process in the background. The window keeps running; poll() says when the
+// still is written, or why not.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "solver/timeline.h"
+
+namespace preview {
+
+class RenderLauncher {
+ public:
+  // walk-render in the folder of this executable ("" when it is not there).
+  static std::string find_renderer();
+
+  // Starts it for `frame` of the walk; returns the message for the screen.
+  std::string launch(const walk::WalkSpec& spec, int frame, const std::string& output);
+  // When the running render has finished: what to tell the class.
+  std::optional<std::string> poll();
+  bool running() const { return pid_ > 0; }
+
+  // The arguments for walk-render still (without the program's name), per DESIGN.md.
+  static std::vector<std::string> arguments(const walk::WalkSpec& spec, int frame,
+                                            const std::string& output);
+
+ private:
+  int pid_ = 0;
+  std::string output_, log_;
+};
+
+}  // namespace preview

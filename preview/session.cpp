@@ -1,0 +1,61 @@
+#include "preview/session.h"
+
+#include "solver/input_error.h"
+#include "solver/walk.h"
+
+namespace preview {
+
+namespace {
+struct Solved {
+  walk::Timeline exact, seed;
+};
+
+Solved solve_both(const walk::WalkSpec& spec) {
+  walk::WalkSpec exact = spec, seed = spec;
+  exact.ik = walk::IkMode::Exact;
+  seed.ik = walk::IkMode::Seed;
+  return {walk::solve_walk(exact), walk::solve_walk(seed)};
+}
+}  // namespace
+
+SceneBox scene_box_of(const walk::Timeline& timeline) {
+  SceneBox box;
+  box.min = walk::Vec3::Constant(1e300);
+  box.max = walk::Vec3::Constant(-1e300);
+  for (const walk::Frame& frame : timeline.frames) {
+    const auto shapes = walk::make_shapes(timeline.spec.figure, timeline.spec.params, frame);
+    const auto [lo, hi] = walk::bounds(shapes);
+    box.min = box.min.cwiseMin(lo);
+    box.max = box.max.cwiseMax(hi);
+  }
+  box.min.y() = std::min(box.min.y(), 0.0);  // the ground is part of the picture
+  return box;
+}
+
+Session::Session(const walk::WalkSpec& spec) : spec_(spec) {
+  Solved solved = solve_both(spec_);
+  exact_ = std::move(solved.exact);
+  seed_ = std::move(solved.seed);
+  box_ = scene_box_of(exact_);
+}
+
+const walk::Timeline& Session::timeline(walk::IkMode mode) const {
+  return mode == walk::IkMode::Exact ? exact_ : seed_;
+}
+
+std::optional<std::string> Session::change(const std::function<void(walk::WalkSpec&)>& edit) {
+  walk::WalkSpec next = spec_;
+  try {
+    edit(next);
+    Solved solved = solve_both(next);
+    exact_ = std::move(solved.exact);
+    seed_ = std::move(solved.seed);
+  } catch (const walk::InputError& error) {
+    return std::string(error.what());
+  }
+  spec_ = next;
+  box_ = scene_box_of(exact_);
+  return std::nullopt;
+}
+
+}  // namespace preview

@@ -1,0 +1,47 @@
+// The walk being shown: its spec and its solved timelines (exact and seed, so the two can
+// be compared side by side). A change re-solves at once; a change the solver refuses
+// leaves the last good walk in place and returns the reason for the screen.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "solver/shapes.h"
+#include "solver/timeline.h"
+
+namespace preview {
+
+// The box the camera frames: every primitive of every frame, and the ground under them.
+struct SceneBox {
+  walk::Vec3 min = walk::Vec3::Zero(), max = walk::Vec3::Zero();
+  walk::Vec3 center() const { return 0.5 * (min + max); }
+  double radius() const { return 0.5 * (max - min).norm(); }
+};
+
+class Session {
+ public:
+  explicit Session(const walk::WalkSpec& spec);  // throws walk::InputError
+
+  const walk::WalkSpec& spec() const { return spec_; }
+  const walk::Timeline& timeline() const { return timeline(spec_.ik); }
+  const walk::Timeline& timeline(walk::IkMode mode) const;
+  const SceneBox& scene_box() const { return box_; }
+
+  // Edits a copy of the spec and re-solves both modes; on walk::InputError nothing changes
+  // and the reason is returned.
+  std::optional<std::string> change(const std::function<void(walk::WalkSpec&)>& edit);
+
+  // The IK mode picks one of the timelines already solved: no re-solve.
+  void set_ik_mode(walk::IkMode mode) { spec_.ik = mode; }
+
+ private:
+  walk::WalkSpec spec_;
+  walk::Timeline exact_, seed_;
+  SceneBox box_;
+};
+
+SceneBox scene_box_of(const walk::Timeline& timeline);
+
+}  // namespace preview
