@@ -1,0 +1,70 @@
+#include "camera.h"
+
+#include <limits>
+
+namespace walk::rt {
+
+namespace {
+Vec3f view_direction(const ViewAngles& view) {
+  // From the target towards the eye.
+  const float az = glm::radians(view.azimuth_degrees), el = glm::radians(view.elevation_degrees);
+  return {std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
+}
+}  // namespace
+
+Camera::Camera(const CameraDesc& desc, int width, int height)
+    : eye_(desc.eye),
+      forward_(glm::normalize(desc.target - desc.eye)),
+      tan_half_v_(std::tan(glm::radians(desc.vfov_degrees) * 0.5f)),
+      aspect_(static_cast<float>(width) / static_cast<float>(height)),
+      width_(static_cast<float>(width)),
+      height_(static_cast<float>(height)),
+      aperture_(desc.aperture_radius),
+      focus_(desc.focus_distance > 0.0f ? desc.focus_distance
+                                        : glm::length(desc.target - desc.eye)) {
+  right_ = glm::normalize(glm::cross(forward_, desc.up));
+  up_ = glm::cross(right_, forward_);
+}
+
+Ray Camera::generate(const Vec2f& film, const Vec2f& lens, float time) const {
+  const float sx = (2.0f * film.x / width_ - 1.0f) * tan_half_v_ * aspect_;
+  const float sy = (1.0f - 2.0f * film.y / height_) * tan_half_v_;
+  Vec3f direction = glm::normalize(forward_ + sx * right_ + sy * up_);
+  Vec3f origin = eye_;
+  if (aperture_ > 0.0f) {
+    // Thin lens: every ray through the lens meets the pinhole ray on the focal plane.
+    const float t_focus = focus_ / glm::dot(direction, forward_);
+    const Vec3f focus_point = eye_ + t_focus * direction;
+    const Vec2f disk = aperture_ * sample_concentric_disk(lens);
+    origin = eye_ + disk.x * right_ + disk.y * up_;
+    direction = glm::normalize(focus_point - origin);
+  }
+  return {origin, direction, std::numeric_limits<float>::infinity(), time};
+}
+
+CameraDesc frame_box(const std::array<Vec3f, 2>& box, const ViewAngles& view, float aspect,
+                     float vfov_degrees, float margin) {
+  const Vec3f target = 0.5f * (box[0] + box[1]);
+  const Vec3f back = view_direction(view);
+  const Vec3f forward = -back;
+  const Vec3f right = glm::normalize(glm::cross(forward, Vec3f(0.0f, 1.0f, 0.0f)));
+  const Vec3f up = glm::cross(right, forward);
+  const float tan_v = std::tan(glm::radians(vfov_degrees) * 0.5f) / margin;
+  const float tan_h = tan_v * aspect;
+  float distance = 0.0f;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3f p{box[corner & 1].x, box[(corner >> 1) & 1].y, box[(corner >> 2) & 1].z};
+    const Vec3f q = p - target;
+    // The corner at depth d + q·f must satisfy |q·r| ≤ (d + q·f) tan_h, likewise for up.
+    const float depth = glm::dot(q, forward);
+    distance = std::max(distance, std::abs(glm::dot(q, right)) / tan_h - depth);
+    distance = std::max(distance, std::abs(glm::dot(q, up)) / tan_v - depth);
+  }
+  CameraDesc camera;
+  camera.target = target;
+  camera.eye = target + back * std::max(distance, 0.1f);
+  camera.vfov_degrees = vfov_degrees;
+  return camera;
+}
+
+}  // namespace walk::rt

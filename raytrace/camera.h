@@ -1,0 +1,38 @@
+// The camera: a pinhole, or a thin lens when it has an aperture (depth of field focused
+// at focus_distance), and the framing that fits it to a walk: the eye backs off along a
+// chosen view direction until every corner of the figure's box is inside the frame.
+#pragma once
+
+#include <array>
+
+#include "scene.h"
+#include "scene_desc.h"
+
+namespace walk::rt {
+
+class Camera {
+ public:
+  Camera(const CameraDesc& desc, int width, int height);
+  // A ray through film position `film` (pixels, continuous, y down) and lens sample `lens`.
+  Ray generate(const Vec2f& film, const Vec2f& lens, float time) const;
+
+ private:
+  Vec3f eye_, forward_, right_, up_;
+  float tan_half_v_, aspect_;
+  float width_, height_;
+  float aperture_, focus_;
+};
+
+// Where to look from: azimuth about the vertical from +z (the walker's right side)
+// towards +x (ahead), elevation above the horizon, both in degrees.
+struct ViewAngles {
+  float azimuth_degrees = 20.0f;
+  float elevation_degrees = 12.0f;
+};
+
+// A camera looking at the centre of `box` from `view`, far enough back that the box fills
+// the frame up to `margin` (1.1: a tenth spare), with the ground below it in view.
+CameraDesc frame_box(const std::array<Vec3f, 2>& box, const ViewAngles& view, float aspect,
+                     float vfov_degrees, float margin = 1.15f);
+
+}  // namespace walk::rt

@@ -1,0 +1,69 @@
+#include "distribution.h"
+
+#include <numeric>
+
+namespace walk::rt {
+
+Distribution1D::Distribution1D(std::vector<float> weights) : weights_(std::move(weights)) {
+  const int n = size();
+  cdf_.assign(n + 1, 0.0f);
+  for (int i = 0; i < n; ++i) cdf_[i + 1] = cdf_[i] + weights_[i] / static_cast<float>(n);
+  integral_ = cdf_[n];
+  for (int i = 1; i <= n; ++i) {
+    // An all-zero row samples uniformly rather than dividing by zero.
+    cdf_[i] = integral_ > 0.0f ? cdf_[i] / integral_ : static_cast<float>(i) / n;
+  }
+  cdf_[n] = 1.0f;
+}
+
+float Distribution1D::sample(float u, float* pdf, int* index) const {
+  const auto it = std::upper_bound(cdf_.begin(), cdf_.end(), u);
+  const int i = std::clamp(static_cast<int>(it - cdf_.begin()) - 1, 0, size() - 1);
+  const float width = cdf_[i + 1] - cdf_[i];
+  const float offset = width > 0.0f ? (u - cdf_[i]) / width : 0.5f;
+  if (pdf) *pdf = integral_ > 0.0f ? weights_[i] / integral_ : 1.0f;
+  if (index) *index = i;
+  return std::min((static_cast<float>(i) + offset) / static_cast<float>(size()), 0x1.fffffep-1f);
+}
+
+float Distribution1D::pdf(float x) const {
+  const int i = std::clamp(static_cast<int>(x * static_cast<float>(size())), 0, size() - 1);
+  return integral_ > 0.0f ? weights_[i] / integral_ : 1.0f;
+}
+
+namespace {
+std::vector<float> row_sums(const std::vector<float>& weights, int width, int height) {
+  std::vector<float> sums(height);
+  for (int y = 0; y < height; ++y) {
+    const auto row = weights.begin() + static_cast<ptrdiff_t>(y) * width;
+    sums[y] = std::accumulate(row, row + width, 0.0f) / static_cast<float>(width);
+  }
+  return sums;
+}
+}  // namespace
+
+Distribution2D::Distribution2D(const std::vector<float>& weights, int width, int height)
+    : marginal_(row_sums(weights, width, height)) {
+  rows_.reserve(height);
+  for (int y = 0; y < height; ++y) {
+    const auto row = weights.begin() + static_cast<ptrdiff_t>(y) * width;
+    rows_.emplace_back(std::vector<float>(row, row + width));
+  }
+}
+
+Vec2f Distribution2D::sample(const Vec2f& u, float* pdf) const {
+  float pdf_v, pdf_u;
+  int row;
+  const float v = marginal_.sample(u.y, &pdf_v, &row);
+  const float x = rows_[row].sample(u.x, &pdf_u, nullptr);
+  *pdf = pdf_v * pdf_u;
+  return {x, v};
+}
+
+float Distribution2D::pdf(const Vec2f& p) const {
+  const int row = std::clamp(static_cast<int>(p.y * static_cast<float>(rows_.size())), 0,
+                             static_cast<int>(rows_.size()) - 1);
+  return marginal_.pdf(p.y) * rows_[row].pdf(p.x);
+}
+
+}  // namespace walk::rt

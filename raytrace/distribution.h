@@ -1,0 +1,37 @@
+// Piecewise-constant distributions (pbrt's PiecewiseConstant1D/2D): the sky is importance
+// sampled through one of these, built from its radiance on a latitude–longitude grid.
+#pragma once
+
+#include <vector>
+
+#include "math.h"
+
+namespace walk::rt {
+
+class Distribution1D {
+ public:
+  explicit Distribution1D(std::vector<float> weights);  // weights ≥ 0, at least one
+  // A continuous sample in [0,1); *pdf is the density there, *index the cell.
+  float sample(float u, float* pdf, int* index) const;
+  float pdf(float x) const;  // density at x in [0,1)
+  float integral() const { return integral_; }
+  int size() const { return static_cast<int>(weights_.size()); }
+
+ private:
+  std::vector<float> weights_, cdf_;
+  float integral_ = 0.0f;
+};
+
+// A density on [0,1)²: rows (v) chosen by their sums, then a column (u) within the row.
+class Distribution2D {
+ public:
+  Distribution2D(const std::vector<float>& weights, int width, int height);
+  Vec2f sample(const Vec2f& u, float* pdf) const;
+  float pdf(const Vec2f& p) const;
+
+ private:
+  std::vector<Distribution1D> rows_;
+  Distribution1D marginal_;
+};
+
+}  // namespace walk::rt

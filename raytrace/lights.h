@@ -1,0 +1,74 @@
+// The lights next-event estimation samples: the sun (a disc of finite angular radius, so
+// shadows are soft), the sky (sky.h), and one-sided rectangular area lights. Lights also
+// answer the other half of MIS: the density NEE would have had for a direction a BSDF
+// sample found by itself.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "math.h"
+#include "sky.h"
+
+namespace walk::rt {
+
+struct SunLight {
+  Vec3f direction{0.0f, 1.0f, 0.0f};  // towards the sun, unit
+  float angular_radius = 0.0047f;     // rad (the real sun: 0.27°)
+  Color irradiance{3.0f};             // on a surface facing the sun, W/m² per channel
+
+  float cos_max() const { return std::cos(angular_radius); }
+  // Uniform disc: E = L π sin²r.
+  Color radiance() const;
+};
+
+struct RectLight {
+  Vec3f corner, edge_u, edge_v;  // emits towards cross(edge_u, edge_v)
+  Color radiance{1.0f};
+
+  Vec3f normal() const { return glm::normalize(glm::cross(edge_u, edge_v)); }
+  float area() const { return glm::length(glm::cross(edge_u, edge_v)); }
+};
+
+struct LightSample {
+  Vec3f wi;        // from the shading point towards the light
+  float distance;  // to the light (infinite lights: +inf)
+  Color radiance;  // arriving along −wi
+  float pdf;       // solid-angle density, light selection included
+};
+
+// How a path gathers light: both strategies with MIS weights, or one alone (the tests
+// check all three agree).
+enum class LightStrategy { Mis, NeeOnly, BsdfOnly };
+
+class Lights {
+ public:
+  Lights(Sky sky, std::optional<SunLight> sun, std::vector<RectLight> rects);
+
+  std::optional<LightSample> sample(const Vec3f& p, float u_select, const Vec2f& u) const;
+
+  // Radiance of every infinite light along an escaping direction, each weighted against
+  // NEE by the power heuristic (`bsdf_pdf` ≤ 0 means: the ray was not BSDF sampled, or
+  // NEE is off, so weight 1).
+  Color escaped(const Vec3f& direction, float bsdf_pdf) const;
+  // Radiance of rect `index` seen from `origin` at `point`, MIS-weighted the same way.
+  Color rect_hit(int index, const Vec3f& origin, const Vec3f& point, const Vec3f& direction,
+                 float bsdf_pdf) const;
+
+  const Sky& sky() const { return sky_; }
+  const std::optional<SunLight>& sun() const { return sun_; }
+  const std::vector<RectLight>& rects() const { return rects_; }
+
+ private:
+  float selection(int light) const { return selection_[light]; }
+  int sun_index() const { return 0; }
+  int sky_index() const { return 1; }
+  int rect_index(int rect) const { return 2 + rect; }
+
+  Sky sky_;
+  std::optional<SunLight> sun_;
+  std::vector<RectLight> rects_;
+  std::vector<float> selection_;  // probability of choosing each light: sun, sky, rects…
+};
+
+}  // namespace walk::rt

@@ -1,0 +1,215 @@
+#include "renderer.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <mutex>
+
+#include "filter.h"
+
+namespace walk::rt {
+
+namespace {
+
+constexpr int kTileSize = 16;
+
+struct PixelSums {
+  glm::dvec3 color{0.0};
+  double lum = 0.0, lum_squared = 0.0;
+  glm::dvec3 albedo{0.0}, normal{0.0};
+  double depth = 0.0;
+  int samples = 0;
+  bool converged = false;
+};
+
+struct Tile {
+  int x0, y0, x1, y1;
+};
+
+std::vector<Tile> make_tiles(int width, int height) {
+  std::vector<Tile> tiles;
+  for (int y = 0; y < height; y += kTileSize) {
+    for (int x = 0; x < width; x += kTileSize) {
+      tiles.push_back({x, y, std::min(x + kTileSize, width), std::min(y + kTileSize, height)});
+    }
+  }
+  return tiles;
+}
+
+bool is_converged(const PixelSums& p, const RenderSettings& s) {
+  if (s.noise_target <= 0.0f || p.samples < s.min_spp) return false;
+  const double n = p.samples;
+  const double mean = p.lum / n;
+  const double variance = std::max(0.0, (p.lum_squared - n * mean * mean) / (n - 1.0));
+  // Relative to the pixel, but with a floor so near-black pixels are not chased forever.
+  return std::sqrt(variance / n) < s.noise_target * std::max(mean, 0.05);
+}
+
+// The passes' sample counts: 1, 1, 2, 4, … so early passes show the whole image soon
+// and later passes amortise their scheduling.
+int next_pass_size(int done, int cap) {
+  return std::min(std::max(1, done), cap - done);
+}
+
+class TileRenderer {
+ public:
+  TileRenderer(const Scene& scene, const Lights& lights, const Camera& camera,
+               const RenderSettings& settings, std::vector<PixelSums>& pixels)
+      : integrator_(scene, lights, settings.integrator),
+        camera_(camera),
+        settings_(settings),
+        pixels_(pixels) {}
+
+  void render(const Tile& tile, int first_sample, int end_sample, RayStats& stats) const {
+    for (int y = tile.y0; y < tile.y1; ++y) {
+      for (int x = tile.x0; x < tile.x1; ++x) {
+        PixelSums& p = pixels_[size_t(y) * settings_.width + x];
+        if (p.converged) continue;
+        const uint64_t pixel = uint64_t(y) * uint64_t(settings_.width) + uint64_t(x);
+        for (int s = first_sample; s < end_sample; ++s) add_sample(p, x, y, pixel, s, stats);
+        p.converged = is_converged(p, settings_);
+      }
+    }
+  }
+
+ private:
+  void add_sample(PixelSums& p, int x, int y, uint64_t pixel, int index, RayStats& stats) const {
+    Sampler sampler(settings_.seed, pixel, static_cast<uint32_t>(index));
+    const Vec2f offset = filter_.sample(sampler.next_2d());
+    const Vec2f film{static_cast<float>(x) + 0.5f + offset.x,
+                     static_cast<float>(y) + 0.5f + offset.y};
+    const Vec2f lens = sampler.next_2d();
+    const float time = sampler.next_1d();
+    FirstHit first;
+    Color c = integrator_.radiance(camera_.generate(film, lens, time), sampler, &first, stats);
+    if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b)) c = Color(0.0f);
+    const double lum = luminance(c);
+    p.color += glm::dvec3(c);
+    p.lum += lum;
+    p.lum_squared += lum * lum;
+    p.albedo += glm::dvec3(first.albedo);
+    p.normal += glm::dvec3(first.normal);
+    p.depth += first.depth;
+    ++p.samples;
+  }
+
+  Integrator integrator_;
+  const Camera& camera_;
+  const RenderSettings& settings_;
+  std::vector<PixelSums>& pixels_;
+  GaussianFilter filter_;
+};
+
+Image resolve(const std::vector<PixelSums>& pixels, int width, int height) {
+  Image image(width, height);
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    const PixelSums& p = pixels[i];
+    image.samples[i] = p.samples;
+    if (p.samples == 0) continue;
+    const double inv = 1.0 / p.samples;
+    image.color[i] = Color(p.color * inv);
+    image.albedo[i] = Color(p.albedo * inv);
+    const glm::dvec3 n = p.normal * inv;
+    image.normal[i] = glm::length(n) > 0.0 ? Vec3f(glm::normalize(n)) : Vec3f(0.0f);
+    image.depth[i] = static_cast<float>(p.depth * inv);
+  }
+  return image;
+}
+
+}  // namespace
+
+RenderResult render(const Scene& scene, const Lights& lights, const Camera& camera,
+                    const RenderSettings& settings, const std::atomic<bool>* cancel,
+                    const ProgressCallback& progress) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+
+  std::vector<PixelSums> pixels(size_t(settings.width) * settings.height);
+  const std::vector<Tile> tiles = make_tiles(settings.width, settings.height);
+  const TileRenderer tile_renderer(scene, lights, camera, settings, pixels);
+  RenderResult result;
+  std::mutex merge;
+  std::atomic<size_t> tiles_done{0};
+  const int threads =
+      settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
+  tbb::task_arena arena(threads);
+
+  int done = 0;
+  while (done < settings.spp) {
+    int pass = next_pass_size(done, settings.spp);
+    if (settings.time_budget > 0.0 && done > 0) {
+      // Fit the next pass in what is left of the budget, at the rate measured so far.
+      const double per_sample = elapsed() / done;
+      const double left = settings.time_budget - elapsed();
+      if (left < per_sample) break;
+      pass = std::min(pass, std::max(1, static_cast<int>(left / per_sample)));
+    }
+    std::atomic<bool> cancelled{false};
+    tiles_done = 0;
+    arena.execute([&] {
+      tbb::parallel_for(
+          tbb::blocked_range<size_t>(0, tiles.size(), 1),
+          [&](const tbb::blocked_range<size_t>& range) {
+            for (size_t t = range.begin(); t != range.end(); ++t) {
+              if (cancel && cancel->load(std::memory_order_relaxed)) {
+                cancelled = true;
+                return;
+              }
+              RayStats stats;
+              std::vector<Ray> hits, shadows;
+              if (settings.record_rays) {
+                stats.intersect_log = &hits;
+                stats.occluded_log = &shadows;
+              }
+              tile_renderer.render(tiles[t], done, done + pass, stats);
+              const std::lock_guard<std::mutex> lock(merge);
+              result.rays.camera += stats.camera;
+              result.rays.bounce += stats.bounce;
+              result.rays.shadow += stats.shadow;
+              result.intersect_rays.insert(result.intersect_rays.end(), hits.begin(), hits.end());
+              result.occluded_rays.insert(result.occluded_rays.end(), shadows.begin(),
+                                          shadows.end());
+              const double in_pass = static_cast<double>(++tiles_done) / tiles.size();
+              if (progress) {
+                progress(settings.time_budget > 0.0
+                             ? std::min(1.0, elapsed() / settings.time_budget)
+                             : (done + pass * in_pass) / settings.spp);
+              }
+            }
+          },
+          tbb::simple_partitioner());
+    });
+    if (cancelled) {
+      result.partial = true;
+      break;
+    }
+    done += pass;
+  }
+  result.spp = done;
+  result.image = resolve(pixels, settings.width, settings.height);
+  for (const PixelSums& p : pixels) result.camera_samples += static_cast<uint64_t>(p.samples);
+  result.seconds = elapsed();
+  return result;
+}
+
+}  // namespace walk::rt
+
+namespace walk::rt {
+
+Lights make_lights(const SceneDesc& desc) {
+  return Lights(Sky(desc.sky), desc.sun, desc.rect_lights);
+}
+
+RenderResult render_scene(const EmbreeDevice& device, const SceneDesc& desc,
+                          const RenderSettings& settings, const std::atomic<bool>* cancel,
+                          const ProgressCallback& progress) {
+  const Scene scene(device, desc);
+  const Lights lights = make_lights(desc);
+  const Camera camera(desc.camera, settings.width, settings.height);
+  return render(scene, lights, camera, settings, cancel, progress);
+}
+
+}  // namespace walk::rt

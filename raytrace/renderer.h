@@ -1,0 +1,58 @@
+// The render loop: passes of samples over 16×16 tiles in parallel (TBB), each pixel
+// accumulating its own samples; a fixed sample count or a time budget; adaptive sampling
+// that retires pixels whose noise is below a target; cancellation between tiles.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "camera.h"
+#include "image.h"
+#include "integrator.h"
+
+namespace walk::rt {
+
+struct RenderSettings {
+  int width = 640, height = 360;
+  int spp = 64;              // samples per pixel (a cap when adaptive or time-budgeted)
+  double time_budget = 0.0;  // s; > 0: keep adding passes while the budget lasts
+  uint32_t seed = 1;
+  int threads = 0;            // 0: every core
+  float noise_target = 0.0f;  // > 0: a pixel stops once its relative standard error is below
+  int min_spp = 16;           // adaptive sampling never stops a pixel before this
+  IntegratorSettings integrator;
+  bool record_rays = false;  // keep every ray (the benchmark re-traces them)
+};
+
+struct RenderResult {
+  Image image;
+  int spp = 0;  // the most samples any pixel took
+  double seconds = 0.0;
+  bool partial = false;  // cancelled before the last pass finished
+  RayStats rays;         // counts (logs below when recorded)
+  std::vector<Ray> intersect_rays, occluded_rays;
+  uint64_t camera_samples = 0;
+};
+
+// Called now and then with the fraction done (0…1), from the calling thread's arena.
+using ProgressCallback = std::function<void(double)>;
+
+RenderResult render(const Scene& scene, const Lights& lights, const Camera& camera,
+                    const RenderSettings& settings, const std::atomic<bool>* cancel = nullptr,
+                    const ProgressCallback& progress = {});
+
+}  // namespace walk::rt
+
+namespace walk::rt {
+
+// The lights of a scene description (its sky, sun and area lights).
+Lights make_lights(const SceneDesc& desc);
+
+// Builds Embree's scene, the lights and the camera of `desc`, and renders it.
+RenderResult render_scene(const EmbreeDevice& device, const SceneDesc& desc,
+                          const RenderSettings& settings, const std::atomic<bool>* cancel = nullptr,
+                          const ProgressCallback& progress = {});
+
+}  // namespace walk::rt

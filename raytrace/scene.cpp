@@ -1,0 +1,301 @@
+#include "scene.h"
+
+#include <glm/gtc/quaternion.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "motion.h"
+
+namespace walk::rt {
+
+namespace {
+
+constexpr float kGroundExtent = 2000.0f;  // m: the ground reaches the horizon in any shot
+
+void check_device(RTCDevice device, const char* what) {
+  const RTCError error = rtcGetDeviceError(device);
+  if (error != RTC_ERROR_NONE) {
+    throw std::runtime_error(std::string("Embree error ") + std::to_string(error) + " in " + what);
+  }
+}
+
+RTCRay to_rtc(const Ray& ray) {
+  RTCRay r;
+  r.org_x = ray.origin.x;
+  r.org_y = ray.origin.y;
+  r.org_z = ray.origin.z;
+  r.tnear = 0.0f;  // secondary origins are offset instead (see offset_origin)
+  r.dir_x = ray.direction.x;
+  r.dir_y = ray.direction.y;
+  r.dir_z = ray.direction.z;
+  r.time = ray.time;
+  r.tfar = ray.t_max;
+  r.mask = 0xffffffffu;
+  r.id = 0;
+  r.flags = 0;
+  return r;
+}
+
+RTCGeometry new_sphere_points(RTCDevice device, const std::vector<glm::vec4>& points) {
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+  auto* v = static_cast<glm::vec4*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, sizeof(glm::vec4), points.size()));
+  std::copy(points.begin(), points.end(), v);
+  rtcCommitGeometry(g);
+  return g;
+}
+
+// Each capsule is its own one-segment curve: vertices 2i and 2i+1, no neighbours.
+RTCGeometry new_capsules(RTCDevice device, const std::vector<glm::vec4>& vertices) {
+  const size_t segments = vertices.size() / 2;
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
+  auto* v = static_cast<glm::vec4*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, sizeof(glm::vec4), vertices.size()));
+  std::copy(vertices.begin(), vertices.end(), v);
+  auto* index = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), segments));
+  auto* flags = static_cast<unsigned char*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_FLAGS, 0, RTC_FORMAT_UCHAR, sizeof(unsigned char), segments));
+  for (size_t i = 0; i < segments; ++i) {
+    index[i] = static_cast<unsigned>(2 * i);
+    flags[i] = 0;  // neither RTC_CURVE_FLAG_NEIGHBOR_LEFT nor _RIGHT: both ends capped
+  }
+  rtcCommitGeometry(g);
+  return g;
+}
+
+RTCScene new_scene(RTCDevice device) {
+  RTCScene scene = rtcNewScene(device);
+  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+  return scene;
+}
+
+// A scene holding one geometry: the prototype an instance places.
+RTCScene new_prototype(RTCDevice device, RTCGeometry geometry) {
+  RTCScene scene = new_scene(device);
+  rtcAttachGeometry(scene, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(scene);
+  return scene;
+}
+
+RTCQuaternionDecomposition decomposition(const Placement& p) {
+  RTCQuaternionDecomposition qd;
+  rtcInitQuaternionDecomposition(&qd);
+  rtcQuaternionDecompositionSetQuaternion(&qd, p.rotation.w, p.rotation.x, p.rotation.y,
+                                          p.rotation.z);
+  rtcQuaternionDecompositionSetScale(&qd, 1.0f, p.scale_y, 1.0f);
+  rtcQuaternionDecompositionSetTranslation(&qd, p.translation.x, p.translation.y, p.translation.z);
+  return qd;
+}
+
+}  // namespace
+
+EmbreeDevice::EmbreeDevice() : device_(rtcNewDevice(nullptr)) {
+  if (!device_) throw std::runtime_error("cannot create an Embree device");
+}
+EmbreeDevice::~EmbreeDevice() {
+  rtcReleaseDevice(device_);
+}
+
+Scene::Scene(const EmbreeDevice& device, const SceneDesc& desc)
+    : desc_(desc), device_(device.get()), scene_(new_scene(device_)) {
+  if (desc_.poses.empty()) desc_.poses.emplace_back();
+  for (const MaterialDesc& m : desc_.materials) bsdfs_.emplace_back(m.kind, m.color, m.roughness);
+  if (desc_.ground.enabled && !desc_.materials.empty()) {
+    // Footprints: the ground's first material, darkened.
+    const MaterialDesc& g = desc_.materials.at(desc_.ground.material_a);
+    bsdfs_.emplace_back(g.kind, g.color * desc_.ground.footprint_tint, g.roughness);
+  }
+  if (desc_.blurred()) {
+    add_blurred_figure();
+  } else {
+    add_sharp_figure(desc_.poses.front());
+  }
+  if (desc_.ground.enabled) add_ground();
+  for (size_t i = 0; i < desc_.rect_lights.size(); ++i) {
+    const RectLight& r = desc_.rect_lights[i];
+    add_quad(r.corner, r.corner + r.edge_u, r.corner + r.edge_u + r.edge_v, r.corner + r.edge_v,
+             GeometryRole::Light, static_cast<int>(i));
+  }
+  rtcCommitScene(scene_);
+  check_device(device_, "building the scene");
+}
+
+Scene::~Scene() {
+  rtcReleaseScene(scene_);
+  for (RTCScene s : prototypes_) rtcReleaseScene(s);
+}
+
+unsigned Scene::attach(RTCGeometry geometry, GeometryRole role, int index) {
+  const unsigned id = rtcAttachGeometry(scene_, geometry);
+  if (geometries_.size() <= id) geometries_.resize(id + 1);
+  geometries_[id] = {role, index, geometry};
+  rtcReleaseGeometry(geometry);  // the scene holds it from here on
+  return id;
+}
+
+void Scene::add_sharp_figure(const PoseDesc& pose) {
+  if (!pose.spheres.empty()) {
+    std::vector<glm::vec4> points;
+    for (const SphereDesc& s : pose.spheres) points.emplace_back(s.center, s.radius);
+    attach(new_sphere_points(device_, points), GeometryRole::Spheres, 0);
+  }
+  if (!pose.capsules.empty()) {
+    std::vector<glm::vec4> vertices;
+    for (const CapsuleDesc& c : pose.capsules) {
+      vertices.emplace_back(c.a, c.radius);
+      vertices.emplace_back(c.b, c.radius);
+    }
+    attach(new_capsules(device_, vertices), GeometryRole::Capsules, 0);
+  }
+}
+
+void Scene::add_blurred_figure() {
+  const std::vector<PoseDesc>& poses = desc_.poses;
+  const auto steps = static_cast<unsigned>(poses.size());
+  auto add_instance = [&](RTCScene prototype, GeometryRole role, int index,
+                          const std::vector<Placement>& placements) {
+    prototypes_.push_back(prototype);
+    RTCGeometry instance = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(instance, prototype);
+    rtcSetGeometryTimeStepCount(instance, steps);
+    for (unsigned k = 0; k < steps; ++k) {
+      const RTCQuaternionDecomposition qd = decomposition(placements[k]);
+      rtcSetGeometryTransformQuaternion(instance, k, &qd);
+    }
+    rtcCommitGeometry(instance);
+    attach(instance, role, index);
+  };
+  for (size_t i = 0; i < poses.front().spheres.size(); ++i) {
+    const float radius = poses.front().spheres[i].radius;
+    RTCScene prototype =
+        new_prototype(device_, new_sphere_points(device_, {glm::vec4(0.0f, 0.0f, 0.0f, radius)}));
+    std::vector<Placement> placements;
+    for (const PoseDesc& pose : poses) {
+      placements.push_back({pose.spheres[i].center, glm::quat(1, 0, 0, 0), 1.0f});
+    }
+    add_instance(prototype, GeometryRole::SphereInstance, static_cast<int>(i), placements);
+  }
+  for (size_t i = 0; i < poses.front().capsules.size(); ++i) {
+    const CapsulePrototype shape = capsule_prototype(poses, static_cast<int>(i));
+    RTCScene prototype = new_prototype(
+        device_, new_capsules(device_, {glm::vec4(0.0f, 0.0f, 0.0f, shape.radius),
+                                        glm::vec4(0.0f, shape.length, 0.0f, shape.radius)}));
+    add_instance(prototype, GeometryRole::CapsuleInstance, static_cast<int>(i),
+                 capsule_placements(poses, static_cast<int>(i)));
+  }
+}
+
+void Scene::add_quad(const Vec3f& p0, const Vec3f& p1, const Vec3f& p2, const Vec3f& p3,
+                     GeometryRole role, int index) {
+  RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_QUAD);
+  auto* v = static_cast<Vec3f*>(
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, sizeof(Vec3f), 4));
+  v[0] = p0;
+  v[1] = p1;
+  v[2] = p2;
+  v[3] = p3;
+  auto* i = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, 4 * sizeof(unsigned), 1));
+  i[0] = 0;
+  i[1] = 1;
+  i[2] = 2;
+  i[3] = 3;
+  rtcCommitGeometry(g);
+  attach(g, role, index);
+}
+
+void Scene::add_ground() {
+  const float h = desc_.ground.height, e = kGroundExtent;
+  add_quad({-e, h, -e}, {-e, h, e}, {e, h, e}, {e, h, -e}, GeometryRole::Ground, 0);
+}
+
+int Scene::ground_material(const Vec3f& p) const {
+  const GroundDesc& g = desc_.ground;
+  for (const Footprint& f : g.footprints) {
+    const float dx = p.x - f.x, dz = p.z - f.z;
+    if (dx * dx + dz * dz < f.radius * f.radius) return static_cast<int>(desc_.materials.size());
+  }
+  if (g.checker_size <= 0.0f) return g.material_a;
+  const auto cell = static_cast<long>(std::floor(p.x / g.checker_size)) +
+                    static_cast<long>(std::floor(p.z / g.checker_size));
+  return (cell & 1) ? g.material_b : g.material_a;
+}
+
+int Scene::material_of(const RTCHit& hit) const {
+  const bool instanced = hit.instID[0] != RTC_INVALID_GEOMETRY_ID;
+  const GeometryInfo& info = geometries_[instanced ? hit.instID[0] : hit.geomID];
+  const PoseDesc& pose = desc_.poses.front();
+  switch (info.role) {
+    case GeometryRole::Spheres:
+      return pose.spheres[hit.primID].material;
+    case GeometryRole::Capsules:
+      return pose.capsules[hit.primID].material;
+    case GeometryRole::SphereInstance:
+      return pose.spheres[info.index].material;
+    case GeometryRole::CapsuleInstance:
+      return pose.capsules[info.index].material;
+    default:
+      return info.index;
+  }
+}
+
+std::optional<SurfaceHit> Scene::intersect(const Ray& ray) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh;
+  rh.ray = to_rtc(ray);
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene_, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+
+  SurfaceHit hit;
+  hit.t = rh.ray.tfar;
+  hit.position = ray.origin + hit.t * ray.direction;
+  Vec3f n(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+  const bool instanced = rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID;
+  const GeometryInfo& info = geometries_[instanced ? rh.hit.instID[0] : rh.hit.geomID];
+  if (instanced) {
+    // Embree reports instanced normals in object space: take them out by the
+    // inverse transpose of the instance's transform at this ray's time.
+    float m[12];
+    rtcGetGeometryTransform(info.geometry, ray.time, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, m);
+    const glm::mat3 linear(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]);
+    n = glm::transpose(glm::inverse(linear)) * n;
+  }
+  n = glm::normalize(n);
+  hit.normal = glm::dot(n, ray.direction) > 0.0f ? -n : n;
+  switch (info.role) {
+    case GeometryRole::Ground:
+      hit.kind = SurfaceKind::Ground;
+      hit.index = ground_material(hit.position);
+      break;
+    case GeometryRole::Light:
+      hit.kind = SurfaceKind::Light;
+      hit.index = info.index;
+      break;
+    default:
+      hit.kind = SurfaceKind::Figure;
+      hit.index = material_of(rh.hit);
+  }
+  return hit;
+}
+
+bool Scene::occluded(const Ray& ray) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay r = to_rtc(ray);
+  rtcOccluded1(scene_, &context, &r);
+  return r.tfar < 0.0f;  // Embree sets tfar to −inf on a hit
+}
+
+Vec3f Scene::offset_origin(const Vec3f& p, const Vec3f& normal, const Vec3f& direction) {
+  const float scale = std::max({1.0f, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  const float epsilon = 1e-4f * scale;
+  return p + (glm::dot(direction, normal) >= 0.0f ? epsilon : -epsilon) * normal;
+}
+
+}  // namespace walk::rt

@@ -1,0 +1,89 @@
+// The Embree side of a frame: one device per process, one scene per frame, committed once
+// and traced many times from every thread. Spheres are sphere points; limbs are round
+// linear curves with a flags buffer saying "no neighbours", so touching limbs are never
+// fused into one tube; the ground is a large quad; area lights are quads too. A blurred
+// frame puts each rigid part in its own instance with a transform per time step.
+#pragma once
+
+#include <embree3/rtcore.h>
+
+#include <optional>
+#include <vector>
+
+#include "bsdf.h"
+#include "scene_desc.h"
+
+namespace walk::rt {
+
+class EmbreeDevice {
+ public:
+  EmbreeDevice();
+  ~EmbreeDevice();
+  EmbreeDevice(const EmbreeDevice&) = delete;
+  EmbreeDevice& operator=(const EmbreeDevice&) = delete;
+  RTCDevice get() const { return device_; }
+
+ private:
+  RTCDevice device_;
+};
+
+struct Ray {
+  Vec3f origin, direction;
+  float t_max;
+  float time;  // within the shutter, [0, 1]
+};
+
+enum class SurfaceKind { Figure, Ground, Light };
+
+struct SurfaceHit {
+  float t;
+  Vec3f position;
+  Vec3f normal;  // geometric, unit, facing the incoming ray
+  SurfaceKind kind;
+  int index;  // material (figure, ground) or rect light
+};
+
+class Scene {
+ public:
+  Scene(const EmbreeDevice& device, const SceneDesc& desc);
+  ~Scene();
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  std::optional<SurfaceHit> intersect(const Ray& ray) const;
+  bool occluded(const Ray& ray) const;
+
+  const Bsdf& material(int index) const { return bsdfs_[index]; }
+  const SceneDesc& desc() const { return desc_; }
+  RTCScene handle() const { return scene_; }  // for the raw-Embree benchmark
+
+  // A point just off the surface on the side `direction` leaves into: secondary rays
+  // start here, so they cannot hit the surface they leave.
+  static Vec3f offset_origin(const Vec3f& p, const Vec3f& normal, const Vec3f& direction);
+
+ private:
+  enum class GeometryRole { Spheres, Capsules, SphereInstance, CapsuleInstance, Ground, Light };
+  struct GeometryInfo {
+    GeometryRole role;
+    int index;  // primitive index (instances), light index, or unused
+    RTCGeometry geometry;
+  };
+
+  void add_sharp_figure(const PoseDesc& pose);
+  void add_blurred_figure();
+  void add_ground();
+  void add_quad(const Vec3f& p0, const Vec3f& p1, const Vec3f& p2, const Vec3f& p3,
+                GeometryRole role, int index);
+  unsigned attach(RTCGeometry geometry, GeometryRole role, int index);
+  int material_of(const RTCHit& hit) const;
+  int ground_material(const Vec3f& p) const;
+
+  SceneDesc desc_;
+  RTCDevice device_;
+  RTCScene scene_;
+  std::vector<RTCScene> prototypes_;      // one small scene per blurred part
+  std::vector<GeometryInfo> geometries_;  // by geomID in scene_
+  std::vector<Bsdf> bsdfs_;
+};
+
+}  // namespace walk::rt

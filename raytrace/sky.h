@@ -1,0 +1,53 @@
+// The sky: a uniform radiance, a horizon-to-zenith gradient, or a clear-sky daylight
+// model (Preetham, Shirley & Smits 1999: Perez luminance and chromaticity distributions
+// driven by turbidity and the sun's elevation). The sun's disc is a separate light
+// (lights.h); this is only the scattered skylight. y is up.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "distribution.h"
+#include "math.h"
+
+namespace walk::rt {
+
+enum class SkyKind { Uniform, Gradient, Daylight };
+const char* sky_name(SkyKind kind);  // "uniform", "gradient", "daylight"
+
+struct SkySettings {
+  SkyKind kind = SkyKind::Daylight;
+  Color uniform{1.0f};                    // uniform: radiance in every direction
+  Color zenith{0.25f, 0.45f, 0.95f};      // gradient: straight up
+  Color horizon{0.85f, 0.9f, 1.0f};       // gradient: at the horizon
+  Color below{0.2f, 0.19f, 0.18f};        // gradient and daylight: below the horizon
+  float turbidity = 3.0f;                 // daylight: 2 (very clear) … 10 (hazy)
+  Vec3f sun_direction{0.0f, 1.0f, 0.0f};  // daylight: towards the sun, unit
+  float scale = 1.0f;                     // daylight: radiance per kcd/m² of the model
+};
+
+class Sky {
+ public:
+  explicit Sky(const SkySettings& settings);
+
+  Color radiance(const Vec3f& direction) const;
+  // A direction drawn roughly in proportion to radiance × solid angle, and its density.
+  Vec3f sample(const Vec2f& u, float* pdf) const;
+  float pdf(const Vec3f& direction) const;
+  // Mean luminance over the whole sphere: how bright the sky is, for light selection.
+  float mean_luminance() const { return mean_luminance_; }
+  const SkySettings& settings() const { return settings_; }
+
+ private:
+  Color daylight(const Vec3f& direction) const;
+
+  SkySettings settings_;
+  // Preetham's zenith values and Perez coefficients for Y, x, y (computed once).
+  float zenith_Y_ = 0, zenith_x_ = 0, zenith_y_ = 0;
+  float perez_[3][5] = {};
+  float theta_sun_ = 0;
+  std::unique_ptr<Distribution2D> distribution_;
+  float mean_luminance_ = 0;
+};
+
+}  // namespace walk::rt

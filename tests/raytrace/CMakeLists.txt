@@ -1,0 +1,6 @@
+# The path tracer's tests: analytic checks of the light transport (white furnace, known
+# radiance, the three light strategies, convergence), Embree's geometry against exact
+# intersections, determinism, motion blur, and the CLI (sharding, bad input).
+walk_add_test(test_raytrace_transport SOURCES test_furnace.cpp test_analytic.cpp test_strategies.cpp LIBS walk_raytrace)
+walk_add_test(test_raytrace_geometry SOURCES test_embree_hits.cpp test_motion_blur.cpp LIBS walk_raytrace)
+walk_add_test(test_raytrace_determinism SOURCES test_determinism.cpp LIBS walk_raytrace)
