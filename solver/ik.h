@@ -99,6 +99,8 @@ void describe(const Chain& chain, const Vec2& q, const Vec2& target, IkReport& r
 
 // exact mode: Newton's method with the pseudo-inverse, from q0 (the previous frame), until
 // the residual is below tolerance·L. A step that makes the residual worse is halved.
+// With damping, λ shrinks with the residual (Levenberg–Marquardt style): damped far from
+// the target, plain Newton near it, so exact mode still converges at the straight knee.
 template <class Chain>
 Vec2 ik_solve(const Chain& chain, const Vec2& q0, const Vec2& target, const IkSettings& settings,
               IkReport* report = nullptr) {
@@ -112,16 +114,24 @@ Vec2 ik_solve(const Chain& chain, const Vec2& q0, const Vec2& target, const IkSe
   while (error > goal && r.iterations < settings.max_iterations) {
     ++r.iterations;
     Vec2 dp = target - chain.position(q);
-    Vec2 next = ik_step(chain, q, dp, settings, &r);
+    IkSettings step_settings = settings;
+    step_settings.damping = std::min(settings.damping, error);
+    Vec2 next = ik_step(chain, q, dp, step_settings, &r);
     double next_error = (target - chain.position(next)).norm();
     for (int halving = 0; halving < 30 && next_error > error; ++halving) {
       dp *= 0.5;
-      next = ik_step(chain, q, dp, settings, &r);
+      next = ik_step(chain, q, dp, step_settings, &r);
       next_error = (target - chain.position(next)).norm();
     }
     if (next_error >= error) break;  // no progress possible (a joint limit or out of reach)
     q = next;
     error = next_error;
+  }
+  // Near the straight knee the end position pins ζ only to second order (the leg's length
+  // is 2L cos(ζ/2)), so Newton leaves ζ ~ √tolerance; the closed form settles it there.
+  if (q[1] < 1e-4) {
+    const Vec2 closed = knee_back_ik(chain, settings.L, settings.L, target);
+    if ((target - chain.position(closed)).norm() <= std::max(error, goal)) q = closed;
   }
   describe(chain, q, target, r);
   return q;

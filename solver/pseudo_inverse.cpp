@@ -25,11 +25,12 @@ Svd2 svd2(const Mat2& M) {
   Svd2 svd;
   svd.U = rotation(phi);
   svd.V = rotation(-theta);  // Vᵀ = R(θ)
-  svd.sigma = {Q + R, Q - R};
-  if (svd.sigma[1] < 0) {  // a reflection: move the sign into U
-    svd.sigma[1] = -svd.sigma[1];
-    svd.U.col(1) = -svd.U.col(1);
-  }
+  // σ₀σ₁ = |det M|: dividing the determinant by σ₀ keeps a tiny σ₁ accurate where
+  // Q − R would cancel to rounding noise.
+  const double det = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0);
+  const double sigma0 = Q + R;
+  svd.sigma = {sigma0, sigma0 > 0 ? std::abs(det) / sigma0 : 0.0};
+  if (Q - R < 0) svd.U.col(1) = -svd.U.col(1);  // a reflection: move the sign into U
   return svd;
 }
 

@@ -72,6 +72,16 @@ void close_span(const State& state, WalkContext& ctx, int first, double drift) {
   span.first = first;
   span.last = static_cast<int>(ctx.timeline.frames.size()) - 1;
   span.drift = drift;
+  // The largest joint jump into this state: 0 wherever a state starts from the pose the
+  // last one ended in; seed mode's drift shows here where it hands over to the rest pose.
+  if (first > 0) {
+    const Frame& before = ctx.timeline.frames[static_cast<size_t>(first - 1)];
+    const Frame& after = ctx.timeline.frames[static_cast<size_t>(first)];
+    for (int j = 0; j < kJointCount; ++j) {
+      const auto k = static_cast<size_t>(j);
+      span.seam = std::max(span.seam, (after.joints[k] - before.joints[k]).norm());
+    }
+  }
   ctx.timeline.spans.push_back(span);
   ctx.timeline.max_drift = std::max(ctx.timeline.max_drift, drift);
 }
@@ -216,7 +226,9 @@ void run_pullup(const State& state, WalkContext& ctx, WalkCursor& cursor) {
       // while the hip is low (erratum), so the stick is held at the angle at which its
       // foot touches y = 0 and drags along it: cos θ ≤ y_hip / 2L.
       scheduled = std::max(0.0, pitch0 - i * p.dtheta4);
-      const double touching = std::acos(std::clamp(hip.y() / (2 * p.L), -1.0, 1.0));
+      // (The hip's height is exact to 1e-12·L; that much is not read as a lowered hip.)
+      const double height = (hip.y() + 1e-12 * p.L) / (2 * p.L);
+      const double touching = std::acos(std::clamp(height, -1.0, 1.0));
       const double theta_trail = std::max(scheduled, touching);
       leg_of(cursor.pose, trailing) = {-theta_trail + pitch, 0.0};
     }

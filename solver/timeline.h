@@ -46,6 +46,7 @@ struct StateSpan {
   StateKind state = StateKind::Rest;
   int first = 0, last = 0;  // frame indices, inclusive
   double drift = 0.0;       // seed mode: |end − equation's target| / L at the state's end
+  double seam = 0.0;        // largest joint jump (m) from the previous frame into this state
 };
 
 struct WalkSpec {

@@ -47,7 +47,10 @@ void validate_reach(const WalkSpec& spec, const std::vector<double>& alphas) {
   const Vec2 start = lift_end(p.L, p.theta1), end = step_end(p.s);
   const double reach = 2 * p.L;
   const double fold = 2 * p.L * std::cos(p.zeta_max / 2);
-  for (int i = 0; i <= p.N; ++i) {
+  // The end of the fall first: that is where a too-long step shows, and what to change
+  // (s, or a deeper fall) is clearest there. Then every frame on the way.
+  for (int k = 0; k <= p.N; ++k) {
+    const int i = k == 0 ? p.N : k - 1;
     const double alpha = alphas[static_cast<size_t>(i)];
     const Vec2 hip = step_hip(p.L, alpha);
     const Vec2 target = start + (end - start) * (static_cast<double>(i) / p.N);

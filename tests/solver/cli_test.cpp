@@ -1,0 +1,114 @@
+// walk-solve's bad-input contract: one line naming the parameter, its value and the
+// allowed range; exit status 2; no output file left behind.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace {
+
+struct Run {
+  int status;
+  std::string err;
+};
+
+// Runs walk-solve with `args`, stdout to `output_flag`'s file or /dev/null, stderr captured.
+Run walk_solve(const std::string& args) {
+  const std::string command = std::string(WALK_SOLVE) + " " + args + " 2>&1 >/dev/null";
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe);
+  std::string err;
+  std::array<char, 512> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe)) err += buffer.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err};
+}
+
+int lines(const std::string& text) {
+  int n = 0;
+  for (char c : text) n += c == '\n';
+  return n;
+}
+
+void check_rejected(const std::string& args, std::initializer_list<const char*> words) {
+  const auto out = std::filesystem::temp_directory_path() / "walk_cli_test_out.csv";
+  std::filesystem::remove(out);
+  const Run run = walk_solve(args + " -o " + out.string());
+  INFO("walk-solve " << args << "\n -> " << run.err);
+  CHECK(run.status == 2);
+  CHECK(lines(run.err) == 1);
+  for (const char* word : words) CHECK(run.err.find(word) != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+
+TEST_CASE("walk-solve rejects each bad parameter with its value and range") {
+  check_rejected("--set L=0", {"L = 0", "(0, 5] m"});
+  check_rejected("--set L=-1", {"L = -1", "out of range"});
+  check_rejected("--set N=0", {"N = 0", "[1, 10000]"});
+  check_rejected("--set N=2.5", {"N = 2.5", "whole number"});
+  check_rejected("--set theta1=0", {"theta1 = 0", "(0, 90) deg"});
+  check_rejected("--set theta1=90", {"theta1 = 90", "(0, 90) deg"});
+  check_rejected("--set s=0", {"s = 0", "(0, 20] m"});
+  check_rejected("--set dt=0", {"dt = 0", "(0, 1] s"});
+  check_rejected("--set dtheta4=0", {"dtheta4 = 0", "(0, 90] deg"});
+  check_rejected("--set dtheta4=-1", {"dtheta4 = -1"});
+  check_rejected("--set L=nan", {"L = nan", "not a finite number"});
+  check_rejected("--set s=inf", {"s = inf", "not a finite number"});
+  check_rejected("--set c0=80", {"c0 = 80", "exactly 90"});
+  check_rejected("--set w=abc", {"w = 'abc'", "not a number"});
+}
+
+TEST_CASE("walk-solve suggests the nearest name for an unknown parameter") {
+  check_rejected("--set thetal=30", {"unknown parameter 'thetal'", "did you mean 'theta1'"});
+  check_rejected("--set dtheta=1", {"did you mean 'dtheta4'"});
+}
+
+TEST_CASE("walk-solve rejects a step out of reach, saying by how much and what to change") {
+  // At α₁ = 72° the hip is at (0.309, 0.951): the farthest reachable ground point is
+  // x = 0.309 + √(1 − 0.951²) = 0.309 + 0.309 = 0.618 m; s = 0.8 is out of reach.
+  check_rejected("--set s=0.8", {"s = 0.8 m is out of reach", "alpha1 = 72", "use s <= 0.618"});
+}
+
+TEST_CASE("walk-solve rejects a fall that tips backward or never falls") {
+  check_rejected("--set c1=10", {"tips the body backward", "alpha must not rise above 90"});
+  check_rejected("--set c1=0 --set c2=0 --fall pendulum", {"never falls", "c1"});
+  // A fall too fast lays the body flat: α = 90 − 3000·0.5 < 0.
+  check_rejected("--set c1=-3000", {"lays the body flat"});
+}
+
+TEST_CASE("walk-solve rejects unknown figures, modes and step counts") {
+  check_rejected("--figure monstre", {"unknown figure 'monstre'", "did you mean 'monster'"});
+  check_rejected("--ik fast", {"--ik = 'fast'", "exact, seed"});
+  check_rejected("--fall linear", {"--fall = 'linear'", "quadratic, pendulum"});
+  check_rejected("--steps 0", {"--steps = 0", "[1, 1000]"});
+  check_rejected("--steps 5000", {"--steps = 5000", "[1, 1000]"});
+  check_rejected("--set L", {"not NAME=VALUE"});
+}
+
+TEST_CASE("walk-solve refuses an unwritable output path and leaves nothing") {
+  const Run run = walk_solve("-o /nonexistent-dir/walk.csv");
+  CHECK(run.status == 2);
+  CHECK(lines(run.err) == 1);
+  CHECK(run.err.find("/nonexistent-dir/walk.csv") != std::string::npos);
+}
+
+TEST_CASE("walk-solve writes the contract's CSV header") {
+  const auto out = std::filesystem::temp_directory_path() / "walk_cli_header.csv";
+  const Run run = walk_solve("--steps 1 -o " + out.string());
+  REQUIRE(run.status == 0);
+  FILE* f = std::fopen(out.c_str(), "r");
+  REQUIRE(f);
+  std::array<char, 4096> line{};
+  REQUIRE(std::fgets(line.data(), line.size(), f));
+  std::fclose(f);
+  const std::string header = line.data();
+  CHECK(header.rfind(
+            "frame,step,leg,state,t,alpha_deg,hip_x,hip_y,knee_r_x,knee_r_y,foot_r_x,foot_r_y,"
+            "knee_l_x,knee_l_y,foot_l_x,foot_l_y,theta_r_deg,zeta_r_deg,theta_l_deg,zeta_l_deg",
+            0) == 0);
+}
