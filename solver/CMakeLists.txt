@@ -13,6 +13,7 @@ add_library(walk_solver STATIC
   walk.cpp
   shapes.cpp
   export.cpp
+  export_bvh.cpp
   cli_walk.cpp
   lesson.cpp
 )

@@ -11,6 +11,7 @@
 
 #include "solver/cli_walk.h"
 #include "solver/export.h"
+#include "solver/export_bvh.h"
 #include "solver/input_error.h"
 #include "solver/walk.h"
 
@@ -34,7 +35,8 @@ int run(int argc, char** argv) {
   walk::add_walk_options(app, options);
   std::string format = "csv";
   std::string output;
-  app.add_option("--format", format, "csv | json")->check(CLI::IsMember({"csv", "json"}));
+  app.add_option("--format", format, "csv | json | bvh (Blender: File > Import > Motion Capture)")
+      ->check(CLI::IsMember({"csv", "json", "bvh"}));
   app.add_option("-o,--output", output, "output file (default: standard output)");
   try {
     app.parse(argc, argv);
@@ -47,7 +49,9 @@ int run(int argc, char** argv) {
   }
   const walk::WalkSpec spec = walk::make_walk_spec(options);
   const walk::Timeline timeline = walk::solve_walk(spec);
-  const std::string text = format == "json" ? walk::to_json(timeline) : walk::to_csv(timeline);
+  const std::string text = format == "json"  ? walk::to_json(timeline)
+                           : format == "bvh" ? walk::to_bvh(timeline)
+                                             : walk::to_csv(timeline);
   if (output.empty()) {
     std::cout << text;
   } else {
