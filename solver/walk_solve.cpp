@@ -2,6 +2,8 @@
 //
 //   walk-solve [--lesson F] [--figure NAME] [--steps K] [--ik exact|seed]
 //              [--fall pendulum|quadratic] [--set NAME=VALUE]... [--format csv|json|bvh] [-o FILE]
+//              [--example ID] [--handout DIR]
+// With --lesson it also checks the lesson's worked examples (solver/lesson_command.h).
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -13,6 +15,7 @@
 #include "solver/export.h"
 #include "solver/export_bvh.h"
 #include "solver/input_error.h"
+#include "solver/lesson_command.h"
 #include "solver/walk.h"
 
 namespace {
@@ -38,6 +41,8 @@ int run(int argc, char** argv) {
   app.add_option("--format", format, "csv | json | bvh (Blender: File > Import > Motion Capture)")
       ->check(CLI::IsMember({"csv", "json", "bvh"}));
   app.add_option("-o,--output", output, "output file (default: standard output)");
+  walk::LessonCommand lesson_command;
+  walk::add_lesson_options(app, lesson_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -49,7 +54,11 @@ int run(int argc, char** argv) {
   }
   const walk::WalkSpec spec = walk::make_walk_spec(options);
   const walk::Timeline timeline = walk::solve_walk(spec);
-  const std::string text = format == "json"  ? walk::to_json(timeline)
+  // With --lesson alone, standard output gets the examples' report instead of the timeline.
+  const bool lesson_mode = !options.lesson.empty();
+  const bool write_timeline = !lesson_mode || !output.empty() || app.count("--format") > 0;
+  const std::string text = !write_timeline  ? std::string()
+                           : format == "json" ? walk::to_json(timeline)
                            : format == "bvh" ? walk::to_bvh(timeline)
                                              : walk::to_csv(timeline);
   if (output.empty()) {
@@ -60,6 +69,10 @@ int run(int argc, char** argv) {
   if (spec.ik == walk::IkMode::Seed) {
     std::cerr << "walk-solve: seed mode drift: largest state-end error " << timeline.max_drift
               << " L (see the JSON spans for each state)\n";
+  }
+  if (lesson_mode) {
+    lesson_command.lesson = options.lesson;
+    return walk::run_lesson_command(lesson_command, timeline, write_timeline ? std::cerr : std::cout);
   }
   return 0;
 }

@@ -1,0 +1,25 @@
+// The handout of a lesson: one HTML page a teacher can print or put online, with the
+// narrative per state, the equations in MathML, the worked examples as a table with the
+// solver's verdict, the joint-angle plot, the questions, and ray-traced key frames where
+// walk-render is installed beside walk-solve.
+#pragma once
+
+#include <string>
+
+#include "lesson.h"
+#include "lesson_check.h"
+#include "timeline.h"
+
+namespace walk {
+
+// Writes DIR/index.html (and DIR/<state>.png key frames when walk-render runs); creates
+// DIR. Returns the page's path. Throws InputError when DIR cannot be written.
+std::string write_handout(const Lesson& lesson, const LessonReport& report,
+                          const Timeline& timeline, const std::string& dir);
+
+// The plain-text equation notation of lessons ("x₁ = L sin θ₁", "J⁺ = V D⁺ Uᵀ") as
+// MathML: names in <mi>, numbers in <mn>, operators in <mo>, a_b and Unicode sub- and
+// superscripts as <msub>/<msup>. Exposed for the tests.
+std::string equation_mathml(const std::string& text);
+
+}  // namespace walk
