@@ -21,8 +21,19 @@ add_library(walk_raytrace STATIC
   tonemap.cpp
   image_io.cpp
   palette.cpp
+  walk_scene.cpp
+  scene_json.cpp
+  options.cpp
+  progress.cpp
+  interrupt.cpp
+  video.cpp
+  drivers.cpp
+  bench.cpp
 )
 target_include_directories(walk_raytrace PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(walk_raytrace PUBLIC GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(walk_raytrace PUBLIC walk_solver embree TBB::tbb glm::glm
-                      PRIVATE OpenImageIO::OpenImageIO)
+                      PRIVATE OpenImageIO::OpenImageIO CLI11::CLI11)
+
+add_executable(walk-render main.cpp)
+target_link_libraries(walk-render PRIVATE walk_raytrace)

@@ -1,6 +1,7 @@
 #include "image_io.h"
 
 #include <OpenImageIO/imageio.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstring>
@@ -30,6 +31,7 @@ std::string temporary_beside(const std::string& path) {
   std::string name = (dir / ("." + target.stem().string() + ".tmp-XXXXXX" + ext)).string();
   const int fd = mkstemps(name.data(), static_cast<int>(ext.size()));
   if (fd < 0) throw InputError("cannot write " + path + ": " + std::strerror(errno));
+  fchmod(fd, 0644);  // mkstemps makes it private; images are for sharing
   ::close(fd);
   return name;
 }

@@ -1,0 +1,142 @@
+#include "bench.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "drivers.h"
+#include "renderer.h"
+
+namespace walk::rt {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Re-traces recorded rays with bare rtcIntersect1 / rtcOccluded1: no shading, no sampling.
+double raw_embree_seconds(const Scene& scene, const std::vector<Ray>& hits,
+                          const std::vector<Ray>& shadows, tbb::task_arena& arena) {
+  const RTCScene handle = scene.handle();
+  auto to_rtc = [](const Ray& r) {
+    RTCRay q;
+    q.org_x = r.origin.x, q.org_y = r.origin.y, q.org_z = r.origin.z, q.tnear = 0.0f;
+    q.dir_x = r.direction.x, q.dir_y = r.direction.y, q.dir_z = r.direction.z;
+    q.time = r.time, q.tfar = r.t_max, q.mask = 0xffffffffu, q.id = 0, q.flags = 0;
+    return q;
+  };
+  const auto start = Clock::now();
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, hits.size(), 4096),
+                      [&](const tbb::blocked_range<size_t>& range) {
+                        RTCIntersectContext context;
+                        rtcInitIntersectContext(&context);
+                        for (size_t i = range.begin(); i != range.end(); ++i) {
+                          RTCRayHit rh;
+                          rh.ray = to_rtc(hits[i]);
+                          rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+                          rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+                          rtcIntersect1(handle, &context, &rh);
+                        }
+                      });
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, shadows.size(), 4096),
+                      [&](const tbb::blocked_range<size_t>& range) {
+                        RTCIntersectContext context;
+                        rtcInitIntersectContext(&context);
+                        for (size_t i = range.begin(); i != range.end(); ++i) {
+                          RTCRay r = to_rtc(shadows[i]);
+                          rtcOccluded1(handle, &context, &r);
+                        }
+                      });
+  });
+  return seconds_since(start);
+}
+
+double relative_rmse(const Image& image, const Image& reference) {
+  double error = 0.0, mean = 0.0;
+  for (size_t i = 0; i < image.color.size(); ++i) {
+    const double d = luminance(image.color[i]) - luminance(reference.color[i]);
+    error += d * d;
+    mean += luminance(reference.color[i]);
+  }
+  const double n = static_cast<double>(image.color.size());
+  return std::sqrt(error / n) / (mean / n);
+}
+
+}  // namespace
+
+int run_bench(const RenderOptions& options) {
+  const int width = options.size_given ? options.width : 320;
+  const int height = options.size_given ? options.height : 180;
+  const SceneDesc desc = still_scene(options, width, height);
+  const EmbreeDevice device;
+  const Scene scene(device, desc);
+  const Lights lights = make_lights(desc);
+  const Camera camera(desc.camera, width, height);
+  const int threads =
+      options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+  tbb::task_arena arena(threads);
+
+  RenderSettings s;
+  s.width = width;
+  s.height = height;
+  s.spp = 8;
+  s.seed = options.seed;
+  s.threads = threads;
+  s.integrator = options.integrator;
+  std::printf("walk-render --bench: the default still at %dx%d, %d threads\n", width, height,
+              threads);
+
+  // The same rays twice: once timed as the path tracer runs them, once recorded.
+  const RenderResult timed = render(scene, lights, camera, s);
+  RenderSettings recording = s;
+  recording.record_rays = true;
+  const RenderResult recorded = render(scene, lights, camera, recording);
+  const double raw =
+      raw_embree_seconds(scene, recorded.intersect_rays, recorded.occluded_rays, arena);
+  const double rays = static_cast<double>(timed.rays.total());
+  const double tracer_rate = rays / timed.seconds;
+  const double raw_rate =
+      static_cast<double>(recorded.intersect_rays.size() + recorded.occluded_rays.size()) / raw;
+  std::printf(
+      "  path tracer     %8.2f Mrays/s  (%llu camera, %llu bounce, %llu shadow rays in %.2f s)\n",
+      tracer_rate * 1e-6, static_cast<unsigned long long>(timed.rays.camera),
+      static_cast<unsigned long long>(timed.rays.bounce),
+      static_cast<unsigned long long>(timed.rays.shadow), timed.seconds);
+  std::printf(
+      "  raw Embree      %8.2f Mrays/s  (rtcIntersect1 + rtcOccluded1, same rays, %.2f s)\n",
+      raw_rate * 1e-6, raw);
+  std::printf("  ratio           %8.2f          (goal >= 0.6)\n", tracer_rate / raw_rate);
+  std::printf("  camera samples  %8.2f M/s\n",
+              static_cast<double>(timed.camera_samples) / timed.seconds * 1e-6);
+
+  // Time to 1% relative RMSE: double the samples until the error against a long
+  // reference (a different seed, so its noise is independent) drops below 1%.
+  RenderSettings reference_settings = s;
+  reference_settings.spp = options.spp > 64 ? options.spp : 1024;
+  reference_settings.seed = options.seed + 1000;
+  const RenderResult reference = render(scene, lights, camera, reference_settings);
+  std::printf("  reference       %d spp in %.1f s\n", reference_settings.spp, reference.seconds);
+  for (int spp = 4; spp <= reference_settings.spp / 4; spp *= 2) {
+    RenderSettings trial = s;
+    trial.spp = spp;
+    const RenderResult r = render(scene, lights, camera, trial);
+    const double e = relative_rmse(r.image, reference.image);
+    std::printf("  %5d spp  %7.2f s  relative RMSE %.4f\n", spp, r.seconds, e);
+    if (e < 0.01) {
+      std::printf("  time to 1%% RMSE %.2f s at %dx%d (%.1f s scaled to 1280x720; goal < 60 s)\n",
+                  r.seconds, width, height, r.seconds * (1280.0 * 720.0) / (width * height));
+      return 0;
+    }
+  }
+  std::printf("  1%% RMSE not reached below %d spp\n", reference_settings.spp / 4);
+  return 0;
+}
+
+}  // namespace walk::rt
