@@ -14,8 +14,6 @@ add_library(walk_solver STATIC
   shapes.cpp
   export.cpp
   export_bvh.cpp
-  plot.cpp
-  gait_report.cpp
   cli_walk.cpp
   lesson.cpp
   probe.cpp
@@ -28,28 +26,3 @@ target_link_libraries(walk_solver PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tom
 
 add_executable(walk-solve walk_solve.cpp)
 target_link_libraries(walk-solve PRIVATE walk_solver CLI11::CLI11)
-
-# PNG plots go through OpenImageIO, in a library of their own so walk_solver stays free of
-# image libraries; without OIIO, walk-solve --plot writes SVG only.
-find_package(OpenImageIO QUIET)
-if(OpenImageIO_FOUND)
-  add_library(walk_plot_png STATIC plot_png.cpp)
-  target_link_libraries(walk_plot_png PUBLIC walk_solver PRIVATE OpenImageIO::OpenImageIO)
-  target_link_libraries(walk-solve PRIVATE walk_plot_png)
-  target_compile_definitions(walk-solve PRIVATE WALK_HAVE_PNG_PLOT)
-endif()
-
-# walk-solve-bench: IK step and whole-walk throughput against Eigen and KDL baselines.
-if(WALK_BUILD_BENCH)
-  find_package(benchmark QUIET)
-  find_package(orocos_kdl QUIET)
-  if(benchmark_FOUND)
-    add_executable(walk-solve-bench bench/ik_bench.cpp)
-    target_link_libraries(walk-solve-bench PRIVATE walk_solver benchmark::benchmark)
-    if(orocos_kdl_FOUND)
-      target_compile_definitions(walk-solve-bench PRIVATE WALK_HAVE_KDL)
-      target_include_directories(walk-solve-bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-      target_link_libraries(walk-solve-bench PRIVATE ${orocos_kdl_LIBRARIES})
-    endif()
-  endif()
-endif()
