@@ -14,9 +14,4 @@ IkMode parse_ik_mode(const std::string& name) {
   throw InputError("--ik = '" + name + "' is not an IK mode (allowed: exact, seed)");
 }
 
-Mat2 inverse_of(const Svd2& svd, const IkSettings& settings) {
-  return settings.damping > 0 ? damped_inverse(svd, settings.damping)
-                              : pseudo_inverse(svd, settings.sv_threshold);
-}
-
 }  // namespace walk

@@ -51,9 +51,6 @@ struct IkReport {
   bool limited = false;         // a joint limit clamped ζ
 };
 
-// J⁺ or the damped inverse, as the settings say.
-Mat2 inverse_of(const Svd2& svd, const IkSettings& settings);
-
 // True where J has lost rank by the settings' threshold.
 inline bool is_singular(const Svd2& svd, const IkSettings& settings) {
   return svd.sigma[1] <= settings.sv_threshold * svd.sigma[0];
@@ -78,7 +75,8 @@ Vec2 ik_step(const Chain& chain, const Vec2& q, const Vec2& dp, const IkSettings
     next = knee_back_ik(chain, settings.L, settings.L, chain.position(q) + dp);
     if (report) report->branch = true;
   } else {
-    next = q + inverse_of(svd, settings) * dp;
+    next = q + apply_inverse(
+                   svd, inverse_singular_values(svd, settings.sv_threshold, settings.damping), dp);
   }
   const bool limited = clamp_knee(next, settings.zeta_max);
   if (report) report->limited = report->limited || limited;

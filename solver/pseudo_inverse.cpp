@@ -5,32 +5,31 @@
 
 namespace walk {
 
-namespace {
-Mat2 rotation(double angle) {
-  Mat2 R;
-  R << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
-  return R;
-}
-}  // namespace
-
 Svd2 svd2(const Mat2& M) {
-  // Write M = [[E + F, G − H], [G + H, E − F]]: a rotation-like part (E, H) and a
-  // reflection-like part (F, G). Then M = R(φ) · diag(Q + R, Q − R) · R(θ) with
-  // Q = |(E, H)|, R = |(F, G)|, and the angles below.
-  const double E = (M(0, 0) + M(1, 1)) / 2, F = (M(0, 0) - M(1, 1)) / 2;
-  const double G = (M(1, 0) + M(0, 1)) / 2, H = (M(1, 0) - M(0, 1)) / 2;
-  const double Q = std::hypot(E, H), R = std::hypot(F, G);
-  const double a1 = std::atan2(G, F), a2 = std::atan2(H, E);
-  const double theta = (a2 - a1) / 2, phi = (a2 + a1) / 2;
-  Svd2 svd;
-  svd.U = rotation(phi);
-  svd.V = rotation(-theta);  // Vᵀ = R(θ)
-  // σ₀σ₁ = |det M|: dividing the determinant by σ₀ keeps a tiny σ₁ accurate where
-  // Q − R would cancel to rounding noise.
+  // The right singular vectors are the eigenvectors of the symmetric MᵀM = [[p, q], [q, r]],
+  // and σᵢ² its eigenvalues: λ₀ = (p + r)/2 + √(((p − r)/2)² + q²). No angles, no trig —
+  // a few multiplies and three square roots. λ₁ comes from det(MᵀM) = det(M)² = λ₀λ₁, so a
+  // tiny σ₁ stays accurate where (p + r)/2 − √… would cancel to rounding noise.
+  const double p = M.col(0).squaredNorm(), r = M.col(1).squaredNorm();
+  const double q = M.col(0).dot(M.col(1));
   const double det = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0);
-  const double sigma0 = Q + R;
-  svd.sigma = {sigma0, sigma0 > 0 ? std::abs(det) / sigma0 : 0.0};
-  if (Q - R < 0) svd.U.col(1) = -svd.U.col(1);  // a reflection: move the sign into U
+  const double half_gap = (p - r) / 2;
+  const double lambda0 = (p + r) / 2 + std::sqrt(half_gap * half_gap + q * q);
+  Svd2 svd;
+  svd.sigma[0] = std::sqrt(lambda0);
+  svd.sigma[1] = lambda0 > 0 ? std::abs(det) / svd.sigma[0] : 0.0;
+  // v₀ solves (MᵀM − λ₀)v = 0; of its two row-forms take the longer, the better conditioned.
+  Vec2 v0 = half_gap >= 0 ? Vec2(lambda0 - r, q) : Vec2(q, lambda0 - p);
+  const double length = v0.norm();
+  v0 = length > 0 ? Vec2(v0 / length) : Vec2(1.0, 0.0);
+  const Vec2 v1{-v0.y(), v0.x()};
+  svd.V.col(0) = v0;
+  svd.V.col(1) = v1;
+  // uᵢ = M vᵢ / σᵢ; u₁ ⟂ u₀ with the orientation det(M) gives (also when σ₁ = 0).
+  const Vec2 u0 = svd.sigma[0] > 0 ? Vec2(M * v0 / svd.sigma[0]) : Vec2(1.0, 0.0);
+  const Vec2 u1 = (det < 0 ? -1.0 : 1.0) * Vec2(-u0.y(), u0.x());
+  svd.U.col(0) = u0;
+  svd.U.col(1) = u1;
   return svd;
 }
 
@@ -39,22 +38,28 @@ double condition_number(const Svd2& svd) {
   return svd.sigma[0] / svd.sigma[1];
 }
 
-Mat2 pseudo_inverse(const Svd2& svd, double relative_threshold) {
+Vec2 inverse_singular_values(const Svd2& svd, double relative_threshold, double lambda) {
   Vec2 inverse = Vec2::Zero();
   const double cutoff = relative_threshold * svd.sigma[0];
   for (int i = 0; i < 2; ++i) {
-    if (svd.sigma[i] > cutoff && svd.sigma[i] > 0) inverse[i] = 1.0 / svd.sigma[i];
+    const double sigma = svd.sigma[i];
+    if (lambda > 0) {
+      const double denominator = sigma * sigma + lambda * lambda;
+      inverse[i] = denominator > 0 ? sigma / denominator : 0.0;
+    } else if (sigma > cutoff && sigma > 0) {
+      inverse[i] = 1.0 / sigma;
+    }
   }
-  return svd.V * inverse.asDiagonal() * svd.U.transpose();
+  return inverse;
+}
+
+Mat2 pseudo_inverse(const Svd2& svd, double relative_threshold) {
+  return svd.V * inverse_singular_values(svd, relative_threshold, 0.0).asDiagonal() *
+         svd.U.transpose();
 }
 
 Mat2 damped_inverse(const Svd2& svd, double lambda) {
-  Vec2 inverse;
-  for (int i = 0; i < 2; ++i) {
-    const double denominator = svd.sigma[i] * svd.sigma[i] + lambda * lambda;
-    inverse[i] = denominator > 0 ? svd.sigma[i] / denominator : 0.0;
-  }
-  return svd.V * inverse.asDiagonal() * svd.U.transpose();
+  return svd.V * inverse_singular_values(svd, 0.0, lambda).asDiagonal() * svd.U.transpose();
 }
 
 }  // namespace walk

@@ -29,4 +29,12 @@ Mat2 pseudo_inverse(const Svd2& svd, double relative_threshold);
 // Damped least squares: V · diag(σᵢ / (σᵢ² + λ²)) · Uᵀ = Jᵀ (J Jᵀ + λ² I)⁻¹.
 Mat2 damped_inverse(const Svd2& svd, double lambda);
 
+// The factors D⁺ of either inverse: 1/σᵢ above the threshold (λ = 0), or σᵢ/(σᵢ² + λ²).
+Vec2 inverse_singular_values(const Svd2& svd, double relative_threshold, double lambda);
+
+// M⁺·b without forming M⁺: V · (D⁺ · (Uᵀ b)). This is the IK step's hot path.
+inline Vec2 apply_inverse(const Svd2& svd, const Vec2& d_plus, const Vec2& b) {
+  return svd.V * d_plus.cwiseProduct(svd.U.transpose() * b);
+}
+
 }  // namespace walk
