@@ -26,3 +26,18 @@ target_link_libraries(walk_solver PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tom
 
 add_executable(walk-solve walk_solve.cpp)
 target_link_libraries(walk-solve PRIVATE walk_solver CLI11::CLI11)
+
+# walk-solve-bench: IK step and whole-walk throughput against Eigen and KDL baselines.
+if(WALK_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  find_package(orocos_kdl QUIET)
+  if(benchmark_FOUND)
+    add_executable(walk-solve-bench bench/ik_bench.cpp)
+    target_link_libraries(walk-solve-bench PRIVATE walk_solver benchmark::benchmark)
+    if(orocos_kdl_FOUND)
+      target_compile_definitions(walk-solve-bench PRIVATE WALK_HAVE_KDL)
+      target_include_directories(walk-solve-bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+      target_link_libraries(walk-solve-bench PRIVATE ${orocos_kdl_LIBRARIES})
+    endif()
+  endif()
+endif()
