@@ -529,40 +529,58 @@ double evaluate_term(const std::string& text, const ProbeTerm& term, const WalkS
 Probe parse_probe(const std::string& text) {
   Probe probe;
   probe.text = text;
-  for (const char op : {'+', '-', '*', '/'}) {
-    const std::string spaced = std::string(" ") + op + " ";
-    const size_t at = text.find(spaced);
-    if (at == std::string::npos) continue;
-    probe.op = op;
-    probe.left = parse_term(text, text.substr(0, at));
-    probe.right = parse_term(text, text.substr(at + 3));
-    return probe;
+  // Split at operators written with a space either side; anything else is part of a term.
+  size_t begin = 0;
+  char op = '+';
+  for (size_t i = 0; i <= text.size(); ++i) {
+    const bool at_operator = i + 2 < text.size() && text[i] == ' ' && text[i + 2] == ' ' &&
+                             std::string("+-*/").find(text[i + 1]) != std::string::npos;
+    if (i < text.size() && !at_operator) continue;
+    const std::string piece = text.substr(begin, i - begin);
+    if (piece.empty() || piece.find(' ') != std::string::npos) {
+      fail(text, "write one space either side of each operator ' + ', ' - ', ' * ', ' / '");
+    }
+    ProbeTerm term;
+    double number = 0;
+    const auto [ptr, ec] = std::from_chars(piece.data(), piece.data() + piece.size(), number);
+    if (ec == std::errc() && ptr == piece.data() + piece.size()) {
+      term.constant = true;
+      term.value = number;
+    } else {
+      term = parse_term(text, piece);
+    }
+    term.op = op;
+    probe.terms.push_back(term);
+    if (i < text.size()) op = text[i + 1];
+    begin = i + 3;
+    i += 2;
   }
-  if (text.find(' ') != std::string::npos) {
-    fail(text, "spaces only around one operator ' + ', ' - ', ' * ' or ' / '");
-  }
-  probe.left = parse_term(text, text);
   return probe;
 }
 
 bool probe_reads_timeline(const Probe& probe) {
-  return reads_timeline(probe.left) || (probe.op && reads_timeline(probe.right));
+  return std::any_of(probe.terms.begin(), probe.terms.end(),
+                     [](const ProbeTerm& t) { return !t.constant && reads_timeline(t); });
 }
 
 double evaluate_probe(const Probe& probe, const WalkSpec& spec, const SolveWalk& solve) {
-  const double a = evaluate_term(probe.text, probe.left, spec, solve);
-  if (!probe.op) return a;
-  const double b = evaluate_term(probe.text, probe.right, spec, solve);
-  switch (probe.op) {
-    case '+':
-      return a + b;
-    case '-':
-      return a - b;
-    case '*':
-      return a * b;
-    default:
-      return a / b;
+  // Sum of products: * and / fold into the running product, + and − start a new one.
+  double sum = 0.0, product = 0.0;
+  for (const ProbeTerm& term : probe.terms) {
+    const double v = term.constant ? term.value : evaluate_term(probe.text, term, spec, solve);
+    switch (term.op) {
+      case '*':
+        product *= v;
+        break;
+      case '/':
+        product /= v;
+        break;
+      default:
+        sum += product;
+        product = term.op == '-' ? -v : v;
+    }
   }
+  return sum + product;
 }
 
 }  // namespace walk

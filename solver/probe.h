@@ -1,9 +1,11 @@
 // The probe language: how a worked example names the one number it checks against the
-// solver. A probe is a dotted path, read left to right, optionally two of them joined by one
-// arithmetic operator. lessons/README.md lists every name; in short:
+// solver. A probe is a dotted path, read left to right, or an arithmetic expression of such
+// paths and numbers. lessons/README.md lists every name; in short:
 //
-//   probe    := term [ " + " | " - " | " * " | " / " term ]      (spaces around the operator)
-//   term     := [ "with(" NAME=VALUE,... ")." ] path              (walk overrides, like [inputs])
+//   probe    := term { (" + " | " - " | " * " | " / ") term }    (spaces around operators;
+//                                                                  * and / bind tighter)
+//   term     := NUMBER | [ "with(" NAME=VALUE,... ")." ] path
+//   (with(...) overrides the walk for that term only, like an example's [inputs])
 //   path     := segment { "." segment }
 //   segment  := NAME [ "(" [NAME=]VALUE,... ")" ] { "[" INT "]" }
 //
@@ -45,15 +47,16 @@ struct ProbeSegment {
 };
 
 struct ProbeTerm {
+  char op = '+';  // the operator before this term ('+' for the first)
+  bool constant = false;
+  double value = 0.0;  // when constant
   WalkOverrides with;  // from a leading with(...)
   std::vector<ProbeSegment> path;
 };
 
 struct Probe {
   std::string text;
-  ProbeTerm left;
-  char op = 0;  // 0, '+', '-', '*' or '/'
-  ProbeTerm right;
+  std::vector<ProbeTerm> terms;
 };
 
 // Parses a probe and checks its first names; throws InputError naming the fault (and the
