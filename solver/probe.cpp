@@ -24,12 +24,12 @@ namespace {
   throw InputError("probe '" + probe + "': " + message);
 }
 
-// "unknown NAME 'x' (allowed: a, b); did you mean 'b'?"
+// "'x' is not a coordinate (allowed: x, y, z); did you mean 'x'?"
 [[noreturn]] void unknown(const std::string& probe, const std::string& what,
                           const std::string& name, const std::vector<std::string>& allowed) {
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  std::string message = "unknown " + what + " '" + name + "' (allowed: " + list + ")";
+  std::string message = "'" + name + "' is not " + what + " (allowed: " + list + ")";
   const std::string guess = nearest_name(name, allowed);
   if (!guess.empty()) message += "; did you mean '" + guess + "'?";
   fail(probe, message);
@@ -128,7 +128,7 @@ ProbeTerm parse_term(const std::string& probe, std::string text) {
   heads.insert(heads.end(), equation_heads().begin(), equation_heads().end());
   const std::string& head = term.path.front().name;
   if (std::find(heads.begin(), heads.end(), head) == heads.end()) {
-    unknown(probe, "probe head", head, heads);
+    unknown(probe, "a probe head", head, heads);
   }
   return term;
 }
@@ -203,7 +203,7 @@ class Args {
   }
   void done(const std::vector<std::string>& allowed) const {
     for (size_t i = 0; i < seg_.args.size(); ++i) {
-      if (!used_[i]) unknown(probe_, "argument of " + seg_.name, seg_.args[i].name, allowed);
+      if (!used_[i]) unknown(probe_, "an argument of " + seg_.name, seg_.args[i].name, allowed);
     }
   }
 
