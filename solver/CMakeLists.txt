@@ -14,6 +14,8 @@ add_library(walk_solver STATIC
   shapes.cpp
   export.cpp
   export_bvh.cpp
+  plot.cpp
+  gait_report.cpp
   cli_walk.cpp
   lesson.cpp
   probe.cpp
@@ -26,6 +28,18 @@ target_link_libraries(walk_solver PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tom
 
 add_executable(walk-solve walk_solve.cpp)
 target_link_libraries(walk-solve PRIVATE walk_solver CLI11::CLI11)
+
+# PNG plots go through OpenImageIO (and FreeType for the Greek labels), in a library of their
+# own so walk_solver stays free of image libraries; without them --plot writes SVG only.
+find_package(OpenImageIO QUIET)
+find_package(Freetype QUIET)
+if(OpenImageIO_FOUND AND FREETYPE_FOUND)
+  add_library(walk_plot_png STATIC plot_png.cpp)
+  target_link_libraries(walk_plot_png PUBLIC walk_solver
+                        PRIVATE OpenImageIO::OpenImageIO Freetype::Freetype)
+  target_link_libraries(walk-solve PRIVATE walk_plot_png)
+  target_compile_definitions(walk-solve PRIVATE WALK_HAVE_PNG_PLOT)
+endif()
 
 # walk-solve-bench: IK step and whole-walk throughput against Eigen and KDL baselines.
 if(WALK_BUILD_BENCH)

@@ -2,7 +2,7 @@
 //
 //   walk-solve [--lesson F] [--figure NAME] [--steps K] [--ik exact|seed]
 //              [--fall pendulum|quadratic] [--set NAME=VALUE]... [--format csv|json|bvh] [-o FILE]
-//              [--example ID] [--handout DIR]
+//              [--example ID] [--handout DIR] [--plot FILE.svg|FILE.png] [--report]
 // With --lesson it also checks the lesson's worked examples (solver/lesson_command.h).
 #include <CLI/CLI.hpp>
 
@@ -14,9 +14,14 @@
 #include "solver/cli_walk.h"
 #include "solver/export.h"
 #include "solver/export_bvh.h"
+#include "solver/gait_report.h"
 #include "solver/input_error.h"
 #include "solver/lesson_command.h"
+#include "solver/plot.h"
 #include "solver/walk.h"
+#ifdef WALK_HAVE_PNG_PLOT
+#include "solver/plot_png.h"
+#endif
 
 namespace {
 
@@ -27,6 +32,27 @@ std::string parameter_help() {
             ": " + spec.meaning + "\n";
   }
   return text;
+}
+
+#ifdef WALK_HAVE_PNG_PLOT
+constexpr bool kPngPlots = true;
+constexpr const char* kPlotTypes = ".svg or .png";
+#else
+constexpr bool kPngPlots = false;
+constexpr const char* kPlotTypes = ".svg (this build has no OpenImageIO for .png)";
+#endif
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// --plot FILE: the joint-angle plot, SVG written by the solver, PNG through OIIO.
+void write_plot(const walk::Timeline& timeline, const std::string& path) {
+  const walk::PlotScene scene = walk::plot_scene(timeline);
+#ifdef WALK_HAVE_PNG_PLOT
+  if (ends_with(path, ".png")) return walk::write_plot_png(scene, path);
+#endif
+  walk::write_file_atomically(path, walk::to_svg(scene));
 }
 
 int run(int argc, char** argv) {
@@ -41,6 +67,17 @@ int run(int argc, char** argv) {
   app.add_option("--format", format, "csv | json | bvh (Blender: File > Import > Motion Capture)")
       ->check(CLI::IsMember({"csv", "json", "bvh"}));
   app.add_option("-o,--output", output, "output file (default: standard output)");
+  std::string plot;
+  app.add_option("--plot", plot,
+                 "also draw the joint-angle curves to FILE (" + std::string(kPlotTypes) + ")")
+      ->check(CLI::Validator(
+          [](std::string& path) {
+            const bool ok = ends_with(path, ".svg") || (kPngPlots && ends_with(path, ".png"));
+            return ok ? std::string() : "'" + path + "' must end in " + kPlotTypes;
+          },
+          "FILE"));
+  bool report = false;
+  app.add_flag("--report", report, "print a gait report beside the values of adult walking");
   walk::LessonCommand lesson_command;
   walk::add_lesson_options(app, lesson_command);
   try {
@@ -56,15 +93,23 @@ int run(int argc, char** argv) {
   const walk::Timeline timeline = walk::solve_walk(spec);
   // With --lesson alone, standard output gets the examples' report instead of the timeline.
   const bool lesson_mode = !options.lesson.empty();
-  const bool write_timeline = !lesson_mode || !output.empty() || app.count("--format") > 0;
-  const std::string text = !write_timeline  ? std::string()
+  // So does --report or --plot alone: the timeline is then written only when asked for.
+  const bool write_timeline =
+      (!lesson_mode && !report && plot.empty()) || !output.empty() || app.count("--format") > 0;
+  const std::string text = !write_timeline    ? std::string()
                            : format == "json" ? walk::to_json(timeline)
-                           : format == "bvh" ? walk::to_bvh(timeline)
-                                             : walk::to_csv(timeline);
+                           : format == "bvh"  ? walk::to_bvh(timeline)
+                                              : walk::to_csv(timeline);
   if (output.empty()) {
     std::cout << text;
   } else {
     walk::write_file_atomically(output, text);
+  }
+  if (!plot.empty()) write_plot(timeline, plot);
+  if (report) {
+    const bool timeline_on_stdout = write_timeline && output.empty();
+    (timeline_on_stdout ? std::cerr : std::cout)
+        << walk::format_gait_report(timeline, walk::measure_gait(timeline));
   }
   if (spec.ik == walk::IkMode::Seed) {
     std::cerr << "walk-solve: seed mode drift: largest state-end error " << timeline.max_drift

@@ -1,0 +1,16 @@
+// The plot's scene (plot.h) as a PNG, through OpenImageIO and FreeType. A library of its own
+// (walk_plot_png) so that walk_solver links no image library; walk-solve links both.
+#pragma once
+
+#include <string>
+
+#include "plot.h"
+
+namespace walk {
+
+// Rasterizes the scene (antialiased rectangles and strokes, FreeType for the labels in
+// DejaVu Sans, the font the SVG asks for first), and writes it atomically to `path` with
+// OpenImageIO. Throws InputError when the font is missing or the file cannot be written.
+void write_plot_png(const PlotScene& scene, const std::string& path);
+
+}  // namespace walk
