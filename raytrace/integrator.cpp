@@ -14,24 +14,34 @@ bool Integrator::visible(const Ray& ray, RayStats& stats) const {
   return !scene_.occluded(ray);
 }
 
-Color Integrator::sample_light(const SurfaceHit& hit, const Bsdf& bsdf, const ShadingFrame& frame,
-                               const Vec3f& wo, float time, Sampler& sampler,
-                               RayStats& stats) const {
-  const float u_select = sampler.next_1d();
-  const Vec2f u = sampler.next_2d();
-  const std::optional<LightSample> ls = lights_.sample(hit.position, u_select, u);
-  if (!ls || is_black(ls->radiance)) return Color(0.0f);
-  const Vec3f wi_local = frame.to_local(ls->wi);
+Color Integrator::sample_lights(const SurfaceHit& hit, const Bsdf& bsdf, const ShadingFrame& frame,
+                                const Vec3f& wo, float time, Sampler& sampler,
+                                RayStats& stats) const {
+  Color total(0.0f);
+  for (int light = 0; light < lights_.count(); ++light) {
+    const Vec2f u = sampler.next_2d();  // drawn for every light, so dimensions stay aligned
+    const std::optional<LightSample> ls = lights_.sample(light, hit.position, u);
+    if (ls && !is_black(ls->radiance)) {
+      total += light_contribution(*ls, hit, bsdf, frame, wo, time, stats);
+    }
+  }
+  return total;
+}
+
+Color Integrator::light_contribution(const LightSample& ls, const SurfaceHit& hit, const Bsdf& bsdf,
+                                     const ShadingFrame& frame, const Vec3f& wo, float time,
+                                     RayStats& stats) const {
+  const Vec3f wi_local = frame.to_local(ls.wi);
   const Color f = bsdf.eval(wo, wi_local);
   if (is_black(f)) return Color(0.0f);
-  const Vec3f origin = Scene::offset_origin(hit.position, hit.normal, ls->wi);
+  const Vec3f origin = Scene::offset_origin(hit.position, hit.normal, ls.wi);
   // Stop short of an area light so the light's own quad does not shadow it.
-  const float t_max = std::isinf(ls->distance) ? ls->distance : ls->distance * (1.0f - 1e-3f);
-  if (!visible({origin, ls->wi, t_max, time}, stats)) return Color(0.0f);
+  const float t_max = std::isinf(ls.distance) ? ls.distance : ls.distance * (1.0f - 1e-3f);
+  if (!visible({origin, ls.wi, t_max, time}, stats)) return Color(0.0f);
   const float weight = settings_.strategy == LightStrategy::Mis
-                           ? power_heuristic(ls->pdf, bsdf.pdf(wo, wi_local))
+                           ? power_heuristic(ls.pdf, bsdf.pdf(wo, wi_local))
                            : 1.0f;
-  return f * ls->radiance * (wi_local.z * weight / ls->pdf);
+  return f * ls.radiance * (wi_local.z * weight / ls.pdf);
 }
 
 Color Integrator::radiance(const Ray& camera_ray, Sampler& sampler, FirstHit* first,
@@ -65,7 +75,7 @@ Color Integrator::radiance(const Ray& camera_ray, Sampler& sampler, FirstHit* fi
     const ShadingFrame frame(hit->normal);
     const Vec3f wo = frame.to_local(-ray.direction);
     if (use_nee) {
-      radiance += throughput * sample_light(*hit, bsdf, frame, wo, ray.time, sampler, stats);
+      radiance += throughput * sample_lights(*hit, bsdf, frame, wo, ray.time, sampler, stats);
     }
     const float u_lobe = sampler.next_1d();
     const std::optional<BsdfSample> bs = bsdf.sample(wo, u_lobe, sampler.next_2d());

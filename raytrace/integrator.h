@@ -44,8 +44,11 @@ class Integrator {
  private:
   std::optional<SurfaceHit> trace(const Ray& ray, RayStats& stats, bool camera) const;
   bool visible(const Ray& ray, RayStats& stats) const;
-  Color sample_light(const SurfaceHit& hit, const Bsdf& bsdf, const ShadingFrame& frame,
-                     const Vec3f& wo, float time, Sampler& sampler, RayStats& stats) const;
+  Color light_contribution(const LightSample& ls, const SurfaceHit& hit, const Bsdf& bsdf,
+                           const ShadingFrame& frame, const Vec3f& wo, float time,
+                           RayStats& stats) const;
+  Color sample_lights(const SurfaceHit& hit, const Bsdf& bsdf, const ShadingFrame& frame,
+                      const Vec3f& wo, float time, Sampler& sampler, RayStats& stats) const;
 
   const Scene& scene_;
   const Lights& lights_;

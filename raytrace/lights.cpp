@@ -1,7 +1,6 @@
 #include "lights.h"
 
 #include <limits>
-#include <numeric>
 
 namespace walk::rt {
 
@@ -21,37 +20,24 @@ Color SunLight::radiance() const {
 
 Lights::Lights(Sky sky, std::optional<SunLight> sun, std::vector<RectLight> rects)
     : sky_(std::move(sky)), sun_(sun), rects_(std::move(rects)) {
-  // Choose lights in proportion to the irradiance each can deliver (a rough guess is
-  // enough: only the noise depends on it, never the expected value).
-  selection_.push_back(sun_ ? std::max(luminance(sun_->irradiance), 0.0f) : 0.0f);
-  selection_.push_back(kPiF * sky_.mean_luminance() * 2.0f);
-  for (const RectLight& r : rects_) selection_.push_back(luminance(r.radiance) * r.area());
-  const float total = std::accumulate(selection_.begin(), selection_.end(), 0.0f);
-  for (float& s : selection_) s = total > 0.0f ? s / total : 0.0f;
+  active_.push_back(sun_ && max_component(sun_->irradiance) > 0.0f);
+  active_.push_back(sky_.mean_luminance() > 0.0f);
+  for (const RectLight& r : rects_) active_.push_back(max_component(r.radiance) > 0.0f);
 }
 
-std::optional<LightSample> Lights::sample(const Vec3f& p, float u_select, const Vec2f& u) const {
-  int light = 0;
-  float cumulative = 0.0f;
-  for (; light + 1 < static_cast<int>(selection_.size()); ++light) {
-    cumulative += selection_[light];
-    if (u_select < cumulative) break;
-  }
-  const float p_select = selection_[light];
-  if (p_select <= 0.0f) return std::nullopt;
-
+std::optional<LightSample> Lights::sample(int light, const Vec3f& p, const Vec2f& u) const {
+  if (!active_[light]) return std::nullopt;
   if (light == sun_index()) {
     const ShadingFrame frame(sun_->direction);
     const float cos_max = sun_->cos_max();
     const Vec3f wi = frame.to_world(sample_uniform_cone(u, cos_max));
-    const float pdf = 1.0f / (2.0f * kPiF * (1.0f - cos_max));
-    return LightSample{wi, kInfinity, sun_->radiance(), pdf * p_select};
+    return LightSample{wi, kInfinity, sun_->radiance(), 1.0f / (2.0f * kPiF * (1.0f - cos_max))};
   }
   if (light == sky_index()) {
     float pdf;
     const Vec3f wi = sky_.sample(u, &pdf);
     if (!(pdf > 0.0f)) return std::nullopt;
-    return LightSample{wi, kInfinity, sky_.radiance(wi), pdf * p_select};
+    return LightSample{wi, kInfinity, sky_.radiance(wi), pdf};
   }
   const RectLight& rect = rects_[light - 2];
   const Vec3f q = rect.corner + u.x * rect.edge_u + u.y * rect.edge_v;
@@ -61,15 +47,14 @@ std::optional<LightSample> Lights::sample(const Vec3f& p, float u_select, const 
   const Vec3f wi = to_light / dist;
   const float cos_light = -glm::dot(wi, rect.normal());
   if (cos_light <= 0.0f || dist <= 0.0f) return std::nullopt;
-  const float pdf = dist2 / (cos_light * rect.area());
-  return LightSample{wi, dist, rect.radiance, pdf * p_select};
+  return LightSample{wi, dist, rect.radiance, dist2 / (cos_light * rect.area())};
 }
 
 Color Lights::escaped(const Vec3f& direction, float bsdf_pdf) const {
-  Color total =
-      sky_.radiance(direction) * mis_weight(selection(sky_index()) * sky_.pdf(direction), bsdf_pdf);
+  Color total = sky_.radiance(direction) *
+                mis_weight(active_[sky_index()] ? sky_.pdf(direction) : 0.0f, bsdf_pdf);
   if (sun_ && glm::dot(direction, sun_->direction) >= sun_->cos_max()) {
-    const float pdf = selection(sun_index()) / (2.0f * kPiF * (1.0f - sun_->cos_max()));
+    const float pdf = 1.0f / (2.0f * kPiF * (1.0f - sun_->cos_max()));
     total += sun_->radiance() * mis_weight(pdf, bsdf_pdf);
   }
   return total;
@@ -81,7 +66,7 @@ Color Lights::rect_hit(int index, const Vec3f& origin, const Vec3f& point, const
   const float cos_light = -glm::dot(direction, rect.normal());
   if (cos_light <= 0.0f) return Color(0.0f);  // the back of the panel is black
   const Vec3f d = point - origin;
-  const float pdf = selection(rect_index(index)) * glm::dot(d, d) / (cos_light * rect.area());
+  const float pdf = glm::dot(d, d) / (cos_light * rect.area());
   return rect.radiance * mis_weight(pdf, bsdf_pdf);
 }
 

@@ -34,7 +34,7 @@ struct LightSample {
   Vec3f wi;        // from the shading point towards the light
   float distance;  // to the light (infinite lights: +inf)
   Color radiance;  // arriving along −wi
-  float pdf;       // solid-angle density, light selection included
+  float pdf;       // solid-angle density
 };
 
 // How a path gathers light: both strategies with MIS weights, or one alone (the tests
@@ -45,7 +45,12 @@ class Lights {
  public:
   Lights(Sky sky, std::optional<SunLight> sun, std::vector<RectLight> rects);
 
-  std::optional<LightSample> sample(const Vec3f& p, float u_select, const Vec2f& u) const;
+  // NEE samples every light once per bounce (there are at most a handful): choosing one
+  // at random would trade the sun against the sky on each sample and leave grain on the
+  // ground for no gain in speed.
+  int count() const { return 2 + static_cast<int>(rects_.size()); }
+  bool active(int light) const { return active_[light]; }
+  std::optional<LightSample> sample(int light, const Vec3f& p, const Vec2f& u) const;
 
   // Radiance of every infinite light along an escaping direction, each weighted against
   // NEE by the power heuristic (`bsdf_pdf` ≤ 0 means: the ray was not BSDF sampled, or
@@ -60,7 +65,6 @@ class Lights {
   const std::vector<RectLight>& rects() const { return rects_; }
 
  private:
-  float selection(int light) const { return selection_[light]; }
   int sun_index() const { return 0; }
   int sky_index() const { return 1; }
   int rect_index(int rect) const { return 2 + rect; }
@@ -68,7 +72,7 @@ class Lights {
   Sky sky_;
   std::optional<SunLight> sun_;
   std::vector<RectLight> rects_;
-  std::vector<float> selection_;  // probability of choosing each light: sun, sky, rects…
+  std::vector<bool> active_;  // lights that emit anything: sun, sky, rects…
 };
 
 }  // namespace walk::rt

@@ -187,6 +187,8 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
                  "adaptive sampling: stop a pixel at this relative error, 0 = off (default 0.01)");
   app.add_option("--min-spp", o.min_spp, "adaptive sampling's minimum samples (default 16)");
   app.add_option("--max-depth", o.integrator.max_depth, "bounce limit, 1 to 64 (default 8)");
+  app.add_option("--clamp", o.integrator.clamp,
+                 "clamp each sample's radiance to this, 0 = off (default 20; against fireflies)");
   app.add_option("--sky", sky, "uniform | gradient | daylight (default, Preetham)");
   app.add_option("--turbidity", o.look.turbidity, "daylight haze, 2 to 10 (default 3)");
   app.add_option("--sun-elevation", o.look.sun_elevation_degrees, "deg, 1 to 90 (default 42)");
@@ -251,6 +253,7 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
   require_range("--noise", o.noise_target, 0.0f, 1.0f);
   require_range("--min-spp", o.min_spp, 1, kMaxSpp);
   require_range("--max-depth", o.integrator.max_depth, 1, 64);
+  require_range("--clamp", o.integrator.clamp, 0.0f, 1e6f);
   if (!sky.empty()) o.look.sky = parse_sky(sky);
   require_range("--turbidity", o.look.turbidity, 2.0f, 10.0f);
   require_range("--sun-elevation", o.look.sun_elevation_degrees, 1.0f, 90.0f, " deg");

@@ -31,6 +31,14 @@ struct Shard {
   int index = 0, count = 1;  // this job renders frames whose position % count == index
 };
 
+// The CLI's default: a clamp on each sample keeps rare caustic paths (sun → metal joint →
+// ground) from leaving white specks; the clamp is above what tone mapping shows anyway.
+inline IntegratorSettings beauty_integrator() {
+  IntegratorSettings s;
+  s.clamp = 20.0f;
+  return s;
+}
+
 struct RenderOptions {
   Driver driver = Driver::Still;
   WalkOptions walk;
@@ -52,7 +60,7 @@ struct RenderOptions {
   bool quiet = false;
   float noise_target = 0.01f;
   int min_spp = 16;
-  IntegratorSettings integrator;
+  IntegratorSettings integrator = beauty_integrator();
   LookSettings look;
   ViewAngles view;
   bool view_given = false;

@@ -27,8 +27,8 @@ std::vector<MaterialDesc> figure_palette(FigureKind figure) {
   set(Material::ArmLeft, plastic("arm_left", {0.82f, 0.55f, 0.1f}, 0.32f));
   set(Material::Joint, {"joint", BsdfKind::Metal, {0.91f, 0.89f, 0.85f}, 0.28f});
   set(Material::Foot, plastic("foot", {0.04f, 0.04f, 0.045f}, 0.45f));
-  m[kGroundMaterialA] = {"ground_light", BsdfKind::Diffuse, {0.58f, 0.57f, 0.54f}, 1.0f};
-  m[kGroundMaterialB] = {"ground_dark", BsdfKind::Diffuse, {0.38f, 0.39f, 0.4f}, 1.0f};
+  m[kGroundMaterialA] = {"ground_light", BsdfKind::Diffuse, {0.5f, 0.47f, 0.42f}, 1.0f};
+  m[kGroundMaterialB] = {"ground_dark", BsdfKind::Diffuse, {0.31f, 0.3f, 0.29f}, 1.0f};
   return m;
 }
 

@@ -19,9 +19,9 @@ struct LookSettings {
   float sun_azimuth_degrees = -35.0f;  // like the camera's: from +z (the walker's right) towards +x
   float sun_radius_degrees = 1.2f;     // the real sun is 0.27°; larger gives softer shadows
   float sun_irradiance = 3.0f;         // 0: no sun
-  float sky_intensity = 1.0f;
-  bool area_light = false;     // a soft fill panel on the camera's left
-  float checker_size = 0.25f;  // m; 0: plain ground
+  float sky_intensity = 1.5f;
+  bool area_light = false;    // a soft fill panel on the camera's left
+  float checker_size = 0.5f;  // m; 0: plain ground
   bool footprints = false;
 };
 
