@@ -11,8 +11,7 @@
 
 namespace preview {
 
-std::string run_bench(ViewState& state, const PreviewOptions& options) {
-  const FrameDrawer drawer;
+std::string run_bench(ViewState& state, const PreviewOptions& options, const FrameDrawer& drawer) {
   const Size size = options.size;
   const OffscreenTarget target(size.width, size.height, options.samples);
   for (int i = 0; i < 10; ++i) glutMainLoopEvent();  // let the window map first

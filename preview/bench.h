@@ -5,11 +5,12 @@
 #include <string>
 
 #include "preview/controller.h"
+#include "preview/frame_draw.h"
 #include "preview/options.h"
 
 namespace preview {
 
 // Returns the line to print.
-std::string run_bench(ViewState& state, const PreviewOptions& options);
+std::string run_bench(ViewState& state, const PreviewOptions& options, const FrameDrawer& drawer);
 
 }  // namespace preview

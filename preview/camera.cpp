@@ -40,7 +40,7 @@ ViewMatrices view_matrices(const Camera& camera, const SceneBox& box, double asp
   ViewMatrices m;
   if (camera.mode == ViewMode::Orbit) {
     const double radius = std::max(box.radius(), 0.1) * kMargin;
-    const double distance = radius / std::sin(kFieldOfView / 2) / camera.zoom;
+    const double distance = radius / std::tan(kFieldOfView / 2) / camera.zoom;
     const glm::dvec3 direction(std::cos(camera.pitch) * std::sin(camera.yaw),
                                std::sin(camera.pitch),
                                std::cos(camera.pitch) * std::cos(camera.yaw));

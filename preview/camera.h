@@ -14,8 +14,8 @@ const char* view_name(ViewMode mode);
 
 struct Camera {
   ViewMode mode = ViewMode::Orbit;
-  double yaw = 0.6;     // orbit: about y, from the +z (right-side) direction toward +x, rad
-  double pitch = 0.25;  // orbit: above the horizon, rad
+  double yaw = 0.45;    // orbit: about y, from the +z (right-side) direction toward +x, rad
+  double pitch = 0.22;  // orbit: above the horizon, rad
   double zoom = 1.0;    // > 1 is closer
 
   void reset() { *this = Camera{}; }

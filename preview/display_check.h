@@ -2,8 +2,14 @@
 // when it cannot open one).
 #pragma once
 
+#include <memory>
+
 namespace preview {
 
-bool display_available();
+// An open connection to the display, or empty when there is none. Hold it until GLUT has
+// connected too: an X server (Xvfb) resets when its last client leaves, and a connection
+// made during the reset fails.
+using DisplayProbe = std::shared_ptr<void>;
+DisplayProbe probe_display();
 
 }  // namespace preview

@@ -115,8 +115,10 @@ void FrameDrawer::draw_screen_text(
   pixel_space(width, height);
   const double px = font_px(height);
   for (const auto& [label, at] : labels) {
-    const Rgb& colour = label.text == "target" ? colours::kTarget : colours::kAlpha;
-    draw_label(*text_, label.text, at.x, at.y, 0.8 * px, colour);
+    // The target's label sits above its point, so the point itself stays visible.
+    const bool target = label.text == "target";
+    draw_label(*text_, label.text, at.x, target ? at.y - 1.2 * px : at.y, 0.8 * px,
+               target ? colours::kTarget : colours::kAlpha);
   }
   const walk::Frame& frame = state.frame();
   std::vector<HudLine> lines = hud_lines(state.timeline(), frame);
@@ -155,10 +157,10 @@ void FrameDrawer::draw(const ViewState& state, int width, int height) const {
   if (!state.flat) draw_screen_text(state, layout, width, height, labels);
 }
 
-std::vector<std::pair<std::string, glm::dvec2>> FrameDrawer::joint_pixels(const ViewState& state,
-                                                                          int width,
-                                                                          int height) const {
-  const SceneView& view = layout_for(state, width, height).views.front();
+std::vector<std::pair<std::string, glm::dvec2>> joint_pixels(const ViewState& state, int width,
+                                                             int height) {
+  const Layout layout = layout_for(state, width, height);
+  const SceneView& view = layout.views.front();
   const ViewMatrices m =
       view_matrices(state.camera, state.session.scene_box(), aspect_of(view.viewport));
   const walk::Frame& frame = state.session.timeline(view.mode).frames[state.player.frame()];

@@ -32,14 +32,16 @@ struct Layout {
 
 Layout layout_for(const ViewState& state, int width, int height);
 
+// The pixel position (origin top-left) of every joint of the current frame in the first
+// 3-D view, from the same layout and matrices the picture is drawn with.
+std::vector<std::pair<std::string, glm::dvec2>> joint_pixels(const ViewState& state, int width,
+                                                             int height);
+
 class FrameDrawer {
  public:
   FrameDrawer();  // needs a current GL context
 
   void draw(const ViewState& state, int width, int height) const;
-  // The pixel position (origin top-left) of every joint of the current frame.
-  std::vector<std::pair<std::string, glm::dvec2>> joint_pixels(const ViewState& state, int width,
-                                                               int height) const;
   const TextRenderer& text() const { return *text_; }
 
  private:

@@ -3,6 +3,7 @@
 //   walk-preview [--figure NAME] [--lesson F] [--steps K] [--ik M] [--fall F] [--set N=V]...
 //                [--snapshot FILE.png [--frame K | --at STATE:FRACTION] [--size WxH]]
 //                [--keys K1,K2,...] [--print-status] [--print-joints] [--bench-fps N]
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -12,6 +13,7 @@
 #include "preview/frame_draw.h"
 #include "preview/gl_context.h"
 #include "preview/options.h"
+#include "preview/render_launcher.h"
 #include "preview/snapshot.h"
 #include "preview/status_json.h"
 #include "preview/window.h"
@@ -58,37 +60,47 @@ int run(int argc, char** argv) {
   state.camera.mode = options.view;
   if (!options.walk.lesson.empty()) state.lesson = LessonPanel::load(options.walk.lesson);
   state.player.seek(start_frame(options, state.timeline()));
-  for (const Action action :
-       options.keys.empty() ? std::vector<Action>{} : parse_key_list(options.keys)) {
-    apply(state, action);
-  }
-  const bool needs_window =
-      !options.snapshot.empty() || options.bench_frames > 0 || !options.print_status;
-  if (!needs_window) {
+  const std::vector<Action> keys =
+      options.keys.empty() ? std::vector<Action>{} : parse_key_list(options.keys);
+  const bool keys_draw = std::any_of(keys.begin(), keys.end(), [](Action a) {
+    return a == Action::Screenshot || a == Action::Render;
+  });
+  const bool headless = !options.snapshot.empty() || options.bench_frames > 0 ||
+                        options.print_status || options.print_joints;
+  if (options.print_status && options.snapshot.empty() && options.bench_frames == 0 && !keys_draw) {
+    for (const Action action : keys) apply(state, action);  // no picture wanted: no display
     std::cout << status_json(state) << std::endl;
     return 0;
   }
-  if (!display_available()) {
+  DisplayProbe display = probe_display();
+  if (!display) {
     std::cerr << "walk-preview: no display (DISPLAY is unset or cannot be opened); "
                  "for pictures without one, run it under xvfb-run -a\n";
     return 2;
   }
   open_gl_window(argv[0], options.size.width, options.size.height, "walk-preview");
-  if (options.bench_frames > 0) {
-    std::cout << run_bench(state, options) << std::endl;
+  display.reset();
+  if (!headless) {
+    run_window(state, options, keys);
     return 0;
   }
+  // Headless: replay the keys (screenshots included), then the snapshot or the bench.
+  const FrameDrawer drawer;
+  RenderLauncher launcher;
+  const auto print_joints = [&](const std::string& path) {
+    if (!options.print_joints) return;
+    std::cout << joints_json(path, joint_pixels(state, options.size.width, options.size.height))
+              << std::endl;
+  };
+  for (const Action action : keys) {
+    apply(state, action);
+    serve_requests(state, drawer, launcher, options.size, options.samples, print_joints);
+  }
+  if (options.bench_frames > 0) std::cout << run_bench(state, options, drawer) << std::endl;
   if (!options.snapshot.empty()) {
-    const FrameDrawer drawer;
     write_snapshot(drawer, state, options.size, options.samples, options.snapshot);
-    if (options.print_joints) {
-      std::cout << joints_json(drawer.joint_pixels(state, options.size.width, options.size.height))
-                << std::endl;
-    }
-    if (options.print_status) std::cout << status_json(state) << std::endl;
-    return 0;
+    print_joints(options.snapshot);
   }
-  run_window(state, options);
   if (options.print_status) std::cout << status_json(state) << std::endl;
   return 0;
 }

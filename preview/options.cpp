@@ -57,7 +57,7 @@ PreviewOptions parse_options(int argc, char** argv) {
   app.add_flag("--print-status", options.print_status,
                "print one JSON status line (after --keys; without --snapshot, then exit)");
   app.add_flag("--print-joints", options.print_joints,
-               "with --snapshot: print the joints' pixel positions as one JSON line");
+               "print the joints' pixel positions, a JSON line for each picture written");
   app.add_flag("--flat", options.flat, "unlit material colours, no ground or text (for tests)");
   app.add_option("--view", view, "orbit | side | front (default orbit)");
   app.add_option("--bench-fps", options.bench_frames, "draw N frames in a window, print the rate");
@@ -93,9 +93,6 @@ PreviewOptions parse_options(int argc, char** argv) {
     if (path.size() < 4 || path.compare(path.size() - 4, 4, ".png") != 0) {
       throw walk::InputError("--snapshot '" + path + "' must name a .png file");
     }
-  }
-  if (options.print_joints && options.snapshot.empty()) {
-    throw walk::InputError("--print-joints needs --snapshot FILE.png (the joints of that picture)");
   }
   return options;
 }

@@ -21,4 +21,30 @@ std::string snapshot_stem(const ViewState& state) {
                        walk::state_name(frame.state), frame.index);
 }
 
+void serve_requests(ViewState& state, const FrameDrawer& drawer, RenderLauncher& launcher,
+                    Size size, int samples,
+                    const std::function<void(const std::string&)>& on_saved) {
+  Requests& requests = state.requests;
+  if (requests.screenshot) {
+    requests.screenshot = false;
+    try {
+      const std::string path = next_screenshot_path("out", snapshot_stem(state));
+      write_snapshot(drawer, state, size, samples, path);
+      state.notice = "saved " + path;
+      if (on_saved) on_saved(path);
+    } catch (const std::exception& error) {
+      state.notice = std::string("screenshot failed: ") + error.what();
+    }
+  }
+  if (requests.render) {
+    requests.render = false;
+    try {
+      const std::string path = next_screenshot_path("out", "render-" + snapshot_stem(state));
+      state.notice = launcher.launch(state.session.spec(), state.player.frame(), path);
+    } catch (const std::exception& error) {
+      state.notice = std::string("render failed: ") + error.what();
+    }
+  }
+}
+
 }  // namespace preview

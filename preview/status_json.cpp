@@ -75,12 +75,13 @@ std::string status_json(const ViewState& state) {
   return json.str();
 }
 
-std::string joints_json(const std::vector<std::pair<std::string, glm::dvec2>>& joints) {
+std::string joints_json(const std::string& path,
+                        const std::vector<std::pair<std::string, glm::dvec2>>& joints) {
   JsonObject positions;
   for (const auto& [name, pixel] : joints) {
     positions.raw(name.c_str(), printf_string("[%.2f, %.2f]", pixel.x, pixel.y));
   }
-  return JsonObject().raw("joints", positions.str()).str();
+  return JsonObject().text("file", path).raw("joints", positions.str()).str();
 }
 
 }  // namespace preview

@@ -14,7 +14,8 @@ namespace preview {
 
 std::string status_json(const ViewState& state);
 
-// {"joints": {"hip": [x, y], ...}} in pixels, origin top-left.
-std::string joints_json(const std::vector<std::pair<std::string, glm::dvec2>>& joints);
+// {"file": path, "joints": {"hip": [x, y], ...}} in pixels, origin top-left.
+std::string joints_json(const std::string& path,
+                        const std::vector<std::pair<std::string, glm::dvec2>>& joints);
 
 }  // namespace preview

@@ -7,7 +7,6 @@
 
 #include "preview/frame_draw.h"
 #include "preview/offscreen.h"
-#include "preview/png_writer.h"
 #include "preview/render_launcher.h"
 #include "preview/snapshot.h"
 
@@ -34,35 +33,15 @@ struct Window {
 
 Window* g_window = nullptr;
 
-void handle_requests(Window& w) {
-  ViewState& state = w.state;
-  Requests& requests = state.requests;
-  if (requests.screenshot) {
-    requests.screenshot = false;
-    try {
-      const std::string path = next_screenshot_path("out", snapshot_stem(state));
-      write_snapshot(w.drawer, state, {w.width, w.height}, w.options.samples, path);
-      state.notice = "saved " + path;
-    } catch (const std::exception& error) {
-      state.notice = std::string("screenshot failed: ") + error.what();
-    }
-  }
-  if (requests.render) {
-    requests.render = false;
-    try {
-      const std::string path = next_screenshot_path("out", "render-" + snapshot_stem(state));
-      state.notice = w.launcher.launch(state.session.spec(), state.player.frame(), path);
-    } catch (const std::exception& error) {
-      state.notice = std::string("render failed: ") + error.what();
-    }
-  }
-  if (requests.quit) glutLeaveMainLoop();
+void act(Window& w, Action action) {
+  apply(w.state, action);
+  serve_requests(w.state, w.drawer, w.launcher, {w.width, w.height}, w.options.samples);
+  if (w.state.requests.quit) glutLeaveMainLoop();
 }
 
 void on_key_name(const std::string& name) {
   if (const auto action = action_for_key(name)) {
-    apply(g_window->state, *action);
-    handle_requests(*g_window);
+    act(*g_window, *action);
     glutPostRedisplay();
   }
 }
@@ -144,7 +123,8 @@ void on_tick(int) {
 
 }  // namespace
 
-void run_window(ViewState& state, const PreviewOptions& options) {
+void run_window(ViewState& state, const PreviewOptions& options,
+                const std::vector<Action>& replay) {
   Window window{state,
                 options,
                 FrameDrawer{},
@@ -153,7 +133,7 @@ void run_window(ViewState& state, const PreviewOptions& options) {
                 options.size.width,
                 options.size.height};
   g_window = &window;
-  handle_requests(window);  // what --keys asked for
+  for (const Action action : replay) act(window, action);
   glutDisplayFunc(on_display);
   glutReshapeFunc(on_reshape);
   glutKeyboardFunc(on_keyboard);

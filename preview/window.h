@@ -2,12 +2,15 @@
 // no user pointer, so this file alone holds the one global: the running window.
 #pragma once
 
+#include <vector>
+
 #include "preview/controller.h"
 #include "preview/options.h"
 
 namespace preview {
 
-// Runs until the window is closed or q/Esc is pressed. The GL window must be open.
-void run_window(ViewState& state, const PreviewOptions& options);
+// Replays `replay` (from --keys), then runs until the window is closed or q/Esc is pressed.
+// The GL window must be open.
+void run_window(ViewState& state, const PreviewOptions& options, const std::vector<Action>& replay);
 
 }  // namespace preview

@@ -1,0 +1,78 @@
+// The player and the keys on a real solved walk: stepping by frame and by state, looping,
+// playback, and a re-solve that keeps the class at the same place in the walk.
+#include <catch2/catch.hpp>
+
+#include "preview/controller.h"
+#include "solver/walk.h"
+
+using namespace preview;
+
+namespace {
+walk::WalkSpec monster_walk() {
+  walk::WalkSpec spec;
+  spec.figure = walk::FigureKind::Monster;
+  spec.params = walk::default_params(spec.figure);
+  return spec;
+}
+}  // namespace
+
+TEST_CASE("next and previous state jump to the first frame of a state") {
+  const walk::Timeline timeline = walk::solve_walk(monster_walk());
+  Player player;
+  player.next_state(timeline);
+  CHECK(player.frame() == timeline.spans[1].first);
+  CHECK(timeline.frames[player.frame()].state == walk::StateKind::Lift);
+  player.step_frames(timeline, 3);
+  player.previous_state(timeline);  // back to the start of this state first
+  CHECK(player.frame() == timeline.spans[1].first);
+  player.previous_state(timeline);
+  CHECK(player.frame() == 0);
+}
+
+TEST_CASE("stepping wraps with loop on and stops at the ends with loop off") {
+  const walk::Timeline timeline = walk::solve_walk(monster_walk());
+  const int last = static_cast<int>(timeline.frames.size()) - 1;
+  Player player;
+  player.step_frames(timeline, -1);
+  CHECK(player.frame() == last);
+  player.toggle_loop();
+  player.step_frames(timeline, 1);
+  CHECK(player.frame() == last);
+  player.to_start();
+  player.step_frames(timeline, -1);
+  CHECK(player.frame() == 0);
+}
+
+TEST_CASE("playback advances speed/dt frames a second") {
+  const walk::Timeline timeline = walk::solve_walk(monster_walk());
+  Player player;
+  player.toggle_play(timeline);
+  player.tick(timeline, 10 * timeline.spec.params.dt + 1e-9);
+  CHECK(player.frame() == 10);
+  player.faster();
+  player.tick(timeline, 10 * timeline.spec.params.dt + 1e-9);
+  CHECK(player.frame() == 30);
+}
+
+TEST_CASE("a refused change keeps the last good walk and says why") {
+  ViewState state{Session(monster_walk())};
+  apply(state, Action::NextState);
+  const int frame = state.player.frame();
+  const int N = state.session.spec().params.N;
+  apply(state, Action::FramesDown);  // a shorter fall leaves the step target out of reach
+  CHECK(state.notice.rfind("refused: ", 0) == 0);
+  CHECK(state.session.spec().params.N == N);
+  CHECK(state.player.frame() == frame);
+}
+
+TEST_CASE("a re-solve with more frames keeps the state and its fraction") {
+  ViewState state{Session(monster_walk())};
+  apply(state, Action::NextState);
+  apply(state, Action::NextState);  // the start of the step state
+  for (int i = 0; i < 10; ++i) apply(state, Action::NextFrame);
+  apply(state, Action::FramesUp);
+  REQUIRE(state.session.spec().params.N == 30);
+  const walk::Frame& frame = state.frame();
+  CHECK(frame.state == walk::StateKind::Step);
+  CHECK(frame.frame_in_state == 12);  // 10 of 25 is 12 of 30
+}

@@ -1,0 +1,294 @@
+// walk-preview run as a program: under Xvfb for pictures (each test starts its own
+// xvfb-run), and without any display for the errors. The pictures are checked at the
+// joints' projected pixel positions the program reports, so the figure must be drawn
+// where the camera says it is.
+#include <OpenImageIO/imageio.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kProgram = std::string(WALK_BINARY_DIR) + "/walk-preview";
+
+struct Run {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A fresh folder per test, so screenshots (out/) and outputs never mix.
+fs::path scratch(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("walk-preview-test-" + std::to_string(getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+Run run_in(const fs::path& dir, const std::string& command) {
+  const std::string full = "cd '" + dir.string() + "' && " + command + " >stdout.txt 2>stderr.txt";
+  const int raw = std::system(full.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_text(dir / "stdout.txt"),
+          read_text(dir / "stderr.txt")};
+}
+
+// walk-preview with these arguments and no display at all.
+Run without_display(const fs::path& dir, const std::string& args) {
+  return run_in(dir, "env -u DISPLAY -u WAYLAND_DISPLAY timeout 60 " + kProgram + " " + args);
+}
+
+// Each line a walk-preview run, all under one Xvfb server (a server start costs a second).
+Run under_xvfb(const fs::path& dir, const std::vector<std::string>& argument_lines) {
+  std::ofstream script(dir / "script.sh");
+  script << "set -e\n";
+  for (const std::string& args : argument_lines) script << kProgram << " " << args << "\n";
+  script.close();
+  // -n: spread parallel test processes over server numbers; -a still finds a free one.
+  const std::string server = std::to_string(100 + getpid() % 5000);
+  return run_in(dir, "timeout 150 xvfb-run -a -n " + server +
+                         " -s '-screen 0 1280x1024x24 -noreset' sh ./script.sh");
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty()) lines.push_back(line);
+  }
+  return lines;
+}
+
+std::string json_text(const std::string& json, const std::string& key) {
+  std::smatch m;
+  const std::regex pattern("\"" + key + "\": \"([^\"]*)\"");
+  return std::regex_search(json, m, pattern) ? m[1].str() : "<missing " + key + ">";
+}
+
+double json_number(const std::string& json, const std::string& key) {
+  std::smatch m;
+  const std::regex pattern("\"" + key + "\": ([-0-9.e+]+)");
+  REQUIRE(std::regex_search(json, m, pattern));
+  return std::stod(m[1].str());
+}
+
+std::map<std::string, std::array<double, 2>> joints_of(const std::string& json) {
+  std::map<std::string, std::array<double, 2>> joints;
+  const std::regex pattern("\"([a-z_]+)\": \\[([-0-9.]+), ([-0-9.]+)\\]");
+  for (std::sregex_iterator it(json.begin(), json.end(), pattern), end; it != end; ++it) {
+    joints[(*it)[1].str()] = {std::stod((*it)[2].str()), std::stod((*it)[3].str())};
+  }
+  return joints;
+}
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+  std::array<int, 3> at(int x, int y) const {
+    const size_t i = (static_cast<size_t>(y) * width + x) * 3;
+    return {rgb[i], rgb[i + 1], rgb[i + 2]};
+  }
+};
+
+Image load(const fs::path& path) {
+  auto input = OIIO::ImageInput::open(path.string());
+  REQUIRE(input);
+  const OIIO::ImageSpec& spec = input->spec();
+  Image image{spec.width, spec.height, {}};
+  image.rgb.resize(static_cast<size_t>(spec.width) * spec.height * 3);
+  REQUIRE(input->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, image.rgb.data()));
+  return image;
+}
+
+int difference(const std::array<int, 3>& a, const std::array<int, 3>& b) {
+  return std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])});
+}
+
+double fraction_differing(const Image& a, const Image& b) {
+  REQUIRE(a.rgb.size() == b.rgb.size());
+  size_t differing = 0;
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width; ++x) differing += difference(a.at(x, y), b.at(x, y)) > 24;
+  }
+  return double(differing) / (double(a.width) * a.height);
+}
+
+// "n" then `frames` × "right": from the start of a state to its middle.
+std::string to_next_state_middle() {
+  std::string keys = "n";
+  for (int i = 0; i < 12; ++i) keys += ",right";
+  return keys;
+}
+
+}  // namespace
+
+TEST_CASE("without a display it says so in one line and exits 2") {
+  const fs::path dir = scratch("no-display");
+  const Run run = without_display(dir, "--snapshot shot.png");
+  CHECK(run.status == 2);
+  CHECK(run.out.empty());
+  REQUIRE(lines_of(run.err).size() == 1);
+  CHECK(run.err.find("no display") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "shot.png"));
+}
+
+TEST_CASE("bad input is one line naming the option and what is allowed, exit 2, no file") {
+  const fs::path dir = scratch("bad-input");
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"--size 10x20", {"--size", "10x20", "[64, 8192]"}},
+      {"--size wide", {"--size", "wide", "WxH"}},
+      {"--figure dog", {"dog", "monster, monster2, snowman, stick"}},
+      {"--frame 100000", {"--frame", "100000", "allowed [0, 158]"}},
+      {"--at step:2", {"--at", "2", "[0, 1]"}},
+      {"--at walk:0.5", {"walk", "rest, lift, step, pullup"}},
+      {"--keys space,bogus", {"--keys", "bogus"}},
+      {"--set theta1=95", {"theta1", "95"}},
+      {"--samples 3", {"--samples", "1, 2, 4 or 8"}},
+  };
+  for (const auto& [args, words] : cases) {
+    INFO(args);
+    const Run run = without_display(dir, args + " --snapshot shot.png");
+    CHECK(run.status == 2);
+    CHECK(lines_of(run.err).size() == 1);
+    for (const std::string& word : words) CHECK(run.err.find(word) != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "shot.png"));
+  }
+}
+
+TEST_CASE("--keys steps the player like a user (status without a display)") {
+  const fs::path dir = scratch("keys");
+  struct Expect {
+    std::string keys, state;
+    int frame;
+  };
+  const std::vector<Expect> expected = {
+      {"right", "lift", 1},         {"n", "lift", 1},
+      {"n,n", "step", 27},          {"n,n,n", "pullup", 53},
+      {"n,n,n,n", "rest", 79},      {"n,n,p", "lift", 1},
+      {"n,right,right", "lift", 3}, {"up,up,down", "lift", 1},
+      {"end", "rest", 158},         {"end,right", "rest", 0},
+      {"end,l,right", "rest", 158}, {"left", "rest", 158},
+  };
+  for (const Expect& e : expected) {
+    INFO(e.keys);
+    const Run run = without_display(dir, "--keys " + e.keys + " --print-status");
+    REQUIRE(run.status == 0);
+    CHECK(json_text(run.out, "state") == e.state);
+    CHECK(json_number(run.out, "frame") == e.frame);
+  }
+  const Run modes = without_display(dir, "--keys 4,m,b,space,],f2,v --print-status");
+  CHECK(json_text(modes.out, "figure") == "stick");
+  CHECK(json_text(modes.out, "ik") == "seed");
+  CHECK(modes.out.find("\"compare\": true") != std::string::npos);
+  CHECK(modes.out.find("\"playing\": true") != std::string::npos);
+  CHECK(json_number(modes.out, "speed") == 2);
+  CHECK(json_number(modes.out, "theta1_deg") == Approx(45));
+  CHECK(json_text(modes.out, "view") == "side");
+
+  // A value the solver refuses leaves the last good walk and says why.
+  const Run refused = without_display(dir, "--keys f6,f5,f5 --print-status");
+  CHECK(json_number(refused.out, "N") == 25);
+  CHECK(json_text(refused.out, "notice").rfind("refused: ", 0) == 0);
+}
+
+TEST_CASE("each figure is drawn where its projected joints are, in every state") {
+  const fs::path dir = scratch("joints");
+  // One run a figure: a screenshot (s) at rest and in the middle of lift, step and pull-up.
+  const std::string keys = "s," + to_next_state_middle() + ",s,p," + to_next_state_middle() +
+                           ",s,p," + to_next_state_middle() + ",s";
+  std::vector<std::string> runs;
+  const std::vector<std::string> figures = {"monster", "monster2", "snowman", "stick"};
+  for (const std::string& figure : figures) {
+    runs.push_back("--figure " + figure +
+                   " --flat --view side --size 640x480 --print-joints --keys " + keys);
+  }
+  const Run run = under_xvfb(dir, runs);
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const std::vector<std::string> lines = lines_of(run.out);
+  REQUIRE(lines.size() == 4 * figures.size());
+
+  std::vector<Image> pictures;
+  for (const std::string& line : lines) {
+    const std::string file = json_text(line, "file");
+    INFO(file);
+    const Image image = load(dir / file);
+    const auto background = image.at(1, 1);
+    const auto joints = joints_of(line);
+    std::vector<std::string> names = {"hip", "knee_r", "foot_r", "foot_l"};
+    if (file.find("snowman") != std::string::npos || file.find("stick") != std::string::npos) {
+      names.insert(names.end(), {"knee_l", "head", "hand_r", "hand_l"});
+    }
+    for (const std::string& name : names) {
+      INFO(name);
+      REQUIRE(joints.count(name) == 1);
+      const auto [x, y] = joints.at(name);
+      REQUIRE(x >= 0);
+      REQUIRE(y >= 0);
+      REQUIRE(x < image.width);
+      REQUIRE(y < image.height);
+      CHECK(difference(image.at(int(x), int(y)), background) > 30);
+    }
+    // Half a picture away from the hip there is nothing but background.
+    const auto [hx, hy] = joints.at("hip");
+    CHECK(difference(image.at((int(hx) + image.width / 2) % image.width, int(hy)), background) < 4);
+    pictures.push_back(image);
+  }
+  // The states look different from each other: the pose moves.
+  for (size_t f = 0; f < figures.size(); ++f) {
+    for (size_t s = 1; s < 4; ++s) {
+      INFO(figures[f] << " state " << s);
+      CHECK(fraction_differing(pictures[4 * f + s - 1], pictures[4 * f + s]) > 0.002);
+    }
+  }
+}
+
+TEST_CASE("lit snapshots show the figure, the panel and the overlay, and move between frames") {
+  const fs::path dir = scratch("lit");
+  const Run run = under_xvfb(
+      dir, {
+               "--figure stick --snapshot stick-a.png --at step:0.2",
+               "--figure stick --snapshot stick-b.png --at step:0.8",
+               "--figure snowman --snapshot snowman.png --keys n,n,n,right,right --print-status",
+               "--figure monster --snapshot help.png --keys h",
+           });
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  CHECK(json_text(run.out, "state") == "pullup");  // the keys ran before the snapshot
+  const Image a = load(dir / "stick-a.png"), b = load(dir / "stick-b.png");
+  CHECK(a.width == 1280);
+  CHECK(a.height == 720);
+  CHECK(fraction_differing(a, b) > 0.003);
+  // The head-up panel: dark, with bright text in it (some pixels near white).
+  int bright = 0, dark = 0;
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width / 4; ++x) {
+      const auto c = a.at(x, y);
+      bright += c[0] > 200 && c[1] > 200 && c[2] > 200;
+      dark += c[0] < 30 && c[1] < 30 && c[2] < 30;
+    }
+  }
+  CHECK(bright > 2000);
+  CHECK(dark > a.width / 4 * a.height / 2);
+  // The help overlay covers the middle of the picture with its panel and text.
+  const Image help = load(dir / "help.png"), plain = load(dir / "snowman.png");
+  CHECK(fraction_differing(help, plain) > 0.2);
+}
