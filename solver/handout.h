@@ -12,10 +12,15 @@
 
 namespace walk {
 
-// Writes DIR/index.html (and DIR/<state>.png key frames when walk-render runs); creates
-// DIR. Returns the page's path. Throws InputError when DIR cannot be written.
+// walk-render beside the running program (walk-solve), or "" when there is none.
+std::string walk_render_beside();
+
+// Writes DIR/index.html, DIR/angles.svg and, when `walk_render` runs, DIR/<state>.png key
+// frames (an empty or failing walk_render leaves a note in the page instead); creates DIR.
+// Returns the page's path. Throws InputError when DIR cannot be written.
 std::string write_handout(const Lesson& lesson, const LessonReport& report,
-                          const Timeline& timeline, const std::string& dir);
+                          const Timeline& timeline, const std::string& dir,
+                          const std::string& walk_render = walk_render_beside());
 
 // The plain-text equation notation of lessons ("x₁ = L sin θ₁", "J⁺ = V D⁺ Uᵀ") as
 // MathML: names in <mi>, numbers in <mn>, operators in <mo>, a_b and Unicode sub- and
