@@ -138,30 +138,23 @@ std::string equation_mathml(const std::string& text) {
     const size_t start = i;
     const char32_t cp = next_code_point(text, i);
     if (cp == ' ' || cp == '\n' || cp == '\t') continue;
-    if (const std::string sub = subscript_of(cp); !sub.empty()) {
-      std::string script = sub;
+    // A run of Unicode sub- or superscript characters scripts the element before it.
+    for (const auto& [tag, script_of] :
+         {std::pair{"msub", &subscript_of}, std::pair{"msup", &superscript_of}}) {
+      std::string script = script_of(cp);
+      if (script.empty()) continue;
       for (size_t j = i; j < text.size();) {
-        const std::string more = subscript_of(next_code_point(text, j));
+        const std::string more = script_of(next_code_point(text, j));
         if (more.empty()) break;
         script += more;
         i = j;
       }
-      attach("msub", script);
-      continue;
+      attach(tag, script);
+      break;
     }
-    if (const std::string sup = superscript_of(cp); !sup.empty()) {
-      std::string script = sup;
-      for (size_t j = i; j < text.size();) {
-        const std::string more = superscript_of(next_code_point(text, j));
-        if (more.empty()) break;
-        script += more;
-        i = j;
-      }
-      attach("msup", script);
-      continue;
-    }
+    if (!subscript_of(cp).empty() || !superscript_of(cp).empty()) continue;
     if ((cp == '_' || cp == '^') && i < text.size()) {
-      // a_b, a_{hip}, a^2: the next word or number is the script.
+      // a_b, a_hip, a^2: the next word or number is the script.
       size_t j = i;
       std::string word;
       while (j < text.size()) {

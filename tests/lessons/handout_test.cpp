@@ -10,17 +10,12 @@
 #include "solver/lesson.h"
 #include "solver/lesson_check.h"
 #include "solver/walk.h"
+#include "text_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using walk::testing::read_text;
 
 bool has(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
@@ -51,7 +46,7 @@ TEST_CASE("a lesson's handout has its narrative, equations, examples, plot and q
 
   SECTION("without walk-render: a note instead of figures") {
     const std::string page = walk::write_handout(lesson, report, timeline, dir.string(), "");
-    const std::string html = read(page);
+    const std::string html = read_text(page);
     CHECK(has(html, "<h1>Lesson 1: The abstraction"));
     CHECK(has(html, "State 1: the monster at rest."));  // the narrative
     CHECK(has(html, "<math display=\"block\">"));       // the equations
@@ -60,13 +55,13 @@ TEST_CASE("a lesson's handout has its narrative, equations, examples, plot and q
     CHECK(has(html, "Why can the paper model"));  // the questions
     CHECK(has(html, "walk-render is not installed"));
     CHECK(fs::exists(dir / "angles.svg"));
-    CHECK(has(read(dir / "angles.svg"), "<svg"));
+    CHECK(has(read_text(dir / "angles.svg"), "<svg"));
     CHECK_FALSE(fs::exists(dir / "lift.png"));
   }
   SECTION("a walk-render that fails: a note, no broken images") {
     const std::string page =
         walk::write_handout(lesson, report, timeline, dir.string(), "/bin/false");
-    const std::string html = read(page);
+    const std::string html = read_text(page);
     CHECK(has(html, "walk-render failed"));
     CHECK_FALSE(has(html, "<img src=\"lift.png\""));
   }

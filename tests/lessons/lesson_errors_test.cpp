@@ -11,17 +11,12 @@
 #include "solver/input_error.h"
 #include "solver/lesson.h"
 #include "solver/lesson_check.h"
+#include "text_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using walk::testing::read_text;
 
 // Writes `text` to a fresh file in the temporary folder and returns its path.
 std::string write_temp(const std::string& name, const std::string& text) {
@@ -69,7 +64,7 @@ derivation = "L sin 40°"
 )";
 
 std::string lift_lesson() {
-  return read(fs::path(WALK_SOURCE_DIR) / "lessons" / "02-lift.toml");
+  return read_text(fs::path(WALK_SOURCE_DIR) / "lessons" / "02-lift.toml");
 }
 
 int run(const std::string& command) {
@@ -100,7 +95,7 @@ TEST_CASE("a deliberately wrong expected value in a copy of a lesson is reported
   // walk-solve --lesson says so too, and exits 1.
   const std::string out = write_temp("wrong-value.out", "");
   CHECK(run(std::string(WALK_SOLVE) + " --lesson " + path + " > " + out + " 2>&1") == 1);
-  CHECK(read(out).find("FAILED  lift-end-x") != std::string::npos);
+  CHECK(read_text(out).find("FAILED  lift-end-x") != std::string::npos);
   CHECK(run(std::string(WALK_SOLVE) + " --lesson " + path + " --example lift-end-y > " + out +
             " 2>&1") == 0);
 }
