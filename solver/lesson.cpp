@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 
 #include <cmath>
+#include <fstream>
 #include <set>
 
 #include "input_error.h"
@@ -260,6 +261,9 @@ WalkSpec Lesson::example_walk(const LessonExample& example) const {
 }
 
 Lesson load_lesson(const std::string& path) {
+  if (!std::ifstream(path)) {
+    throw InputError("--lesson " + path + ": cannot open the file for reading");
+  }
   toml::table root;
   try {
     root = toml::parse_file(path);
