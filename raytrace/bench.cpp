@@ -117,17 +117,29 @@ int run_bench(const RenderOptions& options) {
               static_cast<double>(timed.camera_samples) / timed.seconds * 1e-6);
 
   // Time to 1% relative RMSE: double the samples until the error against a long
-  // reference (a different seed, so its noise is independent) drops below 1%.
-  RenderSettings reference_settings = s;
-  reference_settings.spp = options.spp > 64 ? options.spp : 1024;
-  reference_settings.seed = options.seed + 1000;
-  const RenderResult reference = render(scene, lights, camera, reference_settings);
-  std::printf("  reference       %d spp in %.1f s\n", reference_settings.spp, reference.seconds);
-  for (int spp = 4; spp <= reference_settings.spp / 4; spp *= 2) {
+  // reference drops below 1%. The reference is the mean of two independent halves; its
+  // own noise, a quarter of their squared difference, is taken out of each error.
+  RenderSettings half = s;
+  half.spp = std::max(options.spp > 64 ? options.spp : 2048, 64) / 2;
+  half.seed = options.seed + 1000;
+  const RenderResult a = render(scene, lights, camera, half);
+  half.seed = options.seed + 2000;
+  const RenderResult b = render(scene, lights, camera, half);
+  Image reference = a.image;
+  for (size_t i = 0; i < reference.color.size(); ++i) {
+    reference.color[i] = 0.5f * (a.image.color[i] + b.image.color[i]);
+  }
+  const double reference_noise = 0.5 * relative_rmse(a.image, b.image);
+  std::printf("  reference       %d spp in %.1f s (its own relative noise %.4f)\n", 2 * half.spp,
+              a.seconds + b.seconds, reference_noise);
+  const int max_spp = half.spp / 2;
+  for (int spp = 4; spp <= max_spp; spp *= 2) {
     RenderSettings trial = s;
     trial.spp = spp;
     const RenderResult r = render(scene, lights, camera, trial);
-    const double e = relative_rmse(r.image, reference.image);
+    const double measured = relative_rmse(r.image, reference);
+    const double e =
+        std::sqrt(std::max(0.0, measured * measured - reference_noise * reference_noise));
     std::printf("  %5d spp  %7.2f s  relative RMSE %.4f\n", spp, r.seconds, e);
     if (e < 0.01) {
       std::printf("  time to 1%% RMSE %.2f s at %dx%d (%.1f s scaled to 1280x720; goal < 60 s)\n",
@@ -135,7 +147,7 @@ int run_bench(const RenderOptions& options) {
       return 0;
     }
   }
-  std::printf("  1%% RMSE not reached below %d spp\n", reference_settings.spp / 4);
+  std::printf("  1%% RMSE not reached below %d spp\n", max_spp);
   return 0;
 }
 

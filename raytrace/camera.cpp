@@ -24,6 +24,7 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
                                         : glm::length(desc.target - desc.eye)) {
   right_ = glm::normalize(glm::cross(forward_, desc.up));
   up_ = glm::cross(right_, forward_);
+  spread_ = 2.0f * tan_half_v_ / height_;
 }
 
 Ray Camera::generate(const Vec2f& film, const Vec2f& lens, float time) const {
@@ -39,7 +40,7 @@ Ray Camera::generate(const Vec2f& film, const Vec2f& lens, float time) const {
     origin = eye_ + disk.x * right_ + disk.y * up_;
     direction = glm::normalize(focus_point - origin);
   }
-  return {origin, direction, std::numeric_limits<float>::infinity(), time};
+  return {origin, direction, std::numeric_limits<float>::infinity(), time, spread_};
 }
 
 CameraDesc frame_box(const std::array<Vec3f, 2>& box, const ViewAngles& view, float aspect,

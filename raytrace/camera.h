@@ -21,6 +21,7 @@ class Camera {
   float tan_half_v_, aspect_;
   float width_, height_;
   float aperture_, focus_;
+  float spread_;  // one pixel's angular width
 };
 
 // Where to look from: azimuth about the vertical from +z (the walker's right side)

@@ -68,7 +68,7 @@ Color Integrator::radiance(const Ray& camera_ray, Sampler& sampler, FirstHit* fi
       }
       break;  // light panels reflect nothing
     }
-    const Bsdf& bsdf = scene_.material(hit->index);
+    const Bsdf bsdf = scene_.bsdf(*hit);
     if (first && depth == 0) *first = {bsdf.albedo(), hit->normal, hit->t};
     if (depth >= settings_.max_depth) break;
 

@@ -212,16 +212,47 @@ void Scene::add_ground() {
   add_quad({-e, h, -e}, {-e, h, e}, {e, h, e}, {e, h, -e}, GeometryRole::Ground, 0);
 }
 
-int Scene::ground_material(const Vec3f& p) const {
+namespace {
+// The fraction of "odd" squares of a unit checkerboard inside a box of width w around p
+// (Quílez's analytic box-filtered checker); 0 or 1 as w → 0.
+float filtered_checker(float px, float pz, float w) {
+  auto edge = [w](float x) {
+    auto tri = [](float v) { return std::abs(v - std::floor(v) - 0.5f); };
+    return 2.0f * (tri((x - 0.5f * w) * 0.5f) - tri((x + 0.5f * w) * 0.5f)) / w;
+  };
+  return 0.5f - 0.5f * edge(px) * edge(pz);
+}
+}  // namespace
+
+void Scene::shade_ground(const Ray& ray, SurfaceHit& hit) const {
   const GroundDesc& g = desc_.ground;
+  const Vec3f& p = hit.position;
+  hit.index = g.material_a;
+  hit.blend = 0.0f;
   for (const Footprint& f : g.footprints) {
     const float dx = p.x - f.x, dz = p.z - f.z;
-    if (dx * dx + dz * dz < f.radius * f.radius) return static_cast<int>(desc_.materials.size());
+    if (dx * dx + dz * dz < f.radius * f.radius) {
+      hit.index = static_cast<int>(desc_.materials.size());
+      return;
+    }
   }
-  if (g.checker_size <= 0.0f) return g.material_a;
-  const auto cell = static_cast<long>(std::floor(p.x / g.checker_size)) +
-                    static_cast<long>(std::floor(p.z / g.checker_size));
-  return (cell & 1) ? g.material_b : g.material_a;
+  if (g.checker_size <= 0.0f) return;
+  // The footprint stretches as the ground turns away from the ray.
+  const float cos_theta = std::max(std::abs(ray.direction.y), 0.1f);
+  const float width = std::max(hit.t * ray.spread / cos_theta / g.checker_size, 1e-4f);
+  hit.blend = filtered_checker(p.x / g.checker_size, p.z / g.checker_size, width);
+}
+
+Bsdf Scene::bsdf(const SurfaceHit& hit) const {
+  if (hit.kind != SurfaceKind::Ground || hit.blend <= 0.0f) return bsdfs_[hit.index];
+  const GroundDesc& g = desc_.ground;
+  const MaterialDesc& a = desc_.materials[g.material_a];
+  const MaterialDesc& b = desc_.materials[g.material_b];
+  if (hit.blend >= 1.0f) return bsdfs_[g.material_b];
+  if (a.kind == BsdfKind::Diffuse && b.kind == BsdfKind::Diffuse) {
+    return Bsdf(BsdfKind::Diffuse, glm::mix(a.color, b.color, hit.blend), 1.0f);
+  }
+  return bsdfs_[hit.blend < 0.5f ? g.material_a : g.material_b];
 }
 
 int Scene::material_of(const RTCHit& hit) const {
@@ -271,7 +302,7 @@ std::optional<SurfaceHit> Scene::intersect(const Ray& ray) const {
   switch (info.role) {
     case GeometryRole::Ground:
       hit.kind = SurfaceKind::Ground;
-      hit.index = ground_material(hit.position);
+      shade_ground(ray, hit);
       break;
     case GeometryRole::Light:
       hit.kind = SurfaceKind::Light;

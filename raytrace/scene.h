@@ -30,7 +30,8 @@ class EmbreeDevice {
 struct Ray {
   Vec3f origin, direction;
   float t_max;
-  float time;  // within the shutter, [0, 1]
+  float time;           // within the shutter, [0, 1]
+  float spread = 0.0f;  // footprint width per unit distance (camera rays: one pixel's)
 };
 
 enum class SurfaceKind { Figure, Ground, Light };
@@ -40,7 +41,8 @@ struct SurfaceHit {
   Vec3f position;
   Vec3f normal;  // geometric, unit, facing the incoming ray
   SurfaceKind kind;
-  int index;  // material (figure, ground) or rect light
+  int index;           // material (figure, ground) or rect light
+  float blend = 0.0f;  // ground: the share of material_b under the footprint
 };
 
 class Scene {
@@ -53,7 +55,9 @@ class Scene {
   std::optional<SurfaceHit> intersect(const Ray& ray) const;
   bool occluded(const Ray& ray) const;
 
-  const Bsdf& material(int index) const { return bsdfs_[index]; }
+  // The surface at a hit: a figure's material, or the ground's checker filtered over the
+  // ray's footprint (far squares average to grey instead of flickering between samples).
+  Bsdf bsdf(const SurfaceHit& hit) const;
   const SceneDesc& desc() const { return desc_; }
   RTCScene handle() const { return scene_; }  // for the raw-Embree benchmark
 
@@ -76,7 +80,7 @@ class Scene {
                 GeometryRole role, int index);
   unsigned attach(RTCGeometry geometry, GeometryRole role, int index);
   int material_of(const RTCHit& hit) const;
-  int ground_material(const Vec3f& p) const;
+  void shade_ground(const Ray& ray, SurfaceHit& hit) const;
 
   SceneDesc desc_;
   RTCDevice device_;

@@ -6,8 +6,10 @@ namespace walk::rt {
 
 namespace {
 
-constexpr int kGridWidth = 128;  // longitude cells of the sampling grid
-constexpr int kGridHeight = 64;  // latitude cells
+constexpr int kGridWidth = 128;   // longitude cells of the sampling grid
+constexpr int kGridHeight = 64;   // latitude cells
+constexpr int kTableWidth = 512;  // radiance table, 0.7° a cell
+constexpr int kTableHeight = 256;
 
 // Latitude–longitude parameterisation of the sphere, θ from +y.
 Vec3f direction_at(const Vec2f& uv) {
@@ -69,6 +71,15 @@ Sky::Sky(const SkySettings& settings) : settings_(settings) {
        -0.0441f * T - 1.6537f, -0.0109f * T + 0.0529f}};
   std::copy(&coefficients[0][0], &coefficients[0][0] + 15, &perez_[0][0]);
 
+  if (settings_.kind == SkyKind::Daylight) {
+    table_.resize(size_t(kTableWidth) * (kTableHeight + 1));
+    for (int y = 0; y <= kTableHeight; ++y) {
+      for (int x = 0; x < kTableWidth; ++x) {
+        const Vec2f uv{static_cast<float>(x) / kTableWidth, static_cast<float>(y) / kTableHeight};
+        table_[size_t(y) * kTableWidth + x] = evaluate(direction_at(uv));
+      }
+    }
+  }
   // The sampling grid: radiance × sin θ, so equal-area cells weigh equally.
   std::vector<float> weights(kGridWidth * kGridHeight);
   double total = 0.0;
@@ -103,6 +114,20 @@ Color Sky::daylight(const Vec3f& d) const {
 }
 
 Color Sky::radiance(const Vec3f& d) const {
+  return table_.empty() ? evaluate(d) : table_lookup(d);
+}
+
+Color Sky::table_lookup(const Vec3f& d) const {
+  const Vec2f uv = uv_of(d);
+  const float fx = uv.x * kTableWidth, fy = uv.y * kTableHeight;
+  const int x0 = static_cast<int>(fx), y0 = std::min(static_cast<int>(fy), kTableHeight - 1);
+  const float tx = fx - static_cast<float>(x0), ty = fy - static_cast<float>(y0);
+  auto at = [&](int x, int y) { return table_[size_t(y) * kTableWidth + (x % kTableWidth)]; };
+  return glm::mix(glm::mix(at(x0, y0), at(x0 + 1, y0), tx),
+                  glm::mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), tx), ty);
+}
+
+Color Sky::evaluate(const Vec3f& d) const {
   switch (settings_.kind) {
     case SkyKind::Uniform:
       return settings_.uniform;

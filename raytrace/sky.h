@@ -40,6 +40,8 @@ class Sky {
 
  private:
   Color daylight(const Vec3f& direction) const;
+  Color evaluate(const Vec3f& direction) const;  // the model itself, uncached
+  Color table_lookup(const Vec3f& direction) const;
 
   SkySettings settings_;
   // Preetham's zenith values and Perez coefficients for Y, x, y (computed once).
@@ -47,6 +49,9 @@ class Sky {
   float perez_[3][5] = {};
   float theta_sun_ = 0;
   std::unique_ptr<Distribution2D> distribution_;
+  // The daylight model is costly (exp, acos, a colour transform): it is tabulated once on
+  // a fine latitude–longitude grid and looked up bilinearly.
+  std::vector<Color> table_;
   float mean_luminance_ = 0;
 };
 
