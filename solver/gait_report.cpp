@@ -45,12 +45,13 @@ GaitReport measure_gait(const Timeline& tl) {
   r.stride_length = advance / r.steps * (traits(tl.spec.figure).alternates ? 2 : 1);
   r.froude = r.speed * r.speed / (p.gravity * 2 * p.L);
 
-  Range hip, knee, knee_swing, swing_foot, trailing_foot, arm;
+  Range hip, thigh, knee, knee_swing, swing_foot, trailing_foot, arm;
   int both_planted = 0;
   double step_lengths = 0.0;
   for (const Frame& f : tl.frames) {
     for (Side side : {Side::Right, Side::Left}) {
       hip.add(leg(f, side).theta);
+      thigh.add(leg(f, side).theta - f.pose.pitch);
       knee.add(leg(f, side).zeta);
     }
     if (f.state == StateKind::Lift || f.state == StateKind::Step) {
@@ -72,6 +73,8 @@ GaitReport measure_gait(const Timeline& tl) {
   r.step_length = step_lengths / r.steps;
   r.hip_min = hip.lo;
   r.hip_max = hip.hi;
+  r.thigh_min = thigh.lo;
+  r.thigh_max = thigh.hi;
   r.knee_min = knee.lo;
   r.knee_max = knee.hi;
   r.knee_swing_peak = knee_swing.hi;
@@ -182,6 +185,8 @@ std::string format_gait_report(const Timeline& tl, const GaitReport& r) {
       {"Froude number", fmt("%.3f", r.froude), "≈ 0.25 [A]", "speed² / (g · 2L): size-free speed"},
       {"hip θ range", deg_range(r.hip_min, r.hip_max), "−10 … +30° [P]",
        "thigh from the body's down axis, + is flexion"},
+      {"thigh from vertical", deg_range(r.thigh_min, r.thigh_max), "−10 … +30° [P]",
+       "θ − pitch: the body leans with the stance leg"},
       {"knee ζ range", deg_range(r.knee_min, r.knee_max), "0 … 60° [P]", "knee bend, both legs"},
       {"knee peak in swing", fmt("%.1f°", degrees(r.knee_swing_peak)), "≈ 60° [P]",
        "largest ζ of the swing leg in lift and step"},

@@ -29,7 +29,11 @@ struct GaitReport {
   double step_length = 0.0;    // swing foot ahead of the stance foot at touch-down, mean, m
   double stride_length = 0.0;  // hip advance over a gait cycle (R and L step; phase 1: one), m
   double froude = 0.0;         // speed² / (g · 2L): walking's dimensionless speed
-  double hip_min = 0.0, hip_max = 0.0;    // θ over both legs and all frames
+  double hip_min = 0.0, hip_max = 0.0;  // θ over both legs and all frames
+  // θ − pitch: the thigh from the world's vertical. The model's body pitches forward with
+  // the stance leg, a person's pelvis stays nearly upright, so this is the angle that
+  // compares with a gait lab's hip extension.
+  double thigh_min = 0.0, thigh_max = 0.0;
   double knee_min = 0.0, knee_max = 0.0;  // ζ over both legs and all frames
   double knee_swing_peak = 0.0;           // largest ζ of the swing leg in lift and step
   double swing_foot_peak = 0.0;           // highest the swing foot gets in lift and step, m

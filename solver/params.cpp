@@ -6,24 +6,34 @@
 
 #include "conventions.h"
 #include "input_error.h"
+#include "pose.h"
 
 namespace walk {
 
 Params default_params(FigureKind figure) {
   Params p;
+  if (figure == FigureKind::Snowman) {
+    // The seed's look: the monster's 1 m hips and body sphere, the head resting on top.
+    p.neck = 0.0;
+  }
   if (figure == FigureKind::Stick) {
-    // A 1.75 m person: hip height 0.9 m, torso 0.52 m, neck 0.1 m, head 0.22 m across.
-    p.L = 0.45;
+    // A 1.75 m adult, from Winter's segment lengths in fractions of the height H
+    // (Biomechanics and Motor Control of Human Movement, 4th ed., 2009, fig. 4.1): thigh
+    // and shank 0.245 H (L = 0.43 m); shoulders at 0.818 H, chin at 0.870 H, head 0.130 H
+    // tall, upper arm 0.186 H, forearm 0.146 H (to the wrist; the hand's ball sits a bit
+    // beyond). Standing on the drawn ground (a foot sphere of 0.047 m): 0.047 + 0.86 hips
+    // + 0.52 torso + 0.095 neck + 0.23 head = 1.75 m.
+    p.L = 0.43;
     p.w = 0.12;
     p.a = 0.2;
-    p.s = 0.45;
+    p.s = 0.5;  // within reach at the default fall's α₁ = 72° (2·2L·cos α₁ = 0.53 m)
     p.clearance = 0.05;
-    p.head_radius = 0.11;
-    p.neck = 0.1;
+    p.head_radius = 0.115;
+    p.neck = 0.095;
     p.torso = 0.52;
-    p.upper_arm = 0.3;
+    p.upper_arm = 0.32;
     p.forearm = 0.27;
-    p.shoulder_width = 0.38;
+    p.shoulder_width = 0.4;
   }
   return p;
 }
@@ -171,6 +181,15 @@ void validate_ranges(const Params& params, FigureKind figure) {
     throw InputError("a = " + format_number(params.a) +
                      " must be < 2w = " + format_number(2 * params.w) +
                      " m: the hips R and L sit inside the body sphere (Fig. 1)");
+  }
+  // Phase 3: an arm hanging straight down from the shoulder must end above the ground.
+  const double shoulder = 2 * params.L + shoulder_height(figure, params);
+  const double arm = params.upper_arm + params.forearm;
+  if (traits(figure).arms && arm >= shoulder) {
+    throw InputError("upper_arm + forearm = " + format_number(arm) +
+                     " m reaches the ground from the shoulders at " + format_number(shoulder) +
+                     " m; make upper_arm or forearm shorter (or L" +
+                     (traits(figure).torso ? ", torso" : "") + " longer)");
   }
 }
 

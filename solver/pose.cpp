@@ -31,6 +31,12 @@ ArmAngles arm_for_leg(const Params& p, double thigh_theta) {
   return arm;
 }
 
+double shoulder_height(FigureKind figure, const Params& p) {
+  const FigureTraits& t = traits(figure);
+  if (!t.arms) return 0.0;
+  return t.torso ? p.torso : 0.35 * p.w;
+}
+
 Joints pose_joints(FigureKind figure, const Params& p, const PoseAngles& pose) {
   const FigureTraits& t = traits(figure);
   Joints j;
@@ -59,7 +65,7 @@ Joints pose_joints(FigureKind figure, const Params& p, const PoseAngles& pose) {
   if (!t.arms) return j;
 
   // Shoulders: on the torso's top (stick) or on the body sphere's sides (snowman).
-  const Vec2 shoulder = t.torso ? neck : Vec2(pose.hip + 0.35 * p.w * up);
+  const Vec2 shoulder = pose.hip + shoulder_height(figure, p) * up;
   const double half_width = t.torso ? p.shoulder_width / 2 : 0.9 * p.w;
   for (Side side : {Side::Right, Side::Left}) {
     const bool right = side == Side::Right;

@@ -70,6 +70,10 @@ std::array<Vec2, 2> leg_points(double L, const Vec2& hip, double pitch, const Le
 // on its side, arm = −(arm_swing/θ₁)·θ, the elbow bending a little more as it swings forward.
 ArmAngles arm_for_leg(const Params& p, double thigh_theta);
 
+// Where the shoulders sit above the hip midpoint, along the body's up axis: on top of the
+// torso (stick) or a third of the way up the body sphere (snowman); 0 for armless figures.
+double shoulder_height(FigureKind figure, const Params& p);
+
 // All 3-D joint positions of the figure (unused joints of simpler figures sit at the hip).
 Joints pose_joints(FigureKind figure, const Params& p, const PoseAngles& pose);
 

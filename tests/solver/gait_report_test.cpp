@@ -35,7 +35,7 @@ WalkSpec spec_of(FigureKind figure, int steps) {
 }
 
 struct Ranges {
-  double hip_lo = 0, hip_hi = 0, knee_hi = 0, knee_swing = 0;
+  double hip_lo = 0, hip_hi = 0, thigh_lo = 0, thigh_hi = 0, knee_hi = 0, knee_swing = 0;
 };
 
 // The oracle: θ and ζ of both legs over one step, by the law of cosines.
@@ -48,6 +48,8 @@ Ranges oracle_ranges(const Params& p) {
     const double theta = std::atan2(d.x(), -d.y()) + zeta / 2 + pitch;
     r.hip_lo = std::min(r.hip_lo, theta);
     r.hip_hi = std::max(r.hip_hi, theta);
+    r.thigh_lo = std::min(r.thigh_lo, theta - pitch);
+    r.thigh_hi = std::max(r.thigh_hi, theta - pitch);
     r.knee_hi = std::max(r.knee_hi, zeta);
     if (swing_phase) r.knee_swing = std::max(r.knee_swing, zeta);
   };
@@ -127,6 +129,11 @@ TEST_CASE("gait report: hip and knee ranges equal the law-of-cosines model", "[g
     const Ranges o = oracle_ranges(p);
     REQUIRE(r.hip_min == Approx(o.hip_lo).margin(1e-6));
     REQUIRE(r.hip_max == Approx(o.hip_hi).margin(1e-6));
+    REQUIRE(r.thigh_min == Approx(o.thigh_lo).margin(1e-6));
+    REQUIRE(r.thigh_max == Approx(o.thigh_hi).margin(1e-6));
+    // The stance leg leans back with the body at the fall's end: 90° − α₁ behind vertical.
+    const double T = p.N * p.dt;
+    REQUIRE(r.thigh_min <= -(kPi / 2 - (p.c2 * T * T + p.c1 * T + p.c0)) + 1e-9);
     REQUIRE(r.knee_min == Approx(0.0).margin(1e-9));
     REQUIRE(r.knee_max == Approx(o.knee_hi).margin(1e-6));
     REQUIRE(r.knee_swing_peak == Approx(o.knee_swing).margin(1e-6));
