@@ -14,6 +14,7 @@ namespace preview {
 std::string run_bench(ViewState& state, const PreviewOptions& options, const FrameDrawer& drawer) {
   const Size size = options.size;
   const OffscreenTarget target(size.width, size.height, options.samples);
+  glutDisplayFunc([] {});  // GLUT insists on one; the bench draws in its own loop
   for (int i = 0; i < 10; ++i) glutMainLoopEvent();  // let the window map first
   auto draw_one = [&] {
     state.player.step_frames(state.timeline(), 1);  // a new pose every frame, as in playback

@@ -33,7 +33,7 @@ Rgb material_colour(walk::FigureKind figure, walk::Material material) {
     case walk::Material::ArmLeft:
       return {0.50f, 0.72f, 1.00f};
     case walk::Material::Joint:
-      return {0.22f, 0.22f, 0.25f};
+      return {0.40f, 0.40f, 0.44f};  // light enough to stand out against the dark sky
     case walk::Material::Foot:
       return {0.98f, 0.78f, 0.20f};
     case walk::Material::Count:

@@ -11,7 +11,7 @@
 namespace preview {
 
 namespace {
-constexpr int kSlices = 28, kStacks = 18;
+constexpr int kSlices = 20, kStacks = 12;  // smooth at classroom size, cheap for llvmpipe
 
 void set_colour(const Rgb& c) {
   glColor3f(c[0], c[1], c[2]);

@@ -150,7 +150,7 @@ TEST_CASE("without a display it says so in one line and exits 2") {
   CHECK_FALSE(fs::exists(dir / "shot.png"));
 }
 
-TEST_CASE("bad input is one line naming the option and what is allowed, exit 2, no file") {
+TEST_CASE("bad input is one line naming the option and what is allowed with exit 2 and no file") {
   const fs::path dir = scratch("bad-input");
   const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
       {"--size 10x20", {"--size", "10x20", "[64, 8192]"}},
@@ -173,7 +173,7 @@ TEST_CASE("bad input is one line naming the option and what is allowed, exit 2, 
   }
 }
 
-TEST_CASE("--keys steps the player like a user (status without a display)") {
+TEST_CASE("replayed keys step the player like a user (status without a display)") {
   const fs::path dir = scratch("keys");
   struct Expect {
     std::string keys, state;
@@ -209,7 +209,7 @@ TEST_CASE("--keys steps the player like a user (status without a display)") {
   CHECK(json_text(refused.out, "notice").rfind("refused: ", 0) == 0);
 }
 
-TEST_CASE("each figure is drawn where its projected joints are, in every state") {
+TEST_CASE("each figure is drawn where its projected joints are in every state") {
   const fs::path dir = scratch("joints");
   // One run a figure: a screenshot (s) at rest and in the middle of lift, step and pull-up.
   const std::string keys = "s," + to_next_state_middle() + ",s,p," + to_next_state_middle() +
@@ -261,7 +261,7 @@ TEST_CASE("each figure is drawn where its projected joints are, in every state")
   }
 }
 
-TEST_CASE("lit snapshots show the figure, the panel and the overlay, and move between frames") {
+TEST_CASE("lit snapshots show the figure and the panel and move between frames") {
   const fs::path dir = scratch("lit");
   const Run run = under_xvfb(
       dir, {
