@@ -1,6 +1,7 @@
 #include "cli_walk.h"
 
 #include <CLI/CLI.hpp>
+#include <iostream>
 
 #include "input_error.h"
 #include "lesson.h"
@@ -49,6 +50,18 @@ WalkSpec make_walk_spec(const WalkOptions& options) {
                      std::to_string(kMaxSteps) + "]");
   }
   return spec;
+}
+
+int guarded_main(const char* program, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    std::cerr << program << ": " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << program << ": internal error: " << e.what() << '\n';
+    return 1;
+  }
 }
 
 }  // namespace walk

@@ -3,6 +3,7 @@
 // so the three read a walk the same way.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,5 +31,9 @@ void add_walk_options(CLI::App& app, WalkOptions& options);
 // Turns parsed options into a WalkSpec: the figure's defaults, then the lesson's walk (if
 // any), then each --set in order. Throws InputError naming the bad option.
 WalkSpec make_walk_spec(const WalkOptions& options);
+
+// Every CLI's main(): runs `body`, turning an InputError into its one-line message and exit
+// status 2, and anything unexpected into "internal error" and status 1 — never a crash.
+int guarded_main(const char* program, const std::function<int()>& body);
 
 }  // namespace walk
