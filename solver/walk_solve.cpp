@@ -6,6 +6,7 @@
 // With --lesson it also checks the lesson's worked examples (solver/lesson_command.h).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -28,8 +29,9 @@ namespace {
 std::string parameter_help() {
   std::string text = "Parameters for --set NAME=VALUE (unit, allowed range, meaning):\n";
   for (const auto& spec : walk::param_specs()) {
-    text += "  " + std::string(spec.name) + " (" + spec.unit + ") " + walk::range_text(spec) +
-            ": " + spec.meaning + "\n";
+    std::string name = spec.name;
+    name.resize(std::max<size_t>(name.size(), 15), ' ');
+    text += "  " + name + walk::range_text(spec) + ": " + spec.meaning + "\n";
   }
   return text;
 }
@@ -125,13 +127,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const walk::InputError& e) {
-    std::cerr << "walk-solve: " << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "walk-solve: internal error: " << e.what() << '\n';
-    return 1;
-  }
+  return walk::guarded_main("walk-solve", [&] { return run(argc, argv); });
 }
