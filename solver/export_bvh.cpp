@@ -139,7 +139,9 @@ std::string to_bvh(const Timeline& timeline) {
     const std::vector<double> angles = bvh_rotations(figure, f.pose);
     for (size_t i = 0; i < nodes.size(); ++i) {
       if (nodes[i].end_site()) continue;
-      out += " " + fixed(degrees(angles[i])) + " 0 0";
+      out += ' ';
+      out += fixed(degrees(angles[i]));
+      out += " 0 0";
     }
     out += "\n";
   }

@@ -344,12 +344,18 @@ std::string to_svg(const PlotScene& scene) {
            number("%.3g", l.width) + "\" stroke-linejoin=\"round\" stroke-linecap=\"butt\"";
     if (!l.dash.empty()) {
       out += " stroke-dasharray=\"";
-      for (size_t i = 0; i < l.dash.size(); ++i) out += (i ? " " : "") + number("%g", l.dash[i]);
+      for (size_t i = 0; i < l.dash.size(); ++i) {
+        if (i) out += ' ';
+        out += number("%g", l.dash[i]);
+      }
       out += "\"";
     }
     out += " points=\"";
     for (size_t i = 0; i < l.points.size(); ++i) {
-      out += (i ? " " : "") + px(l.points[i].x()) + "," + px(l.points[i].y());
+      if (i) out += ' ';
+      out += px(l.points[i].x());
+      out += ',';
+      out += px(l.points[i].y());
     }
     out += "\"/>\n";
   }

@@ -155,7 +155,8 @@ class Canvas {
     FT_Set_Pixel_Sizes(face, 0, static_cast<FT_UInt>(std::lround(t.size)));
     double advance = 0.0;
     for (char32_t c : codes) {
-      if (FT_Load_Char(face, c, FT_LOAD_DEFAULT) == 0) advance += face->glyph->advance.x / 64.0;
+      if (FT_Load_Char(face, c, FT_LOAD_DEFAULT) == 0)
+        advance += static_cast<double>(face->glyph->advance.x) / 64.0;
     }
     double pen = t.at.x() - (t.anchor == TextAnchor::Start    ? 0.0
                              : t.anchor == TextAnchor::Middle ? 0.5 * advance
@@ -176,7 +177,7 @@ class Canvas {
           if (a) blend(x, y, c, static_cast<float>(a) / 255.0f);
         }
       }
-      pen += g->advance.x / 64.0;
+      pen += static_cast<double>(g->advance.x) / 64.0;
     }
   }
 

@@ -335,7 +335,7 @@ TEST_CASE("an unwritable plot or BVH path fails with exit 2 and leaves nothing",
   fs::create_directories(dir / "taken.png");
   fs::create_directories(dir / "taken.bvh");
   const std::string d = dir.string();
-  for (const std::string args :
+  for (const std::string& args :
        {std::string("--figure stick --plot /nonexistent-dir/walk.svg"),
         std::string("--figure stick --plot /nonexistent-dir/walk.png"),
         std::string("--figure snowman --format bvh -o /nonexistent-dir/walk.bvh"),

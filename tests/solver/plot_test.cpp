@@ -72,8 +72,8 @@ TEST_CASE("dash_pieces cuts a line by the pattern's arc length", "[plot]") {
   const auto pieces = dash_pieces(line, {5, 5});
   REQUIRE(pieces.size() == 3);
   for (size_t k = 0; k < 3; ++k) {
-    REQUIRE(pieces[k].front().x() == Approx(10.0 * k));
-    REQUIRE(pieces[k].back().x() == Approx(10.0 * k + 5));
+    REQUIRE(pieces[k].front().x() == Approx(10.0 * static_cast<double>(k)));
+    REQUIRE(pieces[k].back().x() == Approx(10.0 * static_cast<double>(k) + 5));
   }
   // The middle dash crosses the vertex at x = 12 and keeps it.
   REQUIRE(pieces[1].size() == 3);
