@@ -20,12 +20,14 @@ void change_walk(ViewState& state, const std::function<void(walk::WalkSpec&)>& e
 
 // A parameter moved by `delta` in its written unit (degrees, metres, frames), checked
 // by the solver's own table so the reason names the allowed range.
-void nudge_param(ViewState& state, const char* name, double delta) {
+void nudge_param(ViewState& state, const char* name, const char* label, double delta) {
   const walk::ParamSpec* spec = walk::find_param(name);
   const double value = walk::written_value(*spec, state.session.spec().params) + delta;
+  const bool angle = spec->angle;
   change_walk(
       state, [&](walk::WalkSpec& s) { walk::set_param(s.params, name, value, "key"); },
-      std::string(name) + " = " + walk::format_number(value) + " " + spec->unit);
+      std::string(label) + " = " + walk::format_number(value) +
+          (angle ? "\u00b0" : std::string(" ") + spec->unit));
 }
 
 void switch_figure(ViewState& state, walk::FigureKind figure) {
@@ -114,22 +116,22 @@ void apply(ViewState& state, Action action) {
       state.camera.zoom_by(1 / 1.15);
       break;
     case Action::Theta1Down:
-      nudge_param(state, "theta1", -5);
+      nudge_param(state, "theta1", "\u03b8\u2081", -5);
       break;
     case Action::Theta1Up:
-      nudge_param(state, "theta1", +5);
+      nudge_param(state, "theta1", "\u03b8\u2081", +5);
       break;
     case Action::StepDown:
-      nudge_param(state, "s", -0.05);
+      nudge_param(state, "s", "s", -0.05);
       break;
     case Action::StepUp:
-      nudge_param(state, "s", +0.05);
+      nudge_param(state, "s", "s", +0.05);
       break;
     case Action::FramesDown:
-      nudge_param(state, "N", -5);
+      nudge_param(state, "N", "N", -5);
       break;
     case Action::FramesUp:
-      nudge_param(state, "N", +5);
+      nudge_param(state, "N", "N", +5);
       break;
     case Action::ToggleFall: {
       const bool quadratic = state.session.spec().fall == walk::FallModel::Quadratic;

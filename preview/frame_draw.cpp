@@ -12,7 +12,8 @@ namespace preview {
 
 namespace {
 
-constexpr double kHudShare = 0.34;  // of the window's width
+constexpr double kHudShare = 0.34;        // of the window's width
+constexpr double kNarrativeShare = 0.30;  // of the window's height, when a lesson is loaded
 
 void clear_to_sky(int width, int height, bool flat) {
   glViewport(0, 0, width, height);
@@ -69,6 +70,12 @@ Layout layout_for(const ViewState& state, int width, int height) {
   const double hud_width = state.flat ? 0.0 : std::round(kHudShare * width);
   layout.hud = {0, 0, hud_width, double(height)};
   layout.scene = {hud_width, 0, width - hud_width, double(height)};
+  // A lesson's narrative gets the bottom of the scene, so it never hides the feet.
+  const int narrative_height =
+      state.lesson && !state.flat ? static_cast<int>(kNarrativeShare * height) : 0;
+  layout.narrative = {hud_width, double(height - narrative_height), layout.scene.width,
+                      double(narrative_height)};
+  const int view_height = height - narrative_height;
   const int count = state.compare ? 2 : 1;
   for (int i = 0; i < count; ++i) {
     const int x0 = static_cast<int>(hud_width + layout.scene.width * i / count);
@@ -76,8 +83,9 @@ Layout layout_for(const ViewState& state, int width, int height) {
     const walk::IkMode mode = !state.compare ? state.session.spec().ik
                               : i == 0       ? walk::IkMode::Seed
                                              : walk::IkMode::Exact;
-    layout.views.push_back(
-        {{x0, 0, x1 - x0, height}, {double(x0), 0, double(x1 - x0), double(height)}, mode});
+    layout.views.push_back({{x0, narrative_height, x1 - x0, view_height},
+                            {double(x0), 0, double(x1 - x0), double(view_height)},
+                            mode});
   }
   return layout;
 }
@@ -142,8 +150,8 @@ void FrameDrawer::draw_screen_text(
                 0.9 * px);
   }
   if (state.lesson) {
-    draw_narrative(*text_, state.lesson->title(), state.lesson->narrative(frame.state), scene,
-                   0.9 * px);
+    draw_narrative(*text_, state.lesson->title(), state.lesson->narrative(frame.state),
+                   state.lesson->equation(frame.state), layout.narrative, 0.85 * px);
   }
   if (state.help) draw_help(*text_, width, height);
   glDisable(GL_BLEND);

@@ -25,8 +25,9 @@ struct SceneView {
 };
 
 struct Layout {
-  PixelRect hud;    // width 0 when there is none (flat pictures)
-  PixelRect scene;  // the part of the window the 3-D views share
+  PixelRect hud;        // width 0 when there is none (flat pictures)
+  PixelRect scene;      // the part of the window the 3-D views share
+  PixelRect narrative;  // the lesson's panel, under the views (height 0 without one)
   std::vector<SceneView> views;
 };
 

@@ -18,8 +18,9 @@ LessonPanel LessonPanel::load(const std::string& path) {
   panel.title_ = root["title"].value_or(std::string{});
   for (walk::StateKind state : {walk::StateKind::Rest, walk::StateKind::Lift, walk::StateKind::Step,
                                 walk::StateKind::Pullup}) {
-    panel.narratives_[static_cast<size_t>(state)] =
-        root["states"][walk::state_name(state)]["narrative"].value_or(std::string{});
+    const auto entry = root["states"][walk::state_name(state)];
+    panel.narratives_[static_cast<size_t>(state)] = entry["narrative"].value_or(std::string{});
+    panel.equations_[static_cast<size_t>(state)] = entry["equation"].value_or(std::string{});
   }
   return panel;
 }

@@ -1,6 +1,7 @@
-// The lesson's words for the class: its title and, per state, the narrative the panel
-// shows while that state plays. Reads only `title` and `[states.<name>] narrative` and
-// ignores everything else, so it keeps working while the lesson format grows.
+// The lesson's words for the class: its title and, per state, the narrative (and the
+// equation) the panel shows while that state plays. Reads only `title` and
+// `[states.<name>] narrative / equation` and ignores everything else, so it keeps working
+// while the lesson format grows.
 #pragma once
 
 #include <array>
@@ -20,10 +21,13 @@ class LessonPanel {
   const std::string& narrative(walk::StateKind state) const {
     return narratives_[static_cast<size_t>(state)];
   }
+  const std::string& equation(walk::StateKind state) const {
+    return equations_[static_cast<size_t>(state)];
+  }
 
  private:
   std::string title_;
-  std::array<std::string, 4> narratives_;
+  std::array<std::string, 4> narratives_, equations_;
 };
 
 }  // namespace preview

@@ -93,46 +93,60 @@ std::vector<std::string> wrap_text(const TextRenderer& text, const std::string& 
   return lines;
 }
 
+namespace {
+struct BlockLine {
+  std::string text;
+  double px;
+  Rgb colour;
+};
+
+double block_height(const std::vector<BlockLine>& lines, double margin) {
+  double height = 2 * margin;
+  for (const BlockLine& line : lines) height += line.px * kLineSpacing;
+  return height;
+}
+
+// Lines on one panel whose top-left is (x, y).
+void draw_block(const TextRenderer& text, const std::vector<BlockLine>& lines, double x, double y,
+                double width, double margin) {
+  draw_panel({x, y, width, block_height(lines, margin)}, 0.85f);
+  for (const BlockLine& line : lines) {
+    y += line.px * kLineSpacing;
+    text.draw(x + margin, y + margin - 0.3 * line.px, line.text, line.px, line.colour);
+  }
+}
+
+void add_wrapped(const TextRenderer& text, const std::string& words, double width, double px,
+                 const Rgb& colour, size_t max_lines, std::vector<BlockLine>& lines) {
+  std::vector<std::string> wrapped = wrap_text(text, words, width, px);
+  if (wrapped.size() > max_lines) {  // more would hide the figure
+    wrapped.resize(max_lines);
+    wrapped.back() += " \u2026";
+  }
+  for (std::string& line : wrapped) lines.push_back({std::move(line), px, colour});
+}
+}  // namespace
+
 void draw_narrative(const TextRenderer& text, const std::string& title,
-                    const std::string& narrative, const PixelRect& area, double px) {
-  if (narrative.empty()) return;
-  const double margin = 0.6 * px;
-  std::vector<std::string> lines = wrap_text(text, narrative, area.width - 4 * margin, px);
-  constexpr size_t kMaxLines = 5;  // more would hide the figure
-  if (lines.size() > kMaxLines) {
-    lines.resize(kMaxLines);
-    lines.back() += " \u2026";
-  }
-  const double title_px = title.empty() ? 0.0 : 0.8 * px;
-  const double height =
-      (static_cast<double>(lines.size()) * px + title_px) * kLineSpacing + 2 * margin;
-  const PixelRect panel{area.x + margin, area.y + area.height - height - margin,
-                        area.width - 2 * margin, height};
-  draw_panel(panel, 0.8f);
-  double y = panel.y + margin;
-  if (!title.empty()) {
-    y += title_px * kLineSpacing;
-    text.draw(panel.x + margin, y - 0.3 * title_px, title, title_px, colours::kTextDim);
-  }
-  for (const std::string& line : lines) {
-    y += px * kLineSpacing;
-    text.draw(panel.x + margin, y - 0.3 * px, line, px, colours::kText);
-  }
+                    const std::string& narrative, const std::string& equation,
+                    const PixelRect& area, double px) {
+  if (narrative.empty() && equation.empty()) return;
+  const double margin = 0.6 * px, width = area.width - 2 * margin;
+  std::vector<BlockLine> lines;
+  if (!title.empty()) lines.push_back({title, 0.8 * px, colours::kTextDim});
+  add_wrapped(text, narrative, width - 2 * margin, px, colours::kText, 5, lines);
+  if (!equation.empty()) lines.push_back({equation, px, colours::kHeading});
+  const double top = area.y + area.height - block_height(lines, margin) - margin;
+  draw_block(text, lines, area.x + margin, top, width, margin);
 }
 
 void draw_notice(const TextRenderer& text, const std::string& notice, const PixelRect& area,
                  double px) {
   if (notice.empty()) return;
-  const double margin = 0.5 * px;
-  const std::vector<std::string> lines = wrap_text(text, notice, area.width - 4 * margin, px);
-  const double height = static_cast<double>(lines.size()) * px * kLineSpacing + 2 * margin;
-  const PixelRect panel{area.x + margin, area.y + margin, area.width - 2 * margin, height};
-  draw_panel(panel, 0.85f);
-  double y = panel.y + margin;
-  for (const std::string& line : lines) {
-    y += px * kLineSpacing;
-    text.draw(panel.x + margin, y - 0.3 * px, line, px, colours::kNotice);
-  }
+  const double margin = 0.5 * px, width = area.width - 2 * margin;
+  std::vector<BlockLine> lines;
+  add_wrapped(text, notice, width - 2 * margin, px, colours::kNotice, 4, lines);
+  draw_block(text, lines, area.x + margin, area.y + margin, width, margin);
 }
 
 void draw_help(const TextRenderer& text, int width, int height) {

@@ -21,7 +21,8 @@ double font_px(int window_height);
 void draw_panel(const PixelRect& rect, float opacity = 0.72f);
 void draw_hud(const TextRenderer& text, const std::vector<HudLine>& lines, const PixelRect& rect);
 void draw_narrative(const TextRenderer& text, const std::string& title,
-                    const std::string& narrative, const PixelRect& area, double px);
+                    const std::string& narrative, const std::string& equation,
+                    const PixelRect& area, double px);
 void draw_notice(const TextRenderer& text, const std::string& notice, const PixelRect& area,
                  double px);
 void draw_help(const TextRenderer& text, int width, int height);
