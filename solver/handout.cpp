@@ -341,6 +341,9 @@ tr.derivation td { background: #fafafa; border-top: none; }
 pre { white-space: pre-wrap; margin: 0; font-family: "DejaVu Sans Mono", monospace; font-size: 0.85em; }
 .note { color: #8a5a00; font-style: italic; }
 img.plot { width: 100%; }
+table.equations { table-layout: auto; }
+table.equations td { border: none; }
+td.eqno { width: 3em; color: #555; }
 @media print { details { display: block; } summary { display: none; } }
 )";
 
@@ -413,6 +416,43 @@ std::string examples_section(const LessonReport& report) {
   return out + "</table>\n";
 }
 
+// The seed's equations (1)–(14) in the lessons' notation, with errata applied: eq. (9)
+// has its y, and the State 4 Jacobian comes from eq. (13).
+const std::array<const char*, 14> kSeedEquations = {
+    "x₀ = 0, y₀ = 0",
+    "x₁ = L sin θ₁, y₁ = 2L − L cos θ₁ − L",
+    "x = L sin θ + L sin(θ − ζ), y = 2L − L cos θ − L cos(θ − ζ)",
+    "(δx, δy)ᵀ = J (δθ, δζ)ᵀ, J = ∂(x, y) / ∂(θ, ζ)",
+    "(δθ, δζ)ᵀ = J⁻¹ (δx, δy)ᵀ",
+    "θ ← θ + δθ, ζ ← ζ + δζ",
+    "x₂ = s, y₂ = 0",
+    "α = c₂t² + c₁t + c₀",
+    "x = 2L cos α + L sin(θ − (90° − α)) + L sin(θ − (90° − α) − ζ), "
+    "y = 2L sin α − L cos(θ − (90° − α)) − L cos(θ − (90° − α) − ζ)",
+    "(δθ, δζ)ᵀ = J⁻¹ (δx, δy)ᵀ, J = ∂(x, y) / ∂(θ, ζ) from (9)",
+    "x₃ = 2L cos α₁, y₃ = 2L sin α₁",
+    "x₄ = s, y₄ = 2L",
+    "x = s − L cos β − L cos(β − ζ), y = L sin β + L sin(β − ζ)",
+    "(δβ, δζ)ᵀ = J⁻¹ (δx, δy)ᵀ, J = ∂(x, y) / ∂(β, ζ) from (13)",
+};
+
+// The seed's equations this lesson's worked examples exercise.
+std::string equations_section(const Lesson& lesson) {
+  std::array<bool, 15> used{};
+  for (const LessonExample& e : lesson.examples) {
+    for (const int k : e.equations) used[static_cast<size_t>(k)] = true;
+  }
+  std::string rows;
+  for (size_t k = 1; k < used.size(); ++k) {
+    if (!used[k]) continue;
+    rows += "<tr><td class=\"eqno\">(" + std::to_string(k) + ")</td><td>" +
+            equation_mathml(kSeedEquations[k - 1]) + "</td></tr>\n";
+  }
+  if (rows.empty()) return "";
+  return "<h2>The seed's equations in this lesson</h2>\n<table class=\"equations\">\n" + rows +
+         "</table>\n";
+}
+
 std::string questions_section(const Lesson& lesson) {
   if (lesson.questions.empty()) return "";
   std::string out = "<h2>Questions</h2>\n<ol>\n";
@@ -446,6 +486,7 @@ std::string write_handout(const Lesson& lesson, const LessonReport& report,
   page +=
       "<h2>Joint angles</h2>\n<img class=\"plot\" src=\"angles.svg\" alt=\"joint angles "
       "against time\">\n";
+  page += equations_section(lesson);
   page += examples_section(report);
   page += questions_section(lesson);
   page += "<hr><p><small>Written by <code>walk-solve --lesson " + escape(lesson.path) +
