@@ -12,5 +12,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libopenimageio-dev openimageio-tools libopencv-core-dev \
   freeglut3-dev libgl-dev libglu1-mesa-dev libgl1-mesa-dri mesa-utils \
   catch2 libtomlplusplus-dev libcli11-dev libbenchmark-dev liborocos-kdl-dev \
-  libfreetype-dev fonts-dejavu-core \
+  libpng-dev libfreetype-dev fonts-dejavu-core \
   xvfb xauth ffmpeg python3 >/dev/null

@@ -29,14 +29,14 @@ target_link_libraries(walk_solver PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tom
 add_executable(walk-solve walk_solve.cpp)
 target_link_libraries(walk-solve PRIVATE walk_solver CLI11::CLI11)
 
-# PNG plots go through OpenImageIO (and FreeType for the Greek labels), in a library of their
-# own so walk_solver stays free of image libraries; without them --plot writes SVG only.
-find_package(OpenImageIO QUIET)
+# PNG plots go through FreeType (the labels) and libpng, in a library of their own so
+# walk_solver stays free of image libraries; without them --plot writes SVG only. (Not
+# OpenImageIO: its ~250 shared libraries cost walk-solve a second of start-up every run.)
+find_package(PNG QUIET)
 find_package(Freetype QUIET)
-if(OpenImageIO_FOUND AND FREETYPE_FOUND)
+if(PNG_FOUND AND FREETYPE_FOUND)
   add_library(walk_plot_png STATIC plot_png.cpp)
-  target_link_libraries(walk_plot_png PUBLIC walk_solver
-                        PRIVATE OpenImageIO::OpenImageIO Freetype::Freetype)
+  target_link_libraries(walk_plot_png PUBLIC walk_solver PRIVATE PNG::PNG Freetype::Freetype)
   target_link_libraries(walk-solve PRIVATE walk_plot_png)
   target_compile_definitions(walk-solve PRIVATE WALK_HAVE_PNG_PLOT)
 endif()

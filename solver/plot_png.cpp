@@ -1,14 +1,15 @@
 #include "plot_png.h"
 
-#include <OpenImageIO/imagebuf.h>
 #include <ft2build.h>
+#include <png.h>
 #include <unistd.h>
 #include FT_FREETYPE_H
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
+#include <cstring>
 #include <vector>
 
 #include "input_error.h"
@@ -181,11 +182,16 @@ class Canvas {
     }
   }
 
-  OIIO::ImageBuf image() const {
-    OIIO::ImageBuf buffer(OIIO::ImageSpec(w_, h_, 3, OIIO::TypeDesc::FLOAT));
-    buffer.set_pixels(OIIO::ROI(0, w_, 0, h_, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, pixels_.data());
-    return buffer;
+  // 8-bit RGB rows, top to bottom, as PNG stores them.
+  std::vector<unsigned char> bytes() const {
+    std::vector<unsigned char> out(pixels_.size());
+    for (size_t i = 0; i < pixels_.size(); ++i) {
+      out[i] = static_cast<unsigned char>(std::lround(255.0f * std::clamp(pixels_[i], 0.0f, 1.0f)));
+    }
+    return out;
   }
+  int width() const { return w_; }
+  int height() const { return h_; }
 
  private:
   void blend(int x, int y, const Colour& c, float a) {
@@ -208,17 +214,25 @@ void write_plot_png(const PlotScene& scene, const std::string& path) {
   for (const PlotLine& l : scene.lines) canvas.stroke(l);
   const Fonts fonts;
   for (const PlotText& t : scene.texts) canvas.text(t, fonts.face(t.bold));
-  const OIIO::ImageBuf image = canvas.image();
-  // OIIO picks the format by extension, so the temporary name ends in .png; the rename
-  // makes the write atomic, like every other output (input_error.h).
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid()) + ".png";
-  if (!image.write(temporary, OIIO::TypeDesc::UINT8)) {
+  // libpng's simplified API; the temporary name and the rename make the write atomic,
+  // like every other output (input_error.h).
+  const std::vector<unsigned char> rgb = canvas.bytes();
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  image.width = static_cast<png_uint_32>(canvas.width());
+  image.height = static_cast<png_uint_32>(canvas.height());
+  image.format = PNG_FORMAT_RGB;
+  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
+  if (!png_image_write_to_file(&image, temporary.c_str(), 0, rgb.data(), 0, nullptr)) {
+    const std::string reason = image.message;
+    png_image_free(&image);
     std::remove(temporary.c_str());
-    throw InputError("cannot write '" + path + "': " + image.geterror());
+    throw InputError("cannot write '" + path + "': " + reason);
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
     std::remove(temporary.c_str());
-    throw InputError("cannot write '" + path + "': rename failed");
+    throw InputError("cannot write '" + path + "': " + reason);
   }
 }
 

@@ -41,14 +41,14 @@ constexpr bool kPngPlots = true;
 constexpr const char* kPlotTypes = ".svg or .png";
 #else
 constexpr bool kPngPlots = false;
-constexpr const char* kPlotTypes = ".svg (this build has no OpenImageIO for .png)";
+constexpr const char* kPlotTypes = ".svg (this build has no libpng/FreeType for .png)";
 #endif
 
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-// --plot FILE: the joint-angle plot, SVG written by the solver, PNG through OIIO.
+// --plot FILE: the joint-angle plot, SVG written by the solver, PNG by walk_plot_png.
 void write_plot(const walk::Timeline& timeline, const std::string& path) {
   const walk::PlotScene scene = walk::plot_scene(timeline);
 #ifdef WALK_HAVE_PNG_PLOT
