@@ -18,7 +18,10 @@ namespace {
 std::string walk_key(const WalkSpec& spec) {
   std::string key = std::string(figure_name(spec.figure)) + "|" + ik_mode_name(spec.ik) + "|" +
                     fall_model_name(spec.fall) + "|" + std::to_string(spec.steps);
-  for (const ParamSpec& p : param_specs()) key += "|" + full_number(p.get(spec.params));
+  for (const ParamSpec& p : param_specs()) {
+    key += '|';  // (appending a char, not "|" + …, also keeps GCC 12's -Wrestrict quiet)
+    key += full_number(p.get(spec.params));
+  }
   return key;
 }
 
