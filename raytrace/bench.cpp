@@ -120,7 +120,7 @@ int run_bench(const RenderOptions& options) {
   // reference drops below 1%. The reference is the mean of two independent halves; its
   // own noise, a quarter of their squared difference, is taken out of each error.
   RenderSettings half = s;
-  half.spp = std::max(options.spp > 64 ? options.spp : 2048, 64) / 2;
+  half.spp = std::max(options.spp > 64 ? options.spp : 1024, 64) / 2;
   half.seed = options.seed + 1000;
   const RenderResult a = render(scene, lights, camera, half);
   half.seed = options.seed + 2000;

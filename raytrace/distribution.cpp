@@ -11,7 +11,8 @@ Distribution1D::Distribution1D(std::vector<float> weights) : weights_(std::move(
   integral_ = cdf_[n];
   for (int i = 1; i <= n; ++i) {
     // An all-zero row samples uniformly rather than dividing by zero.
-    cdf_[i] = integral_ > 0.0f ? cdf_[i] / integral_ : static_cast<float>(i) / n;
+    cdf_[i] =
+        integral_ > 0.0f ? cdf_[i] / integral_ : static_cast<float>(i) / static_cast<float>(n);
   }
   cdf_[n] = 1.0f;
 }

@@ -172,7 +172,8 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
               result.intersect_rays.insert(result.intersect_rays.end(), hits.begin(), hits.end());
               result.occluded_rays.insert(result.occluded_rays.end(), shadows.begin(),
                                           shadows.end());
-              const double in_pass = static_cast<double>(++tiles_done) / tiles.size();
+              const double in_pass =
+                  static_cast<double>(++tiles_done) / static_cast<double>(tiles.size());
               if (progress) {
                 progress(settings.time_budget > 0.0
                              ? std::min(1.0, elapsed() / settings.time_budget)

@@ -8,8 +8,8 @@ namespace {
 
 constexpr int kGridWidth = 128;   // longitude cells of the sampling grid
 constexpr int kGridHeight = 64;   // latitude cells
-constexpr int kTableWidth = 512;  // radiance table, 0.7° a cell
-constexpr int kTableHeight = 256;
+constexpr int kTableWidth = 256;  // radiance table, 1.4° a cell (fits in L2)
+constexpr int kTableHeight = 128;
 
 // Latitude–longitude parameterisation of the sphere, θ from +y.
 Vec3f direction_at(const Vec2f& uv) {
@@ -85,7 +85,8 @@ Sky::Sky(const SkySettings& settings) : settings_(settings) {
   double total = 0.0;
   for (int y = 0; y < kGridHeight; ++y) {
     for (int x = 0; x < kGridWidth; ++x) {
-      const Vec2f uv{(x + 0.5f) / kGridWidth, (y + 0.5f) / kGridHeight};
+      const Vec2f uv{(static_cast<float>(x) + 0.5f) / kGridWidth,
+                     (static_cast<float>(y) + 0.5f) / kGridHeight};
       const float sin_theta = std::sin(uv.y * kPiF);
       const float lum = std::max(luminance(radiance(direction_at(uv))), 0.0f);
       weights[y * kGridWidth + x] = lum * sin_theta;

@@ -83,7 +83,7 @@ TEST_CASE("a sharded sequence equals the unsharded one, frame for frame") {
   CHECK(pixels(other / "frame_0002.png") != pixels(whole / "frame_0002.png"));
 }
 
-TEST_CASE("--resume re-renders only frames that are missing or partial") {
+TEST_CASE("resuming re-renders only frames that are missing") {
   const fs::path folder = fresh_folder("resume");
   REQUIRE(run("turntable --turntable-frames 3 -o " + folder.string() + kTiny).status == 0);
   const auto before = fs::last_write_time(folder / "frame_0001.png");
