@@ -409,7 +409,11 @@ std::string examples_section(const LessonReport& report) {
            "</code></td><td class=\"num\">" + full_number(e.expected) + unit + "<br>± " +
            full_number(e.tolerance) + "</td><td class=\"num\">" +
            (r.error.empty() ? full_number(r.actual) + unit : escape(r.error)) +
-           "</td><td class=\"" + (r.passed ? "pass\">passed" : "fail\">FAILED") + "</td></tr>\n";
+           "</td><td class=\"" + (r.passed ? "pass\">passed" : "fail\">FAILED") +
+           (!r.passed && !e.solver_bug.empty()
+                ? "<br><small>known solver bug: " + escape(e.solver_bug) + "</small>"
+                : "") +
+           "</td></tr>\n";
     out += "<tr class=\"derivation\"><td colspan=\"6\"><pre>" + escape(e.derivation) +
            "</pre></td></tr>\n";
   }
