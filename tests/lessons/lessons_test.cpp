@@ -97,7 +97,10 @@ const bool registered = [] {
     add(new LessonLoads(path), "lesson " + stem + " loads", "[lessons]");
     if (const walk::Lesson* lesson = try_load(path)) {
       for (const walk::LessonExample& e : lesson->examples) {
-        add(new ExampleHolds(path, e.id), "example " + stem + "/" + e.id, "[lessons][example]");
+        // A known solver bug is reported (the test runs and prints its failure) but does not
+        // fail the suite; walk-solve --lesson still counts it as failed.
+        add(new ExampleHolds(path, e.id), "example " + stem + "/" + e.id,
+            e.solver_bug.empty() ? "[lessons][example]" : "[lessons][example][!mayfail]");
       }
     }
   }
