@@ -13,14 +13,14 @@ namespace preview {
 
 std::string run_bench(ViewState& state, const PreviewOptions& options, const FrameDrawer& drawer) {
   const Size size = options.size;
-  const OffscreenTarget target(size.width, size.height, options.samples);
+  WindowFrame picture;
   glutDisplayFunc([] {});  // GLUT insists on one; the bench draws in its own loop
   for (int i = 0; i < 10; ++i) glutMainLoopEvent();  // let the window map first
   auto draw_one = [&] {
     state.player.step_frames(state.timeline(), 1);  // a new pose every frame, as in playback
-    target.bind();
+    picture.begin(size.width, size.height, options.window_samples);
     drawer.draw(state, size.width, size.height);
-    target.show_in_window();
+    picture.end();
     glutSwapBuffers();
     glFinish();
   };
@@ -32,7 +32,7 @@ std::string run_bench(ViewState& state, const PreviewOptions& options, const Fra
   return printf_string(
       "walk-preview bench: %.1f fps (%d frames in %.2f s, %dx%d, %s, %d samples, %s, %s)",
       options.bench_frames / seconds, options.bench_frames, seconds, size.width, size.height,
-      std::string(walk::figure_name(state.session.spec().figure)).c_str(), target.samples(),
+      std::string(walk::figure_name(state.session.spec().figure)).c_str(), picture.samples(),
       drawer.text().kind(), gl_renderer_name().c_str());
 }
 

@@ -94,11 +94,11 @@ int run(int argc, char** argv) {
   };
   for (const Action action : keys) {
     apply(state, action);
-    serve_requests(state, drawer, launcher, options.size, options.samples, print_joints);
+    serve_requests(state, drawer, launcher, options.size, options.picture_samples, print_joints);
   }
   if (options.bench_frames > 0) std::cout << run_bench(state, options, drawer) << std::endl;
   if (!options.snapshot.empty()) {
-    write_snapshot(drawer, state, options.size, options.samples, options.snapshot);
+    write_snapshot(drawer, state, options.size, options.picture_samples, options.snapshot);
     print_joints(options.snapshot);
   }
   if (options.print_status) std::cout << status_json(state) << std::endl;

@@ -80,4 +80,22 @@ std::vector<std::uint8_t> OffscreenTarget::read_rgb() const {
   return top_down;
 }
 
+void WindowFrame::begin(int width, int height, int samples) {
+  if (samples <= 1) {
+    target_.reset();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width, height);
+    return;
+  }
+  if (!target_ || target_->width() != width || target_->height() != height) {
+    target_.reset();
+    target_ = std::make_unique<OffscreenTarget>(width, height, samples);
+  }
+  target_->bind();
+}
+
+void WindowFrame::end() const {
+  if (target_) target_->show_in_window();
+}
+
 }  // namespace preview

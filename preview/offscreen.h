@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace preview {
@@ -26,6 +27,18 @@ class OffscreenTarget {
   int width_, height_, samples_;
   unsigned draw_fbo_ = 0, colour_rb_ = 0, depth_rb_ = 0;
   unsigned resolve_fbo_ = 0, resolve_rb_ = 0;
+};
+
+// The window's picture: drawn through a multisampled target when samples > 1, straight
+// into the back buffer otherwise (one full-window copy less, which llvmpipe feels).
+class WindowFrame {
+ public:
+  void begin(int width, int height, int samples);  // then draw
+  void end() const;                                // then swap
+  int samples() const { return target_ ? target_->samples() : 1; }
+
+ private:
+  std::unique_ptr<OffscreenTarget> target_;
 };
 
 }  // namespace preview

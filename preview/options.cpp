@@ -61,7 +61,9 @@ PreviewOptions parse_options(int argc, char** argv) {
   app.add_flag("--flat", options.flat, "unlit material colours, no ground or text (for tests)");
   app.add_option("--view", view, "orbit | side | front (default orbit)");
   app.add_option("--bench-fps", options.bench_frames, "draw N frames in a window, print the rate");
-  app.add_option("--samples", options.samples, "multisampling: 1, 2, 4 or 8 (default 4)");
+  int samples = 0;
+  auto* samples_option = app.add_option(
+      "--samples", samples, "multisampling: 1, 2, 4 or 8 (default 4 in files, 1 in the window)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -79,9 +81,11 @@ PreviewOptions parse_options(int argc, char** argv) {
   }
   if (!size.empty()) options.size = parse_size(size);
   options.view = parse_view(view);
-  if (options.samples != 1 && options.samples != 2 && options.samples != 4 &&
-      options.samples != 8) {
-    throw walk::InputError("--samples " + std::to_string(options.samples) +
+  if (samples_option->count() > 0) {
+    options.picture_samples = options.window_samples = samples;
+  }
+  if (samples_option->count() > 0 && samples != 1 && samples != 2 && samples != 4 && samples != 8) {
+    throw walk::InputError("--samples " + std::to_string(samples) +
                            " is not allowed; allowed 1, 2, 4 or 8");
   }
   if (options.bench_frames < 0 || options.bench_frames > 100000) {

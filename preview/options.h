@@ -27,7 +27,11 @@ struct PreviewOptions {
   bool flat = false;
   int bench_frames = 0;  // --bench-fps N: draw N frames, print the rate
   ViewMode view = ViewMode::Orbit;
-  int samples = 4;          // multisampling of the picture
+  // Multisampling. Pictures written to files get 4 by default; the window draws straight
+  // into its back buffer (1): a multisampled framebuffer costs llvmpipe two thirds of its
+  // frame rate (docs/preview.md).
+  int picture_samples = 4;
+  int window_samples = 1;
   bool help_shown = false;  // --help was asked for and printed
 };
 

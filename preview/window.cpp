@@ -22,7 +22,7 @@ struct Window {
   ViewState& state;
   PreviewOptions options;
   FrameDrawer drawer;
-  std::unique_ptr<OffscreenTarget> target;
+  WindowFrame picture;
   RenderLauncher launcher;
   int width, height;
   Clock::time_point last_tick = Clock::now();
@@ -35,7 +35,7 @@ Window* g_window = nullptr;
 
 void act(Window& w, Action action) {
   apply(w.state, action);
-  serve_requests(w.state, w.drawer, w.launcher, {w.width, w.height}, w.options.samples);
+  serve_requests(w.state, w.drawer, w.launcher, {w.width, w.height}, w.options.picture_samples);
   if (w.state.requests.quit) glutLeaveMainLoop();
 }
 
@@ -48,13 +48,9 @@ void on_key_name(const std::string& name) {
 
 void on_display() {
   Window& w = *g_window;
-  if (!w.target || w.target->width() != w.width || w.target->height() != w.height) {
-    w.target.reset();
-    w.target = std::make_unique<OffscreenTarget>(w.width, w.height, w.options.samples);
-  }
-  w.target->bind();
+  w.picture.begin(w.width, w.height, w.options.window_samples);
   w.drawer.draw(w.state, w.width, w.height);
-  w.target->show_in_window();
+  w.picture.end();
   glutSwapBuffers();
 }
 
@@ -128,7 +124,7 @@ void run_window(ViewState& state, const PreviewOptions& options,
   Window window{state,
                 options,
                 FrameDrawer{},
-                nullptr,
+                WindowFrame{},
                 RenderLauncher{},
                 options.size.width,
                 options.size.height};

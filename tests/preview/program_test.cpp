@@ -162,6 +162,7 @@ TEST_CASE("bad input is one line naming the option and what is allowed with exit
       {"--keys space,bogus", {"--keys", "bogus"}},
       {"--set theta1=95", {"theta1", "95"}},
       {"--samples 3", {"--samples", "1, 2, 4 or 8"}},
+      {"--lesson nowhere.toml", {"nowhere.toml"}},
   };
   for (const auto& [args, words] : cases) {
     INFO(args);
@@ -263,8 +264,13 @@ TEST_CASE("each figure is drawn where its projected joints are in every state") 
 
 TEST_CASE("lit snapshots show the figure and the panel and move between frames") {
   const fs::path dir = scratch("lit");
+  std::ofstream(dir / "lesson.toml") << "title = \"A test lesson\"\n"
+                                        "[walk]\nfigure = \"monster2\"\nsteps = 1\n"
+                                        "[states.lift]\nnarrative = \"The leg rises.\"\n";
   const Run run = under_xvfb(
       dir, {
+               "--lesson lesson.toml --snapshot lesson.png --at lift:0.5 --print-status",
+               "--figure monster2 --steps 1 --snapshot no-lesson.png --at lift:0.5",
                "--figure stick --snapshot stick-a.png --at step:0.2",
                "--figure stick --snapshot stick-b.png --at step:0.8",
                "--figure snowman --snapshot snowman.png --keys n,n,n,right,right --print-status",
@@ -272,7 +278,10 @@ TEST_CASE("lit snapshots show the figure and the panel and move between frames")
            });
   INFO(run.err);
   REQUIRE(run.status == 0);
-  CHECK(json_text(run.out, "state") == "pullup");  // the keys ran before the snapshot
+  const std::vector<std::string> statuses = lines_of(run.out);
+  REQUIRE(statuses.size() == 2);
+  CHECK(json_text(statuses[0], "figure") == "monster2");  // the lesson's walk
+  CHECK(json_text(statuses[1], "state") == "pullup");     // the keys ran before the snapshot
   const Image a = load(dir / "stick-a.png"), b = load(dir / "stick-b.png");
   CHECK(a.width == 1280);
   CHECK(a.height == 720);
@@ -291,4 +300,16 @@ TEST_CASE("lit snapshots show the figure and the panel and move between frames")
   // The help overlay covers the middle of the picture with its panel and text.
   const Image help = load(dir / "help.png"), plain = load(dir / "snowman.png");
   CHECK(fraction_differing(help, plain) > 0.2);
+  // The lesson's panel fills the bottom of the scene; the head-up panel is the same.
+  const Image lesson = load(dir / "lesson.png"), bare = load(dir / "no-lesson.png");
+  size_t bottom = 0, hud = 0;
+  for (int y = 0; y < lesson.height; ++y) {
+    for (int x = 0; x < lesson.width; ++x) {
+      const bool differs = difference(lesson.at(x, y), bare.at(x, y)) > 24;
+      if (x > lesson.width / 2 && y > lesson.height * 0.8) bottom += differs;
+      if (x < lesson.width / 4) hud += differs;
+    }
+  }
+  CHECK(bottom > size_t(lesson.width / 2 * lesson.height * 0.2 * 0.3));
+  CHECK(hud < 100);
 }
