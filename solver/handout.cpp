@@ -410,11 +410,13 @@ std::string examples_section(const LessonReport& report) {
            full_number(e.tolerance) + "</td><td class=\"num\">" +
            (r.error.empty() ? full_number(r.actual) + unit : escape(r.error)) +
            "</td><td class=\"" + (r.passed ? "pass\">passed" : "fail\">FAILED") +
-           (!r.passed && !e.solver_bug.empty()
-                ? "<br><small>known solver bug: " + escape(e.solver_bug) + "</small>"
-                : "") +
+           (!r.passed && !e.solver_bug.empty() ? "<br><small>known bug</small>" : "") +
            "</td></tr>\n";
-    out += "<tr class=\"derivation\"><td colspan=\"6\"><pre>" + escape(e.derivation) +
+    const std::string bug =
+        e.solver_bug.empty()
+            ? ""
+            : "<p class=\"fail\">Known solver bug: " + escape(e.solver_bug) + "</p>";
+    out += "<tr class=\"derivation\"><td colspan=\"6\">" + bug + "<pre>" + escape(e.derivation) +
            "</pre></td></tr>\n";
   }
   return out + "</table>\n";
