@@ -130,6 +130,7 @@ void run_window(ViewState& state, const PreviewOptions& options,
                 options.size.height};
   g_window = &window;
   for (const Action action : replay) act(window, action);
+  if (state.requests.quit) return;  // glutMainLoop would forget a quit asked before it ran
   glutDisplayFunc(on_display);
   glutReshapeFunc(on_reshape);
   glutKeyboardFunc(on_keyboard);
