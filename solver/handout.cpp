@@ -288,7 +288,7 @@ std::string render_key_frame(const Timeline& timeline, StateKind state, const fs
 // A plain θ/ζ plot of the right leg against frames, when plot.h is not in the build.
 std::string plot_fallback(const Timeline& timeline) {
   const int w = 1000, h = 360, pad = 40;
-  const double n = std::max<size_t>(1, timeline.frames.size() - 1);
+  const double n = static_cast<double>(std::max<size_t>(1, timeline.frames.size() - 1));
   auto polyline = [&](auto get, const char* colour) {
     std::string points;
     for (size_t k = 0; k < timeline.frames.size(); ++k) {
