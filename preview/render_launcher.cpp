@@ -32,7 +32,11 @@ std::vector<std::string> RenderLauncher::arguments(const walk::WalkSpec& spec, i
                                    "--steps",
                                    std::to_string(spec.steps),
                                    "--frame",
-                                   std::to_string(frame)};
+                                   std::to_string(frame),
+                                   "--ik",
+                                   walk::ik_mode_name(spec.ik),
+                                   "--fall",
+                                   walk::fall_model_name(spec.fall)};
   // Each parameter changed from the figure's defaults, so the still shows this walk.
   const walk::Params defaults = walk::default_params(spec.figure);
   for (const walk::ParamSpec& param : walk::param_specs()) {
