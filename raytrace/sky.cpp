@@ -138,7 +138,9 @@ Color Sky::evaluate(const Vec3f& d) const {
       return glm::mix(settings_.horizon, settings_.zenith, t);
     }
     case SkyKind::Daylight: {
-      if (d.y < 0.0f) return settings_.below * luminance(daylight(Vec3f(d.x, 0.0f, d.z)));
+      // Below the horizon (seen only past the ground's edge, or by the table's
+      // interpolation at the horizon) the sky continues its horizon colour: no seam.
+      if (d.y < 0.0f) return daylight(glm::normalize(Vec3f(d.x, 0.0f, d.z) + Vec3f(0, 1e-6f, 0)));
       return daylight(d);
     }
   }

@@ -20,7 +20,7 @@ struct SkySettings {
   Color uniform{1.0f};                    // uniform: radiance in every direction
   Color zenith{0.25f, 0.45f, 0.95f};      // gradient: straight up
   Color horizon{0.85f, 0.9f, 1.0f};       // gradient: at the horizon
-  Color below{0.2f, 0.19f, 0.18f};        // gradient and daylight: below the horizon
+  Color below{0.2f, 0.19f, 0.18f};        // gradient: below the horizon
   float turbidity = 3.0f;                 // daylight: 2 (very clear) … 10 (hazy)
   Vec3f sun_direction{0.0f, 1.0f, 0.0f};  // daylight: towards the sun, unit
   float scale = 1.0f;                     // daylight: radiance per kcd/m² of the model
