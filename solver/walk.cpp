@@ -68,6 +68,12 @@ void validate_reach(const WalkSpec& spec, const std::vector<double>& alphas) {
                                        ", or let the body fall further (more negative c1 or c2)"
                                  : "use a smaller s, or a larger theta1"));
     }
+    if (i == p.N && hip.x() >= p.s) {
+      throw InputError("the fall carries the hip past the landing spot: at alpha1 = " + deg(alpha) +
+                       " the hip is at x = " + metres(hip.x()) + " but s = " + metres(p.s) +
+                       "; the pull-up would move the body backward (use s > " + metres(hip.x()) +
+                       ", or a shallower fall: c1, c2 closer to 0)");
+    }
     if (distance < fold) {
       throw InputError("theta1 = " + deg(p.theta1) + " folds the knee past zeta_max = " +
                        deg(p.zeta_max) + " at frame " + std::to_string(i) +
