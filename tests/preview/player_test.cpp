@@ -58,10 +58,12 @@ TEST_CASE("a refused change keeps the last good walk and says why") {
   ViewState state{Session(monster_walk())};
   apply(state, Action::NextState);
   const int frame = state.player.frame();
-  const int N = state.session.spec().params.N;
-  apply(state, Action::FramesDown);  // a shorter fall leaves the step target out of reach
+  // Longer and longer steps: 1.5 m more than the 1 m leg can ever reach.
+  for (int i = 0; i < 30; ++i) apply(state, Action::StepUp);
   CHECK(state.notice.rfind("refused: ", 0) == 0);
-  CHECK(state.session.spec().params.N == N);
+  const double s = state.session.spec().params.s;
+  CHECK(s < 1.0);
+  CHECK(state.session.timeline().spec.params.s == s);  // the walk shown is the last good one
   CHECK(state.player.frame() == frame);
 }
 

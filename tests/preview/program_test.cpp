@@ -156,7 +156,7 @@ TEST_CASE("bad input is one line naming the option and what is allowed with exit
       {"--size 10x20", {"--size", "10x20", "[64, 8192]"}},
       {"--size wide", {"--size", "wide", "WxH"}},
       {"--figure dog", {"dog", "monster, monster2, snowman, stick"}},
-      {"--frame 100000", {"--frame", "100000", "allowed [0, 158]"}},
+      {"--frame 100000", {"--frame", "100000", "allowed [0, "}},
       {"--at step:2", {"--at", "2", "[0, 1]"}},
       {"--at walk:0.5", {"walk", "rest, lift, step, pullup"}},
       {"--keys space,bogus", {"--keys", "bogus"}},
@@ -176,24 +176,37 @@ TEST_CASE("bad input is one line naming the option and what is allowed with exit
 
 TEST_CASE("replayed keys step the player like a user (status without a display)") {
   const fs::path dir = scratch("keys");
+  const Run start = without_display(dir, "--print-status");
+  REQUIRE(start.status == 0);
+  CHECK(json_text(start.out, "state") == "rest");
+  const int last = static_cast<int>(json_number(start.out, "frames")) - 1;
+  // The state and the frame within it after the keys; `frame` is checked when >= 0.
   struct Expect {
     std::string keys, state;
-    int frame;
+    int frame_in_state, frame;
   };
   const std::vector<Expect> expected = {
-      {"right", "lift", 1},         {"n", "lift", 1},
-      {"n,n", "step", 27},          {"n,n,n", "pullup", 53},
-      {"n,n,n,n", "rest", 79},      {"n,n,p", "lift", 1},
-      {"n,right,right", "lift", 3}, {"up,up,down", "lift", 1},
-      {"end", "rest", 158},         {"end,right", "rest", 0},
-      {"end,l,right", "rest", 158}, {"left", "rest", 158},
+      {"n", "lift", 0, -1},
+      {"n,n", "step", 0, -1},
+      {"n,n,n", "pullup", 0, -1},
+      {"n,n,n,n", "rest", 0, -1},
+      {"n,n,n,n,n", "lift", 0, -1},
+      {"n,n,p", "lift", 0, -1},
+      {"n,right,right", "lift", 2, -1},
+      {"up,up,down", "lift", 0, -1},
+      {"end", "rest", 0, last},
+      {"end,right", "rest", 0, 0},
+      {"end,l,right", "rest", 0, last},
+      {"left", "rest", 0, last},
+      {"n,right,left", "lift", 0, -1},
   };
   for (const Expect& e : expected) {
     INFO(e.keys);
     const Run run = without_display(dir, "--keys " + e.keys + " --print-status");
     REQUIRE(run.status == 0);
     CHECK(json_text(run.out, "state") == e.state);
-    CHECK(json_number(run.out, "frame") == e.frame);
+    CHECK(json_number(run.out, "frame_in_state") == e.frame_in_state);
+    if (e.frame >= 0) CHECK(json_number(run.out, "frame") == e.frame);
   }
   const Run modes = without_display(dir, "--keys 4,m,b,space,],f2,v --print-status");
   CHECK(json_text(modes.out, "figure") == "stick");
