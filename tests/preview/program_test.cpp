@@ -57,10 +57,11 @@ Run without_display(const fs::path& dir, const std::string& args) {
 }
 
 // Each line a walk-preview run, all under one Xvfb server (a server start costs a second).
-Run under_xvfb(const fs::path& dir, const std::vector<std::string>& argument_lines) {
+Run under_xvfb(const fs::path& dir, const std::vector<std::string>& argument_lines,
+               const std::string& program = kProgram) {
   std::ofstream script(dir / "script.sh");
   script << "set -e\n";
-  for (const std::string& args : argument_lines) script << kProgram << " " << args << "\n";
+  for (const std::string& args : argument_lines) script << program << " " << args << "\n";
   script.close();
   // -n: spread parallel test processes over server numbers; -a still finds a free one.
   const std::string server = std::to_string(100 + getpid() % 5000);
@@ -325,4 +326,15 @@ TEST_CASE("lit snapshots show the figure and the panel and move between frames")
   }
   CHECK(bottom > size_t(lesson.width / 2 * lesson.height * 0.2 * 0.3));
   CHECK(hud < 100);
+}
+
+TEST_CASE("r says on screen when walk-render is not beside walk-preview") {
+  const fs::path dir = scratch("no-renderer");
+  const fs::path alone = dir / "walk-preview";  // a copy with no walk-render next to it
+  fs::copy_file(kProgram, alone);
+  const Run run = under_xvfb(dir, {"--keys n,r --print-status"}, alone.string());
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  CHECK(json_text(run.out, "notice").find("walk-render is not built") != std::string::npos);
+  CHECK(json_text(run.out, "state") == "lift");
 }
