@@ -29,11 +29,15 @@ std::string run_bench(ViewState& state, const PreviewOptions& options, const Fra
   for (int i = 0; i < options.bench_frames; ++i) draw_one();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // A frame that draws nothing fast would be no measure: say if OpenGL complained.
+  const GLenum error = glGetError();
+  const std::string gl_errors =
+      error == GL_NO_ERROR ? "no OpenGL errors" : printf_string("OpenGL error 0x%04x", error);
   return printf_string(
-      "walk-preview bench: %.1f fps (%d frames in %.2f s, %dx%d, %s, %d samples, %s, %s)",
+      "walk-preview bench: %.1f fps (%d frames in %.2f s, %dx%d, %s, %d samples, %s, %s, %s)",
       options.bench_frames / seconds, options.bench_frames, seconds, size.width, size.height,
       std::string(walk::figure_name(state.session.spec().figure)).c_str(), picture.samples(),
-      drawer.text().kind(), gl_renderer_name().c_str());
+      drawer.text().kind(), gl_renderer_name().c_str(), gl_errors.c_str());
 }
 
 }  // namespace preview
