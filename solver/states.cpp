@@ -194,8 +194,10 @@ void run_pullup(const State& state, WalkContext& ctx, WalkCursor& cursor) {
   const bool trailing_knee = trailing == Side::Right || t.left_knee;
   // Phase 1: the dragged stick's angle behind the vertical, pulled in by dtheta4 a frame.
   Vec2 q_trail = angles(leg_of(cursor.pose, trailing));
-  const Vec2 trail_from = Vec2::Zero();  // the trailing foot starts on the stance spot
-  const Vec2 trail_to = cursor.planted;  // and ends beside the planted foot
+  // Phase 2+: the trailing leg as the vector from its foot to the hip, from where it stood
+  // (the stance spot) to where it lands (beside the planted foot).
+  const Vec2 leg_from_start = start - Vec2::Zero();
+  const Vec2 leg_at_end = end - cursor.planted;
 
   IkReport ik;
   for (int i = 0;; ++i) {
@@ -213,11 +215,18 @@ void run_pullup(const State& state, WalkContext& ctx, WalkCursor& cursor) {
     bool trailing_planted = i == 0;
     double scheduled = 0.0;
     if (trailing_knee) {
-      // Phase 2+: the trailing leg bends and then stretches. At the pull-up's start it is
-      // the straight stance leg, fully stretched, and the hip moves away from its foot, so
-      // the foot must leave the ground at once; it swings along the chord to the planted
-      // foot on an arc of height `clearance` (never below y = 0) and lands straight.
-      const Vec2 foot = lerp(trail_from, trail_to, u) + Vec2(0.0, p.clearance * std::sin(kPi * u));
+      // Phase 2+: the trailing leg bends and then stretches. It starts as the straight
+      // stance leg and ends straight under the hip, both at full reach 2L, where the knee
+      // bend ζ = 2 acos(r/2L) grows like √(distance from full reach). So the foot→hip vector
+      // eases between its two ends with smoothstep v(u) = 3u² − 2u³ (r leaves and regains
+      // 2L quadratically: the knee bends and straightens smoothly, with no snap), while the
+      // hip's own path stays the seed's straight line; the foot rises by a clearance arc
+      // clearance·sin²(πu) and never goes below y = 0. The reach stays ≤ 2L: |(1 − v)·start
+      // + v·end| ≤ 2L for two vectors of length 2L whose blend bends toward the hip.
+      const double v = u * u * (3 - 2 * u);
+      const double arc = p.clearance * std::pow(std::sin(kPi * u), 2);
+      Vec2 foot = target - ((1 - v) * leg_from_start + v * leg_at_end) + Vec2(0.0, arc);
+      foot.y() = std::max(foot.y(), 0.0);
       q_trail = ik_solve(LegChain{p.L, hip, pitch}, q_trail, foot, ctx.ik);
       leg_of(cursor.pose, trailing) = leg_from(q_trail);
       trailing_planted = i == 0 || u >= 1.0;

@@ -164,7 +164,6 @@ Run walk_solve(const std::string& args) {
 TEST_CASE("every figure keeps every invariant over 200 random walks per IK mode", "[figures]") {
   std::mt19937 rng(31415);
   double seed_drift = 0.0;
-  int known_issue = 0;
   for (FigureKind figure : kFigures) {
     for (IkMode ik : {IkMode::Exact, IkMode::Seed}) {
       for (int n = 0; n < 200; ++n) {
@@ -176,11 +175,7 @@ TEST_CASE("every figure keeps every invariant over 200 random walks per IK mode"
         REQUIRE(spec.steps >= 1);
         REQUIRE(spec.steps <= 10);
         const Timeline tl = solve_walk(spec);
-        if (trailing_first_frame_jump(tl) > testing::kMaxAngleStep) {
-          ++known_issue;  // see trailing_first_frame_jump(); every other check still runs
-        } else {
-          testing::check_invariants(tl);
-        }
+        testing::check_invariants(tl);
         check_figure(tl);
         if (ik == IkMode::Seed) seed_drift = std::max(seed_drift, tl.max_drift);
       }
@@ -188,18 +183,15 @@ TEST_CASE("every figure keeps every invariant over 200 random walks per IK mode"
   }
   // Seed mode's drift is reported, not hidden: one Jacobian step a frame misses.
   REQUIRE(seed_drift > 1e-6);
-  // The known issue is rare (1 walk in 1600 with this seed); more means something new.
-  if (known_issue > 0) WARN(known_issue << " walk(s) hit the known trailing-knee jump");
-  REQUIRE(known_issue <= 3);
 }
 
-// KNOWN SOLVER ISSUE, marked [!mayfail]: the walk found by the random test above. N = 5,
-// a steep fall (α₁ = 52°, hip ahead of the planted foot); the trailing knee bends 46.8° in
-// the pull-up's first frame (ζ 0 → 46.8°), the invariants allow 45°. Easing the trailing
-// foot's progress along its chord (e.g. smoothstep(u) in states.cpp) would start it at
-// zero speed.
-TEST_CASE("KNOWN ISSUE: phase-2 trailing knee jumps in the pull-up's first frame at small N",
-          "[figures][known-issue][!mayfail]") {
+// Regression: a walk the random test once found (N = 5, a steep fall to α₁ = 52°) bent the
+// trailing knee 46.8° in the pull-up's first frame, when its foot left full reach at full
+// speed (ζ = 2 acos(r/2L) grows like √u). The foot→hip vector now eases with smoothstep, so
+// r leaves 2L quadratically and ζ grows linearly: about 2·(1/N)·√(2(1 − sin α₁))·… ≈ 15°.
+// (s is 0.9 here: the original s = 0.454 put the hip past the landing spot, now refused.)
+TEST_CASE("the phase-2 trailing knee bends smoothly out of the straight leg at small N",
+          "[figures]") {
   WalkSpec spec;
   spec.figure = FigureKind::Monster2;
   spec.params = default_params(FigureKind::Monster2);
@@ -209,7 +201,7 @@ TEST_CASE("KNOWN ISSUE: phase-2 trailing knee jumps in the pull-up's first frame
   p.w = 0.363057;
   p.a = 0.471949;
   p.theta1 = radians(29.584);
-  p.s = 0.453952;
+  p.s = 0.9;
   p.N = 5;
   p.dt = 0.0216773;
   p.c1 = radians(-275.043);
@@ -219,6 +211,7 @@ TEST_CASE("KNOWN ISSUE: phase-2 trailing knee jumps in the pull-up's first frame
   spec.steps = 1;
   const Timeline tl = solve_walk(spec);
   CHECK(trailing_first_frame_jump(tl) <= testing::kMaxAngleStep);
+  testing::check_invariants(tl);
 }
 
 TEST_CASE("walks of 1 to 10 steps with every figure's defaults", "[figures]") {

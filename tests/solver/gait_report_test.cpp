@@ -99,8 +99,19 @@ TEST_CASE("gait report of monster2: times, lengths and speeds from the frame cou
   // Lift: the foot rises on a straight line to eq. (2)'s y₁ = L(1 − cos θ₁) = 0.1170 m;
   // the step then lowers it on a straight line, so y₁ is the swing's peak.
   REQUIRE(r.swing_foot_peak == Approx(p.L * (1 - std::cos(p.theta1))).epsilon(1e-9));
-  // Pull-up: the trailing foot's arc peaks at u = 1/2 (frame N/2) at `clearance`.
-  REQUIRE(r.trailing_foot_peak == Approx(p.clearance).epsilon(1e-9));
+  // Pull-up: the trailing foot is the eased hip path minus the foot→hip vector plus the
+  // arc, so its height is y(u) = h sin²(πu) + (u − v(u))·Δy, v = 3u² − 2u³, with Δy the
+  // hip's rise 2L(1 − sin α₁), α₁ from eq. (8) at T = N·dt = 0.48 s (72.835°). At u = 1/2
+  // that is exactly h; the peak over the frames u = i/N is a little earlier and higher.
+  const double T = p.N * p.dt;
+  const double rise = 2 * p.L * (1 - std::sin(p.c0 + p.c1 * T + p.c2 * T * T));
+  double peak = 0;
+  for (int i = 0; i <= p.N; ++i) {
+    const double u = static_cast<double>(i) / p.N, v = u * u * (3 - 2 * u);
+    peak = std::max(peak, p.clearance * std::pow(std::sin(M_PI * u), 2) + (u - v) * rise);
+  }
+  REQUIRE(peak > p.clearance);
+  REQUIRE(r.trailing_foot_peak == Approx(peak).epsilon(1e-9));
   // Both feet down: rest, the lift's first frame, touch-down, and the pull-up's first and
   // last frames — 5 a step — and the closing rest.
   REQUIRE(r.double_support == Approx((5.0 * K + 1) / (K * F + 1)));
