@@ -25,10 +25,10 @@ struct Outcome {
   std::string err;
 };
 
-// Runs walk-render with `args` (a shell word list), capturing stderr.
-Outcome run(const std::string& args) {
+// Runs walk-render with `args` (a shell word list), capturing stderr; `env` prefixes it.
+Outcome run(const std::string& args, const std::string& env = "") {
   const fs::path err = fs::temp_directory_path() / ("walk-render-err-" + std::to_string(getpid()));
-  const std::string command = kRender + " " + args + " -q 2>" + err.string() + " >/dev/null";
+  const std::string command = env + kRender + " " + args + " -q 2>" + err.string() + " >/dev/null";
   const int raw = std::system(command.c_str());
   std::ifstream in(err);
   std::stringstream text;
@@ -176,5 +176,10 @@ TEST_CASE("bad input: one line naming it, exit status 2, nothing written") {
     CHECK(std::count(o.err.begin(), o.err.end(), '\n') == 1);
     CHECK(o.err.rfind("walk-render: ", 0) == 0);
   }
+  // ffmpeg missing: said before anything is rendered.
+  const Outcome no_ffmpeg =
+      run("turntable --video " + (folder / "t.mp4").string() + dir, "PATH=/nonexistent ");
+  CHECK(no_ffmpeg.status == 2);
+  CHECK(no_ffmpeg.err.find("ffmpeg") != std::string::npos);
   CHECK(files_in(folder) == 0);
 }
