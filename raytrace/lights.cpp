@@ -51,8 +51,9 @@ std::optional<LightSample> Lights::sample(int light, const Vec3f& p, const Vec2f
 }
 
 Color Lights::escaped(const Vec3f& direction, float bsdf_pdf) const {
-  Color total = sky_.radiance(direction) *
-                mis_weight(active_[sky_index()] ? sky_.pdf(direction) : 0.0f, bsdf_pdf);
+  // The sky's density is only needed to weigh a BSDF sample (camera rays skip it).
+  const bool weigh = bsdf_pdf > 0.0f && active_[sky_index()];
+  Color total = sky_.radiance(direction) * mis_weight(weigh ? sky_.pdf(direction) : 0.0f, bsdf_pdf);
   if (sun_ && glm::dot(direction, sun_->direction) >= sun_->cos_max()) {
     const float pdf = 1.0f / (2.0f * kPiF * (1.0f - sun_->cos_max()));
     total += sun_->radiance() * mis_weight(pdf, bsdf_pdf);
