@@ -51,11 +51,6 @@ struct IkReport {
   bool limited = false;         // a joint limit clamped ζ
 };
 
-// True where J has lost rank by the settings' threshold.
-inline bool is_singular(const Svd2& svd, const IkSettings& settings) {
-  return svd.sigma[1] <= settings.sv_threshold * svd.sigma[0];
-}
-
 // Keeps ζ in the knee's range; says whether it had to.
 inline bool clamp_knee(Vec2& q, double zeta_max) {
   const double clamped = std::clamp(q[1], 0.0, zeta_max);
@@ -68,15 +63,15 @@ inline bool clamp_knee(Vec2& q, double zeta_max) {
 template <class Chain>
 Vec2 ik_step(const Chain& chain, const Vec2& q, const Vec2& dp, const IkSettings& settings,
              IkReport* report = nullptr) {
-  const Svd2 svd = svd2(chain.jacobian(q));
+  const Mat2 J = chain.jacobian(q);
+  const NormalEigen eigen = normal_eigen(J);
   Vec2 next;
-  if (is_singular(svd, settings) && q[1] <= 0.0) {
+  if (is_rank_deficient(eigen, settings.sv_threshold) && q[1] <= 0.0) {
     // The straight knee: take the knee-back solution for the point J⁺ could not reach.
     next = knee_back_ik(chain, settings.L, settings.L, chain.position(q) + dp);
     if (report) report->branch = true;
   } else {
-    next = q + apply_inverse(
-                   svd, inverse_singular_values(svd, settings.sv_threshold, settings.damping), dp);
+    next = q + apply_pseudo_inverse(J, eigen, dp, settings.sv_threshold, settings.damping);
   }
   const bool limited = clamp_knee(next, settings.zeta_max);
   if (report) report->limited = report->limited || limited;

@@ -5,6 +5,40 @@
 
 namespace walk {
 
+NormalEigen normal_eigen(const Mat2& M) {
+  // MᵀM = [[p, q], [q, r]]: its larger eigenvalue and eigenvector (see svd2 below).
+  const double p = M.col(0).squaredNorm(), r = M.col(1).squaredNorm();
+  const double q = M.col(0).dot(M.col(1));
+  const double det = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0);
+  const double half_gap = (p - r) / 2;
+  const double lambda0 = (p + r) / 2 + std::sqrt(half_gap * half_gap + q * q);
+  NormalEigen e;
+  e.sigma0_sq = lambda0;
+  e.sigma1_sq = lambda0 > 0 ? det * det / lambda0 : 0.0;
+  const Vec2 v = half_gap >= 0 ? Vec2(lambda0 - r, q) : Vec2(q, lambda0 - p);
+  const double length_sq = v.squaredNorm();
+  e.v0 = length_sq > 0 ? Vec2(v / std::sqrt(length_sq)) : Vec2(1.0, 0.0);
+  return e;
+}
+
+Vec2 apply_pseudo_inverse(const Mat2& M, const NormalEigen& e, const Vec2& b,
+                          double relative_threshold, double lambda) {
+  const Vec2 mtb = M.transpose() * b;
+  const Vec2 v1{-e.v0.y(), e.v0.x()};
+  const double lambda_sq = lambda * lambda;
+  const double cutoff = relative_threshold * relative_threshold * e.sigma0_sq;
+  Vec2 result = Vec2::Zero();
+  if (lambda > 0 || e.sigma0_sq > 0) {
+    const double d0 = e.sigma0_sq + lambda_sq;
+    if (d0 > 0) result += e.v0 * (e.v0.dot(mtb) / d0);
+  }
+  if (lambda > 0 || (e.sigma1_sq > cutoff && e.sigma1_sq > 0)) {
+    const double d1 = e.sigma1_sq + lambda_sq;
+    if (d1 > 0) result += v1 * (v1.dot(mtb) / d1);
+  }
+  return result;
+}
+
 Svd2 svd2(const Mat2& M) {
   // The right singular vectors are the eigenvectors of the symmetric MᵀM = [[p, q], [q, r]],
   // and σᵢ² its eigenvalues: λ₀ = (p + r)/2 + √(((p − r)/2)² + q²). No angles, no trig —

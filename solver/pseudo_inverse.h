@@ -32,9 +32,28 @@ Mat2 damped_inverse(const Svd2& svd, double lambda);
 // The factors D⁺ of either inverse: 1/σᵢ above the threshold (λ = 0), or σᵢ/(σᵢ² + λ²).
 Vec2 inverse_singular_values(const Svd2& svd, double relative_threshold, double lambda);
 
-// M⁺·b without forming M⁺: V · (D⁺ · (Uᵀ b)). This is the IK step's hot path.
+// M⁺·b without forming M⁺: V · (D⁺ · (Uᵀ b)).
 inline Vec2 apply_inverse(const Svd2& svd, const Vec2& d_plus, const Vec2& b) {
   return svd.V * d_plus.cwiseProduct(svd.U.transpose() * b);
+}
+
+// The same decomposition seen from MᵀM = V D² Vᵀ, which is all the IK step needs: since
+// uᵢ = M vᵢ / σᵢ, M⁺b = Σ vᵢ (vᵢ · Mᵀb) / σᵢ² over the σᵢ kept — and the damped inverse is
+// Σ vᵢ (vᵢ · Mᵀb) / (σᵢ² + λ²). No U, no σ itself: two square roots instead of five, which
+// is what makes this the hot path (svd2 stays for the diagnostics and the tests).
+struct NormalEigen {
+  Vec2 v0;           // the first right singular vector (v₁ is v₀ turned by 90°)
+  double sigma0_sq;  // σ₀²
+  double sigma1_sq;  // σ₁² = det(M)² / σ₀²
+};
+NormalEigen normal_eigen(const Mat2& M);
+
+// M⁺b (λ = 0, σᵢ < threshold·σ₀ dropped) or the damped (JᵀJ + λ²)⁻¹Jᵀb (λ > 0).
+Vec2 apply_pseudo_inverse(const Mat2& M, const NormalEigen& e, const Vec2& b,
+                          double relative_threshold, double lambda);
+
+inline bool is_rank_deficient(const NormalEigen& e, double relative_threshold) {
+  return e.sigma1_sq <= relative_threshold * relative_threshold * e.sigma0_sq;
 }
 
 }  // namespace walk

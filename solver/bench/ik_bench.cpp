@@ -128,9 +128,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs) {
+      // With --benchmark_repetitions keep the median; without, the single run.
+      if (!run.aggregate_name.empty() && run.aggregate_name != "median") continue;
+      const std::string name = run.run_name.function_name;
       const auto it = run.counters.find("items_per_second");
-      if (it != run.counters.end()) rate_[run.benchmark_name()] = it->second.value;
-      seconds_[run.benchmark_name()] = run.GetAdjustedRealTime();
+      if (it != run.counters.end()) rate_[name] = it->second.value;
+      seconds_[name] = run.GetAdjustedRealTime();
     }
   }
   double rate(const std::string& name) const {

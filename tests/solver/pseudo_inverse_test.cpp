@@ -81,3 +81,24 @@ TEST_CASE("condition number is sigma0/sigma1, infinite when singular") {
   A << 1, 2, 2, 4;
   CHECK(std::isinf(condition_number(svd2(A))));
 }
+
+TEST_CASE("the IK's normal-equations form gives the same M+ b and damped inverse") {
+  // M⁺b = Σ vᵢ(vᵢ·Mᵀb)/σᵢ² must equal V D⁺ Uᵀ b from the full SVD, kept or dropped alike.
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> u(-2, 2), l(0.01, 1.0);
+  for (int n = 0; n < 5000; ++n) {
+    Mat2 M;
+    M << u(rng), u(rng), u(rng), u(rng);
+    if (n % 3 == 0) M.col(1) = 0.7 * M.col(0);  // rank 1
+    const Vec2 b{u(rng), u(rng)};
+    const NormalEigen e = normal_eigen(M);
+    const Vec2 expected = pseudo_inverse(svd2(M), 1e-8) * b;
+    REQUIRE((apply_pseudo_inverse(M, e, b, 1e-8, 0.0) - expected).norm() <=
+            1e-9 * (1 + expected.norm()));
+    const double lambda = l(rng);
+    const Vec2 damped = damped_inverse(svd2(M), lambda) * b;
+    REQUIRE((apply_pseudo_inverse(M, e, b, 0.0, lambda) - damped).norm() <=
+            1e-10 * (1 + damped.norm()));
+    REQUIRE(is_rank_deficient(e, 1e-8) == (n % 3 == 0));
+  }
+}
