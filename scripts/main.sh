@@ -5,8 +5,8 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
 mkdir -p out
-./build/walk-solve --figure monster --steps 2 -o out/walk.csv
-./build/walk-solve --figure monster --steps 2 --format json -o out/walk.json
+./build/walk-solve --figure stick --steps 4 -o out/walk.csv
+./build/walk-solve --figure stick --steps 4 --format json -o out/walk.json
 echo "wrote out/walk.csv and out/walk.json"
 
 # The renders (docs/render.md): the stick person, the most complete figure. Adaptive
