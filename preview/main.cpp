@@ -17,6 +17,7 @@
 #include "preview/snapshot.h"
 #include "preview/status_json.h"
 #include "preview/window.h"
+#include "solver/cli_walk.h"
 #include "solver/input_error.h"
 
 namespace {
@@ -108,13 +109,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const walk::InputError& e) {
-    std::cerr << "walk-preview: " << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "walk-preview: internal error: " << e.what() << '\n';
-    return 1;
-  }
+  return walk::guarded_main("walk-preview", [&] { return run(argc, argv); });
 }
