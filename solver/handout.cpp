@@ -24,29 +24,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string escape(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 // ---- the equation notation → MathML ---------------------------------------------------------
 
 // One UTF-8 code point from text[i], advancing i.
@@ -167,7 +144,7 @@ std::string equation_mathml(const std::string& text) {
       i = j;
       const bool number = !word.empty() && std::isdigit(static_cast<unsigned char>(word[0]));
       attach(cp == '_' ? "msub" : "msup",
-             (number ? "<mn>" : "<mi>") + escape(word) + (number ? "</mn>" : "</mi>"));
+             (number ? "<mn>" : "<mi>") + xml_escape(word) + (number ? "</mn>" : "</mi>"));
       continue;
     }
     if (is_digit(cp)) {
@@ -190,7 +167,7 @@ std::string equation_mathml(const std::string& text) {
       items.push_back("<mi>" + utf8(cp) + "</mi>");
       continue;
     }
-    const std::string op = cp == '-' ? "&#x2212;" : escape(utf8(cp));
+    const std::string op = cp == '-' ? "&#x2212;" : xml_escape(utf8(cp));
     items.push_back("<mo>" + op + "</mo>");
   }
   std::string out = "<math display=\"block\"><mrow>";
@@ -208,7 +185,8 @@ std::string paragraphs(const std::string& text) {
   while (start <= text.size()) {
     const size_t end = std::min(text.find("\n\n", start), text.size());
     para = text.substr(start, end - start);
-    if (para.find_first_not_of(" \n") != std::string::npos) out += "<p>" + escape(para) + "</p>\n";
+    if (para.find_first_not_of(" \n") != std::string::npos)
+      out += "<p>" + xml_escape(para) + "</p>\n";
     start = end + 2;
   }
   return out;
@@ -358,7 +336,7 @@ std::string walk_line(const Lesson& lesson, const Timeline& timeline) {
   params_only.figure = params_only.ik = params_only.fall = "";
   params_only.steps = 0;
   const std::string params = params_only.describe();
-  if (!params.empty()) text += "; the lesson sets " + escape(params);
+  if (!params.empty()) text += "; the lesson sets " + xml_escape(params);
   return text + ".";
 }
 
@@ -375,7 +353,7 @@ std::string states_section(const Lesson& lesson, const Timeline& timeline, const
   for (const LessonState& s : lesson.states) {
     out += "<div class=\"state\"><div class=\"text\"><h3>State " +
            std::to_string(seed_state_number(s.state)) + ": " + state_name(s.state) + " <small>(" +
-           escape(equations_of(s.state)) + ")</small></h3>\n" + paragraphs(s.narrative);
+           xml_escape(equations_of(s.state)) + ")</small></h3>\n" + paragraphs(s.narrative);
     if (!s.equation.empty()) out += equation_mathml(s.equation) + "\n";
     out += "</div>";
     if (note.empty()) {
@@ -401,23 +379,23 @@ std::string examples_section(const LessonReport& report) {
       "<th>Expected</th><th>Solver</th><th></th></tr>\n";
   for (const ExampleResult& r : report.results) {
     const LessonExample& e = *r.example;
-    const std::string unit = e.unit.empty() ? "" : " " + escape(e.unit);
+    const std::string unit = e.unit.empty() ? "" : " " + xml_escape(e.unit);
     std::string inputs = e.inputs.describe();
     if (inputs.empty()) inputs = "the lesson's walk";
-    out += "<tr><td><b>" + escape(e.title) + "</b><br><small>" + escape(e.id) +
-           "</small></td><td>" + escape(inputs) + "</td><td><code>" + escape(e.probe) +
+    out += "<tr><td><b>" + xml_escape(e.title) + "</b><br><small>" + xml_escape(e.id) +
+           "</small></td><td>" + xml_escape(inputs) + "</td><td><code>" + xml_escape(e.probe) +
            "</code></td><td class=\"num\">" + full_number(e.expected) + unit + "<br>± " +
            full_number(e.tolerance) + "</td><td class=\"num\">" +
-           (r.error.empty() ? full_number(r.actual) + unit : escape(r.error)) +
+           (r.error.empty() ? full_number(r.actual) + unit : xml_escape(r.error)) +
            "</td><td class=\"" + (r.passed ? "pass\">passed" : "fail\">FAILED") +
            (!r.passed && !e.solver_bug.empty() ? "<br><small>known bug</small>" : "") +
            "</td></tr>\n";
     const std::string bug =
         e.solver_bug.empty()
             ? ""
-            : "<p class=\"fail\">Known solver bug: " + escape(e.solver_bug) + "</p>";
-    out += "<tr class=\"derivation\"><td colspan=\"6\">" + bug + "<pre>" + escape(e.derivation) +
-           "</pre></td></tr>\n";
+            : "<p class=\"fail\">Known solver bug: " + xml_escape(e.solver_bug) + "</p>";
+    out += "<tr class=\"derivation\"><td colspan=\"6\">" + bug + "<pre>" +
+           xml_escape(e.derivation) + "</pre></td></tr>\n";
   }
   return out + "</table>\n";
 }
@@ -463,8 +441,8 @@ std::string questions_section(const Lesson& lesson) {
   if (lesson.questions.empty()) return "";
   std::string out = "<h2>Questions</h2>\n<ol>\n";
   for (const LessonQuestion& q : lesson.questions) {
-    out += "<li><p>" + escape(q.question) + "</p><details><summary>Answer</summary><p>" +
-           escape(q.answer) + "</p></details></li>\n";
+    out += "<li><p>" + xml_escape(q.question) + "</p><details><summary>Answer</summary><p>" +
+           xml_escape(q.answer) + "</p></details></li>\n";
   }
   return out + "</ol>\n";
 }
@@ -484,10 +462,10 @@ std::string write_handout(const Lesson& lesson, const LessonReport& report,
   const std::string states = states_section(lesson, timeline, dir, walk_render, note);
   std::string page =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
-      escape(lesson.title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
-  page += "<h1>" + escape(lesson.title) + "</h1>\n<p class=\"walk\">" +
+      xml_escape(lesson.title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
+  page += "<h1>" + xml_escape(lesson.title) + "</h1>\n<p class=\"walk\">" +
           walk_line(lesson, timeline) + "</p>\n" + paragraphs(lesson.summary);
-  if (!note.empty()) page += "<p class=\"note\">" + escape(note) + "</p>\n";
+  if (!note.empty()) page += "<p class=\"note\">" + xml_escape(note) + "</p>\n";
   page += states;
   page +=
       "<h2>Joint angles</h2>\n<img class=\"plot\" src=\"angles.svg\" alt=\"joint angles "
@@ -495,7 +473,7 @@ std::string write_handout(const Lesson& lesson, const LessonReport& report,
   page += equations_section(lesson);
   page += examples_section(report);
   page += questions_section(lesson);
-  page += "<hr><p><small>Written by <code>walk-solve --lesson " + escape(lesson.path) +
+  page += "<hr><p><small>Written by <code>walk-solve --lesson " + xml_escape(lesson.path) +
           " --handout</code>. The seed: S.-L. Chen, <i>Animating Human Locomotion</i>, "
           "2003.</small></p>\n</body>\n</html>\n";
   const std::string path = (dir / "index.html").string();

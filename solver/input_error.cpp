@@ -50,6 +50,30 @@ std::string format_number(double value) {
   return out.str();
 }
 
+std::string xml_escape(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
 void write_file_atomically(const std::string& path, std::string_view contents) {
   const std::string temporary = path + ".tmp." + std::to_string(::getpid());
   {

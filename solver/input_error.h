@@ -22,6 +22,9 @@ std::string nearest_name(std::string_view word, const std::vector<std::string>& 
 // Formats a double for messages without trailing noise ("0.5", "1e-09", "90").
 std::string format_number(double value);
 
+// Text made safe inside XML, SVG and HTML: & < > " become entities.
+std::string xml_escape(std::string_view text);
+
 // Writes `contents` to `path` atomically: to a temporary name in the same folder, then
 // rename(2). A crash or an error never leaves a half-written file at `path`.
 // Throws InputError naming the path when it cannot be written.

@@ -1,5 +1,7 @@
 #include "plot.h"
 
+#include "input_error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -297,29 +299,6 @@ std::string hex(Rgb c) {
   return buffer;
 }
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string px(double v) {
   return number("%.2f", v);
 }
@@ -365,7 +344,7 @@ std::string to_svg(const PlotScene& scene) {
                                                           : "end";
     out += "<text x=\"" + px(t.at.x()) + "\" y=\"" + px(t.at.y()) + "\" font-size=\"" +
            number("%g", t.size) + "\" fill=\"" + hex(t.colour) + "\" text-anchor=\"" + anchor +
-           "\"" + (t.bold ? " font-weight=\"bold\"" : "") + ">" + escape(t.text) + "</text>\n";
+           "\"" + (t.bold ? " font-weight=\"bold\"" : "") + ">" + xml_escape(t.text) + "</text>\n";
   }
   out += "</svg>\n";
   return out;
