@@ -244,9 +244,10 @@ void run_pullup(const State& state, WalkContext& ctx, WalkCursor& cursor) {
     const bool done = !hip_moving || i == p.N;
     const bool trail_done = trailing_knee || scheduled <= 0.0;
     const int n_estimate = std::max(i, p.N);
-    // α stays at the fall's α₁ through the pull-up (eq. 11 starts from it).
-    emit(state, ctx, cursor, i, n_estimate, ik, "eq. (13)", true, trailing_planted, cursor.alpha1,
-         q[0]);
+    // α is the support leg's angle with the ground ahead of its foot, as in State 3; the
+    // support is now the planted swing leg, behind which the hip rises to 90°.
+    const double support = std::atan2(hip.y(), hip.x() - s_landed);
+    emit(state, ctx, cursor, i, n_estimate, ik, "eq. (13)", true, trailing_planted, support, q[0]);
     if (done && trail_done) break;
   }
   // The frame count of State 4 is known only now (the dragged leg may need extra frames).
