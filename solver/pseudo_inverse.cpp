@@ -6,7 +6,8 @@
 namespace walk {
 
 NormalEigen normal_eigen(const Mat2& M) {
-  // MᵀM = [[p, q], [q, r]]: its larger eigenvalue and eigenvector (see svd2 below).
+  // MᵀM = [[p, q], [q, r]]: λ₀ = (p + r)/2 + √(((p − r)/2)² + q²) is its larger eigenvalue
+  // (σ₀²), and λ₁ = det(MᵀM)/λ₀ = det(M)²/λ₀ the smaller (σ₁²).
   const double p = M.col(0).squaredNorm(), r = M.col(1).squaredNorm();
   const double q = M.col(0).dot(M.col(1));
   const double det = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0);
@@ -40,30 +41,20 @@ Vec2 apply_pseudo_inverse(const Mat2& M, const NormalEigen& e, const Vec2& b,
 }
 
 Svd2 svd2(const Mat2& M) {
-  // The right singular vectors are the eigenvectors of the symmetric MᵀM = [[p, q], [q, r]],
-  // and σᵢ² its eigenvalues: λ₀ = (p + r)/2 + √(((p − r)/2)² + q²). No angles, no trig —
-  // a few multiplies and three square roots. λ₁ comes from det(MᵀM) = det(M)² = λ₀λ₁, so a
-  // tiny σ₁ stays accurate where (p + r)/2 − √… would cancel to rounding noise.
-  const double p = M.col(0).squaredNorm(), r = M.col(1).squaredNorm();
-  const double q = M.col(0).dot(M.col(1));
+  // The right singular vectors are the eigenvectors of the symmetric MᵀM and σᵢ² its
+  // eigenvalues (normal_eigen above: no angles, no trig). σ₁ = |det M|/σ₀ from σ₀σ₁ = |det M|
+  // stays accurate where a difference of eigenvalues would cancel to rounding noise.
+  const NormalEigen e = normal_eigen(M);
   const double det = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0);
-  const double half_gap = (p - r) / 2;
-  const double lambda0 = (p + r) / 2 + std::sqrt(half_gap * half_gap + q * q);
   Svd2 svd;
-  svd.sigma[0] = std::sqrt(lambda0);
-  svd.sigma[1] = lambda0 > 0 ? std::abs(det) / svd.sigma[0] : 0.0;
-  // v₀ solves (MᵀM − λ₀)v = 0; of its two row-forms take the longer, the better conditioned.
-  Vec2 v0 = half_gap >= 0 ? Vec2(lambda0 - r, q) : Vec2(q, lambda0 - p);
-  const double length = v0.norm();
-  v0 = length > 0 ? Vec2(v0 / length) : Vec2(1.0, 0.0);
-  const Vec2 v1{-v0.y(), v0.x()};
-  svd.V.col(0) = v0;
-  svd.V.col(1) = v1;
+  svd.sigma[0] = std::sqrt(e.sigma0_sq);
+  svd.sigma[1] = svd.sigma[0] > 0 ? std::abs(det) / svd.sigma[0] : 0.0;
+  svd.V.col(0) = e.v0;
+  svd.V.col(1) = Vec2(-e.v0.y(), e.v0.x());
   // uᵢ = M vᵢ / σᵢ; u₁ ⟂ u₀ with the orientation det(M) gives (also when σ₁ = 0).
-  const Vec2 u0 = svd.sigma[0] > 0 ? Vec2(M * v0 / svd.sigma[0]) : Vec2(1.0, 0.0);
-  const Vec2 u1 = (det < 0 ? -1.0 : 1.0) * Vec2(-u0.y(), u0.x());
+  const Vec2 u0 = svd.sigma[0] > 0 ? Vec2(M * e.v0 / svd.sigma[0]) : Vec2(1.0, 0.0);
   svd.U.col(0) = u0;
-  svd.U.col(1) = u1;
+  svd.U.col(1) = (det < 0 ? -1.0 : 1.0) * Vec2(-u0.y(), u0.x());
   return svd;
 }
 
