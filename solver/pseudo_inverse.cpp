@@ -5,6 +5,24 @@
 
 namespace walk {
 
+namespace {
+// The factors D⁺ of either inverse: 1/σᵢ above the threshold (λ = 0), or σᵢ/(σᵢ² + λ²).
+Vec2 inverse_singular_values(const Svd2& svd, double relative_threshold, double lambda) {
+  Vec2 inverse = Vec2::Zero();
+  const double cutoff = relative_threshold * svd.sigma[0];
+  for (int i = 0; i < 2; ++i) {
+    const double sigma = svd.sigma[i];
+    if (lambda > 0) {
+      const double denominator = sigma * sigma + lambda * lambda;
+      inverse[i] = denominator > 0 ? sigma / denominator : 0.0;
+    } else if (sigma > cutoff && sigma > 0) {
+      inverse[i] = 1.0 / sigma;
+    }
+  }
+  return inverse;
+}
+}  // namespace
+
 NormalEigen normal_eigen(const Mat2& M) {
   // MᵀM = [[p, q], [q, r]]: λ₀ = (p + r)/2 + √(((p − r)/2)² + q²) is its larger eigenvalue
   // (σ₀²), and λ₁ = det(MᵀM)/λ₀ = det(M)²/λ₀ the smaller (σ₁²).
@@ -61,21 +79,6 @@ Svd2 svd2(const Mat2& M) {
 double condition_number(const Svd2& svd) {
   if (svd.sigma[1] <= 0) return std::numeric_limits<double>::infinity();
   return svd.sigma[0] / svd.sigma[1];
-}
-
-Vec2 inverse_singular_values(const Svd2& svd, double relative_threshold, double lambda) {
-  Vec2 inverse = Vec2::Zero();
-  const double cutoff = relative_threshold * svd.sigma[0];
-  for (int i = 0; i < 2; ++i) {
-    const double sigma = svd.sigma[i];
-    if (lambda > 0) {
-      const double denominator = sigma * sigma + lambda * lambda;
-      inverse[i] = denominator > 0 ? sigma / denominator : 0.0;
-    } else if (sigma > cutoff && sigma > 0) {
-      inverse[i] = 1.0 / sigma;
-    }
-  }
-  return inverse;
 }
 
 Mat2 pseudo_inverse(const Svd2& svd, double relative_threshold) {

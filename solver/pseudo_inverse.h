@@ -29,14 +29,6 @@ Mat2 pseudo_inverse(const Svd2& svd, double relative_threshold);
 // Damped least squares: V · diag(σᵢ / (σᵢ² + λ²)) · Uᵀ = Jᵀ (J Jᵀ + λ² I)⁻¹.
 Mat2 damped_inverse(const Svd2& svd, double lambda);
 
-// The factors D⁺ of either inverse: 1/σᵢ above the threshold (λ = 0), or σᵢ/(σᵢ² + λ²).
-Vec2 inverse_singular_values(const Svd2& svd, double relative_threshold, double lambda);
-
-// M⁺·b without forming M⁺: V · (D⁺ · (Uᵀ b)).
-inline Vec2 apply_inverse(const Svd2& svd, const Vec2& d_plus, const Vec2& b) {
-  return svd.V * d_plus.cwiseProduct(svd.U.transpose() * b);
-}
-
 // The same decomposition seen from MᵀM = V D² Vᵀ, which is all the IK step needs: since
 // uᵢ = M vᵢ / σᵢ, M⁺b = Σ vᵢ (vᵢ · Mᵀb) / σᵢ² over the σᵢ kept — and the damped inverse is
 // Σ vᵢ (vᵢ · Mᵀb) / (σᵢ² + λ²). No U, no σ itself: two square roots instead of five, which
