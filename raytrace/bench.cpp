@@ -6,8 +6,11 @@
 
 #include <chrono>
 #include <cstdio>
+#include <functional>
+#include <numeric>
 
 #include "drivers.h"
+#include "image_io.h"
 #include "renderer.h"
 
 namespace walk::rt {
@@ -69,9 +72,40 @@ double relative_rmse(const Image& image, const Image& reference) {
   return std::sqrt(error / n) / (mean / n);
 }
 
+// The share of the squared error that sits in the worst `fraction` of pixels: near
+// `fraction` for even grain, near 1 when a few fireflies dominate.
+double worst_share(const Image& image, const Image& reference, double fraction) {
+  std::vector<double> errors(image.color.size());
+  for (size_t i = 0; i < errors.size(); ++i) {
+    const double d = luminance(image.color[i]) - luminance(reference.color[i]);
+    errors[i] = d * d;
+  }
+  std::sort(errors.begin(), errors.end(), std::greater<>());
+  const size_t worst =
+      std::max<size_t>(1, static_cast<size_t>(fraction * static_cast<double>(errors.size())));
+  const double total = std::accumulate(errors.begin(), errors.end(), 0.0);
+  return total > 0.0 ? std::accumulate(errors.begin(), errors.begin() + worst, 0.0) / total : 0.0;
+}
+
+// |luminance error| × 10 as grey: where the noise is (-o FILE.png).
+void write_error_map(const std::string& path, const Image& image, const Image& reference) {
+  Image map = image;
+  for (size_t i = 0; i < map.color.size(); ++i) {
+    map.color[i] =
+        Color(10.0f * std::abs(luminance(image.color[i]) - luminance(reference.color[i])));
+  }
+  write_image(path, map, ToneSettings{},
+              {{"walk:content", "10 x |luminance error| against the reference"}});
+}
+
 }  // namespace
 
-int run_bench(const RenderOptions& options) {
+int run_bench(const RenderOptions& given) {
+  // The default scene is the main job's still (scripts/main.sh): the stick person at
+  // mid-stride. --figure, --at and the look options choose another.
+  RenderOptions options = given;
+  if (!options.walk.figure_given && options.walk.lesson.empty()) options.walk.figure = "stick";
+  if (!options.at && !options.frame) options.at = "step:0.5";
   const int width = options.size_given ? options.width : 320;
   const int height = options.size_given ? options.height : 180;
   const SceneDesc desc = still_scene(options, width, height);
@@ -90,8 +124,10 @@ int run_bench(const RenderOptions& options) {
   s.seed = options.seed;
   s.threads = threads;
   s.integrator = options.integrator;
-  std::printf("walk-render --bench: the default still at %dx%d, %d threads\n", width, height,
-              threads);
+  std::printf(
+      "walk-render --bench: %s at %s, %dx%d, %d threads\n", options.walk.figure.c_str(),
+      options.at ? options.at->c_str() : ("frame " + std::to_string(*options.frame)).c_str(), width,
+      height, threads);
 
   // The same rays twice: once timed as the path tracer runs them, once recorded.
   const RenderResult timed = render(scene, lights, camera, s);
@@ -116,7 +152,7 @@ int run_bench(const RenderOptions& options) {
   std::printf("  camera samples  %8.2f M/s\n",
               static_cast<double>(timed.camera_samples) / timed.seconds * 1e-6);
 
-  // Time to 1% relative RMSE: double the samples until the error against a long
+  // Time to 1% relative RMSE: raise the samples by √2 until the error against a long
   // reference drops below 1%. The reference is the mean of two independent halves; its
   // own noise, a quarter of their squared difference, is taken out of each error.
   RenderSettings half = s;
@@ -133,15 +169,21 @@ int run_bench(const RenderOptions& options) {
   std::printf("  reference       %d spp in %.1f s (its own relative noise %.4f)\n", 2 * half.spp,
               a.seconds + b.seconds, reference_noise);
   const int max_spp = half.spp / 2;
-  for (int spp = 4; spp <= max_spp; spp *= 2) {
+  for (int k = 4; k <= 2 * int(std::log2(max_spp)); ++k) {
+    // 4, 6, 8, 12, 16, 24, … : powers of two and the midpoints between them.
+    const int spp = (k % 2 == 0) ? 1 << (k / 2) : 3 << (k / 2 - 1);
     RenderSettings trial = s;
     trial.spp = spp;
     const RenderResult r = render(scene, lights, camera, trial);
     const double measured = relative_rmse(r.image, reference);
     const double e =
         std::sqrt(std::max(0.0, measured * measured - reference_noise * reference_noise));
-    std::printf("  %5d spp  %7.2f s  relative RMSE %.4f\n", spp, r.seconds, e);
+    std::printf(
+        "  %5d spp  %7.2f s  relative RMSE %.4f  (%.0f%% of the squared error in the worst 1%% of "
+        "pixels)\n",
+        spp, r.seconds, e, 100.0 * worst_share(r.image, reference, 0.01));
     if (e < 0.01) {
+      if (!options.output.empty()) write_error_map(options.output, r.image, reference);
       std::printf("  time to 1%% RMSE %.2f s at %dx%d (%.1f s scaled to 1280x720; goal < 60 s)\n",
                   r.seconds, width, height, r.seconds * (1280.0 * 720.0) / (width * height));
       return 0;

@@ -15,11 +15,20 @@ Distribution1D::Distribution1D(std::vector<float> weights) : weights_(std::move(
         integral_ > 0.0f ? cdf_[i] / integral_ : static_cast<float>(i) / static_cast<float>(n);
   }
   cdf_[n] = 1.0f;
+  guide_.resize(n);
+  int cell = 0;
+  for (int k = 0; k < n; ++k) {
+    const float u = static_cast<float>(k) / static_cast<float>(n);
+    while (cell < n - 1 && cdf_[cell + 1] <= u) ++cell;
+    guide_[k] = cell;
+  }
 }
 
 float Distribution1D::sample(float u, float* pdf, int* index) const {
-  const auto it = std::upper_bound(cdf_.begin(), cdf_.end(), u);
-  const int i = std::clamp(static_cast<int>(it - cdf_.begin()) - 1, 0, size() - 1);
+  const int n = size();
+  // The cell i with cdf[i] <= u < cdf[i+1] (the first such, skipping empty cells).
+  int i = guide_[std::clamp(static_cast<int>(u * static_cast<float>(n)), 0, n - 1)];
+  while (i < n - 1 && cdf_[i + 1] <= u) ++i;
   const float width = cdf_[i + 1] - cdf_[i];
   const float offset = width > 0.0f ? (u - cdf_[i]) / width : 0.5f;
   if (pdf) *pdf = integral_ > 0.0f ? weights_[i] / integral_ : 1.0f;

@@ -1,5 +1,6 @@
-// Piecewise-constant distributions (pbrt's PiecewiseConstant1D/2D): the sky is importance
-// sampled through one of these, built from its radiance on a latitude–longitude grid.
+// Piecewise-constant distributions (pbrt's PiecewiseConstant1D/2D), sampled by inverting
+// the CDF so stratified and low-discrepancy numbers stay stratified after the mapping. The
+// sky is importance sampled through one of these, built from its radiance on a grid.
 #pragma once
 
 #include <vector>
@@ -19,6 +20,10 @@ class Distribution1D {
 
  private:
   std::vector<float> weights_, cdf_;
+  // guide_[k]: the cell holding u = k/n. Inversion starts there and walks a cell or two,
+  // instead of a binary search whose unpredictable branches cost more than the rest of
+  // a sky sample.
+  std::vector<int> guide_;
   float integral_ = 0.0f;
 };
 

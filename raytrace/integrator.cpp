@@ -68,7 +68,9 @@ Color Integrator::radiance(const Ray& camera_ray, Sampler& sampler, FirstHit* fi
       }
       break;  // light panels reflect nothing
     }
-    const Bsdf bsdf = scene_.bsdf(*hit);
+    const Bsdf bsdf = depth > 0 && settings_.regularize_alpha > 0.0f
+                          ? scene_.bsdf(*hit).regularized(settings_.regularize_alpha)
+                          : scene_.bsdf(*hit);
     if (first && depth == 0) *first = {bsdf.albedo(), hit->normal, hit->t};
     if (depth >= settings_.max_depth) break;
 

@@ -17,6 +17,9 @@ struct IntegratorSettings {
   int roulette_depth = 3;  // Russian roulette from this bounce on
   LightStrategy strategy = LightStrategy::Mis;
   float clamp = 0.0f;  // >0: clamp each path's contribution (biased; off by default)
+  // Glossy lobes after the first bounce are at least this rough (GGX α; 0 turns it off).
+  // Biased like any regularisation, but it turns caustic fireflies into a soft glow.
+  float regularize_alpha = 0.3f;
 };
 
 // What a camera sample saw first, for the EXR's auxiliary layers.

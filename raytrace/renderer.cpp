@@ -76,7 +76,7 @@ class TileRenderer {
 
  private:
   void add_sample(PixelSums& p, int x, int y, uint64_t pixel, int index, RayStats& stats) const {
-    Sampler sampler(settings_.seed, pixel, static_cast<uint32_t>(index));
+    Sampler sampler(settings_.seed, pixel, static_cast<uint32_t>(index), settings_.sequence);
     const Vec2f offset = filter_.sample(sampler.next_2d());
     const Vec2f film{static_cast<float>(x) + 0.5f + offset.x,
                      static_cast<float>(y) + 0.5f + offset.y};
@@ -201,7 +201,7 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
 namespace walk::rt {
 
 Lights make_lights(const SceneDesc& desc) {
-  return Lights(Sky(desc.sky), desc.sun, desc.rect_lights);
+  return Lights(Sky(desc.sky, desc.ground.enabled), desc.sun, desc.rect_lights);
 }
 
 RenderResult render_scene(const EmbreeDevice& device, const SceneDesc& desc,

@@ -23,6 +23,7 @@ struct RenderSettings {
   float noise_target = 0.0f;  // > 0: a pixel stops once its relative standard error is below
   int min_spp = 16;           // adaptive sampling never stops a pixel before this
   IntegratorSettings integrator;
+  SampleSequence sequence = SampleSequence::Sobol;
   bool record_rays = false;  // keep every ray (the benchmark re-traces them)
 };
 

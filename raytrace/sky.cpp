@@ -6,22 +6,20 @@ namespace walk::rt {
 
 namespace {
 
-constexpr int kGridWidth = 128;   // longitude cells of the sampling grid
-constexpr int kGridHeight = 64;   // latitude cells
-constexpr int kTableWidth = 256;  // radiance table, 1.4° a cell (fits in L2)
-constexpr int kTableHeight = 128;
+constexpr int kGrid = 64;       // sampling cells across each hemisphere's disc
+constexpr int kTable = 128;     // radiance table cells across each disc (~1.3° a cell)
+constexpr int kSubsamples = 8;  // per cell side, for the part of a cell inside the disc
+constexpr float kLowerShare = 1.0f / 64.0f;  // sampling weight below an opaque ground
 
-// Latitude–longitude parameterisation of the sphere, θ from +y.
-Vec3f direction_at(const Vec2f& uv) {
-  const float theta = uv.y * kPiF, phi = uv.x * 2.0f * kPiF;
-  return {std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)};
+// The centre of a grid cell (or a table node) of an n-wide grid over [−1,1]².
+float grid_coordinate(float i, int n) {
+  return 2.0f * i / static_cast<float>(n) - 1.0f;
 }
 
-Vec2f uv_of(const Vec3f& d) {
-  float phi = std::atan2(d.z, d.x);
-  if (phi < 0.0f) phi += 2.0f * kPiF;
-  const float theta = std::acos(std::clamp(d.y, -1.0f, 1.0f));
-  return {std::min(phi / (2.0f * kPiF), 0x1.fffffep-1f), std::min(theta / kPiF, 0x1.fffffep-1f)};
+// The point of the unit disc nearest p: table nodes outside it take the rim's value.
+Vec2f clamp_to_disc(const Vec2f& p) {
+  const float r2 = glm::dot(p, p);
+  return r2 > 1.0f ? p / std::sqrt(r2) : p;
 }
 
 // Perez et al.'s sky distribution: (1 + A e^{B/cos θ})(1 + C e^{Dγ} + E cos²γ).
@@ -38,6 +36,12 @@ Color xyY_to_linear_srgb(float x, float y, float Y) {
 
 }  // namespace
 
+Vec3f SkyMap::from_disc(const Vec2f& p, bool lower) {
+  const float r2 = std::min(glm::dot(p, p), 1.0f);
+  const float s = std::sqrt(2.0f - r2);  // √(1 + |y|) with |y| = 1 − r²
+  return {p.x * s, lower ? r2 - 1.0f : 1.0f - r2, p.y * s};
+}
+
 const char* sky_name(SkyKind kind) {
   switch (kind) {
     case SkyKind::Uniform:
@@ -50,7 +54,7 @@ const char* sky_name(SkyKind kind) {
   return "?";
 }
 
-Sky::Sky(const SkySettings& settings) : settings_(settings) {
+Sky::Sky(const SkySettings& settings, bool ground_below) : settings_(settings) {
   const float T = settings_.turbidity;
   theta_sun_ = std::acos(std::clamp(settings_.sun_direction.y, 0.0f, 1.0f));
   const float ts = theta_sun_, ts2 = ts * ts, ts3 = ts2 * ts;
@@ -72,31 +76,63 @@ Sky::Sky(const SkySettings& settings) : settings_(settings) {
   std::copy(&coefficients[0][0], &coefficients[0][0] + 15, &perez_[0][0]);
 
   if (settings_.kind == SkyKind::Daylight) {
-    table_.resize(size_t(kTableWidth) * (kTableHeight + 1));
-    for (int y = 0; y <= kTableHeight; ++y) {
-      for (int x = 0; x < kTableWidth; ++x) {
-        const Vec2f uv{static_cast<float>(x) / kTableWidth, static_cast<float>(y) / kTableHeight};
-        table_[size_t(y) * kTableWidth + x] = evaluate(direction_at(uv));
+    // Nodes at the cell corners, (kTable + 1)² per disc, upper disc first.
+    const int nodes = kTable + 1;
+    table_.resize(size_t(2) * nodes * nodes);
+    for (int half = 0; half < 2; ++half) {
+      for (int j = 0; j < nodes; ++j) {
+        for (int i = 0; i < nodes; ++i) {
+          const Vec2f p = clamp_to_disc({grid_coordinate(static_cast<float>(i), kTable),
+                                         grid_coordinate(static_cast<float>(j), kTable)});
+          table_[(size_t(half) * nodes + j) * nodes + i] =
+              evaluate(SkyMap::from_disc(p, half == 1));
+        }
       }
     }
   }
-  // The sampling grid: radiance × sin θ, so equal-area cells weigh equally.
-  std::vector<float> weights(kGridWidth * kGridHeight);
-  double total = 0.0;
-  for (int y = 0; y < kGridHeight; ++y) {
-    for (int x = 0; x < kGridWidth; ++x) {
-      const Vec2f uv{(static_cast<float>(x) + 0.5f) / kGridWidth,
-                     (static_cast<float>(y) + 0.5f) / kGridHeight};
-      const float sin_theta = std::sin(uv.y * kPiF);
-      const float lum = std::max(luminance(radiance(direction_at(uv))), 0.0f);
-      weights[y * kGridWidth + x] = lum * sin_theta;
-      total += lum * sin_theta;
+  // The sampling grid: each cell weighs its mean luminance times the share of the cell
+  // inside the disc (cells cut by the rim are sampled only where they are inside).
+  // Every cell that touches the disc keeps some weight, so no direction has density 0.
+  std::vector<float> weights(size_t(kGrid) * 2 * kGrid);
+  double sphere_total = 0.0;  // ∫ luminance dω, for the mean
+  const float cell = 2.0f / kGrid, sub = cell / kSubsamples;
+  for (int half = 0; half < 2; ++half) {
+    for (int j = 0; j < kGrid; ++j) {
+      for (int i = 0; i < kGrid; ++i) {
+        double sum = 0.0;
+        int inside = 0;
+        for (int b = 0; b < kSubsamples; ++b) {
+          for (int a = 0; a < kSubsamples; ++a) {
+            const Vec2f p{grid_coordinate(static_cast<float>(i), kGrid) +
+                              (static_cast<float>(a) + 0.5f) * sub,
+                          grid_coordinate(static_cast<float>(j), kGrid) +
+                              (static_cast<float>(b) + 0.5f) * sub};
+            if (glm::dot(p, p) > 1.0f) continue;
+            ++inside;
+            sum += std::max(luminance(radiance(SkyMap::from_disc(p, half == 1))), 0.0f);
+          }
+        }
+        // dω = 2 dA on the disc.
+        sphere_total += sum * 2.0 * sub * sub;
+        float w = static_cast<float>(sum / (kSubsamples * kSubsamples));
+        if (inside == 0) {
+          // A sliver of the disc the subsamples missed: weigh it as one subsample at the
+          // cell's point nearest the centre, if that point is inside.
+          const Vec2f lo{grid_coordinate(static_cast<float>(i), kGrid),
+                         grid_coordinate(static_cast<float>(j), kGrid)};
+          const Vec2f nearest = glm::clamp(Vec2f(0.0f), lo, lo + Vec2f(cell));
+          if (glm::dot(nearest, nearest) < 1.0f) {
+            w = std::max(luminance(radiance(SkyMap::from_disc(nearest, half == 1))), 0.0f) /
+                (kSubsamples * kSubsamples);
+          }
+        }
+        if (half == 1 && ground_below) w *= kLowerShare;
+        weights[(size_t(half) * kGrid + j) * kGrid + i] = w;
+      }
     }
   }
-  // Σ lum sinθ ΔθΔφ / 4π with ΔθΔφ = 2π² / cells.
-  mean_luminance_ =
-      static_cast<float>(total * 2.0 * kPi * kPi / (kGridWidth * kGridHeight) / (4.0 * kPi));
-  distribution_ = std::make_unique<Distribution2D>(weights, kGridWidth, kGridHeight);
+  mean_luminance_ = static_cast<float>(sphere_total / (4.0 * kPi));
+  distribution_ = std::make_unique<Distribution2D>(weights, kGrid, 2 * kGrid);
 }
 
 Color Sky::daylight(const Vec3f& d) const {
@@ -119,13 +155,16 @@ Color Sky::radiance(const Vec3f& d) const {
 }
 
 Color Sky::table_lookup(const Vec3f& d) const {
-  const Vec2f uv = uv_of(d);
-  const float fx = uv.x * kTableWidth, fy = uv.y * kTableHeight;
-  const int x0 = static_cast<int>(fx), y0 = std::min(static_cast<int>(fy), kTableHeight - 1);
+  const Vec2f p = SkyMap::to_disc(d);
+  const int nodes = kTable + 1;
+  const float fx =
+      std::clamp((p.x + 1.0f) * 0.5f * kTable, 0.0f, static_cast<float>(kTable) - 1e-3f);
+  const float fy =
+      std::clamp((p.y + 1.0f) * 0.5f * kTable, 0.0f, static_cast<float>(kTable) - 1e-3f);
+  const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
   const float tx = fx - static_cast<float>(x0), ty = fy - static_cast<float>(y0);
-  auto at = [&](int x, int y) { return table_[size_t(y) * kTableWidth + (x % kTableWidth)]; };
-  return glm::mix(glm::mix(at(x0, y0), at(x0 + 1, y0), tx),
-                  glm::mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), tx), ty);
+  const Color* row = &table_[(size_t(d.y < 0.0f) * nodes + y0) * nodes + x0];
+  return glm::mix(glm::mix(row[0], row[1], tx), glm::mix(row[nodes], row[nodes + 1], tx), ty);
 }
 
 Color Sky::evaluate(const Vec3f& d) const {
@@ -147,18 +186,25 @@ Color Sky::evaluate(const Vec3f& d) const {
   return Color(0.0f);
 }
 
+// The grid's [0,1)² coordinates: x across the disc, y down the upper disc then the lower.
 Vec3f Sky::sample(const Vec2f& u, float* pdf) const {
-  float pdf_uv;
-  const Vec2f uv = distribution_->sample(u, &pdf_uv);
-  const float sin_theta = std::sin(uv.y * kPiF);
-  *pdf = sin_theta > 0.0f ? pdf_uv / (2.0f * kPiF * kPiF * sin_theta) : 0.0f;
-  return direction_at(uv);
+  float pdf_grid;
+  const Vec2f g = distribution_->sample(u, &pdf_grid);
+  const bool lower = g.y >= 0.5f;
+  const Vec2f p{2.0f * g.x - 1.0f, 4.0f * (lower ? g.y - 0.5f : g.y) - 1.0f};
+  if (glm::dot(p, p) > 1.0f) {  // the part of a rim cell outside the disc: no sample
+    *pdf = 0.0f;
+    return Vec3f(0.0f, 1.0f, 0.0f);
+  }
+  // The grid's unit square is 2 discs' squares of area 4 each: dA = 8 dg, and dω = 2 dA.
+  *pdf = pdf_grid / 16.0f;
+  return SkyMap::from_disc(p, lower);
 }
 
 float Sky::pdf(const Vec3f& d) const {
-  const Vec2f uv = uv_of(d);
-  const float sin_theta = std::sin(uv.y * kPiF);
-  return sin_theta > 0.0f ? distribution_->pdf(uv) / (2.0f * kPiF * kPiF * sin_theta) : 0.0f;
+  const Vec2f p = SkyMap::to_disc(d);
+  const Vec2f g{(p.x + 1.0f) * 0.5f, ((p.y + 1.0f) * 0.5f + (d.y < 0.0f ? 1.0f : 0.0f)) * 0.5f};
+  return distribution_->pdf(glm::min(g, Vec2f(0x1.fffffep-1f))) / 16.0f;
 }
 
 }  // namespace walk::rt

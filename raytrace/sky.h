@@ -26,9 +26,21 @@ struct SkySettings {
   float scale = 1.0f;                     // daylight: radiance per kcd/m² of the model
 };
 
+// Directions are parameterised by Lambert's equal-area map of each hemisphere onto the
+// unit disc, p = (x, z) / √(1 + |y|): no trigonometry either way, and dω = 2 dA, so a
+// grid over the disc has cells of (nearly) equal solid angle. The upper hemisphere's
+// disc is the square [−1,1]² in rows 0…n−1 of the grids, the lower one's in rows n…2n−1.
+struct SkyMap {
+  static Vec2f to_disc(const Vec3f& d) { return Vec2f(d.x, d.z) / std::sqrt(1.0f + std::abs(d.y)); }
+  static Vec3f from_disc(const Vec2f& p, bool lower);
+};
+
 class Sky {
  public:
-  explicit Sky(const SkySettings& settings);
+  // `ground_below`: an opaque ground hides the lower hemisphere from everything above it,
+  // so sampling spends only a token share of samples there (not none: they stay
+  // unbiased where the ground ends).
+  explicit Sky(const SkySettings& settings, bool ground_below = false);
 
   Color radiance(const Vec3f& direction) const;
   // A direction drawn roughly in proportion to radiance × solid angle, and its density.
@@ -50,7 +62,7 @@ class Sky {
   float theta_sun_ = 0;
   std::unique_ptr<Distribution2D> distribution_;
   // The daylight model is costly (exp, acos, a colour transform): it is tabulated once on
-  // a fine latitude–longitude grid and looked up bilinearly.
+  // a fine grid over both discs and looked up bilinearly.
   std::vector<Color> table_;
   float mean_luminance_ = 0;
 };

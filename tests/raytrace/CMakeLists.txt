@@ -3,6 +3,6 @@
 # intersections, determinism, motion blur, and the CLI (sharding, bad input).
 walk_add_test(test_raytrace_transport SOURCES test_furnace.cpp test_analytic.cpp test_strategies.cpp LIBS walk_raytrace)
 walk_add_test(test_raytrace_geometry SOURCES test_embree_hits.cpp test_motion_blur.cpp LIBS walk_raytrace)
-walk_add_test(test_raytrace_determinism SOURCES test_determinism.cpp LIBS walk_raytrace)
+walk_add_test(test_raytrace_determinism SOURCES test_determinism.cpp test_sampler.cpp LIBS walk_raytrace)
 walk_add_test(test_raytrace_cli SOURCES test_cli.cpp LIBS walk_raytrace)
 add_dependencies(test_raytrace_cli walk-render)

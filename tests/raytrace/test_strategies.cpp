@@ -39,11 +39,13 @@ SceneDesc lit_scene() {
   return desc;
 }
 
-RenderResult render_with(LightStrategy strategy, int spp, uint32_t seed = 7) {
+RenderResult render_with(LightStrategy strategy, int spp, uint32_t seed = 7,
+                         SampleSequence sequence = SampleSequence::Sobol) {
   static const EmbreeDevice device;
   RenderSettings settings = tiny(spp, 32, 24);
   settings.seed = seed;
   settings.integrator.strategy = strategy;
+  settings.sequence = sequence;
   return render_scene(device, lit_scene(), settings);
 }
 
@@ -87,14 +89,31 @@ TEST_CASE("MIS is less noisy than either strategy alone") {
   CHECK(mis < bsdf);
 }
 
-TEST_CASE("RMSE against a 16x reference falls as 1/sqrt(spp)") {
-  const Image reference = render_with(LightStrategy::Mis, 1024, 99).image;
-  const double e4 = rmse(render_with(LightStrategy::Mis, 4).image, reference);
-  const double e16 = rmse(render_with(LightStrategy::Mis, 16).image, reference);
-  const double e64 = rmse(render_with(LightStrategy::Mis, 64).image, reference);
+TEST_CASE("RMSE against a 16x reference falls as 1/sqrt(spp) with independent samples") {
+  const auto independent = SampleSequence::Independent;
+  const Image reference = render_with(LightStrategy::Mis, 1024, 99, independent).image;
+  const double e4 = rmse(render_with(LightStrategy::Mis, 4, 7, independent).image, reference);
+  const double e16 = rmse(render_with(LightStrategy::Mis, 16, 7, independent).image, reference);
+  const double e64 = rmse(render_with(LightStrategy::Mis, 64, 7, independent).image, reference);
   INFO("RMSE at 4, 16, 64 spp: " << e4 << ", " << e16 << ", " << e64);
   // 4× the samples halves the error; the reference's own noise (1/16 of the 64-spp
   // variance) adds a few percent at most.
   CHECK(e4 / e16 == Approx(2.0).epsilon(0.2));
   CHECK(e16 / e64 == Approx(2.0).epsilon(0.2));
+}
+
+TEST_CASE(
+    "scrambled Sobol' samples converge at least as fast as 1/sqrt(spp), and beat independent "
+    "ones") {
+  const Image reference = render_with(LightStrategy::Mis, 1024, 99).image;
+  const double e4 = rmse(render_with(LightStrategy::Mis, 4).image, reference);
+  const double e16 = rmse(render_with(LightStrategy::Mis, 16).image, reference);
+  const double e64 = rmse(render_with(LightStrategy::Mis, 64).image, reference);
+  const double independent64 =
+      rmse(render_with(LightStrategy::Mis, 64, 7, SampleSequence::Independent).image, reference);
+  INFO("Sobol' RMSE at 4, 16, 64 spp: " << e4 << ", " << e16 << ", " << e64
+                                        << "; independent at 64: " << independent64);
+  CHECK(e4 / e16 > 1.8);
+  CHECK(e16 / e64 > 1.8);
+  CHECK(e64 < 0.8 * independent64);
 }

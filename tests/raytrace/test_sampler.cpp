@@ -1,0 +1,135 @@
+// The sampler's promises, checked from their definitions: Sobol' dimension 1 as the
+// direction numbers of x + 1 define it; the (0,2)-sequence property (2^k consecutive
+// samples of a pixel put one point in every elementary box of area 2^-k) surviving the
+// scramble and the shuffle; independent dimensions; and the resulting integration error
+// well below plain Monte Carlo's on a smooth integrand.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <set>
+#include <vector>
+
+#include "raytrace/sampler.h"
+
+using namespace walk::rt;
+
+namespace {
+
+// Sobol' dimension 1 by its definition, one bit at a time.
+uint32_t sobol1_by_definition(uint32_t index) {
+  uint32_t result = 0, v = 0x80000000u;
+  for (; index != 0; index >>= 1, v ^= v >> 1) {
+    if (index & 1u) result ^= v;
+  }
+  return result;
+}
+
+// The 2^k points a pixel's first 2^k samples draw at its `dimension`-th 2-D draw.
+std::vector<Vec2f> points_2d(uint32_t seed, uint64_t pixel, int dimension, int count) {
+  std::vector<Vec2f> points;
+  for (int i = 0; i < count; ++i) {
+    Sampler s(seed, pixel, static_cast<uint32_t>(i));
+    for (int d = 0; d < dimension; ++d) s.next_2d();
+    points.push_back(s.next_2d());
+  }
+  return points;
+}
+
+}  // namespace
+
+TEST_CASE("Sobol' dimension 1 from the byte tables equals its definition") {
+  uint64_t state = 1;
+  for (int i = 0; i < 10000; ++i) {
+    const auto index = static_cast<uint32_t>(mix64(++state));
+    REQUIRE(reverse_bits(sobol_dimension1_reversed(index)) == sobol1_by_definition(index));
+  }
+  // Its first points: 0, 1/2, 3/4, 1/4 (the Pascal matrix's columns).
+  CHECK(sobol1_by_definition(1) == 0x80000000u);
+  CHECK(sobol1_by_definition(2) == 0xc0000000u);
+  CHECK(sobol1_by_definition(3) == 0x40000000u);
+}
+
+TEST_CASE("2^k samples of a pixel fill every elementary box of area 2^-k exactly once") {
+  for (int k : {4, 6, 8}) {
+    const int n = 1 << k;
+    for (uint64_t pixel : {0ull, 17ull, 123456ull}) {
+      for (int dimension : {0, 1, 5}) {
+        const std::vector<Vec2f> p = points_2d(3, pixel, dimension, n);
+        for (int a = 0; a <= k; ++a) {  // boxes 2^-a wide and 2^-(k-a) tall
+          std::set<int> boxes;
+          for (const Vec2f& q : p) {
+            REQUIRE(q.x >= 0.0f);
+            REQUIRE(q.x < 1.0f);
+            REQUIRE(q.y >= 0.0f);
+            REQUIRE(q.y < 1.0f);
+            const int bx = static_cast<int>(q.x * float(1 << a));
+            const int by = static_cast<int>(q.y * float(1 << (k - a)));
+            boxes.insert(by * (1 << a) + bx);
+          }
+          INFO("k " << k << " pixel " << pixel << " dimension " << dimension << " a " << a);
+          CHECK(static_cast<int>(boxes.size()) == n);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("1-D draws put one of 2^k samples in each interval of width 2^-k") {
+  const int n = 64;
+  std::set<int> cells;
+  for (int i = 0; i < n; ++i) {
+    Sampler s(9, 42, static_cast<uint32_t>(i));
+    s.next_2d();
+    cells.insert(static_cast<int>(s.next_1d() * n));
+  }
+  CHECK(static_cast<int>(cells.size()) == n);
+}
+
+TEST_CASE("dimensions and pixels are uncorrelated") {
+  const int n = 4096;
+  auto correlation = [n](const std::vector<float>& a, const std::vector<float>& b) {
+    double sa = 0, sb = 0, sab = 0, saa = 0, sbb = 0;
+    for (int i = 0; i < n; ++i) {
+      sa += a[i], sb += b[i], sab += a[i] * b[i], saa += a[i] * a[i], sbb += b[i] * b[i];
+    }
+    const double cov = sab / n - sa / n * sb / n;
+    return cov / std::sqrt((saa / n - sa / n * sa / n) * (sbb / n - sb / n * sb / n));
+  };
+  std::vector<float> first(n), second(n), other_pixel(n);
+  for (int i = 0; i < n; ++i) {
+    Sampler s(1, 5, static_cast<uint32_t>(i)), t(1, 6, static_cast<uint32_t>(i));
+    first[i] = s.next_2d().x;
+    second[i] = s.next_2d().x;
+    other_pixel[i] = t.next_2d().x;
+  }
+  // Independent uniforms: |r| ~ 1/√n ≈ 0.016.
+  CHECK(std::abs(correlation(first, second)) < 0.06);
+  CHECK(std::abs(correlation(first, other_pixel)) < 0.06);
+}
+
+TEST_CASE("a smooth integrand converges far faster than plain Monte Carlo") {
+  // ∫∫ exp(x) cos(y) dx dy over the unit square = (e − 1) sin 1.
+  const double exact = (std::exp(1.0) - 1.0) * std::sin(1.0);
+  const int n = 1024, pixels = 32;
+  double squared = 0.0, mc_squared = 0.0;
+  for (int p = 0; p < pixels; ++p) {
+    double sum = 0.0, mc = 0.0;
+    for (int i = 0; i < n; ++i) {
+      Sampler s(11, static_cast<uint64_t>(p), static_cast<uint32_t>(i));
+      const Vec2f u = s.next_2d();
+      sum += std::exp(u.x) * std::cos(u.y);
+      // Plain Monte Carlo from independent hashed numbers, for comparison.
+      const uint64_t h =
+          mix64(mix64(static_cast<uint64_t>(p) * 1000003u + static_cast<uint64_t>(i)));
+      const double x = static_cast<double>(h >> 40) * 0x1p-24,
+                   y = static_cast<double>(h & 0xffffff) * 0x1p-24;
+      mc += std::exp(x) * std::cos(y);
+    }
+    squared += std::pow(sum / n - exact, 2);
+    mc_squared += std::pow(mc / n - exact, 2);
+  }
+  const double rmse = std::sqrt(squared / pixels), mc_rmse = std::sqrt(mc_squared / pixels);
+  INFO("scrambled Sobol' RMSE " << rmse << ", plain MC " << mc_rmse);
+  // MC: σ/√n with σ ≈ 0.33, about 0.01. Owen-scrambled Sobol': ~n^-1.5, orders below.
+  CHECK(mc_rmse > 0.004);
+  CHECK(rmse < mc_rmse / 20.0);
+}
