@@ -71,14 +71,11 @@ struct ImageJob {
 class Run {
  public:
   Run(const RenderOptions& options, Walk walk) : options_(options), walk_(std::move(walk)) {
-    if (options_.driver == Driver::Still) {
-      width_ = 1280, height_ = 720;
-    } else if (options_.driver == Driver::Strip) {
-      width_ = 1600, height_ = 600;
-    } else {
-      width_ = 640, height_ = 360;
-    }
-    if (options_.size_given) width_ = options_.width, height_ = options_.height;
+    set_size();
+  }
+  // still --scene: the file's scene at its own image size (--size overrides it).
+  Run(const RenderOptions& options, SceneFile file) : options_(options), file_(std::move(file)) {
+    set_size();
   }
 
   int execute();
@@ -89,6 +86,18 @@ class Run {
   }
 
  private:
+  void set_size() {
+    if (file_) {
+      width_ = file_->width, height_ = file_->height;
+    } else if (options_.driver == Driver::Still) {
+      width_ = 1280, height_ = 720;
+    } else if (options_.driver == Driver::Strip) {
+      width_ = 1600, height_ = 600;
+    } else {
+      width_ = 640, height_ = 360;
+    }
+    if (options_.size_given) width_ = options_.width, height_ = options_.height;
+  }
   std::vector<ImageJob> make_jobs();
   std::vector<ImageJob> select(std::vector<ImageJob> jobs) const;
   SceneDesc scene_with(std::vector<PoseDesc> poses, const std::array<Vec3f, 2>& box,
@@ -105,7 +114,8 @@ class Run {
   bool complete(const ImageJob& job) const;
 
   const RenderOptions& options_;
-  Walk walk_;
+  Walk walk_;                      // empty when rendering a scene file
+  std::optional<SceneFile> file_;  // still --scene
   int width_, height_;
   EmbreeDevice device_;
   InterruptWatch interrupt_;
@@ -202,7 +212,6 @@ std::vector<ImageJob> Run::make_jobs() {
   std::vector<ImageJob> jobs;
   const Driver d = options_.driver;
   if (d == Driver::Still) {
-    const int frame = chosen_frame(walk_, options_);
     const std::string path = single_output("out/still.png");
     std::vector<std::string> paths{path};
     if (options_.format == "both") {
@@ -210,6 +219,11 @@ std::vector<ImageJob> Run::make_jobs() {
           fs::path(path).replace_extension(format_of(path) == ImageFormat::Png ? ".exr" : ".png");
       paths.push_back(other.string());
     }
+    if (file_) {
+      jobs.push_back({0, [this] { return file_->scene; }, paths});
+      return jobs;
+    }
+    const int frame = chosen_frame(walk_, options_);
     jobs.push_back({frame,
                     [this, frame] {
                       return scene_with({to_pose(walk_.shapes[frame])}, box_of(walk_.shapes[frame]),
@@ -303,6 +317,18 @@ std::vector<ImageJob> Run::select(std::vector<ImageJob> jobs) const {
 }
 
 Metadata Run::metadata(int number, const RenderResult& result) const {
+  if (file_) {
+    return {{"walk:driver", driver_name(options_.driver)},
+            {"walk:scene", options_.scene},
+            {"walk:frame", std::to_string(number)},
+            {"walk:seed", std::to_string(options_.seed)},
+            {"walk:spp", std::to_string(result.spp)},
+            {"walk:render_seconds", format_number(result.seconds)},
+            {"walk:partial", result.partial ? "1" : "0"},
+            {"walk:command", options_.command_line},
+            {"ImageDescription", "walk-render still of the scene " + options_.scene +
+                                     (result.partial ? " (partial)" : "")}};
+  }
   std::ostringstream params;
   for (const ParamSpec& spec : param_specs()) {
     params << (params.tellp() > 0 ? " " : "") << spec.name << "="
@@ -440,6 +466,10 @@ SceneDesc still_scene(const RenderOptions& options, int width, int height) {
 }
 
 int run_render(const RenderOptions& options) {
+  if (!options.scene.empty()) {
+    Run run(options, read_scene_file(options.scene));
+    return run.execute();
+  }
   Run run(options, solve(options));
   return run.execute();
 }

@@ -20,6 +20,8 @@ constexpr const char* kDrivers = R"(Drivers:
   strip      the whole walk in one stroboscopic image, --poses N poses along the path
              (Muybridge's plates), and a contact sheet of frames beside it:
              -o FILE.png (default out/strip.png) and FILE_contact.png.
+  still --scene FILE.json renders a scene written by --dump-scene (its camera, lights and
+             image size; --size, --spp, --seed, -o ... still apply) instead of a walk.
   --bench    traces the default still and prints rays/s beside raw Embree on the same
              rays, camera samples/s, and the time to reach 1% relative RMSE.
 Scale past one machine: --frames A-B and --shard i/n (0 <= i < n) split a job into
@@ -177,6 +179,8 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
   app.add_option("-o,--output", o.output, "output file (still, strip) or folder");
   app.add_option("--format", o.format, "png | exr | both (folders; a file's extension decides)");
   app.add_option("--dump-scene", o.dump_scene, "write the frame's scene as JSON (docs/render.md)");
+  app.add_option("--scene", o.scene,
+                 "still: render this --dump-scene JSON instead of solving a walk");
   app.add_option("--video", o.video, "assemble the frames into FILE.mp4 or FILE.gif (ffmpeg)");
   app.add_option("--fps", o.fps, "video frame rate (default: the walk's 1/dt; turntable 24)");
   app.add_option("--frames", frames, "A-B: only frames A to B (inclusive)");
@@ -273,6 +277,30 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
   require_range("--turntable-frames", o.turntable_frames, 1, kMaxTurntableFrames);
   require_range("--poses", o.strip_poses, 2, 64);
   require_range("--fps", o.fps, 0, 240);
+  if (!o.scene.empty()) {
+    if (o.driver != Driver::Still) {
+      throw InputError("--scene " + o.scene + ": only the still driver renders a scene file");
+    }
+    // The file fixes the figure, its pose, the camera and the lights: an option that would
+    // change them is refused rather than silently ignored.
+    // clang-format off
+    const char* const fixed_by_file[] = {
+        "--figure", "--lesson", "--steps", "--ik", "--fall", "--set", "--frame", "--at",
+        "--sky", "--turbidity", "--sun-elevation", "--sun-azimuth", "--sun-radius", "--sun",
+        "--sky-intensity", "--area-light", "--checker", "--footprints", "--azimuth",
+        "--elevation", "--fov", "--aperture", "--focus", "--shutter", "--poses",
+        "--turntable-frames"};
+    // clang-format on
+    for (const char* name : fixed_by_file) {
+      if (app.get_option(name)->count() > 0) {
+        throw InputError("--scene " + o.scene + ": " + name +
+                         " cannot be combined with it (the file fixes the walk, pose, camera "
+                         "and lights); allowed with --scene: -o, --format, --size, --spp, --time, "
+                         "--seed, --threads, --noise, --min-spp, --max-depth, --clamp, "
+                         "--exposure, --dump-scene, --resume, -q");
+      }
+    }
+  }
   if (!o.video.empty()) {
     if (o.driver != Driver::Turntable && o.driver != Driver::Sequence) {
       throw InputError("--video " + o.video + ": only turntable and sequence make videos");

@@ -52,6 +52,7 @@ struct RenderOptions {
   int threads = 0;
   std::string output;  // file (still, strip) or folder (turntable, sequence)
   std::string dump_scene;
+  std::string scene;  // --scene FILE.json: render this dumped scene instead of a walk
   std::string video;
   std::string format = "png";        // png | exr | both
   std::optional<FrameRange> frames;  // --frames A-B
