@@ -7,11 +7,14 @@
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <numeric>
+#include <optional>
 
 #include "drivers.h"
 #include "image_io.h"
 #include "renderer.h"
+#include "tonemap.h"
 
 namespace walk::rt {
 
@@ -98,6 +101,18 @@ void write_error_map(const std::string& path, const Image& image, const Image& r
               {{"walk:content", "10 x |luminance error| against the reference"}});
 }
 
+// What a viewer sees: exposure, the tone curve and sRGB encoding, as the PNG has it
+// (before dithering and quantisation).
+Image displayed(const Image& image, float exposure_ev) {
+  Image out = image;
+  const float scale = std::exp2(exposure_ev);
+  for (Color& c : out.color) {
+    const Color t = tone_map(c * scale);
+    c = {srgb_encode(t.r), srgb_encode(t.g), srgb_encode(t.b)};
+  }
+  return out;
+}
+
 }  // namespace
 
 int run_bench(const RenderOptions& given) {
@@ -124,18 +139,25 @@ int run_bench(const RenderOptions& given) {
   s.seed = options.seed;
   s.threads = threads;
   s.integrator = options.integrator;
-  std::printf(
-      "walk-render --bench: %s at %s, %dx%d, %d threads\n", options.walk.figure.c_str(),
-      options.at ? options.at->c_str() : ("frame " + std::to_string(*options.frame)).c_str(), width,
-      height, threads);
+  const std::string where = options.at ? *options.at : "frame " + std::to_string(*options.frame);
+  std::printf("walk-render --bench: %s at %s, %dx%d, %d threads\n", options.walk.figure.c_str(),
+              where.c_str(), width, height, threads);
 
-  // The same rays twice: once timed as the path tracer runs them, once recorded.
-  const RenderResult timed = render(scene, lights, camera, s);
+  // The same rays twice: once timed as the path tracer runs them, once recorded and
+  // re-traced bare. Both are timed kRounds times, alternately, and the fastest of each
+  // kept: other load on the machine only ever slows a round down.
+  constexpr int kRounds = 5;
   RenderSettings recording = s;
   recording.record_rays = true;
   const RenderResult recorded = render(scene, lights, camera, recording);
-  const double raw =
-      raw_embree_seconds(scene, recorded.intersect_rays, recorded.occluded_rays, arena);
+  RenderResult timed;
+  double raw = std::numeric_limits<double>::infinity();
+  for (int round = 0; round < kRounds; ++round) {
+    RenderResult r = render(scene, lights, camera, s);
+    if (round == 0 || r.seconds < timed.seconds) timed = std::move(r);
+    raw = std::min(
+        raw, raw_embree_seconds(scene, recorded.intersect_rays, recorded.occluded_rays, arena));
+  }
   const double rays = static_cast<double>(timed.rays.total());
   const double tracer_rate = rays / timed.seconds;
   const double raw_rate =
@@ -153,8 +175,11 @@ int run_bench(const RenderOptions& given) {
               static_cast<double>(timed.camera_samples) / timed.seconds * 1e-6);
 
   // Time to 1% relative RMSE: raise the samples by √2 until the error against a long
-  // reference drops below 1%. The reference is the mean of two independent halves; its
-  // own noise, a quarter of their squared difference, is taken out of each error.
+  // reference drops below 1%, measured two ways: on linear radiance (where a sub-pixel
+  // highlight of radiance 20 weighs as much as a hundred pixels of ground), and on the
+  // tone-mapped sRGB values a viewer sees. The reference is the mean of two independent
+  // halves; its own noise, a quarter of their squared difference, is taken out of each
+  // error.
   RenderSettings half = s;
   half.spp = std::max(options.spp > 64 ? options.spp : 1024, 64) / 2;
   half.seed = options.seed + 1000;
@@ -165,31 +190,49 @@ int run_bench(const RenderOptions& given) {
   for (size_t i = 0; i < reference.color.size(); ++i) {
     reference.color[i] = 0.5f * (a.image.color[i] + b.image.color[i]);
   }
-  const double reference_noise = 0.5 * relative_rmse(a.image, b.image);
-  std::printf("  reference       %d spp in %.1f s (its own relative noise %.4f)\n", 2 * half.spp,
-              a.seconds + b.seconds, reference_noise);
+  const float ev = options.exposure;
+  const Image reference_display = displayed(reference, ev);
+  const double linear_noise = 0.5 * relative_rmse(a.image, b.image);
+  const double display_noise = 0.5 * relative_rmse(displayed(a.image, ev), displayed(b.image, ev));
+  std::printf(
+      "  reference       %d spp in %.1f s (its own relative noise %.4f linear, %.4f display)\n",
+      2 * half.spp, a.seconds + b.seconds, linear_noise, display_noise);
+  auto without_noise = [](double measured, double noise) {
+    return std::sqrt(std::max(0.0, measured * measured - noise * noise));
+  };
+  const double pixels_scale = (1280.0 * 720.0) / (width * height);
+  std::optional<double> linear_time, display_time;
   const int max_spp = half.spp / 2;
-  for (int k = 4; k <= 2 * int(std::log2(max_spp)); ++k) {
+  std::printf("    spp     time   rel. RMSE linear (worst 1%% of pixels' share)   display\n");
+  for (int k = 4; k <= 2 * static_cast<int>(std::log2(max_spp)); ++k) {
     // 4, 6, 8, 12, 16, 24, … : powers of two and the midpoints between them.
     const int spp = (k % 2 == 0) ? 1 << (k / 2) : 3 << (k / 2 - 1);
     RenderSettings trial = s;
     trial.spp = spp;
     const RenderResult r = render(scene, lights, camera, trial);
-    const double measured = relative_rmse(r.image, reference);
-    const double e =
-        std::sqrt(std::max(0.0, measured * measured - reference_noise * reference_noise));
-    std::printf(
-        "  %5d spp  %7.2f s  relative RMSE %.4f  (%.0f%% of the squared error in the worst 1%% of "
-        "pixels)\n",
-        spp, r.seconds, e, 100.0 * worst_share(r.image, reference, 0.01));
-    if (e < 0.01) {
+    const double linear = without_noise(relative_rmse(r.image, reference), linear_noise);
+    const double display =
+        without_noise(relative_rmse(displayed(r.image, ev), reference_display), display_noise);
+    std::printf("  %5d  %7.2f s   %.4f (%2.0f%%)                              %.4f\n", spp,
+                r.seconds, linear, 100.0 * worst_share(r.image, reference, 0.01), display);
+    if (!display_time && display < 0.01) display_time = r.seconds;
+    if (!linear_time && linear < 0.01) {
+      linear_time = r.seconds;
       if (!options.output.empty()) write_error_map(options.output, r.image, reference);
-      std::printf("  time to 1%% RMSE %.2f s at %dx%d (%.1f s scaled to 1280x720; goal < 60 s)\n",
-                  r.seconds, width, height, r.seconds * (1280.0 * 720.0) / (width * height));
-      return 0;
     }
+    if (linear_time && display_time) break;
   }
-  std::printf("  1%% RMSE not reached below %d spp\n", max_spp);
+  auto report = [&](const char* what, const std::optional<double>& t) {
+    if (t) {
+      std::printf(
+          "  time to 1%% RMSE, %-7s %6.2f s at %dx%d = %.1f s scaled to 1280x720 (goal < 60 s)\n",
+          what, *t, width, height, *t * pixels_scale);
+    } else {
+      std::printf("  time to 1%% RMSE, %-7s not reached below %d spp\n", what, max_spp);
+    }
+  };
+  report("linear", linear_time);
+  report("display", display_time);
   return 0;
 }
 

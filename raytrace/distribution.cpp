@@ -15,10 +15,17 @@ Distribution1D::Distribution1D(std::vector<float> weights) : weights_(std::move(
         integral_ > 0.0f ? cdf_[i] / integral_ : static_cast<float>(i) / static_cast<float>(n);
   }
   cdf_[n] = 1.0f;
-  guide_.resize(n);
+  density_.resize(n);
+  inverse_width_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    density_[i] = integral_ > 0.0f ? weights_[i] / integral_ : 1.0f;
+    const float width = cdf_[i + 1] - cdf_[i];
+    inverse_width_[i] = width > 0.0f ? 1.0f / width : 0.0f;
+  }
+  guide_.resize(size_t(4) * n);
   int cell = 0;
-  for (int k = 0; k < n; ++k) {
-    const float u = static_cast<float>(k) / static_cast<float>(n);
+  for (int k = 0; k < 4 * n; ++k) {
+    const float u = static_cast<float>(k) / static_cast<float>(4 * n);
     while (cell < n - 1 && cdf_[cell + 1] <= u) ++cell;
     guide_[k] = cell;
   }
@@ -27,18 +34,17 @@ Distribution1D::Distribution1D(std::vector<float> weights) : weights_(std::move(
 float Distribution1D::sample(float u, float* pdf, int* index) const {
   const int n = size();
   // The cell i with cdf[i] <= u < cdf[i+1] (the first such, skipping empty cells).
-  int i = guide_[std::clamp(static_cast<int>(u * static_cast<float>(n)), 0, n - 1)];
+  int i = guide_[std::clamp(static_cast<int>(u * static_cast<float>(4 * n)), 0, 4 * n - 1)];
   while (i < n - 1 && cdf_[i + 1] <= u) ++i;
-  const float width = cdf_[i + 1] - cdf_[i];
-  const float offset = width > 0.0f ? (u - cdf_[i]) / width : 0.5f;
-  if (pdf) *pdf = integral_ > 0.0f ? weights_[i] / integral_ : 1.0f;
+  const float offset = std::min((u - cdf_[i]) * inverse_width_[i], 0x1.fffffep-1f);
+  if (pdf) *pdf = density_[i];
   if (index) *index = i;
   return std::min((static_cast<float>(i) + offset) / static_cast<float>(size()), 0x1.fffffep-1f);
 }
 
 float Distribution1D::pdf(float x) const {
   const int i = std::clamp(static_cast<int>(x * static_cast<float>(size())), 0, size() - 1);
-  return integral_ > 0.0f ? weights_[i] / integral_ : 1.0f;
+  return density_[i];
 }
 
 namespace {
@@ -53,11 +59,19 @@ std::vector<float> row_sums(const std::vector<float>& weights, int width, int he
 }  // namespace
 
 Distribution2D::Distribution2D(const std::vector<float>& weights, int width, int height)
-    : marginal_(row_sums(weights, width, height)) {
+    : marginal_(row_sums(weights, width, height)), width_(width), height_(height) {
   rows_.reserve(height);
   for (int y = 0; y < height; ++y) {
     const auto row = weights.begin() + static_cast<ptrdiff_t>(y) * width;
     rows_.emplace_back(std::vector<float>(row, row + width));
+  }
+  density_.resize(size_t(width) * height);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      density_[size_t(y) * width + x] =
+          marginal_.pdf((static_cast<float>(y) + 0.5f) / static_cast<float>(height)) *
+          rows_[y].pdf((static_cast<float>(x) + 0.5f) / static_cast<float>(width));
+    }
   }
 }
 
@@ -71,9 +85,9 @@ Vec2f Distribution2D::sample(const Vec2f& u, float* pdf) const {
 }
 
 float Distribution2D::pdf(const Vec2f& p) const {
-  const int row = std::clamp(static_cast<int>(p.y * static_cast<float>(rows_.size())), 0,
-                             static_cast<int>(rows_.size()) - 1);
-  return marginal_.pdf(p.y) * rows_[row].pdf(p.x);
+  const int x = std::clamp(static_cast<int>(p.x * static_cast<float>(width_)), 0, width_ - 1);
+  const int y = std::clamp(static_cast<int>(p.y * static_cast<float>(height_)), 0, height_ - 1);
+  return density_[size_t(y) * width_ + x];
 }
 
 }  // namespace walk::rt

@@ -20,7 +20,8 @@ class Distribution1D {
 
  private:
   std::vector<float> weights_, cdf_;
-  // guide_[k]: the cell holding u = k/n. Inversion starts there and walks a cell or two,
+  std::vector<float> density_, inverse_width_;  // per cell: weight / integral, 1 / CDF step
+  // guide_[k]: the cell holding u = k/(4n). Inversion starts there and walks a cell or two,
   // instead of a binary search whose unpredictable branches cost more than the rest of
   // a sky sample.
   std::vector<int> guide_;
@@ -37,6 +38,8 @@ class Distribution2D {
  private:
   std::vector<Distribution1D> rows_;
   Distribution1D marginal_;
+  int width_, height_;
+  std::vector<float> density_;  // per cell, for pdf(): one lookup
 };
 
 }  // namespace walk::rt

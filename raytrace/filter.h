@@ -4,7 +4,8 @@
 // no locks, and adaptive sampling, shards and thread counts cannot change an image.
 #pragma once
 
-#include "distribution.h"
+#include <array>
+
 #include "math.h"
 
 namespace walk::rt {
@@ -14,10 +15,17 @@ class GaussianFilter {
   explicit GaussianFilter(float radius = 1.5f, float sigma = 0.5f);
   Vec2f sample(const Vec2f& u) const;  // offset from the pixel centre, in pixels
   float radius() const { return radius_; }
+  // The offset one axis takes for a uniform u: the filter's inverse CDF.
+  float offset(float u) const;
 
  private:
+  static constexpr int kEntries = 256;
   float radius_;
-  Distribution1D distribution_;  // over [−radius, radius], one axis (the filter is separable)
+  // The inverse CDF at u = k / kEntries, interpolated linearly between entries: a sample
+  // costs one lookup, with no search. (With weight-1 samples the filter is whatever
+  // density this draws, so the interpolation is the filter, not an approximation of it
+  // that would need correcting.)
+  std::array<float, kEntries + 1> inverse_cdf_{};
 };
 
 }  // namespace walk::rt

@@ -6,8 +6,8 @@ namespace walk::rt {
 
 namespace {
 
-constexpr int kGrid = 64;       // sampling cells across each hemisphere's disc
-constexpr int kTable = 128;     // radiance table cells across each disc (~1.3° a cell)
+constexpr int kGrid = 32;       // sampling cells across each hemisphere's disc
+constexpr int kTable = 64;      // radiance table cells across each disc (~2.6° a cell)
 constexpr int kSubsamples = 8;  // per cell side, for the part of a cell inside the disc
 constexpr float kLowerShare = 1.0f / 64.0f;  // sampling weight below an opaque ground
 
