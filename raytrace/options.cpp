@@ -17,7 +17,7 @@ constexpr const char* kDrivers = R"(Drivers:
              frames (default 48). -o FOLDER (default out/turntable), frames frame_0000.png…
   sequence   every frame of the walk (or --frames A-B), the camera tracking the figure,
              motion-blurred over --shutter of a frame. -o FOLDER (default out/sequence).
-  strip      the whole walk in one stroboscopic image, --poses N poses along the path
+  strip      the whole walk in one stroboscopic image, up to --poses N poses along the path
              (Muybridge's plates), and a contact sheet of frames beside it:
              -o FILE.png (default out/strip.png) and FILE_contact.png.
   still --scene FILE.json renders a scene written by --dump-scene (its camera, lights and
@@ -218,7 +218,8 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
                  "sequence: shutter open, fraction of a frame, 0 to 1 (default 0.5)");
   app.add_option("--turntable-frames", o.turntable_frames, "turntable frames M (default 48)");
   app.add_option("--poses", o.strip_poses,
-                 "strip: poses in the multi-exposure, 2 to 64 (default 7)");
+                 "strip: at most this many poses, 2 to 64 (default 7; fewer when the walk "
+                 "is too short to keep them a figure's width apart)");
   app.add_flag("--bench", bench, "print the benchmark and exit");
   try {
     app.parse(argc, argv);
