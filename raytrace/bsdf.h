@@ -27,12 +27,14 @@ class Bsdf {
 
   Color eval(const Vec3f& wo, const Vec3f& wi) const;
   float pdf(const Vec3f& wo, const Vec3f& wi) const;
+  // `u_lobe` picks the coat or the base of a plastic (others ignore it).
   std::optional<BsdfSample> sample(const Vec3f& wo, float u_lobe, const Vec2f& u) const;
   // The same surface with its microfacets at least `min_alpha` rough. Paths that have
   // already bounced once use it (path regularisation, as Cycles' "filter glossy"): a
   // glossy joint reflecting the small sun onto the ground is a caustic that unidirectional
   // tracing finds only by luck, as fireflies; blurred, it is found every time.
   Bsdf regularized(float min_alpha) const;
+  bool has_two_lobes() const { return kind_ == BsdfKind::Plastic; }
   // The colour a denoiser wants as "albedo": what the surface reflects at best.
   Color albedo() const { return color_; }
 

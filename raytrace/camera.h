@@ -15,6 +15,7 @@ class Camera {
   Camera(const CameraDesc& desc, int width, int height);
   // A ray through film position `film` (pixels, continuous, y down) and lens sample `lens`.
   Ray generate(const Vec2f& film, const Vec2f& lens, float time) const;
+  bool has_lens() const { return aperture_ > 0.0f; }  // a pinhole ignores its lens sample
 
  private:
   Vec3f eye_, forward_, right_, up_;

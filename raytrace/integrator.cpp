@@ -79,7 +79,7 @@ Color Integrator::radiance(const Ray& camera_ray, Sampler& sampler, FirstHit* fi
     if (use_nee) {
       radiance += throughput * sample_lights(*hit, bsdf, frame, wo, ray.time, sampler, stats);
     }
-    const float u_lobe = sampler.next_1d();
+    const float u_lobe = bsdf.has_two_lobes() ? sampler.next_1d() : 0.5f;
     const std::optional<BsdfSample> bs = bsdf.sample(wo, u_lobe, sampler.next_2d());
     if (!bs) break;
     throughput *= bs->f * (bs->wi.z / bs->pdf);

@@ -59,6 +59,7 @@ class TileRenderer {
                const RenderSettings& settings, std::vector<PixelSums>& pixels)
       : integrator_(scene, lights, settings.integrator),
         camera_(camera),
+        blurred_(scene.desc().blurred()),
         settings_(settings),
         pixels_(pixels) {}
 
@@ -80,8 +81,9 @@ class TileRenderer {
     const Vec2f offset = filter_.sample(sampler.next_2d());
     const Vec2f film{static_cast<float>(x) + 0.5f + offset.x,
                      static_cast<float>(y) + 0.5f + offset.y};
-    const Vec2f lens = sampler.next_2d();
-    const float time = sampler.next_1d();
+    // Draw only what this camera and scene use: every draw costs a scrambled point.
+    const Vec2f lens = camera_.has_lens() ? sampler.next_2d() : Vec2f(0.5f);
+    const float time = blurred_ ? sampler.next_1d() : 0.5f;
     FirstHit first;
     Color c = integrator_.radiance(camera_.generate(film, lens, time), sampler, &first, stats);
     if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b)) c = Color(0.0f);
@@ -97,6 +99,7 @@ class TileRenderer {
 
   Integrator integrator_;
   const Camera& camera_;
+  bool blurred_;  // the scene moves over the shutter: each sample draws its time
   const RenderSettings& settings_;
   std::vector<PixelSums>& pixels_;
   GaussianFilter filter_;
