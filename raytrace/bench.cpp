@@ -139,6 +139,7 @@ int run_bench(const RenderOptions& given) {
   s.seed = options.seed;
   s.threads = threads;
   s.integrator = options.integrator;
+  s.sequence = options.sequence;
   const std::string where = options.at ? *options.at : "frame " + std::to_string(*options.frame);
   std::printf("walk-render --bench: %s at %s, %dx%d, %d threads\n", options.walk.figure.c_str(),
               where.c_str(), width, height, threads);

@@ -163,6 +163,7 @@ RenderSettings Run::settings(int width, int height) const {
   s.noise_target = options_.noise_target;
   s.min_spp = std::min(options_.min_spp, s.spp);
   s.integrator = options_.integrator;
+  s.sequence = options_.sequence;
   return s;
 }
 

@@ -163,7 +163,7 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) o.command_line += (i ? " " : "") + std::string(argv[i]);
   CLI::App app{"walk-render: path-traced stills, turntables, sequences and strips of a walk"};
   app.footer(kDrivers);
-  std::string driver, size, frames, shard, sky;
+  std::string driver, size, frames, shard, sky, sampler;
   bool bench = false;
   std::optional<int> frame;
   app.add_option("driver", driver, "still | turntable | sequence | strip");
@@ -193,6 +193,11 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
   app.add_option("--max-depth", o.integrator.max_depth, "bounce limit, 1 to 64 (default 8)");
   app.add_option("--clamp", o.integrator.clamp,
                  "clamp each sample's radiance to this, 0 = off (default 20; against fireflies)");
+  app.add_option("--regularize", o.integrator.regularize_alpha,
+                 "glossy lobes after the first bounce at least this rough (GGX alpha), 0 to 1; "
+                 "0 = off (default 0.3; against caustic fireflies)");
+  app.add_option("--sampler", sampler,
+                 "sobol (default: Owen-scrambled Sobol') | independent (plain Monte Carlo)");
   app.add_option("--sky", sky, "uniform | gradient | daylight (default, Preetham)");
   app.add_option("--turbidity", o.look.turbidity, "daylight haze, 2 to 10 (default 3)");
   app.add_option("--sun-elevation", o.look.sun_elevation_degrees, "deg, 1 to 90 (default 42)");
@@ -260,6 +265,12 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
   require_range("--max-depth", o.integrator.max_depth, 1, 64);
   require_range("--clamp", o.integrator.clamp, 0.0f, 1e6f);
   if (!sky.empty()) o.look.sky = parse_sky(sky);
+  require_range("--regularize", o.integrator.regularize_alpha, 0.0f, 1.0f);
+  if (sampler == "independent") {
+    o.sequence = SampleSequence::Independent;
+  } else if (!sampler.empty() && sampler != "sobol") {
+    throw InputError("--sampler " + sampler + " is unknown; allowed: sobol, independent");
+  }
   require_range("--turbidity", o.look.turbidity, 2.0f, 10.0f);
   require_range("--sun-elevation", o.look.sun_elevation_degrees, 1.0f, 90.0f, " deg");
   require_range("--sun-azimuth", o.look.sun_azimuth_degrees, -360.0f, 360.0f, " deg");
@@ -294,11 +305,12 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
     // clang-format on
     for (const char* name : fixed_by_file) {
       if (app.get_option(name)->count() > 0) {
-        throw InputError("--scene " + o.scene + ": " + name +
-                         " cannot be combined with it (the file fixes the walk, pose, camera "
-                         "and lights); allowed with --scene: -o, --format, --size, --spp, --time, "
-                         "--seed, --threads, --noise, --min-spp, --max-depth, --clamp, "
-                         "--exposure, --dump-scene, --resume, -q");
+        throw InputError(
+            "--scene " + o.scene + ": " + name +
+            " cannot be combined with it (the file fixes the walk, pose, camera "
+            "and lights); allowed with --scene: -o, --format, --size, --spp, --time, "
+            "--seed, --threads, --noise, --min-spp, --max-depth, --clamp, --regularize, --sampler, "
+            "--exposure, --dump-scene, --resume, -q");
       }
     }
   }

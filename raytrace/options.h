@@ -11,6 +11,7 @@
 #include "../solver/cli_walk.h"
 #include "camera.h"
 #include "integrator.h"
+#include "sampler.h"
 #include "walk_scene.h"
 
 namespace walk::rt {
@@ -62,6 +63,7 @@ struct RenderOptions {
   float noise_target = 0.01f;
   int min_spp = 16;
   IntegratorSettings integrator = beauty_integrator();
+  SampleSequence sequence = SampleSequence::Sobol;  // --sampler
   LookSettings look;
   ViewAngles view;
   bool view_given = false;

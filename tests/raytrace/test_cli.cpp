@@ -162,6 +162,8 @@ TEST_CASE("bad input: one line naming it, exit status 2, nothing written") {
       {"sequence --frames 5-1" + dir, "--frames"},
       {"sequence --frames 0-100000" + dir, "--frames"},
       {"still --sky purple" + out, "--sky"},
+      {"still --sampler halton" + out, "allowed: sobol, independent"},
+      {"still --regularize 1.5" + out, "[0, 1]"},
       {"still -o " + (folder / "x.jpg").string(), ".jpg"},
       {"still -o /proc/walk-render-cannot/x.png", "/proc/walk-render-cannot"},
       {"still --lesson " + corrupt.string() + out, "corrupt.toml"},
