@@ -104,11 +104,13 @@ void FrameDrawer::draw_scene(const ViewState& state, const SceneView& view, int 
   glDisable(GL_BLEND);
   load_matrices(m);
   glShadeModel(GL_SMOOTH);
+  const walk::Shapes shapes = walk::make_shapes(timeline.spec.figure, timeline.spec.params, frame);
   if (!state.flat) {
     set_lights();
-    draw_ground(state.session.scene_box(), 0.0);
+    // The drawn ground, as walk-render has it: one foot radius below y = 0, so the foot
+    // spheres (centred on the model's y = 0) stand on it instead of sinking in half.
+    draw_ground(state.session.scene_box(), shapes.ground.height);
   }
-  const walk::Shapes shapes = walk::make_shapes(timeline.spec.figure, timeline.spec.params, frame);
   meshes_.draw(timeline.spec.figure, shapes, !state.flat);
   if (state.flat) return;
   for (SceneLabel& label : draw_ik_overlay(timeline, frame)) {
