@@ -1,7 +1,7 @@
 // walk-preview: the class view of a walk cycle (see docs/preview.md).
 //
 //   walk-preview [--figure NAME] [--lesson F] [--steps K] [--ik M] [--fall F] [--set N=V]...
-//                [--snapshot FILE.png [--frame K | --at STATE:FRACTION] [--size WxH]]
+//                [--snapshot FILE.png [--frame K | --at STATE:FRACTION[:STEP]] [--size WxH]]
 //                [--keys K1,K2,...] [--print-status] [--print-joints] [--bench-fps N]
 #include <algorithm>
 #include <cstdio>
@@ -36,21 +36,8 @@ int start_frame(const PreviewOptions& options, const walk::Timeline& timeline) {
     return *options.frame;
   }
   if (options.at.empty()) return 0;
-  const size_t colon = options.at.find(':');
-  if (colon == std::string::npos) {
-    throw walk::InputError("--at '" + options.at + "' is not STATE:FRACTION (e.g. step:0.5)");
-  }
-  const walk::StateKind state = walk::parse_state(options.at.substr(0, colon));
-  double fraction = 0;
-  try {
-    size_t used = 0;
-    fraction = std::stod(options.at.substr(colon + 1), &used);
-    if (used != options.at.size() - colon - 1) throw std::invalid_argument("trailing");
-  } catch (const std::logic_error&) {
-    throw walk::InputError("--at '" + options.at +
-                           "': the fraction is not a number; allowed [0, 1]");
-  }
-  return timeline.at_state(state, fraction).index;
+  const walk::StateAt at = walk::parse_state_at(options.at);
+  return timeline.at_state(at.state, at.fraction, at.step).index;
 }
 
 int run(int argc, char** argv) {

@@ -50,7 +50,8 @@ PreviewOptions parse_options(int argc, char** argv) {
   int frame = -1;
   app.add_option("--snapshot", options.snapshot, "draw one frame off-screen to this PNG and exit");
   auto* frame_option = app.add_option("--frame", frame, "the frame to show, from 0");
-  app.add_option("--at", options.at, "STATE:FRACTION, e.g. step:0.5 (the first step's states)")
+  app.add_option("--at", options.at,
+                 "STATE:FRACTION[:STEP], e.g. step:0.5 (mid-stride, first step) or pullup:1:1")
       ->excludes(frame_option);
   app.add_option("--size", size, "WxH of the snapshot or window (default 1280x720)");
   app.add_option("--keys", options.keys, "keys replayed first, e.g. \"space,right,n\"");

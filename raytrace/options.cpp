@@ -134,30 +134,6 @@ const char* driver_name(Driver driver) {
   return "?";
 }
 
-StateAt parse_state_at(const std::string& text) {
-  const size_t colon = text.find(':');
-  if (colon == std::string::npos) {
-    throw InputError("--at " + text + " is not STATE:FRACTION (e.g. step:0.5)");
-  }
-  StateAt at{parse_state(text.substr(0, colon)), 0.0, 0};
-  std::string rest = text.substr(colon + 1);
-  const size_t second = rest.find(':');
-  if (second != std::string::npos) {
-    at.step = parse_int("--at", rest.substr(second + 1));
-    rest = rest.substr(0, second);
-  }
-  size_t used = 0;
-  try {
-    at.fraction = std::stod(rest, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != rest.size() || !(at.fraction >= 0.0 && at.fraction <= 1.0)) {
-    throw InputError("--at " + text + ": the fraction must be a number in [0, 1]");
-  }
-  return at;
-}
-
 std::optional<RenderOptions> parse_options(int argc, char** argv) {
   RenderOptions o;
   for (int i = 0; i < argc; ++i) o.command_line += (i ? " " : "") + std::string(argv[i]);

@@ -81,12 +81,4 @@ struct RenderOptions {
 // Parses argv. Returns nothing when --help was printed. Throws InputError on bad input.
 std::optional<RenderOptions> parse_options(int argc, char** argv);
 
-// "step:0.5" → (state, fraction, step); "step:0.5:1" names the step too.
-struct StateAt {
-  StateKind state;
-  double fraction;
-  int step;
-};
-StateAt parse_state_at(const std::string& text);
-
 }  // namespace walk::rt

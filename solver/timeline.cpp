@@ -1,5 +1,8 @@
 #include "timeline.h"
 
+#include <cmath>
+#include <optional>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -44,6 +47,40 @@ const char* state_equations(StateKind state) {
   return "";
 }
 
+StateAt parse_state_at(const std::string& text) {
+  const size_t colon = text.find(':');
+  if (colon == std::string::npos) {
+    throw InputError("--at " + text + " is not STATE:FRACTION[:STEP] (e.g. step:0.5)");
+  }
+  StateAt at{parse_state(text.substr(0, colon)), 0.0, 0};
+  std::string rest = text.substr(colon + 1);
+  // A whole string as a number, or nothing (std::stod alone accepts "0.5abc").
+  auto number = [](const std::string& s) -> std::optional<double> {
+    size_t used = 0;
+    try {
+      const double v = std::stod(s, &used);
+      if (used == s.size()) return v;
+    } catch (const std::exception&) {
+    }
+    return std::nullopt;
+  };
+  if (const size_t second = rest.find(':'); second != std::string::npos) {
+    const std::optional<double> step = number(rest.substr(second + 1));
+    if (!step || *step != std::floor(*step) || *step < 0.0 || *step > kMaxSteps) {
+      throw InputError("--at " + text + ": the step must be a whole number in [0, " +
+                       std::to_string(kMaxSteps - 1) + "]");
+    }
+    at.step = static_cast<int>(*step);
+    rest = rest.substr(0, second);
+  }
+  const std::optional<double> fraction = number(rest);
+  if (!fraction || !(*fraction >= 0.0 && *fraction <= 1.0)) {
+    throw InputError("--at " + text + ": the fraction must be a number in [0, 1]");
+  }
+  at.fraction = *fraction;
+  return at;
+}
+
 const Frame& Timeline::at_state(StateKind state, double fraction, int step) const {
   if (!(fraction >= 0.0 && fraction <= 1.0)) {
     throw InputError("--at fraction " + format_number(fraction) +
@@ -56,7 +93,8 @@ const Frame& Timeline::at_state(StateKind state, double fraction, int step) cons
     return frames[static_cast<size_t>(span.first + std::clamp(offset, 0, count))];
   }
   throw InputError(std::string("the walk has no state '") + state_name(state) + "' in step " +
-                   std::to_string(step));
+                   std::to_string(step) + "; allowed steps [0, " + std::to_string(spec.steps - 1) +
+                   "]");
 }
 
 }  // namespace walk

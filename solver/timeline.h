@@ -16,6 +16,15 @@ namespace walk {
 enum class StateKind { Rest, Lift, Step, Pullup };
 const char* state_name(StateKind state);         // "rest", "lift", "step", "pullup"
 StateKind parse_state(const std::string& name);  // throws InputError
+
+// A place in the walk by state: "step:0.5" is half-way through the first step's state 3;
+// "step:0.5:1" names the step too (from 0). The --at of walk-render and walk-preview.
+struct StateAt {
+  StateKind state;
+  double fraction;
+  int step = 0;
+};
+StateAt parse_state_at(const std::string& text);  // throws InputError
 // The seed's numbering: rest is State 1, lift 2, step 3, pull-up 4.
 int seed_state_number(StateKind state);
 // The equations a state runs on, for the preview's panel ("eqs. (1)–(6)").

@@ -160,3 +160,46 @@ TEST_CASE("every invariant holds over 200 random parameter sets, both falls, bot
   }
   CHECK(walks == 200);
 }
+
+TEST_CASE(
+    "a place by state (step:0.5, pullup:1:2) finds the frame in that step's state, or says what is "
+    "allowed") {
+  WalkSpec spec;
+  spec.figure = FigureKind::Stick;
+  spec.params = default_params(spec.figure);
+  spec.steps = 3;
+  const Timeline t = solve_walk(spec);
+  const StateAt first = parse_state_at("step:0.5");
+  CHECK(first.state == StateKind::Step);
+  CHECK(first.fraction == 0.5);
+  CHECK(first.step == 0);
+  const StateAt third = parse_state_at("pullup:1:2");
+  CHECK(third.step == 2);
+  // The frame lies inside the span of that step's state, at the fraction's place.
+  for (const StateAt& at : {first, third}) {
+    const Frame& f = t.at_state(at.state, at.fraction, at.step);
+    bool inside = false;
+    for (const StateSpan& span : t.spans) {
+      if (span.state != at.state || span.step != at.step) continue;
+      inside = f.index >= span.first && f.index <= span.last;
+      CHECK(f.index ==
+            span.first + static_cast<int>(std::lround(at.fraction * (span.last - span.first))));
+    }
+    CHECK(inside);
+  }
+  auto message = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(message([] { parse_state_at("step"); }), Catch::Contains("STATE:FRACTION"));
+  CHECK_THAT(message([] { parse_state_at("step:1.5"); }), Catch::Contains("[0, 1]"));
+  CHECK_THAT(message([] { parse_state_at("step:0.5x"); }), Catch::Contains("[0, 1]"));
+  CHECK_THAT(message([] { parse_state_at("step:0.5:1.5"); }), Catch::Contains("whole number"));
+  CHECK_THAT(message([] { parse_state_at("walk:0.5"); }), Catch::Contains("walk"));
+  CHECK_THAT(message([&] { t.at_state(StateKind::Step, 0.5, 3); }),
+             Catch::Contains("allowed steps [0, 2]"));
+}
