@@ -23,15 +23,20 @@ Lights::Lights(Sky sky, std::optional<SunLight> sun, std::vector<RectLight> rect
   active_.push_back(sun_ && max_component(sun_->irradiance) > 0.0f);
   active_.push_back(sky_.mean_luminance() > 0.0f);
   for (const RectLight& r : rects_) active_.push_back(max_component(r.radiance) > 0.0f);
+  if (sun_) {
+    sun_frame_ = ShadingFrame(sun_->direction);
+    sun_cos_max_ = sun_->cos_max();
+    sun_pdf_ = 1.0f / (2.0f * kPiF * (1.0f - sun_cos_max_));
+    sun_radiance_ = sun_->radiance();
+  }
+  for (const RectLight& r : rects_) rect_geometry_.push_back({r.normal(), r.area()});
 }
 
 std::optional<LightSample> Lights::sample(int light, const Vec3f& p, const Vec2f& u) const {
   if (!active_[light]) return std::nullopt;
   if (light == sun_index()) {
-    const ShadingFrame frame(sun_->direction);
-    const float cos_max = sun_->cos_max();
-    const Vec3f wi = frame.to_world(sample_uniform_cone(u, cos_max));
-    return LightSample{wi, kInfinity, sun_->radiance(), 1.0f / (2.0f * kPiF * (1.0f - cos_max))};
+    const Vec3f wi = sun_frame_.to_world(sample_uniform_cone(u, sun_cos_max_));
+    return LightSample{wi, kInfinity, sun_radiance_, sun_pdf_};
   }
   if (light == sky_index()) {
     float pdf;
@@ -40,23 +45,23 @@ std::optional<LightSample> Lights::sample(int light, const Vec3f& p, const Vec2f
     return LightSample{wi, kInfinity, sky_.radiance(wi), pdf};
   }
   const RectLight& rect = rects_[light - 2];
+  const RectGeometry& geometry = rect_geometry_[light - 2];
   const Vec3f q = rect.corner + u.x * rect.edge_u + u.y * rect.edge_v;
   const Vec3f to_light = q - p;
   const float dist2 = glm::dot(to_light, to_light);
   const float dist = std::sqrt(dist2);
   const Vec3f wi = to_light / dist;
-  const float cos_light = -glm::dot(wi, rect.normal());
+  const float cos_light = -glm::dot(wi, geometry.normal);
   if (cos_light <= 0.0f || dist <= 0.0f) return std::nullopt;
-  return LightSample{wi, dist, rect.radiance, dist2 / (cos_light * rect.area())};
+  return LightSample{wi, dist, rect.radiance, dist2 / (cos_light * geometry.area)};
 }
 
 Color Lights::escaped(const Vec3f& direction, float bsdf_pdf) const {
   // The sky's density is only needed to weigh a BSDF sample (camera rays skip it).
   const bool weigh = bsdf_pdf > 0.0f && active_[sky_index()];
   Color total = sky_.radiance(direction) * mis_weight(weigh ? sky_.pdf(direction) : 0.0f, bsdf_pdf);
-  if (sun_ && glm::dot(direction, sun_->direction) >= sun_->cos_max()) {
-    const float pdf = 1.0f / (2.0f * kPiF * (1.0f - sun_->cos_max()));
-    total += sun_->radiance() * mis_weight(pdf, bsdf_pdf);
+  if (sun_ && glm::dot(direction, sun_->direction) >= sun_cos_max_) {
+    total += sun_radiance_ * mis_weight(sun_pdf_, bsdf_pdf);
   }
   return total;
 }
@@ -64,10 +69,11 @@ Color Lights::escaped(const Vec3f& direction, float bsdf_pdf) const {
 Color Lights::rect_hit(int index, const Vec3f& origin, const Vec3f& point, const Vec3f& direction,
                        float bsdf_pdf) const {
   const RectLight& rect = rects_[index];
-  const float cos_light = -glm::dot(direction, rect.normal());
+  const RectGeometry& geometry = rect_geometry_[index];
+  const float cos_light = -glm::dot(direction, geometry.normal);
   if (cos_light <= 0.0f) return Color(0.0f);  // the back of the panel is black
   const Vec3f d = point - origin;
-  const float pdf = glm::dot(d, d) / (cos_light * rect.area());
+  const float pdf = glm::dot(d, d) / (cos_light * geometry.area);
   return rect.radiance * mis_weight(pdf, bsdf_pdf);
 }
 

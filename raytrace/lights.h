@@ -73,6 +73,16 @@ class Lights {
   std::optional<SunLight> sun_;
   std::vector<RectLight> rects_;
   std::vector<bool> active_;  // lights that emit anything: sun, sky, rects…
+  // What every sample would otherwise recompute: the sun's frame, cone and radiance, and
+  // each rect's unit normal and area.
+  ShadingFrame sun_frame_{Vec3f(0.0f, 0.0f, 1.0f)};
+  float sun_cos_max_ = 1.0f, sun_pdf_ = 0.0f;
+  Color sun_radiance_{0.0f};
+  struct RectGeometry {
+    Vec3f normal;
+    float area;
+  };
+  std::vector<RectGeometry> rect_geometry_;
 };
 
 }  // namespace walk::rt

@@ -51,6 +51,10 @@ struct ShadingFrame {
   Vec3f to_world(const Vec3f& v) const { return v.x * s + v.y * t + v.z * n; }
 };
 
+// (cos 2πu, sin 2πu) for u in [0,1], without libm (a polynomial after an exact quadrant
+// reduction; within a couple of ulps of std::cos/std::sin).
+Vec2f cos_sin_2pi(float u);
+
 // Directions on spheres and discs from uniform numbers in [0,1)².
 Vec3f sample_cosine_hemisphere(const Vec2f& u);  // z-up, pdf = cos θ / π
 Vec3f sample_uniform_sphere(const Vec2f& u);     // pdf = 1 / 4π

@@ -30,9 +30,9 @@ Vec3f GgxDistribution::sample_visible(const Vec3f& wo, const Vec2f& u) const {
   const Vec3f t1 = len2 > 0.0f ? Vec3f(-v.y, v.x, 0.0f) / std::sqrt(len2) : Vec3f(1, 0, 0);
   const Vec3f t2 = glm::cross(v, t1);
   const float r = std::sqrt(u.x);
-  const float phi = 2.0f * kPiF * u.y;
-  const float p1 = r * std::cos(phi);
-  float p2 = r * std::sin(phi);
+  const Vec2f cs = cos_sin_2pi(u.y);
+  const float p1 = r * cs.x;
+  float p2 = r * cs.y;
   const float s = 0.5f * (1.0f + v.z);
   p2 = (1.0f - s) * safe_sqrt(1.0f - p1 * p1) + s * p2;
   const Vec3f n = p1 * t1 + p2 * t2 + safe_sqrt(1.0f - p1 * p1 - p2 * p2) * v;
