@@ -120,9 +120,12 @@ class Sampler {
       return {to_unit_float(static_cast<uint32_t>(h)),
               to_unit_float(static_cast<uint32_t>(h >> 32))};
     }
+    // Three 32-bit seeds from one hash: its halves, and the top half of its product with
+    // an odd constant (every bit of h reaches it), rather than hashing h again.
     const uint32_t index = shuffled_index(h);
     return {to_unit_float(scrambled_sobol0(index, static_cast<uint32_t>(h >> 32))),
-            to_unit_float(scrambled_sobol1(index, static_cast<uint32_t>(mix64(h))))};
+            to_unit_float(
+                scrambled_sobol1(index, static_cast<uint32_t>((h * 0xd1342543de82ef95ull) >> 32)))};
   }
 
  private:
