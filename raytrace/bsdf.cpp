@@ -68,6 +68,38 @@ float Bsdf::pdf(const Vec3f& wo, const Vec3f& wi) const {
   return pdf;
 }
 
+Color Bsdf::eval_pdf(const Vec3f& wo, const Vec3f& wi, float* pdf) const {
+  *pdf = 0.0f;
+  if (wo.z <= 0.0f || wi.z <= 0.0f) return Color(0.0f);
+  if (kind_ == BsdfKind::Diffuse) {
+    *pdf = wi.z * kInvPiF;
+    return color_ * kInvPiF;
+  }
+  // wo and wi are both above the surface, so h is too and wo·h = wi·h > 0.
+  const Vec3f h = glm::normalize(wo + wi);
+  const float d = ggx_.d(h);
+  const float lambda_o = ggx_.lambda(wo);
+  const float g = 1.0f / (1.0f + lambda_o + ggx_.lambda(wi));
+  const float g1_o = 1.0f / (1.0f + lambda_o);
+  const float wo_h = glm::dot(wo, h);
+  // The visible-normal density over 4 wo·h: G1(wo) (wo·h) D(h) / (wo.z · 4 wo·h).
+  const float spec_pdf = g1_o * wo_h * d / wo.z / (4.0f * wo_h);
+  const float spec_scale = d * g / (4.0f * wo.z * wi.z);
+  if (kind_ == BsdfKind::Metal) {
+    *pdf = spec_pdf;
+    return fresnel_schlick(color_, glm::dot(wi, h)) * spec_scale;
+  }
+  // Plastic: the coat's Fresnel at wo serves both the lobe choice and the transmission out.
+  const Color f0(f0_dielectric_);
+  const float fs = fresnel_schlick(f0, wo.z).r;
+  const float fd = (1.0f - fs) * luminance(color_);
+  const float p_spec = std::clamp(fs / std::max(fs + fd, 1e-6f), 0.1f, 0.9f);
+  *pdf = (1.0f - p_spec) * wi.z * kInvPiF + p_spec * spec_pdf;
+  const float t_in = 1.0f - fresnel_schlick(f0, wi.z).r;
+  const float t_out = 1.0f - fs;
+  return fresnel_schlick(f0, glm::dot(wi, h)) * spec_scale + color_ * (kInvPiF * t_in * t_out);
+}
+
 std::optional<BsdfSample> Bsdf::sample(const Vec3f& wo, float u_lobe, const Vec2f& u) const {
   if (wo.z <= 0.0f) return std::nullopt;
   Vec3f wi;
@@ -78,9 +110,10 @@ std::optional<BsdfSample> Bsdf::sample(const Vec3f& wo, float u_lobe, const Vec2
     wi = sample_cosine_hemisphere(u);
   }
   if (wi.z <= 0.0f) return std::nullopt;
-  const float density = pdf(wo, wi);
+  float density;
+  const Color f = eval_pdf(wo, wi, &density);
   if (!(density > 0.0f)) return std::nullopt;
-  return BsdfSample{wi, eval(wo, wi), density};
+  return BsdfSample{wi, f, density};
 }
 
 }  // namespace walk::rt

@@ -27,6 +27,8 @@ class Bsdf {
 
   Color eval(const Vec3f& wo, const Vec3f& wi) const;
   float pdf(const Vec3f& wo, const Vec3f& wi) const;
+  // Both at once, sharing the half vector, Fresnel and masking terms.
+  Color eval_pdf(const Vec3f& wo, const Vec3f& wi, float* pdf) const;
   // `u_lobe` picks the coat or the base of a plastic (others ignore it).
   std::optional<BsdfSample> sample(const Vec3f& wo, float u_lobe, const Vec2f& u) const;
   // The same surface with its microfacets at least `min_alpha` rough. Paths that have

@@ -32,15 +32,15 @@ Color Integrator::light_contribution(const LightSample& ls, const SurfaceHit& hi
                                      const ShadingFrame& frame, const Vec3f& wo, float time,
                                      RayStats& stats) const {
   const Vec3f wi_local = frame.to_local(ls.wi);
-  const Color f = bsdf.eval(wo, wi_local);
+  float bsdf_pdf;
+  const Color f = bsdf.eval_pdf(wo, wi_local, &bsdf_pdf);
   if (is_black(f)) return Color(0.0f);
   const Vec3f origin = Scene::offset_origin(hit.position, hit.normal, ls.wi);
   // Stop short of an area light so the light's own quad does not shadow it.
   const float t_max = std::isinf(ls.distance) ? ls.distance : ls.distance * (1.0f - 1e-3f);
   if (!visible({origin, ls.wi, t_max, time}, stats)) return Color(0.0f);
-  const float weight = settings_.strategy == LightStrategy::Mis
-                           ? power_heuristic(ls.pdf, bsdf.pdf(wo, wi_local))
-                           : 1.0f;
+  const float weight =
+      settings_.strategy == LightStrategy::Mis ? power_heuristic(ls.pdf, bsdf_pdf) : 1.0f;
   return f * ls.radiance * (wi_local.z * weight / ls.pdf);
 }
 

@@ -44,3 +44,33 @@ TEST_CASE("a Lambertian plane under the sun has radiance albedo/π × E × cos �
     CHECK(mean_luminance(result.image) == Approx(expected).epsilon(0.002));
   }
 }
+
+TEST_CASE("eval_pdf agrees with eval and pdf for every BSDF kind") {
+  const Bsdf bsdfs[] = {Bsdf(BsdfKind::Diffuse, Color(0.6f, 0.5f, 0.4f), 0.5f),
+                        Bsdf(BsdfKind::Plastic, Color(0.3f, 0.6f, 0.2f), 0.4f),
+                        Bsdf(BsdfKind::Metal, Color(0.9f, 0.7f, 0.3f), 0.2f),
+                        Bsdf(BsdfKind::Metal, Color(0.9f), 0.0f)};
+  for (const Bsdf& bsdf : bsdfs) {
+    for (int i = 0; i < 64; ++i) {
+      for (int j = 0; j < 64; ++j) {
+        const Vec3f wo = sample_uniform_sphere({(i + 0.5f) / 64.0f, 0.37f + 0.01f * j});
+        const Vec3f wi = sample_uniform_sphere({(j + 0.5f) / 64.0f, 0.11f + 0.013f * i});
+        float pdf;
+        const Color f = bsdf.eval_pdf(wo, wi, &pdf);
+        const Color f_ref = bsdf.eval(wo, wi);
+        const float pdf_ref = bsdf.pdf(wo, wi);
+        for (int c = 0; c < 3; ++c) REQUIRE(f[c] == Approx(f_ref[c]).epsilon(1e-4).margin(1e-7));
+        REQUIRE(pdf == Approx(pdf_ref).epsilon(1e-4).margin(1e-7));
+      }
+    }
+  }
+}
+
+TEST_CASE("the polynomial cos and sin of 2πu match libm") {
+  for (int i = 0; i <= 4096; ++i) {
+    const float u = static_cast<float>(i) / 4096.0f;
+    const Vec2f cs = cos_sin_2pi(u);
+    REQUIRE(cs.x == Approx(std::cos(2.0 * walk::kPi * u)).margin(3e-7));
+    REQUIRE(cs.y == Approx(std::sin(2.0 * walk::kPi * u)).margin(3e-7));
+  }
+}
