@@ -60,28 +60,39 @@ std::vector<float> row_sums(const std::vector<float>& weights, int width, int he
 
 Distribution2D::Distribution2D(const std::vector<float>& weights, int width, int height)
     : marginal_(row_sums(weights, width, height)), width_(width), height_(height) {
-  rows_.reserve(height);
-  for (int y = 0; y < height; ++y) {
-    const auto row = weights.begin() + static_cast<ptrdiff_t>(y) * width;
-    rows_.emplace_back(std::vector<float>(row, row + width));
-  }
   density_.resize(size_t(width) * height);
+  row_cdf_.reserve(size_t(width + 1) * height);
+  row_inverse_width_.reserve(size_t(width) * height);
+  row_guide_.reserve(size_t(4) * width * height);
   for (int y = 0; y < height; ++y) {
+    const auto begin = weights.begin() + static_cast<ptrdiff_t>(y) * width;
+    const Distribution1D row(std::vector<float>(begin, begin + width));
     for (int x = 0; x < width; ++x) {
       density_[size_t(y) * width + x] =
           marginal_.pdf((static_cast<float>(y) + 0.5f) / static_cast<float>(height)) *
-          rows_[y].pdf((static_cast<float>(x) + 0.5f) / static_cast<float>(width));
+          row.pdf((static_cast<float>(x) + 0.5f) / static_cast<float>(width));
     }
+    row_cdf_.insert(row_cdf_.end(), row.cdf().begin(), row.cdf().end());
+    row_inverse_width_.insert(row_inverse_width_.end(), row.inverse_width().begin(),
+                              row.inverse_width().end());
+    row_guide_.insert(row_guide_.end(), row.guide().begin(), row.guide().end());
   }
 }
 
 Vec2f Distribution2D::sample(const Vec2f& u, float* pdf) const {
-  float pdf_v, pdf_u;
   int row;
-  const float v = marginal_.sample(u.y, &pdf_v, &row);
-  const float x = rows_[row].sample(u.x, &pdf_u, nullptr);
-  *pdf = pdf_v * pdf_u;
-  return {x, v};
+  const float v = marginal_.sample(u.y, nullptr, &row);
+  // Distribution1D::sample on the row's slice of the flat tables.
+  const int n = width_;
+  const float* cdf = &row_cdf_[size_t(row) * (n + 1)];
+  const float* inverse_width = &row_inverse_width_[size_t(row) * n];
+  const int* guide = &row_guide_[size_t(row) * 4 * n];
+  int i = guide[std::clamp(static_cast<int>(u.x * static_cast<float>(4 * n)), 0, 4 * n - 1)];
+  while (i < n - 1 && cdf[i + 1] <= u.x) ++i;
+  const float offset = std::min((u.x - cdf[i]) * inverse_width[i], 0x1.fffffep-1f);
+  // The joint density of the cell is the product of the marginal's and the row's.
+  *pdf = density_[size_t(row) * n + i];
+  return {std::min((static_cast<float>(i) + offset) / static_cast<float>(n), 0x1.fffffep-1f), v};
 }
 
 float Distribution2D::pdf(const Vec2f& p) const {

@@ -17,6 +17,9 @@ class Distribution1D {
   float pdf(float x) const;  // density at x in [0,1)
   float integral() const { return integral_; }
   int size() const { return static_cast<int>(weights_.size()); }
+  const std::vector<float>& cdf() const { return cdf_; }
+  const std::vector<float>& inverse_width() const { return inverse_width_; }
+  const std::vector<int>& guide() const { return guide_; }
 
  private:
   std::vector<float> weights_, cdf_;
@@ -36,10 +39,13 @@ class Distribution2D {
   float pdf(const Vec2f& p) const;
 
  private:
-  std::vector<Distribution1D> rows_;
   Distribution1D marginal_;
   int width_, height_;
-  std::vector<float> density_;  // per cell, for pdf(): one lookup
+  std::vector<float> density_;  // per cell, for pdf() and sample(): one lookup
+  // The rows' conditional tables, flat and row after row (no per-row vectors to chase):
+  // CDFs (width + 1 each), 1 / CDF step (width each), guides (4 width each).
+  std::vector<float> row_cdf_, row_inverse_width_;
+  std::vector<int> row_guide_;
 };
 
 }  // namespace walk::rt
