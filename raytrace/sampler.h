@@ -82,6 +82,28 @@ constexpr uint32_t sobol_dimension1_reversed(uint32_t index) {
          t[3][index >> 24];
 }
 
+// The same of reverse_bits(y), from bytes of y itself: a shuffled index is born
+// bit-reversed (shuffled_index_reversed), and this saves reversing it back for dimension 1.
+// Byte b of reverse(y) is byte 3 − b of y reversed, so each table is one of the above with
+// its entries permuted.
+struct SobolTablesOfReversed {
+  uint32_t byte[4][256] = {};
+  constexpr SobolTablesOfReversed() {
+    for (int b = 0; b < 4; ++b) {
+      for (uint32_t x = 0; x < 256; ++x) {
+        byte[b][x] = kSobolTables.byte[3 - b][reverse_bits(x) >> 24];
+      }
+    }
+  }
+};
+inline constexpr SobolTablesOfReversed kSobolTablesOfReversed;
+
+// sobol_dimension1_reversed(reverse_bits(y)).
+constexpr uint32_t sobol_dimension1_of_reversed(uint32_t y) {
+  const auto& t = kSobolTablesOfReversed.byte;
+  return t[0][y & 0xffu] ^ t[1][(y >> 8) & 0xffu] ^ t[2][(y >> 16) & 0xffu] ^ t[3][y >> 24];
+}
+
 // The scrambled points themselves, in [0,1) as 32-bit fractions:
 // owen_scramble(sobol_dimension0(i)) = reverse(LK(reverse(reverse(i)))) = reverse(LK(i)).
 constexpr uint32_t scrambled_sobol0(uint32_t index, uint32_t seed) {
@@ -122,18 +144,22 @@ class Sampler {
     }
     // Three 32-bit seeds from one hash: its halves, and the top half of its product with
     // an odd constant (every bit of h reaches it), rather than hashing h again.
-    const uint32_t index = shuffled_index(h);
+    // Dimension 1 reads the shuffled index in the bit-reversed form it is made in.
+    const uint32_t reversed_index = shuffled_index_reversed(h);
+    const uint32_t index = reverse_bits(reversed_index);
     return {to_unit_float(scrambled_sobol0(index, static_cast<uint32_t>(h >> 32))),
-            to_unit_float(
-                scrambled_sobol1(index, static_cast<uint32_t>((h * 0xd1342543de82ef95ull) >> 32)))};
+            to_unit_float(reverse_bits(laine_karras_permutation(
+                sobol_dimension1_of_reversed(reversed_index),
+                static_cast<uint32_t>((h * 0xd1342543de82ef95ull) >> 32))))};
   }
 
  private:
   uint64_t next_hash() { return mix64(key_ + 0x632be59bd9b4e019ull * ++dimension_); }
   // Each dimension visits the pixel's samples in its own Owen-scrambled order, so no two
   // dimensions are correlated.
-  uint32_t shuffled_index(uint64_t h) const {
-    return reverse_bits(laine_karras_permutation(reversed_index_, static_cast<uint32_t>(h)));
+  uint32_t shuffled_index(uint64_t h) const { return reverse_bits(shuffled_index_reversed(h)); }
+  uint32_t shuffled_index_reversed(uint64_t h) const {
+    return laine_karras_permutation(reversed_index_, static_cast<uint32_t>(h));
   }
 
   uint64_t key_;

@@ -41,6 +41,7 @@ TEST_CASE("Sobol' dimension 1 from the byte tables equals its definition") {
   for (int i = 0; i < 10000; ++i) {
     const auto index = static_cast<uint32_t>(mix64(++state));
     REQUIRE(reverse_bits(sobol_dimension1_reversed(index)) == sobol1_by_definition(index));
+    REQUIRE(sobol_dimension1_of_reversed(reverse_bits(index)) == sobol_dimension1_reversed(index));
   }
   // Its first points: 0, 1/2, 3/4, 1/4 (the Pascal matrix's columns).
   CHECK(sobol1_by_definition(1) == 0x80000000u);
