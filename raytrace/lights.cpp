@@ -40,9 +40,10 @@ std::optional<LightSample> Lights::sample(int light, const Vec3f& p, const Vec2f
   }
   if (light == sky_index()) {
     float pdf;
-    const Vec3f wi = sky_.sample(u, &pdf);
+    Color radiance;
+    const Vec3f wi = sky_.sample(u, &pdf, &radiance);
     if (!(pdf > 0.0f)) return std::nullopt;
-    return LightSample{wi, kInfinity, sky_.radiance(wi), pdf};
+    return LightSample{wi, kInfinity, radiance, pdf};
   }
   const RectLight& rect = rects_[light - 2];
   const RectGeometry& geometry = rect_geometry_[light - 2];

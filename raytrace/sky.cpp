@@ -155,7 +155,10 @@ Color Sky::radiance(const Vec3f& d) const {
 }
 
 Color Sky::table_lookup(const Vec3f& d) const {
-  const Vec2f p = SkyMap::to_disc(d);
+  return table_lookup(SkyMap::to_disc(d), d.y < 0.0f);
+}
+
+Color Sky::table_lookup(const Vec2f& p, bool lower) const {
   const int nodes = kTable + 1;
   const float fx =
       std::clamp((p.x + 1.0f) * 0.5f * kTable, 0.0f, static_cast<float>(kTable) - 1e-3f);
@@ -163,7 +166,7 @@ Color Sky::table_lookup(const Vec3f& d) const {
       std::clamp((p.y + 1.0f) * 0.5f * kTable, 0.0f, static_cast<float>(kTable) - 1e-3f);
   const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
   const float tx = fx - static_cast<float>(x0), ty = fy - static_cast<float>(y0);
-  const Color* row = &table_[(size_t(d.y < 0.0f) * nodes + y0) * nodes + x0];
+  const Color* row = &table_[(size_t(lower) * nodes + y0) * nodes + x0];
   return glm::mix(glm::mix(row[0], row[1], tx), glm::mix(row[nodes], row[nodes + 1], tx), ty);
 }
 
@@ -188,17 +191,25 @@ Color Sky::evaluate(const Vec3f& d) const {
 
 // The grid's [0,1)² coordinates: x across the disc, y down the upper disc then the lower.
 Vec3f Sky::sample(const Vec2f& u, float* pdf) const {
+  Color ignored;
+  return sample(u, pdf, &ignored);
+}
+
+Vec3f Sky::sample(const Vec2f& u, float* pdf, Color* radiance) const {
   float pdf_grid;
   const Vec2f g = distribution_->sample(u, &pdf_grid);
   const bool lower = g.y >= 0.5f;
   const Vec2f p{2.0f * g.x - 1.0f, 4.0f * (lower ? g.y - 0.5f : g.y) - 1.0f};
   if (glm::dot(p, p) > 1.0f) {  // the part of a rim cell outside the disc: no sample
     *pdf = 0.0f;
+    *radiance = Color(0.0f);
     return Vec3f(0.0f, 1.0f, 0.0f);
   }
   // The grid's unit square is 2 discs' squares of area 4 each: dA = 8 dg, and dω = 2 dA.
   *pdf = pdf_grid / 16.0f;
-  return SkyMap::from_disc(p, lower);
+  const Vec3f d = SkyMap::from_disc(p, lower);
+  *radiance = table_.empty() ? evaluate(d) : table_lookup(p, lower);
+  return d;
 }
 
 float Sky::pdf(const Vec3f& d) const {

@@ -45,6 +45,9 @@ class Sky {
   Color radiance(const Vec3f& direction) const;
   // A direction drawn roughly in proportion to radiance × solid angle, and its density.
   Vec3f sample(const Vec2f& u, float* pdf) const;
+  // The same, with the radiance along it (read from the disc point the sample starts
+  // from, rather than mapping the direction back to it).
+  Vec3f sample(const Vec2f& u, float* pdf, Color* radiance) const;
   float pdf(const Vec3f& direction) const;
   // Mean luminance over the whole sphere: how bright the sky is, for light selection.
   float mean_luminance() const { return mean_luminance_; }
@@ -54,6 +57,7 @@ class Sky {
   Color daylight(const Vec3f& direction) const;
   Color evaluate(const Vec3f& direction) const;  // the model itself, uncached
   Color table_lookup(const Vec3f& direction) const;
+  Color table_lookup(const Vec2f& disc_point, bool lower) const;
 
   SkySettings settings_;
   // Preetham's zenith values and Perez coefficients for Y, x, y (computed once).
