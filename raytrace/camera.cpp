@@ -25,12 +25,15 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
   right_ = glm::normalize(glm::cross(forward_, desc.up));
   up_ = glm::cross(right_, forward_);
   spread_ = 2.0f * tan_half_v_ / height_;
+  const float tan_half_h = tan_half_v_ * aspect_;
+  corner_ = forward_ - tan_half_h * right_ + tan_half_v_ * up_;
+  per_x_ = (2.0f * tan_half_h / width_) * right_;
+  per_y_ = (-2.0f * tan_half_v_ / height_) * up_;
 }
 
 Ray Camera::generate(const Vec2f& film, const Vec2f& lens, float time) const {
-  const float sx = (2.0f * film.x / width_ - 1.0f) * tan_half_v_ * aspect_;
-  const float sy = (1.0f - 2.0f * film.y / height_) * tan_half_v_;
-  Vec3f direction = glm::normalize(forward_ + sx * right_ + sy * up_);
+  // forward + sx right + sy up with sx = (2x/w − 1) tan_h, sy = (1 − 2y/h) tan_v, expanded.
+  Vec3f direction = glm::normalize(corner_ + film.x * per_x_ + film.y * per_y_);
   Vec3f origin = eye_;
   if (aperture_ > 0.0f) {
     // Thin lens: every ray through the lens meets the pinhole ray on the focal plane.

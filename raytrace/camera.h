@@ -23,6 +23,8 @@ class Camera {
   float width_, height_;
   float aperture_, focus_;
   float spread_;  // one pixel's angular width
+  // The unnormalised direction through film point (x, y) is corner_ + x·per_x_ + y·per_y_.
+  Vec3f corner_, per_x_, per_y_;
 };
 
 // Where to look from: azimuth about the vertical from +z (the walker's right side)
