@@ -60,7 +60,9 @@ std::optional<LightSample> Lights::sample(int light, const Vec3f& p, const Vec2f
 Color Lights::escaped(const Vec3f& direction, float bsdf_pdf) const {
   // The sky's density is only needed to weigh a BSDF sample (camera rays skip it).
   const bool weigh = bsdf_pdf > 0.0f && active_[sky_index()];
-  Color total = sky_.radiance(direction) * mis_weight(weigh ? sky_.pdf(direction) : 0.0f, bsdf_pdf);
+  float sky_pdf = 0.0f;
+  const Color sky = weigh ? sky_.radiance_and_pdf(direction, &sky_pdf) : sky_.radiance(direction);
+  Color total = sky * mis_weight(sky_pdf, bsdf_pdf);
   if (sun_ && glm::dot(direction, sun_->direction) >= sun_cos_max_) {
     total += sun_radiance_ * mis_weight(sun_pdf_, bsdf_pdf);
   }

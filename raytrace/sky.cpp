@@ -213,9 +213,19 @@ Vec3f Sky::sample(const Vec2f& u, float* pdf, Color* radiance) const {
 }
 
 float Sky::pdf(const Vec3f& d) const {
-  const Vec2f p = SkyMap::to_disc(d);
-  const Vec2f g{(p.x + 1.0f) * 0.5f, ((p.y + 1.0f) * 0.5f + (d.y < 0.0f ? 1.0f : 0.0f)) * 0.5f};
+  return pdf(SkyMap::to_disc(d), d.y < 0.0f);
+}
+
+float Sky::pdf(const Vec2f& p, bool lower) const {
+  const Vec2f g{(p.x + 1.0f) * 0.5f, ((p.y + 1.0f) * 0.5f + (lower ? 1.0f : 0.0f)) * 0.5f};
   return distribution_->pdf(glm::min(g, Vec2f(0x1.fffffep-1f))) / 16.0f;
+}
+
+Color Sky::radiance_and_pdf(const Vec3f& d, float* pdf_out) const {
+  const Vec2f p = SkyMap::to_disc(d);
+  const bool lower = d.y < 0.0f;
+  *pdf_out = pdf(p, lower);
+  return table_.empty() ? evaluate(d) : table_lookup(p, lower);
 }
 
 }  // namespace walk::rt

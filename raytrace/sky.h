@@ -49,6 +49,8 @@ class Sky {
   // from, rather than mapping the direction back to it).
   Vec3f sample(const Vec2f& u, float* pdf, Color* radiance) const;
   float pdf(const Vec3f& direction) const;
+  // radiance(direction), and *pdf = pdf(direction), mapping the direction to its disc once.
+  Color radiance_and_pdf(const Vec3f& direction, float* pdf) const;
   // Mean luminance over the whole sphere: how bright the sky is, for light selection.
   float mean_luminance() const { return mean_luminance_; }
   const SkySettings& settings() const { return settings_; }
@@ -58,6 +60,7 @@ class Sky {
   Color evaluate(const Vec3f& direction) const;  // the model itself, uncached
   Color table_lookup(const Vec3f& direction) const;
   Color table_lookup(const Vec2f& disc_point, bool lower) const;
+  float pdf(const Vec2f& disc_point, bool lower) const;
 
   SkySettings settings_;
   // Preetham's zenith values and Perez coefficients for Y, x, y (computed once).
