@@ -53,8 +53,10 @@ TEST_CASE("eval_pdf agrees with eval and pdf for every BSDF kind") {
   for (const Bsdf& bsdf : bsdfs) {
     for (int i = 0; i < 64; ++i) {
       for (int j = 0; j < 64; ++j) {
-        const Vec3f wo = sample_uniform_sphere({(i + 0.5f) / 64.0f, 0.37f + 0.01f * j});
-        const Vec3f wi = sample_uniform_sphere({(j + 0.5f) / 64.0f, 0.11f + 0.013f * i});
+        const Vec3f wo = sample_uniform_sphere(
+            {(static_cast<float>(i) + 0.5f) / 64.0f, 0.37f + 0.01f * static_cast<float>(j)});
+        const Vec3f wi = sample_uniform_sphere(
+            {(static_cast<float>(j) + 0.5f) / 64.0f, 0.11f + 0.013f * static_cast<float>(i)});
         float pdf;
         const Color f = bsdf.eval_pdf(wo, wi, &pdf);
         const Color f_ref = bsdf.eval(wo, wi);
