@@ -12,8 +12,8 @@ echo "wrote out/walk.csv and out/walk.json"
 # The renders (docs/render.md): the stick person, the most complete figure. Adaptive
 # sampling (--noise, on by default) stops converged pixels early.
 render=./build/walk-render
-$render still --figure stick --at step:0.5 --size 1280x720 --spp 48 -q -o out/still.png
-$render strip --figure stick --steps 4 --poses 7 --size 1280x600 --spp 24 -q -o out/strip.png
-$render turntable --figure stick --at step:0.5 --size 640x360 --spp 10 --turntable-frames 48 \
+$render still --figure stick --at step:0.5 --size 1280x720 --spp 64 -q -o out/still.png
+$render strip --figure stick --steps 4 --poses 7 --size 1280x600 --spp 32 -q -o out/strip.png
+$render turntable --figure stick --at step:0.5 --size 640x360 --spp 20 --turntable-frames 48 \
   -q -o out/turntable --video out/turntable.mp4
 echo "wrote out/still.png, out/strip.png, out/strip_contact.png, out/turntable/ and out/turntable.mp4"
