@@ -20,6 +20,11 @@ option(WALK_BUILD_PREVIEW "Build preview/ and walk-preview (freeglut, OpenGL)" O
 option(WALK_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# GCC 12 warns -Wrestrict inside libstdc++ for plain std::string concatenation at -O2/-O3
+# (GCC bug 105329, fixed in 13): a false positive that would bury real warnings.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
