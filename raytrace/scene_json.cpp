@@ -679,8 +679,10 @@ class Reader {
       object(m, at, "a material", {"kind", "color"}, {"name", "roughness"});
       MaterialDesc d;
       if (const json* name = find(m, "name")) d.name = text(*name, join(at, "name"));
-      d.kind = static_cast<BsdfKind>(
-          choice(m["kind"], join(at, "kind"), {"diffuse", "rough_plastic", "rough_metal"}));
+      d.kind =
+          static_cast<BsdfKind>(choice(m["kind"], join(at, "kind"),
+                                       {kind_name(BsdfKind::Diffuse), kind_name(BsdfKind::Plastic),
+                                        kind_name(BsdfKind::Metal)}));
       d.color = color(m["color"], join(at, "color"), kAlbedo);
       if (const json* r = find(m, "roughness"))
         d.roughness = real(*r, join(at, "roughness"), {0, 1});
