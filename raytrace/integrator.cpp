@@ -2,104 +2,185 @@
 
 namespace walk::rt {
 
-std::optional<SurfaceHit> Integrator::trace(const Ray& ray, RayStats& stats, bool camera) const {
-  ++(camera ? stats.camera : stats.bounce);
-  if (stats.intersect_log) stats.intersect_log->push_back(ray);
-  return scene_.intersect(ray);
+// A path between bounces: the ray it follows next, and what it still carries.
+struct Integrator::Path {
+  int sample;  // index into the batch's camera samples
+  Ray ray;
+  Color throughput{1.0f};
+  float bsdf_pdf = 0.0f;  // density of the BSDF sample that made `ray`; 0 for the camera ray
+};
+
+// A path at a surface it scatters from.
+struct Integrator::Vertex {
+  int sample;
+  Color throughput;  // as the path arrived
+  SurfaceHit hit;
+  Bsdf bsdf;
+  ShadingFrame frame;
+  Vec3f wo;  // towards where the path came from, in the shading frame
+  float time;
+};
+
+// A light sample waiting for its shadow ray: what it adds if nothing is in the way.
+struct Integrator::ShadowTest {
+  int vertex;
+  Color contribution;  // f · L · cos θ · w_MIS / pdf, before the path's throughput
+};
+
+void Integrator::trace(std::span<const Path> paths, bool camera, RayStats& stats,
+                       std::vector<Ray>& rays, std::vector<std::optional<SurfaceHit>>& hits) const {
+  rays.clear();
+  for (const Path& p : paths) rays.push_back(p.ray);
+  hits.resize(rays.size());
+  (camera ? stats.camera : stats.bounce) += rays.size();
+  if (stats.intersect_log)
+    stats.intersect_log->insert(stats.intersect_log->end(), rays.begin(), rays.end());
+  scene_.intersect(rays, hits);
 }
 
-bool Integrator::visible(const Ray& ray, RayStats& stats) const {
-  ++stats.shadow;
-  if (stats.occluded_log) stats.occluded_log->push_back(ray);
-  return !scene_.occluded(ray);
+void Integrator::shade(std::span<const Path> paths, std::span<const std::optional<SurfaceHit>> hits,
+                       int depth, std::span<Color> radiance, std::span<FirstHit> first,
+                       std::vector<Vertex>& vertices) const {
+  const bool use_nee = settings_.strategy != LightStrategy::BsdfOnly;
+  // Light found by a BSDF sample counts where NEE could not have found it (camera rays),
+  // or always with MIS; NEE-only leaves it to NEE.
+  const bool count_emission = depth == 0 || settings_.strategy != LightStrategy::NeeOnly;
+  vertices.clear();
+  for (size_t i = 0; i < paths.size(); ++i) {
+    const Path& path = paths[i];
+    const Ray& ray = path.ray;
+    Color& total = radiance[path.sample];
+    const float mis_pdf = (use_nee && depth > 0) ? path.bsdf_pdf : 0.0f;
+    if (!hits[i]) {
+      if (count_emission) total += path.throughput * lights_.escaped(ray.direction, mis_pdf);
+      continue;
+    }
+    const SurfaceHit& hit = *hits[i];
+    if (hit.kind == SurfaceKind::Light) {
+      if (count_emission) {
+        total += path.throughput *
+                 lights_.rect_hit(hit.index, ray.origin, hit.position, ray.direction, mis_pdf);
+      }
+      continue;  // light panels reflect nothing
+    }
+    const Bsdf bsdf = depth > 0 && settings_.regularize_alpha > 0.0f
+                          ? scene_.bsdf(hit).regularized(settings_.regularize_alpha)
+                          : scene_.bsdf(hit);
+    if (!first.empty() && depth == 0) first[path.sample] = {bsdf.albedo(), hit.normal, hit.t};
+    if (depth >= settings_.max_depth) continue;
+    const ShadingFrame frame(hit.normal);
+    vertices.push_back(
+        {path.sample, path.throughput, hit, bsdf, frame, frame.to_local(-ray.direction), ray.time});
+  }
 }
 
-Color Integrator::sample_lights(const SurfaceHit& hit, const Bsdf& bsdf, const ShadingFrame& frame,
-                                const Vec3f& wo, float time, Sampler& sampler,
-                                RayStats& stats) const {
-  Color total(0.0f);
+void Integrator::sample_lights(std::span<const Vertex> vertices, std::span<Sampler> samplers,
+                               std::vector<ShadowTest>& tests,
+                               std::vector<Ray>& shadow_rays) const {
+  tests.clear();
+  shadow_rays.clear();
+  // Light by light, so each light's shadow rays (the sun's nearly parallel) share packets.
   for (int light = 0; light < lights_.count(); ++light) {
-    const Vec2f u = sampler.next_2d();  // drawn for every light, so dimensions stay aligned
-    const std::optional<LightSample> ls = lights_.sample(light, hit.position, u);
-    if (ls && !is_black(ls->radiance)) {
-      total += light_contribution(*ls, hit, bsdf, frame, wo, time, stats);
+    for (size_t v = 0; v < vertices.size(); ++v) {
+      const Vertex& vx = vertices[v];
+      const Vec2f u = samplers[vx.sample].next_2d();  // drawn for every light: dimensions align
+      const std::optional<LightSample> ls = lights_.sample(light, vx.hit.position, u);
+      if (!ls || is_black(ls->radiance)) continue;
+      const Vec3f wi_local = vx.frame.to_local(ls->wi);
+      float bsdf_pdf;
+      const Color f = vx.bsdf.eval_pdf(vx.wo, wi_local, &bsdf_pdf);
+      if (is_black(f)) continue;
+      const float weight =
+          settings_.strategy == LightStrategy::Mis ? power_heuristic(ls->pdf, bsdf_pdf) : 1.0f;
+      tests.push_back({static_cast<int>(v), f * ls->radiance * (wi_local.z * weight / ls->pdf)});
+      const Vec3f origin = Scene::offset_origin(vx.hit.position, vx.hit.normal, ls->wi);
+      // Stop short of an area light so the light's own quad does not shadow it.
+      const float t_max = std::isinf(ls->distance) ? ls->distance : ls->distance * (1.0f - 1e-3f);
+      shadow_rays.push_back({origin, ls->wi, t_max, vx.time});
     }
   }
-  return total;
 }
 
-Color Integrator::light_contribution(const LightSample& ls, const SurfaceHit& hit, const Bsdf& bsdf,
-                                     const ShadingFrame& frame, const Vec3f& wo, float time,
-                                     RayStats& stats) const {
-  const Vec3f wi_local = frame.to_local(ls.wi);
-  float bsdf_pdf;
-  const Color f = bsdf.eval_pdf(wo, wi_local, &bsdf_pdf);
-  if (is_black(f)) return Color(0.0f);
-  const Vec3f origin = Scene::offset_origin(hit.position, hit.normal, ls.wi);
-  // Stop short of an area light so the light's own quad does not shadow it.
-  const float t_max = std::isinf(ls.distance) ? ls.distance : ls.distance * (1.0f - 1e-3f);
-  if (!visible({origin, ls.wi, t_max, time}, stats)) return Color(0.0f);
-  const float weight =
-      settings_.strategy == LightStrategy::Mis ? power_heuristic(ls.pdf, bsdf_pdf) : 1.0f;
-  return f * ls.radiance * (wi_local.z * weight / ls.pdf);
+void Integrator::add_unoccluded(std::span<const Vertex> vertices, std::span<const ShadowTest> tests,
+                                std::span<const Ray> shadow_rays, RayStats& stats,
+                                std::span<Color> radiance) const {
+  stats.shadow += shadow_rays.size();
+  if (stats.occluded_log) {
+    stats.occluded_log->insert(stats.occluded_log->end(), shadow_rays.begin(), shadow_rays.end());
+  }
+  std::vector<uint8_t> blocked(shadow_rays.size());
+  scene_.occluded(shadow_rays, blocked);
+  // Each vertex sums its lights in light order, then weighs the sum by its throughput.
+  std::vector<Color> direct(vertices.size(), Color(0.0f));
+  for (size_t i = 0; i < tests.size(); ++i) {
+    if (!blocked[i]) direct[tests[i].vertex] += tests[i].contribution;
+  }
+  for (size_t v = 0; v < vertices.size(); ++v) {
+    radiance[vertices[v].sample] += vertices[v].throughput * direct[v];
+  }
+}
+
+void Integrator::scatter(std::span<const Vertex> vertices, int depth, std::span<Sampler> samplers,
+                         std::vector<Path>& next) const {
+  next.clear();
+  for (const Vertex& vx : vertices) {
+    Sampler& sampler = samplers[vx.sample];
+    const float u_lobe = vx.bsdf.has_two_lobes() ? sampler.next_1d() : 0.5f;
+    const std::optional<BsdfSample> bs = vx.bsdf.sample(vx.wo, u_lobe, sampler.next_2d());
+    if (!bs) continue;
+    Color throughput = vx.throughput * (bs->f * (bs->wi.z / bs->pdf));
+    if (depth + 1 >= settings_.roulette_depth) {
+      // Survive in proportion to what the path still carries; reweight survivors.
+      const float survive = std::min(0.95f, max_component(throughput));
+      if (sampler.next_1d() >= survive) continue;
+      throughput /= survive;
+    }
+    const Vec3f wi = vx.frame.to_world(bs->wi);
+    next.push_back({vx.sample,
+                    {Scene::offset_origin(vx.hit.position, vx.hit.normal, wi), wi,
+                     std::numeric_limits<float>::infinity(), vx.time},
+                    throughput,
+                    bs->pdf});
+  }
+}
+
+void Integrator::radiance(std::span<const Ray> camera_rays, std::span<Sampler> samplers,
+                          std::span<Color> radiance, std::span<FirstHit> first,
+                          RayStats& stats) const {
+  std::vector<Path> paths, next;
+  paths.reserve(camera_rays.size());
+  for (size_t i = 0; i < camera_rays.size(); ++i) {
+    paths.push_back({static_cast<int>(i), camera_rays[i]});
+    radiance[i] = Color(0.0f);
+  }
+  std::vector<Ray> rays, shadow_rays;
+  std::vector<std::optional<SurfaceHit>> hits;
+  std::vector<Vertex> vertices;
+  std::vector<ShadowTest> tests;
+  for (int depth = 0; !paths.empty(); ++depth) {
+    trace(paths, depth == 0, stats, rays, hits);
+    shade(paths, hits, depth, radiance, first, vertices);
+    if (settings_.strategy != LightStrategy::BsdfOnly) {
+      sample_lights(vertices, samplers, tests, shadow_rays);
+    }
+    scatter(vertices, depth, samplers, next);
+    if (!shadow_rays.empty()) add_unoccluded(vertices, tests, shadow_rays, stats, radiance);
+    std::swap(paths, next);
+  }
+  if (settings_.clamp > 0.0f) {
+    for (Color& c : radiance) {
+      const float peak = max_component(c);
+      if (peak > settings_.clamp) c *= settings_.clamp / peak;
+    }
+  }
 }
 
 Color Integrator::radiance(const Ray& camera_ray, Sampler& sampler, FirstHit* first,
                            RayStats& stats) const {
-  const bool use_nee = settings_.strategy != LightStrategy::BsdfOnly;
-  const bool use_bsdf_hits = settings_.strategy != LightStrategy::NeeOnly;
-  Color radiance(0.0f), throughput(1.0f);
-  Ray ray = camera_ray;
-  float bsdf_pdf = 0.0f;  // density of the last BSDF sample; 0 for the camera ray
-  for (int depth = 0;; ++depth) {
-    const std::optional<SurfaceHit> hit = trace(ray, stats, depth == 0);
-    // Light found by a BSDF sample counts where NEE could not have found it (camera
-    // rays), or always with MIS; NEE-only leaves it to NEE.
-    const bool count_emission = depth == 0 || use_bsdf_hits;
-    const float mis_pdf = (use_nee && depth > 0) ? bsdf_pdf : 0.0f;
-    if (!hit) {
-      if (count_emission) radiance += throughput * lights_.escaped(ray.direction, mis_pdf);
-      break;
-    }
-    if (hit->kind == SurfaceKind::Light) {
-      if (count_emission) {
-        radiance += throughput *
-                    lights_.rect_hit(hit->index, ray.origin, hit->position, ray.direction, mis_pdf);
-      }
-      break;  // light panels reflect nothing
-    }
-    const Bsdf bsdf = depth > 0 && settings_.regularize_alpha > 0.0f
-                          ? scene_.bsdf(*hit).regularized(settings_.regularize_alpha)
-                          : scene_.bsdf(*hit);
-    if (first && depth == 0) *first = {bsdf.albedo(), hit->normal, hit->t};
-    if (depth >= settings_.max_depth) break;
-
-    const ShadingFrame frame(hit->normal);
-    const Vec3f wo = frame.to_local(-ray.direction);
-    if (use_nee) {
-      radiance += throughput * sample_lights(*hit, bsdf, frame, wo, ray.time, sampler, stats);
-    }
-    const float u_lobe = bsdf.has_two_lobes() ? sampler.next_1d() : 0.5f;
-    const std::optional<BsdfSample> bs = bsdf.sample(wo, u_lobe, sampler.next_2d());
-    if (!bs) break;
-    throughput *= bs->f * (bs->wi.z / bs->pdf);
-    bsdf_pdf = bs->pdf;
-    const Vec3f wi = frame.to_world(bs->wi);
-    ray = {Scene::offset_origin(hit->position, hit->normal, wi), wi,
-           std::numeric_limits<float>::infinity(), ray.time};
-
-    if (depth + 1 >= settings_.roulette_depth) {
-      // Survive in proportion to what the path still carries; reweight survivors.
-      const float survive = std::min(0.95f, max_component(throughput));
-      if (sampler.next_1d() >= survive) break;
-      throughput /= survive;
-    }
-  }
-  if (settings_.clamp > 0.0f) {
-    const float peak = max_component(radiance);
-    if (peak > settings_.clamp) radiance *= settings_.clamp / peak;
-  }
-  return radiance;
+  Color c;
+  radiance(std::span(&camera_ray, 1), std::span(&sampler, 1), std::span(&c, 1),
+           first ? std::span(first, 1) : std::span<FirstHit>(), stats);
+  return c;
 }
 
 }  // namespace walk::rt

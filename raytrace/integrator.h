@@ -1,9 +1,16 @@
-// Unidirectional path tracing: next-event estimation of every light (one chosen per
-// bounce) and BSDF sampling, combined by multiple importance sampling, with Russian
-// roulette after a few bounces and a hard bounce limit.
+// Unidirectional path tracing: next-event estimation of every light at each bounce and
+// BSDF sampling, combined by multiple importance sampling, with Russian roulette after a
+// few bounces and a hard bounce limit.
+//
+// The paths of a batch of camera samples are traced together, bounce by bounce (a
+// "wavefront"): all their rays of one bounce go to Embree in SIMD packets, then all their
+// shadow rays, so Embree traverses the scene for 8 or 16 rays at once. Each path still
+// draws its numbers from its own sampler, in the order it would alone: how samples are
+// batched changes no path.
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "lights.h"
@@ -42,16 +49,34 @@ class Integrator {
   Integrator(const Scene& scene, const Lights& lights, const IntegratorSettings& settings)
       : scene_(scene), lights_(lights), settings_(settings) {}
 
+  // The radiance arriving along each camera ray; samplers[i] belongs to camera_rays[i].
+  // `first` may be empty (no auxiliary layers wanted).
+  void radiance(std::span<const Ray> camera_rays, std::span<Sampler> samplers,
+                std::span<Color> radiance, std::span<FirstHit> first, RayStats& stats) const;
+  // One path alone (a batch of one).
   Color radiance(const Ray& camera_ray, Sampler& sampler, FirstHit* first, RayStats& stats) const;
 
  private:
-  std::optional<SurfaceHit> trace(const Ray& ray, RayStats& stats, bool camera) const;
-  bool visible(const Ray& ray, RayStats& stats) const;
-  Color light_contribution(const LightSample& ls, const SurfaceHit& hit, const Bsdf& bsdf,
-                           const ShadingFrame& frame, const Vec3f& wo, float time,
-                           RayStats& stats) const;
-  Color sample_lights(const SurfaceHit& hit, const Bsdf& bsdf, const ShadingFrame& frame,
-                      const Vec3f& wo, float time, Sampler& sampler, RayStats& stats) const;
+  struct Path;
+  struct Vertex;
+  struct ShadowTest;
+  // The hits of every path's next ray.
+  void trace(std::span<const Path> paths, bool camera, RayStats& stats, std::vector<Ray>& rays,
+             std::vector<std::optional<SurfaceHit>>& hits) const;
+  // Emission where a path ends; the surfaces where it scatters.
+  void shade(std::span<const Path> paths, std::span<const std::optional<SurfaceHit>> hits,
+             int depth, std::span<Color> radiance, std::span<FirstHit> first,
+             std::vector<Vertex>& vertices) const;
+  // Next-event estimation: a sample of each light at each vertex, and its shadow ray.
+  void sample_lights(std::span<const Vertex> vertices, std::span<Sampler> samplers,
+                     std::vector<ShadowTest>& tests, std::vector<Ray>& shadow_rays) const;
+  // The light whose shadow rays got through, weighted by each path's throughput.
+  void add_unoccluded(std::span<const Vertex> vertices, std::span<const ShadowTest> tests,
+                      std::span<const Ray> shadow_rays, RayStats& stats,
+                      std::span<Color> radiance) const;
+  // BSDF sampling and Russian roulette: the paths that go on.
+  void scatter(std::span<const Vertex> vertices, int depth, std::span<Sampler> samplers,
+               std::vector<Path>& next) const;
 
   const Scene& scene_;
   const Lights& lights_;

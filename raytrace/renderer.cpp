@@ -64,37 +64,66 @@ class TileRenderer {
         pixels_(pixels) {}
 
   void render(const Tile& tile, int first_sample, int end_sample, RayStats& stats) const {
+    // The tile's camera samples, pixel by pixel (a pixel adds its samples in index order,
+    // as the determinism of its sums requires), traced kBatch at a time.
+    std::vector<SampleSlot> slots;
+    for (int y = tile.y0; y < tile.y1; ++y) {
+      for (int x = tile.x0; x < tile.x1; ++x) {
+        if (pixels_[size_t(y) * settings_.width + x].converged) continue;
+        for (int s = first_sample; s < end_sample; ++s) slots.push_back({x, y, s});
+      }
+    }
+    for (size_t b = 0; b < slots.size(); b += kBatch) {
+      add_samples(std::span(slots).subspan(b, std::min(kBatch, slots.size() - b)), stats);
+    }
     for (int y = tile.y0; y < tile.y1; ++y) {
       for (int x = tile.x0; x < tile.x1; ++x) {
         PixelSums& p = pixels_[size_t(y) * settings_.width + x];
-        if (p.converged) continue;
-        const uint64_t pixel = uint64_t(y) * uint64_t(settings_.width) + uint64_t(x);
-        for (int s = first_sample; s < end_sample; ++s) add_sample(p, x, y, pixel, s, stats);
-        p.converged = is_converged(p, settings_);
+        if (!p.converged) p.converged = is_converged(p, settings_);
       }
     }
   }
 
  private:
-  void add_sample(PixelSums& p, int x, int y, uint64_t pixel, int index, RayStats& stats) const {
-    Sampler sampler(settings_.seed, pixel, static_cast<uint32_t>(index), settings_.sequence);
-    const Vec2f offset = filter_.sample(sampler.next_2d());
-    const Vec2f film{static_cast<float>(x) + 0.5f + offset.x,
-                     static_cast<float>(y) + 0.5f + offset.y};
-    // Draw only what this camera and scene use: every draw costs a scrambled point.
-    const Vec2f lens = camera_.has_lens() ? sampler.next_2d() : Vec2f(0.5f);
-    const float time = blurred_ ? sampler.next_1d() : 0.5f;
-    FirstHit first;
-    Color c = integrator_.radiance(camera_.generate(film, lens, time), sampler, &first, stats);
-    if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b)) c = Color(0.0f);
-    const double lum = luminance(c);
-    p.color += glm::dvec3(c);
-    p.lum += lum;
-    p.lum_squared += lum * lum;
-    p.albedo += glm::dvec3(first.albedo);
-    p.normal += glm::dvec3(first.normal);
-    p.depth += first.depth;
-    ++p.samples;
+  struct SampleSlot {
+    int x, y, index;
+  };
+  // Enough paths that a bounce's rays fill Embree's packets, few enough to stay in cache.
+  static constexpr size_t kBatch = 256;
+
+  void add_samples(std::span<const SampleSlot> slots, RayStats& stats) const {
+    std::vector<Sampler> samplers;
+    std::vector<Ray> rays;
+    samplers.reserve(slots.size());
+    rays.reserve(slots.size());
+    for (const SampleSlot& slot : slots) {
+      const uint64_t pixel = uint64_t(slot.y) * uint64_t(settings_.width) + uint64_t(slot.x);
+      Sampler& sampler = samplers.emplace_back(
+          settings_.seed, pixel, static_cast<uint32_t>(slot.index), settings_.sequence);
+      const Vec2f offset = filter_.sample(sampler.next_2d());
+      const Vec2f film{static_cast<float>(slot.x) + 0.5f + offset.x,
+                       static_cast<float>(slot.y) + 0.5f + offset.y};
+      // Draw only what this camera and scene use: every draw costs a scrambled point.
+      const Vec2f lens = camera_.has_lens() ? sampler.next_2d() : Vec2f(0.5f);
+      const float time = blurred_ ? sampler.next_1d() : 0.5f;
+      rays.push_back(camera_.generate(film, lens, time));
+    }
+    std::vector<Color> colors(slots.size());
+    std::vector<FirstHit> firsts(slots.size());
+    integrator_.radiance(rays, samplers, colors, firsts, stats);
+    for (size_t i = 0; i < slots.size(); ++i) {
+      PixelSums& p = pixels_[size_t(slots[i].y) * settings_.width + slots[i].x];
+      Color c = colors[i];
+      if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b)) c = Color(0.0f);
+      const double lum = luminance(c);
+      p.color += glm::dvec3(c);
+      p.lum += lum;
+      p.lum_squared += lum * lum;
+      p.albedo += glm::dvec3(firsts[i].albedo);
+      p.normal += glm::dvec3(firsts[i].normal);
+      p.depth += firsts[i].depth;
+      ++p.samples;
+    }
   }
 
   Integrator integrator_;

@@ -100,7 +100,11 @@ EmbreeDevice::~EmbreeDevice() {
 }
 
 Scene::Scene(const EmbreeDevice& device, const SceneDesc& desc)
-    : desc_(desc), device_(device.get()), scene_(new_scene(device_)) {
+    : desc_(desc),
+      device_(device.get()),
+      scene_(new_scene(device_)),
+      packet_width_(rtcGetDeviceProperty(device_, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) ? 16
+                                                                                              : 8) {
   if (desc_.poses.empty()) desc_.poses.emplace_back();
   for (const MaterialDesc& m : desc_.materials) bsdfs_.emplace_back(m.kind, m.color, m.roughness);
   if (desc_.ground.enabled && !desc_.materials.empty()) {
@@ -281,6 +285,10 @@ std::optional<SurfaceHit> Scene::intersect(const Ray& ray) const {
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene_, &context, &rh);
+  return surface_at(ray, rh);
+}
+
+std::optional<SurfaceHit> Scene::surface_at(const Ray& ray, const RTCRayHit& rh) const {
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
 
   SurfaceHit hit;
@@ -321,6 +329,102 @@ bool Scene::occluded(const Ray& ray) const {
   RTCRay r = to_rtc(ray);
   rtcOccluded1(scene_, &context, &r);
   return r.tfar < 0.0f;  // Embree sets tfar to −inf on a hit
+}
+
+namespace {
+
+// Embree's packet calls for the packet widths we use.
+void trace_packet(const int* valid, RTCScene scene, RTCIntersectContext* context,
+                  RTCRayHitNt<8>& packet) {
+  rtcIntersect8(valid, scene, context, reinterpret_cast<RTCRayHit8*>(&packet));
+}
+void trace_packet(const int* valid, RTCScene scene, RTCIntersectContext* context,
+                  RTCRayHitNt<16>& packet) {
+  rtcIntersect16(valid, scene, context, reinterpret_cast<RTCRayHit16*>(&packet));
+}
+void occlude_packet(const int* valid, RTCScene scene, RTCIntersectContext* context,
+                    RTCRayNt<8>& packet) {
+  rtcOccluded8(valid, scene, context, reinterpret_cast<RTCRay8*>(&packet));
+}
+void occlude_packet(const int* valid, RTCScene scene, RTCIntersectContext* context,
+                    RTCRayNt<16>& packet) {
+  rtcOccluded16(valid, scene, context, reinterpret_cast<RTCRay16*>(&packet));
+}
+
+// Lane k of a packet from one ray, as to_rtc makes a single one. Unused lanes get a copy
+// of a used lane's ray, so the packet holds no garbage even where Embree ignores it.
+template <int N>
+void set_lane(RTCRayNt<N>& packet, int k, const Ray& ray) {
+  const RTCRay r = to_rtc(ray);
+  packet.org_x[k] = r.org_x, packet.org_y[k] = r.org_y, packet.org_z[k] = r.org_z;
+  packet.tnear[k] = r.tnear;
+  packet.dir_x[k] = r.dir_x, packet.dir_y[k] = r.dir_y, packet.dir_z[k] = r.dir_z;
+  packet.time[k] = r.time, packet.tfar[k] = r.tfar;
+  packet.mask[k] = r.mask, packet.id[k] = r.id, packet.flags[k] = r.flags;
+}
+
+}  // namespace
+
+template <int N>
+void Scene::intersect_packets(std::span<const Ray> rays,
+                              std::span<std::optional<SurfaceHit>> hits) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  for (size_t base = 0; base < rays.size(); base += N) {
+    const int lanes = static_cast<int>(std::min<size_t>(N, rays.size() - base));
+    alignas(64) RTCRayHitNt<N> packet;
+    alignas(64) int valid[N];
+    for (int k = 0; k < N; ++k) {
+      valid[k] = k < lanes ? -1 : 0;
+      set_lane(packet.ray, k, rays[base + (k < lanes ? k : 0)]);
+      packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+      packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    trace_packet(valid, scene_, &context, packet);
+    for (int k = 0; k < lanes; ++k) {
+      RTCRayHit rh;
+      rh.ray.tfar = packet.ray.tfar[k];
+      rh.hit.Ng_x = packet.hit.Ng_x[k], rh.hit.Ng_y = packet.hit.Ng_y[k];
+      rh.hit.Ng_z = packet.hit.Ng_z[k];
+      rh.hit.u = packet.hit.u[k], rh.hit.v = packet.hit.v[k];
+      rh.hit.primID = packet.hit.primID[k], rh.hit.geomID = packet.hit.geomID[k];
+      rh.hit.instID[0] = packet.hit.instID[0][k];
+      hits[base + k] = surface_at(rays[base + k], rh);
+    }
+  }
+}
+
+template <int N>
+void Scene::occluded_packets(std::span<const Ray> rays, std::span<uint8_t> blocked) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  for (size_t base = 0; base < rays.size(); base += N) {
+    const int lanes = static_cast<int>(std::min<size_t>(N, rays.size() - base));
+    alignas(64) RTCRayNt<N> packet;
+    alignas(64) int valid[N];
+    for (int k = 0; k < N; ++k) {
+      valid[k] = k < lanes ? -1 : 0;
+      set_lane(packet, k, rays[base + (k < lanes ? k : 0)]);
+    }
+    occlude_packet(valid, scene_, &context, packet);
+    for (int k = 0; k < lanes; ++k) blocked[base + k] = packet.tfar[k] < 0.0f;
+  }
+}
+
+void Scene::intersect(std::span<const Ray> rays, std::span<std::optional<SurfaceHit>> hits) const {
+  if (packet_width_ == 16) {
+    intersect_packets<16>(rays, hits);
+  } else {
+    intersect_packets<8>(rays, hits);
+  }
+}
+
+void Scene::occluded(std::span<const Ray> rays, std::span<uint8_t> blocked) const {
+  if (packet_width_ == 16) {
+    occluded_packets<16>(rays, blocked);
+  } else {
+    occluded_packets<8>(rays, blocked);
+  }
 }
 
 Vec3f Scene::offset_origin(const Vec3f& p, const Vec3f& normal, const Vec3f& direction) {

@@ -7,7 +7,9 @@
 
 #include <embree3/rtcore.h>
 
+#include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "bsdf.h"
@@ -54,6 +56,13 @@ class Scene {
 
   std::optional<SurfaceHit> intersect(const Ray& ray) const;
   bool occluded(const Ray& ray) const;
+  // The same for many rays at once, in Embree's SIMD packets (16 lanes where the CPU has
+  // AVX-512, else 8). One bounce's rays of neighbouring paths traverse the same nodes, so
+  // this is about 1.5x faster per ray than one at a time (walk-render --bench).
+  void intersect(std::span<const Ray> rays, std::span<std::optional<SurfaceHit>> hits) const;
+  void occluded(std::span<const Ray> rays, std::span<uint8_t> blocked) const;
+  int packet_width() const { return packet_width_; }
+  void set_packet_width(int width) { packet_width_ = width == 16 ? 16 : 8; }  // tests, bench
 
   // The surface at a hit: a figure's material, or the ground's checker filtered over the
   // ray's footprint (far squares average to grey instead of flickering between samples).
@@ -80,11 +89,18 @@ class Scene {
                 GeometryRole role, int index);
   unsigned attach(RTCGeometry geometry, GeometryRole role, int index);
   int material_of(const RTCHit& hit) const;
+  std::optional<SurfaceHit> surface_at(const Ray& ray, const RTCRayHit& rh) const;
+  template <int N>
+  void intersect_packets(std::span<const Ray> rays,
+                         std::span<std::optional<SurfaceHit>> hits) const;
+  template <int N>
+  void occluded_packets(std::span<const Ray> rays, std::span<uint8_t> blocked) const;
   void shade_ground(const Ray& ray, SurfaceHit& hit) const;
 
   SceneDesc desc_;
   RTCDevice device_;
   RTCScene scene_;
+  int packet_width_;
   std::vector<RTCScene> prototypes_;      // one small scene per blurred part
   std::vector<GeometryInfo> geometries_;  // by geomID in scene_
   std::vector<Bsdf> bsdfs_;

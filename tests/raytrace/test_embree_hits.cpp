@@ -1,6 +1,8 @@
 // Embree's spheres (sphere points) and capsules (round linear curves, no neighbours)
 // must be the shapes the solver means: on 10,000 random rays each, Embree's nearest hit
-// equals an exact ray–sphere / ray–capsule intersection computed in double precision.
+// equals an exact ray–sphere / ray–capsule intersection computed in double precision,
+// both one ray at a time and in the SIMD packets the integrator traces, and a shadow
+// ray is blocked exactly when the exact hit is nearer than its end.
 #include <catch2/catch.hpp>
 #include <random>
 
@@ -47,6 +49,9 @@ double hit_capsule(const D3& o, const D3& d, const D3& pa, const D3& pb, double 
 struct Agreement {
   int rays = 0, hits = 0, disagreements = 0;
   double worst_relative_t = 0.0;
+  // The same rays in packets (Scene::intersect / occluded on a span).
+  int packet_disagreements = 0, shadow_disagreements = 0;
+  double worst_packet_relative_t = 0.0;
 };
 
 Agreement compare(const PoseDesc& pose, std::mt19937& rng) {
@@ -55,13 +60,17 @@ Agreement compare(const PoseDesc& pose, std::mt19937& rng) {
   desc.materials = {diffuse(Color(0.5f))};
   desc.ground.enabled = false;
   const EmbreeDevice device;
-  const Scene scene(device, desc);
+  Scene scene(device, desc);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   Agreement result;
+  std::vector<Ray> rays, shadow_rays;
+  std::vector<double> exacts;
   for (int i = 0; i < 10000; ++i) {
     const Vec3f origin = 4.0f * sample_uniform_sphere({u(rng), u(rng)});
     const Vec3f aim{2.0f * u(rng) - 1.0f, 2.0f * u(rng) - 1.0f, 2.0f * u(rng) - 1.0f};
     const Vec3f dir = glm::normalize(aim - origin);
+    rays.push_back({origin, dir, std::numeric_limits<float>::infinity(), 0.0f});
+    shadow_rays.push_back({origin, dir, 8.0f * u(rng), 0.0f});  // ends before or after the hit
     const D3 o(origin), d(dir);
     double exact = kMiss;
     for (const SphereDesc& s : pose.spheres)
@@ -69,7 +78,8 @@ Agreement compare(const PoseDesc& pose, std::mt19937& rng) {
     for (const CapsuleDesc& c : pose.capsules) {
       exact = std::min(exact, hit_capsule(o, d, D3(c.a), D3(c.b), c.radius));
     }
-    const auto hit = scene.intersect({origin, dir, std::numeric_limits<float>::infinity(), 0.0f});
+    exacts.push_back(exact);
+    const auto hit = scene.intersect(rays.back());
     ++result.rays;
     if (hit.has_value() != (exact < kMiss)) {
       ++result.disagreements;
@@ -78,6 +88,24 @@ Agreement compare(const PoseDesc& pose, std::mt19937& rng) {
     if (!hit) continue;
     ++result.hits;
     result.worst_relative_t = std::max(result.worst_relative_t, std::abs(hit->t - exact) / exact);
+  }
+  // Both packet widths, whichever this CPU prefers.
+  for (const int width : {8, 16}) {
+    scene.set_packet_width(width);
+    std::vector<std::optional<SurfaceHit>> hits(rays.size());
+    scene.intersect(rays, hits);
+    std::vector<uint8_t> blocked(shadow_rays.size());
+    scene.occluded(shadow_rays, blocked);
+    for (size_t i = 0; i < rays.size(); ++i) {
+      const double exact = exacts[i];
+      if (hits[i].has_value() != (exact < kMiss)) {
+        ++result.packet_disagreements;
+      } else if (hits[i]) {
+        result.worst_packet_relative_t =
+            std::max(result.worst_packet_relative_t, std::abs(hits[i]->t - exact) / exact);
+      }
+      if ((blocked[i] != 0) != (exact < shadow_rays[i].t_max)) ++result.shadow_disagreements;
+    }
   }
   return result;
 }
@@ -92,9 +120,15 @@ TEST_CASE("Embree sphere hits equal analytic ray-sphere hits on 10,000 rays") {
   const Agreement a = compare(pose, rng);
   INFO("hits " << a.hits << ", disagreements " << a.disagreements << ", worst |Δt|/t "
                << a.worst_relative_t);
+  INFO("packets: disagreements " << a.packet_disagreements << ", worst |Δt|/t "
+                                 << a.worst_packet_relative_t << "; shadow disagreements "
+                                 << a.shadow_disagreements);
   CHECK(a.hits > 2000);         // enough rays hit for the comparison to mean something
   CHECK(a.disagreements <= 5);  // grazing rays only
   CHECK(a.worst_relative_t < 1e-4);
+  CHECK(a.packet_disagreements <= 5);
+  CHECK(a.worst_packet_relative_t < 1e-4);
+  CHECK(a.shadow_disagreements <= 5);
 }
 
 TEST_CASE("Embree capsule hits equal analytic ray-capsule hits on 10,000 rays") {
@@ -107,7 +141,13 @@ TEST_CASE("Embree capsule hits equal analytic ray-capsule hits on 10,000 rays") 
   const Agreement a = compare(pose, rng);
   INFO("hits " << a.hits << ", disagreements " << a.disagreements << ", worst |Δt|/t "
                << a.worst_relative_t);
+  INFO("packets: disagreements " << a.packet_disagreements << ", worst |Δt|/t "
+                                 << a.worst_packet_relative_t << "; shadow disagreements "
+                                 << a.shadow_disagreements);
   CHECK(a.hits > 2000);
   CHECK(a.disagreements <= 5);
   CHECK(a.worst_relative_t < 1e-3);
+  CHECK(a.packet_disagreements <= 5);
+  CHECK(a.worst_packet_relative_t < 1e-3);
+  CHECK(a.shadow_disagreements <= 5);
 }
