@@ -2,52 +2,29 @@
 
 namespace walk::rt {
 
-// A path between bounces: the ray it follows next, and what it still carries.
-struct Integrator::Path {
-  int sample;  // index into the batch's camera samples
-  Ray ray;
-  Color throughput{1.0f};
-  float bsdf_pdf = 0.0f;  // density of the BSDF sample that made `ray`; 0 for the camera ray
-};
-
-// A path at a surface it scatters from.
-struct Integrator::Vertex {
-  int sample;
-  Color throughput;  // as the path arrived
-  SurfaceHit hit;
-  Bsdf bsdf;
-  ShadingFrame frame;
-  Vec3f wo;  // towards where the path came from, in the shading frame
-  float time;
-};
-
-// A light sample waiting for its shadow ray: what it adds if nothing is in the way.
-struct Integrator::ShadowTest {
-  int vertex;
-  Color contribution;  // f · L · cos θ · w_MIS / pdf, before the path's throughput
-};
-
-void Integrator::trace(std::span<const Path> paths, bool camera, RayStats& stats,
-                       std::vector<Ray>& rays, std::vector<std::optional<SurfaceHit>>& hits) const {
+void Integrator::trace(bool camera, RayStats& stats, PathWorkspace& w) const {
+  std::vector<Ray>& rays = w.rays;
   rays.clear();
-  for (const Path& p : paths) rays.push_back(p.ray);
-  hits.resize(rays.size());
+  for (const PathState& p : w.paths) rays.push_back(p.ray);
+  w.hits.resize(rays.size());
   (camera ? stats.camera : stats.bounce) += rays.size();
   if (stats.intersect_log)
     stats.intersect_log->insert(stats.intersect_log->end(), rays.begin(), rays.end());
-  scene_.intersect(rays, hits);
+  scene_.intersect(rays, w.hits);
 }
 
-void Integrator::shade(std::span<const Path> paths, std::span<const std::optional<SurfaceHit>> hits,
-                       int depth, std::span<Color> radiance, std::span<FirstHit> first,
-                       std::vector<Vertex>& vertices) const {
+void Integrator::shade(int depth, std::span<Color> radiance, std::span<FirstHit> first,
+                       PathWorkspace& w) const {
+  const std::vector<PathState>& paths = w.paths;
+  const std::vector<std::optional<SurfaceHit>>& hits = w.hits;
+  std::vector<PathVertex>& vertices = w.vertices;
   const bool use_nee = settings_.strategy != LightStrategy::BsdfOnly;
   // Light found by a BSDF sample counts where NEE could not have found it (camera rays),
   // or always with MIS; NEE-only leaves it to NEE.
   const bool count_emission = depth == 0 || settings_.strategy != LightStrategy::NeeOnly;
   vertices.clear();
   for (size_t i = 0; i < paths.size(); ++i) {
-    const Path& path = paths[i];
+    const PathState& path = paths[i];
     const Ray& ray = path.ray;
     Color& total = radiance[path.sample];
     const float mis_pdf = (use_nee && depth > 0) ? path.bsdf_pdf : 0.0f;
@@ -74,15 +51,16 @@ void Integrator::shade(std::span<const Path> paths, std::span<const std::optiona
   }
 }
 
-void Integrator::sample_lights(std::span<const Vertex> vertices, std::span<Sampler> samplers,
-                               std::vector<ShadowTest>& tests,
-                               std::vector<Ray>& shadow_rays) const {
+void Integrator::sample_lights(std::span<Sampler> samplers, PathWorkspace& w) const {
+  const std::vector<PathVertex>& vertices = w.vertices;
+  std::vector<ShadowTest>& tests = w.tests;
+  std::vector<Ray>& shadow_rays = w.shadow_rays;
   tests.clear();
   shadow_rays.clear();
   // Light by light, so each light's shadow rays (the sun's nearly parallel) share packets.
   for (int light = 0; light < lights_.count(); ++light) {
     for (size_t v = 0; v < vertices.size(); ++v) {
-      const Vertex& vx = vertices[v];
+      const PathVertex& vx = vertices[v];
       const Vec2f u = samplers[vx.sample].next_2d();  // drawn for every light: dimensions align
       const std::optional<LightSample> ls = lights_.sample(light, vx.hit.position, u);
       if (!ls || is_black(ls->radiance)) continue;
@@ -101,17 +79,21 @@ void Integrator::sample_lights(std::span<const Vertex> vertices, std::span<Sampl
   }
 }
 
-void Integrator::add_unoccluded(std::span<const Vertex> vertices, std::span<const ShadowTest> tests,
-                                std::span<const Ray> shadow_rays, RayStats& stats,
-                                std::span<Color> radiance) const {
+void Integrator::add_unoccluded(RayStats& stats, std::span<Color> radiance,
+                                PathWorkspace& w) const {
+  const std::vector<PathVertex>& vertices = w.vertices;
+  const std::vector<ShadowTest>& tests = w.tests;
+  const std::vector<Ray>& shadow_rays = w.shadow_rays;
   stats.shadow += shadow_rays.size();
   if (stats.occluded_log) {
     stats.occluded_log->insert(stats.occluded_log->end(), shadow_rays.begin(), shadow_rays.end());
   }
-  std::vector<uint8_t> blocked(shadow_rays.size());
+  std::vector<uint8_t>& blocked = w.blocked;
+  blocked.resize(shadow_rays.size());
   scene_.occluded(shadow_rays, blocked);
   // Each vertex sums its lights in light order, then weighs the sum by its throughput.
-  std::vector<Color> direct(vertices.size(), Color(0.0f));
+  std::vector<Color>& direct = w.direct;
+  direct.assign(vertices.size(), Color(0.0f));
   for (size_t i = 0; i < tests.size(); ++i) {
     if (!blocked[i]) direct[tests[i].vertex] += tests[i].contribution;
   }
@@ -120,10 +102,10 @@ void Integrator::add_unoccluded(std::span<const Vertex> vertices, std::span<cons
   }
 }
 
-void Integrator::scatter(std::span<const Vertex> vertices, int depth, std::span<Sampler> samplers,
-                         std::vector<Path>& next) const {
+void Integrator::scatter(int depth, std::span<Sampler> samplers, PathWorkspace& w) const {
+  std::vector<PathState>& next = w.next;
   next.clear();
-  for (const Vertex& vx : vertices) {
+  for (const PathVertex& vx : w.vertices) {
     Sampler& sampler = samplers[vx.sample];
     const float u_lobe = vx.bsdf.has_two_lobes() ? sampler.next_1d() : 0.5f;
     const std::optional<BsdfSample> bs = vx.bsdf.sample(vx.wo, u_lobe, sampler.next_2d());
@@ -145,27 +127,21 @@ void Integrator::scatter(std::span<const Vertex> vertices, int depth, std::span<
 }
 
 void Integrator::radiance(std::span<const Ray> camera_rays, std::span<Sampler> samplers,
-                          std::span<Color> radiance, std::span<FirstHit> first,
-                          RayStats& stats) const {
-  std::vector<Path> paths, next;
-  paths.reserve(camera_rays.size());
+                          std::span<Color> radiance, std::span<FirstHit> first, RayStats& stats,
+                          PathWorkspace& w) const {
+  w.paths.clear();
   for (size_t i = 0; i < camera_rays.size(); ++i) {
-    paths.push_back({static_cast<int>(i), camera_rays[i]});
+    w.paths.push_back({static_cast<int>(i), camera_rays[i]});
     radiance[i] = Color(0.0f);
   }
-  std::vector<Ray> rays, shadow_rays;
-  std::vector<std::optional<SurfaceHit>> hits;
-  std::vector<Vertex> vertices;
-  std::vector<ShadowTest> tests;
-  for (int depth = 0; !paths.empty(); ++depth) {
-    trace(paths, depth == 0, stats, rays, hits);
-    shade(paths, hits, depth, radiance, first, vertices);
-    if (settings_.strategy != LightStrategy::BsdfOnly) {
-      sample_lights(vertices, samplers, tests, shadow_rays);
-    }
-    scatter(vertices, depth, samplers, next);
-    if (!shadow_rays.empty()) add_unoccluded(vertices, tests, shadow_rays, stats, radiance);
-    std::swap(paths, next);
+  for (int depth = 0; !w.paths.empty(); ++depth) {
+    trace(depth == 0, stats, w);
+    shade(depth, radiance, first, w);
+    w.shadow_rays.clear();
+    if (settings_.strategy != LightStrategy::BsdfOnly) sample_lights(samplers, w);
+    scatter(depth, samplers, w);
+    if (!w.shadow_rays.empty()) add_unoccluded(stats, radiance, w);
+    std::swap(w.paths, w.next);
   }
   if (settings_.clamp > 0.0f) {
     for (Color& c : radiance) {
@@ -178,8 +154,9 @@ void Integrator::radiance(std::span<const Ray> camera_rays, std::span<Sampler> s
 Color Integrator::radiance(const Ray& camera_ray, Sampler& sampler, FirstHit* first,
                            RayStats& stats) const {
   Color c;
+  PathWorkspace workspace;
   radiance(std::span(&camera_ray, 1), std::span(&sampler, 1), std::span(&c, 1),
-           first ? std::span(first, 1) : std::span<FirstHit>(), stats);
+           first ? std::span(first, 1) : std::span<FirstHit>(), stats, workspace);
   return c;
 }
 

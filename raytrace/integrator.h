@@ -44,6 +44,43 @@ struct RayStats {
   uint64_t total() const { return camera + bounce + shadow; }
 };
 
+// A path between bounces: the ray it follows next, and what it still carries.
+struct PathState {
+  int sample;  // index into the batch's camera samples
+  Ray ray;
+  Color throughput{1.0f};
+  float bsdf_pdf = 0.0f;  // density of the BSDF sample that made `ray`; 0 for the camera ray
+};
+
+// A path at a surface it scatters from.
+struct PathVertex {
+  int sample;
+  Color throughput;  // as the path arrived
+  SurfaceHit hit;
+  Bsdf bsdf;
+  ShadingFrame frame;
+  Vec3f wo;  // towards where the path came from, in the shading frame
+  float time;
+};
+
+// A light sample waiting for its shadow ray: what it adds if nothing is in the way.
+struct ShadowTest {
+  int vertex;
+  Color contribution;  // f · L · cos θ · w_MIS / pdf, before the path's throughput
+};
+
+// The integrator's scratch space, kept by each thread from batch to batch so that
+// tracing allocates nothing once it is warm.
+struct PathWorkspace {
+  std::vector<PathState> paths, next;
+  std::vector<Ray> rays, shadow_rays;
+  std::vector<std::optional<SurfaceHit>> hits;
+  std::vector<PathVertex> vertices;
+  std::vector<ShadowTest> tests;
+  std::vector<uint8_t> blocked;
+  std::vector<Color> direct;
+};
+
 class Integrator {
  public:
   Integrator(const Scene& scene, const Lights& lights, const IntegratorSettings& settings)
@@ -52,31 +89,23 @@ class Integrator {
   // The radiance arriving along each camera ray; samplers[i] belongs to camera_rays[i].
   // `first` may be empty (no auxiliary layers wanted).
   void radiance(std::span<const Ray> camera_rays, std::span<Sampler> samplers,
-                std::span<Color> radiance, std::span<FirstHit> first, RayStats& stats) const;
+                std::span<Color> radiance, std::span<FirstHit> first, RayStats& stats,
+                PathWorkspace& workspace) const;
   // One path alone (a batch of one).
   Color radiance(const Ray& camera_ray, Sampler& sampler, FirstHit* first, RayStats& stats) const;
 
  private:
-  struct Path;
-  struct Vertex;
-  struct ShadowTest;
   // The hits of every path's next ray.
-  void trace(std::span<const Path> paths, bool camera, RayStats& stats, std::vector<Ray>& rays,
-             std::vector<std::optional<SurfaceHit>>& hits) const;
+  void trace(bool camera, RayStats& stats, PathWorkspace& w) const;
   // Emission where a path ends; the surfaces where it scatters.
-  void shade(std::span<const Path> paths, std::span<const std::optional<SurfaceHit>> hits,
-             int depth, std::span<Color> radiance, std::span<FirstHit> first,
-             std::vector<Vertex>& vertices) const;
+  void shade(int depth, std::span<Color> radiance, std::span<FirstHit> first,
+             PathWorkspace& w) const;
   // Next-event estimation: a sample of each light at each vertex, and its shadow ray.
-  void sample_lights(std::span<const Vertex> vertices, std::span<Sampler> samplers,
-                     std::vector<ShadowTest>& tests, std::vector<Ray>& shadow_rays) const;
+  void sample_lights(std::span<Sampler> samplers, PathWorkspace& w) const;
   // The light whose shadow rays got through, weighted by each path's throughput.
-  void add_unoccluded(std::span<const Vertex> vertices, std::span<const ShadowTest> tests,
-                      std::span<const Ray> shadow_rays, RayStats& stats,
-                      std::span<Color> radiance) const;
+  void add_unoccluded(RayStats& stats, std::span<Color> radiance, PathWorkspace& w) const;
   // BSDF sampling and Russian roulette: the paths that go on.
-  void scatter(std::span<const Vertex> vertices, int depth, std::span<Sampler> samplers,
-               std::vector<Path>& next) const;
+  void scatter(int depth, std::span<Sampler> samplers, PathWorkspace& w) const;
 
   const Scene& scene_;
   const Lights& lights_;

@@ -1,6 +1,7 @@
 #include "renderer.h"
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -53,6 +54,21 @@ int next_pass_size(int done, int cap) {
   return std::min(std::max(1, done), cap - done);
 }
 
+// One camera sample: sample `index` of pixel (x, y).
+struct SampleSlot {
+  int x, y, index;
+};
+
+// What a thread keeps from tile to tile: the camera samples of a batch, their paths.
+struct TileWorkspace {
+  std::vector<SampleSlot> slots;
+  std::vector<Sampler> samplers;
+  std::vector<Ray> rays;
+  std::vector<Color> colors;
+  std::vector<FirstHit> firsts;
+  PathWorkspace paths;
+};
+
 class TileRenderer {
  public:
   TileRenderer(const Scene& scene, const Lights& lights, const Camera& camera,
@@ -63,10 +79,12 @@ class TileRenderer {
         settings_(settings),
         pixels_(pixels) {}
 
-  void render(const Tile& tile, int first_sample, int end_sample, RayStats& stats) const {
+  void render(const Tile& tile, int first_sample, int end_sample, RayStats& stats,
+              TileWorkspace& w) const {
     // The tile's camera samples, pixel by pixel (a pixel adds its samples in index order,
     // as the determinism of its sums requires), traced kBatch at a time.
-    std::vector<SampleSlot> slots;
+    std::vector<SampleSlot>& slots = w.slots;
+    slots.clear();
     for (int y = tile.y0; y < tile.y1; ++y) {
       for (int x = tile.x0; x < tile.x1; ++x) {
         if (pixels_[size_t(y) * settings_.width + x].converged) continue;
@@ -74,7 +92,7 @@ class TileRenderer {
       }
     }
     for (size_t b = 0; b < slots.size(); b += kBatch) {
-      add_samples(std::span(slots).subspan(b, std::min(kBatch, slots.size() - b)), stats);
+      add_samples(std::span(slots).subspan(b, std::min(kBatch, slots.size() - b)), stats, w);
     }
     for (int y = tile.y0; y < tile.y1; ++y) {
       for (int x = tile.x0; x < tile.x1; ++x) {
@@ -85,17 +103,14 @@ class TileRenderer {
   }
 
  private:
-  struct SampleSlot {
-    int x, y, index;
-  };
   // Enough paths that a bounce's rays fill Embree's packets, few enough to stay in cache.
   static constexpr size_t kBatch = 256;
 
-  void add_samples(std::span<const SampleSlot> slots, RayStats& stats) const {
-    std::vector<Sampler> samplers;
-    std::vector<Ray> rays;
-    samplers.reserve(slots.size());
-    rays.reserve(slots.size());
+  void add_samples(std::span<const SampleSlot> slots, RayStats& stats, TileWorkspace& w) const {
+    std::vector<Sampler>& samplers = w.samplers;
+    std::vector<Ray>& rays = w.rays;
+    samplers.clear();
+    rays.clear();
     for (const SampleSlot& slot : slots) {
       const uint64_t pixel = uint64_t(slot.y) * uint64_t(settings_.width) + uint64_t(slot.x);
       Sampler& sampler = samplers.emplace_back(
@@ -108,9 +123,11 @@ class TileRenderer {
       const float time = blurred_ ? sampler.next_1d() : 0.5f;
       rays.push_back(camera_.generate(film, lens, time));
     }
-    std::vector<Color> colors(slots.size());
-    std::vector<FirstHit> firsts(slots.size());
-    integrator_.radiance(rays, samplers, colors, firsts, stats);
+    std::vector<Color>& colors = w.colors;
+    std::vector<FirstHit>& firsts = w.firsts;
+    colors.resize(slots.size());
+    firsts.assign(slots.size(), FirstHit{});
+    integrator_.radiance(rays, samplers, colors, firsts, stats, w.paths);
     for (size_t i = 0; i < slots.size(); ++i) {
       PixelSums& p = pixels_[size_t(slots[i].y) * settings_.width + slots[i].x];
       Color c = colors[i];
@@ -168,6 +185,7 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
   const int threads =
       settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
   tbb::task_arena arena(threads);
+  tbb::enumerable_thread_specific<TileWorkspace> workspaces;
 
   int done = 0;
   while (done < settings.spp) {
@@ -196,7 +214,7 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
                 stats.intersect_log = &hits;
                 stats.occluded_log = &shadows;
               }
-              tile_renderer.render(tiles[t], done, done + pass, stats);
+              tile_renderer.render(tiles[t], done, done + pass, stats, workspaces.local());
               const std::lock_guard<std::mutex> lock(merge);
               result.rays.camera += stats.camera;
               result.rays.bounce += stats.bounce;

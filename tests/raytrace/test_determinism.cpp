@@ -72,7 +72,8 @@ TEST_CASE("a path traced in a batch equals the path traced alone") {
   }
   std::vector<Color> batched(rays.size());
   RayStats batch_stats, alone_stats;
-  integrator.radiance(rays, batch_samplers, batched, {}, batch_stats);
+  PathWorkspace workspace;
+  integrator.radiance(rays, batch_samplers, batched, {}, batch_stats, workspace);
   int identical = 0;
   double total = 0.0;
   for (size_t i = 0; i < rays.size(); ++i) {
