@@ -35,6 +35,16 @@ constexpr uint32_t reverse_bits(uint32_t x) {
   return x;
 }
 
+// Both halves of x reversed at once (reverse_bits(lo) in the high half, reverse_bits(hi)
+// in the low): a 2-D draw reverses its two coordinates for the price of one.
+constexpr uint64_t reverse_bits_pair(uint64_t x) {
+  x = __builtin_bswap64(x);
+  x = ((x & 0x0f0f0f0f0f0f0f0full) << 4) | ((x & 0xf0f0f0f0f0f0f0f0ull) >> 4);
+  x = ((x & 0x3333333333333333ull) << 2) | ((x & 0xccccccccccccccccull) >> 2);
+  x = ((x & 0x5555555555555555ull) << 1) | ((x & 0xaaaaaaaaaaaaaaaaull) >> 1);
+  return x;
+}
+
 // A hash in which every bit depends only on the bits below it (even multipliers and
 // additions carry upward only): applied to bit-reversed digits it is an Owen scramble,
 // a random permutation of each digit that depends on the digits above it.
@@ -147,10 +157,15 @@ class Sampler {
     // Dimension 1 reads the shuffled index in the bit-reversed form it is made in.
     const uint32_t reversed_index = shuffled_index_reversed(h);
     const uint32_t index = reverse_bits(reversed_index);
-    return {to_unit_float(scrambled_sobol0(index, static_cast<uint32_t>(h >> 32))),
-            to_unit_float(reverse_bits(laine_karras_permutation(
-                sobol_dimension1_of_reversed(reversed_index),
-                static_cast<uint32_t>((h * 0xd1342543de82ef95ull) >> 32))))};
+    // scrambled_sobol0(index, ·) and the scrambled dimension 1, sharing the final reversal.
+    const uint64_t scrambled =
+        reverse_bits_pair((uint64_t(laine_karras_permutation(
+                               sobol_dimension1_of_reversed(reversed_index),
+                               static_cast<uint32_t>((h * 0xd1342543de82ef95ull) >> 32)))
+                           << 32) |
+                          laine_karras_permutation(index, static_cast<uint32_t>(h >> 32)));
+    return {to_unit_float(static_cast<uint32_t>(scrambled >> 32)),
+            to_unit_float(static_cast<uint32_t>(scrambled))};
   }
 
  private:

@@ -134,3 +134,13 @@ TEST_CASE("a smooth integrand converges far faster than plain Monte Carlo") {
   CHECK(mc_rmse > 0.004);
   CHECK(rmse < mc_rmse / 20.0);
 }
+
+TEST_CASE("reverse_bits_pair reverses both halves of a word and swaps them") {
+  uint64_t x = 0x9e3779b97f4a7c15ull;
+  for (int i = 0; i < 1000; ++i) {
+    x = mix64(x);
+    const auto lo = static_cast<uint32_t>(x), hi = static_cast<uint32_t>(x >> 32);
+    CHECK(reverse_bits_pair(x) == ((uint64_t(reverse_bits(lo)) << 32) | reverse_bits(hi)));
+  }
+  CHECK(reverse_bits_pair(1) == 0x8000000000000000ull);
+}
