@@ -363,13 +363,22 @@ void set_lane(RTCRayNt<N>& packet, int k, const Ray& ray) {
   packet.mask[k] = r.mask, packet.id[k] = r.id, packet.flags[k] = r.flags;
 }
 
+// The context for packets: Embree's traversal tuned for coherent rays. Measured, it beats
+// the default (tuned for incoherent rays) on this small scene for every kind of ray, even
+// bounce and sky shadow rays: about 4 % less CPU for a still (/usr/bin/time, A/B).
+RTCIntersectContext packet_context() {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  return context;
+}
+
 }  // namespace
 
 template <int N>
 void Scene::intersect_packets(std::span<const Ray> rays,
                               std::span<std::optional<SurfaceHit>> hits) const {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
+  RTCIntersectContext context = packet_context();
   for (size_t base = 0; base < rays.size(); base += N) {
     const int lanes = static_cast<int>(std::min<size_t>(N, rays.size() - base));
     alignas(64) RTCRayHitNt<N> packet;
@@ -396,8 +405,7 @@ void Scene::intersect_packets(std::span<const Ray> rays,
 
 template <int N>
 void Scene::occluded_packets(std::span<const Ray> rays, std::span<uint8_t> blocked) const {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
+  RTCIntersectContext context = packet_context();
   for (size_t base = 0; base < rays.size(); base += N) {
     const int lanes = static_cast<int>(std::min<size_t>(N, rays.size() - base));
     alignas(64) RTCRayNt<N> packet;
