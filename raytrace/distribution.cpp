@@ -4,7 +4,8 @@
 
 namespace walk::rt {
 
-Distribution1D::Distribution1D(std::vector<float> weights) : weights_(std::move(weights)) {
+Distribution1D::Distribution1D(std::vector<float> weights)
+    : weights_(std::move(weights)), inverse_size_(1.0f / static_cast<float>(weights_.size())) {
   const int n = size();
   cdf_.assign(n + 1, 0.0f);
   for (int i = 0; i < n; ++i) cdf_[i + 1] = cdf_[i] + weights_[i] / static_cast<float>(n);
@@ -39,7 +40,7 @@ float Distribution1D::sample(float u, float* pdf, int* index) const {
   const float offset = std::min((u - cdf_[i]) * inverse_width_[i], 0x1.fffffep-1f);
   if (pdf) *pdf = density_[i];
   if (index) *index = i;
-  return std::min((static_cast<float>(i) + offset) / static_cast<float>(size()), 0x1.fffffep-1f);
+  return std::min((static_cast<float>(i) + offset) * inverse_size_, 0x1.fffffep-1f);
 }
 
 float Distribution1D::pdf(float x) const {
@@ -59,7 +60,10 @@ std::vector<float> row_sums(const std::vector<float>& weights, int width, int he
 }  // namespace
 
 Distribution2D::Distribution2D(const std::vector<float>& weights, int width, int height)
-    : marginal_(row_sums(weights, width, height)), width_(width), height_(height) {
+    : marginal_(row_sums(weights, width, height)),
+      width_(width),
+      height_(height),
+      inverse_width_count_(1.0f / static_cast<float>(width)) {
   density_.resize(size_t(width) * height);
   row_cdf_.reserve(size_t(width + 1) * height);
   row_inverse_width_.reserve(size_t(width) * height);
@@ -92,7 +96,7 @@ Vec2f Distribution2D::sample(const Vec2f& u, float* pdf) const {
   const float offset = std::min((u.x - cdf[i]) * inverse_width[i], 0x1.fffffep-1f);
   // The joint density of the cell is the product of the marginal's and the row's.
   *pdf = density_[size_t(row) * n + i];
-  return {std::min((static_cast<float>(i) + offset) / static_cast<float>(n), 0x1.fffffep-1f), v};
+  return {std::min((static_cast<float>(i) + offset) * inverse_width_count_, 0x1.fffffep-1f), v};
 }
 
 float Distribution2D::pdf(const Vec2f& p) const {

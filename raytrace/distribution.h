@@ -28,6 +28,7 @@ class Distribution1D {
   // instead of a binary search whose unpredictable branches cost more than the rest of
   // a sky sample.
   std::vector<int> guide_;
+  float inverse_size_;  // 1/n: a multiply where sampling would divide
   float integral_ = 0.0f;
 };
 
@@ -41,6 +42,7 @@ class Distribution2D {
  private:
   Distribution1D marginal_;
   int width_, height_;
+  float inverse_width_count_;   // 1/width
   std::vector<float> density_;  // per cell, for pdf() and sample(): one lookup
   // The rows' conditional tables, flat and row after row (no per-row vectors to chase):
   // CDFs (width + 1 each), 1 / CDF step (width each), guides (4 width each).
