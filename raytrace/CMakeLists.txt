@@ -8,6 +8,7 @@ find_package(nlohmann_json 3 REQUIRED)  # --scene: reading a dumped scene back
 
 add_library(walk_raytrace STATIC
   math.cpp
+  sampler.cpp
   distribution.cpp
   microfacet.cpp
   bsdf.cpp

@@ -59,10 +59,14 @@ void Integrator::sample_lights(std::span<Sampler> samplers, PathWorkspace& w) co
   shadow_rays.clear();
   // Light by light, so each light's shadow rays (the sun's nearly parallel) share packets.
   for (int light = 0; light < lights_.count(); ++light) {
+    // Drawn for every light, so dimensions stay aligned; made points all at once.
+    w.draws.clear();
+    for (const PathVertex& vx : vertices) w.draws.push_back(samplers[vx.sample].draw_2d());
+    w.points.resize(w.draws.size());
+    points_2d(w.draws, w.sequence, w.points);
     for (size_t v = 0; v < vertices.size(); ++v) {
       const PathVertex& vx = vertices[v];
-      const Vec2f u = samplers[vx.sample].next_2d();  // drawn for every light: dimensions align
-      const std::optional<LightSample> ls = lights_.sample(light, vx.hit.position, u);
+      const std::optional<LightSample> ls = lights_.sample(light, vx.hit.position, w.points[v]);
       if (!ls || is_black(ls->radiance)) continue;
       const Vec3f wi_local = vx.frame.to_local(ls->wi);
       float bsdf_pdf;
@@ -103,18 +107,27 @@ void Integrator::add_unoccluded(RayStats& stats, std::span<Color> radiance,
 }
 
 void Integrator::scatter(int depth, std::span<Sampler> samplers, PathWorkspace& w) const {
-  std::vector<PathState>& next = w.next;
-  next.clear();
+  // Each path's lobe choice and direction draws, in its order; the points all at once.
+  w.lobes.clear();
+  w.draws.clear();
   for (const PathVertex& vx : w.vertices) {
     Sampler& sampler = samplers[vx.sample];
-    const float u_lobe = vx.bsdf.has_two_lobes() ? sampler.next_1d() : 0.5f;
-    const std::optional<BsdfSample> bs = vx.bsdf.sample(vx.wo, u_lobe, sampler.next_2d());
+    w.lobes.push_back(vx.bsdf.has_two_lobes() ? sampler.next_1d() : 0.5f);
+    w.draws.push_back(sampler.draw_2d());
+  }
+  w.points.resize(w.draws.size());
+  points_2d(w.draws, w.sequence, w.points);
+  std::vector<PathState>& next = w.next;
+  next.clear();
+  for (size_t v = 0; v < w.vertices.size(); ++v) {
+    const PathVertex& vx = w.vertices[v];
+    const std::optional<BsdfSample> bs = vx.bsdf.sample(vx.wo, w.lobes[v], w.points[v]);
     if (!bs) continue;
     Color throughput = vx.throughput * (bs->f * (bs->wi.z / bs->pdf));
     if (depth + 1 >= settings_.roulette_depth) {
       // Survive in proportion to what the path still carries; reweight survivors.
       const float survive = std::min(0.95f, max_component(throughput));
-      if (sampler.next_1d() >= survive) continue;
+      if (samplers[vx.sample].next_1d() >= survive) continue;
       throughput /= survive;
     }
     const Vec3f wi = vx.frame.to_world(bs->wi);
@@ -129,6 +142,7 @@ void Integrator::scatter(int depth, std::span<Sampler> samplers, PathWorkspace& 
 void Integrator::radiance(std::span<const Ray> camera_rays, std::span<Sampler> samplers,
                           std::span<Color> radiance, std::span<FirstHit> first, RayStats& stats,
                           PathWorkspace& w) const {
+  w.sequence = samplers.empty() ? SampleSequence::Sobol : samplers.front().sequence();
   w.paths.clear();
   for (size_t i = 0; i < camera_rays.size(); ++i) {
     w.paths.push_back({static_cast<int>(i), camera_rays[i]});

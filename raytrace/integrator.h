@@ -79,6 +79,11 @@ struct PathWorkspace {
   std::vector<ShadowTest> tests;
   std::vector<uint8_t> blocked;
   std::vector<Color> direct;
+  // A stage's 2-D draws and their points (points_2d), and the lobe choices.
+  SampleSequence sequence = SampleSequence::Sobol;
+  std::vector<Draw2D> draws;
+  std::vector<Vec2f> points;
+  std::vector<float> lobes;
 };
 
 class Integrator {

@@ -63,6 +63,8 @@ struct SampleSlot {
 struct TileWorkspace {
   std::vector<SampleSlot> slots;
   std::vector<Sampler> samplers;
+  std::vector<Draw2D> draws;
+  std::vector<Vec2f> offsets;
   std::vector<Ray> rays;
   std::vector<Color> colors;
   std::vector<FirstHit> firsts;
@@ -111,11 +113,20 @@ class TileRenderer {
     std::vector<Ray>& rays = w.rays;
     samplers.clear();
     rays.clear();
+    w.draws.clear();
     for (const SampleSlot& slot : slots) {
       const uint64_t pixel = uint64_t(slot.y) * uint64_t(settings_.width) + uint64_t(slot.x);
-      Sampler& sampler = samplers.emplace_back(
-          settings_.seed, pixel, static_cast<uint32_t>(slot.index), settings_.sequence);
-      const Vec2f offset = filter_.sample(sampler.next_2d());
+      w.draws.push_back(samplers
+                            .emplace_back(settings_.seed, pixel, static_cast<uint32_t>(slot.index),
+                                          settings_.sequence)
+                            .draw_2d());
+    }
+    w.offsets.resize(slots.size());
+    points_2d(w.draws, settings_.sequence, w.offsets);  // the filter's draws, all at once
+    for (size_t i = 0; i < slots.size(); ++i) {
+      const SampleSlot& slot = slots[i];
+      Sampler& sampler = samplers[i];
+      const Vec2f offset = filter_.sample(w.offsets[i]);
       const Vec2f film{static_cast<float>(slot.x) + 0.5f + offset.x,
                        static_cast<float>(slot.y) + 0.5f + offset.y};
       // Draw only what this camera and scene use: every draw costs a scrambled point.

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 
 #include "math.h"
 
@@ -35,16 +36,6 @@ constexpr uint32_t reverse_bits(uint32_t x) {
   return x;
 }
 
-// Both halves of x reversed at once (reverse_bits(lo) in the high half, reverse_bits(hi)
-// in the low): a 2-D draw reverses its two coordinates for the price of one.
-constexpr uint64_t reverse_bits_pair(uint64_t x) {
-  x = __builtin_bswap64(x);
-  x = ((x & 0x0f0f0f0f0f0f0f0full) << 4) | ((x & 0xf0f0f0f0f0f0f0f0ull) >> 4);
-  x = ((x & 0x3333333333333333ull) << 2) | ((x & 0xccccccccccccccccull) >> 2);
-  x = ((x & 0x5555555555555555ull) << 1) | ((x & 0xaaaaaaaaaaaaaaaaull) >> 1);
-  return x;
-}
-
 // A hash in which every bit depends only on the bits below it (even multipliers and
 // additions carry upward only): applied to bit-reversed digits it is an Owen scramble,
 // a random permutation of each digit that depends on the digits above it.
@@ -64,54 +55,20 @@ constexpr uint32_t owen_scramble(uint32_t x, uint32_t seed) {
 // Sobol' dimension 0 is the van der Corput sequence, the index's bits reversed.
 // Dimension 1's direction numbers come from the primitive polynomial x + 1:
 // v₀ = 2³¹, v_k = v_{k−1} ⊕ (v_{k−1} >> 1); point = ⊕ of v_k over the index's set bits k.
-// Both are kept bit-reversed (the Owen scramble works on reversed digits anyway), and
-// dimension 1 is summed a byte at a time from tables of the XORs.
-struct SobolTables {
-  uint32_t byte[4][256] = {};
-  constexpr SobolTables() {
-    uint32_t v[32] = {};
-    v[0] = 0x80000000u;
-    for (int k = 1; k < 32; ++k) v[k] = v[k - 1] ^ (v[k - 1] >> 1);
-    for (int b = 0; b < 4; ++b) {
-      for (uint32_t x = 0; x < 256; ++x) {
-        uint32_t sum = 0;
-        for (int bit = 0; bit < 8; ++bit) {
-          if (x & (1u << bit)) sum ^= reverse_bits(v[8 * b + bit]);
-        }
-        byte[b][x] = sum;
-      }
-    }
-  }
-};
-inline constexpr SobolTables kSobolTables;
-
-// reverse_bits(Sobol' dimension 1 of `index`).
+// Both are kept bit-reversed, as the Owen scramble wants them.
+//
+// Bit m of v_k, counted from the top, is C(k, m) mod 2 (the rows of Pascal's triangle),
+// which by Lucas' theorem is 1 exactly when m's set bits are among k's. So bit m of the
+// reversed point is the XOR of the index's bits k ⊇ m: a superset-XOR transform over the
+// five bits of a bit position, one shift-and-XOR per bit (no tables, no loop over bits).
 constexpr uint32_t sobol_dimension1_reversed(uint32_t index) {
-  const auto& t = kSobolTables.byte;
-  return t[0][index & 0xffu] ^ t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^
-         t[3][index >> 24];
-}
-
-// The same of reverse_bits(y), from bytes of y itself: a shuffled index is born
-// bit-reversed (shuffled_index_reversed), and this saves reversing it back for dimension 1.
-// Byte b of reverse(y) is byte 3 − b of y reversed, so each table is one of the above with
-// its entries permuted.
-struct SobolTablesOfReversed {
-  uint32_t byte[4][256] = {};
-  constexpr SobolTablesOfReversed() {
-    for (int b = 0; b < 4; ++b) {
-      for (uint32_t x = 0; x < 256; ++x) {
-        byte[b][x] = kSobolTables.byte[3 - b][reverse_bits(x) >> 24];
-      }
-    }
-  }
-};
-inline constexpr SobolTablesOfReversed kSobolTablesOfReversed;
-
-// sobol_dimension1_reversed(reverse_bits(y)).
-constexpr uint32_t sobol_dimension1_of_reversed(uint32_t y) {
-  const auto& t = kSobolTablesOfReversed.byte;
-  return t[0][y & 0xffu] ^ t[1][(y >> 8) & 0xffu] ^ t[2][(y >> 16) & 0xffu] ^ t[3][y >> 24];
+  uint32_t r = index;
+  r ^= (r >> 1) & 0x55555555u;   // positions m with bit 0 clear take in m + 1
+  r ^= (r >> 2) & 0x33333333u;   // … bit 1 clear, m + 2
+  r ^= (r >> 4) & 0x0f0f0f0fu;   // … bit 2 clear, m + 4
+  r ^= (r >> 8) & 0x00ff00ffu;   // … bit 3 clear, m + 8
+  r ^= (r >> 16) & 0x0000ffffu;  // … bit 4 clear, m + 16
+  return r;
 }
 
 // The scrambled points themselves, in [0,1) as 32-bit fractions:
@@ -124,12 +81,45 @@ constexpr uint32_t scrambled_sobol1(uint32_t index, uint32_t seed) {
 }
 
 constexpr float to_unit_float(uint32_t bits) {
-  return static_cast<float>(bits >> 8) * 0x1p-24f;  // 24 bits: exactly representable, < 1
+  // 24 bits: exactly representable, < 1 (and a signed int, which SIMD converts directly).
+  return static_cast<float>(static_cast<int32_t>(bits >> 8)) * 0x1p-24f;
 }
 
 // Sobol' is the default; independent uniforms (a hash of everything) are there to show,
 // and to test, what the low-discrepancy points buy: plain Monte Carlo's 1/√n.
 enum class SampleSequence { Sobol, Independent };
+
+// A 2-D draw taken from a sampler but not yet made a point: the draw's hash, and the
+// sample's index, bit-reversed. Paths traced together take their draws one by one (each
+// from its own sampler, in its own order), then make all the points at once (points_2d),
+// which runs several draws at a time in SIMD registers.
+struct Draw2D {
+  uint64_t hash;
+  uint32_t reversed_index;
+};
+
+// Owen-scrambled Sobol' dimensions 0 and 1 at the draw's shuffled index. Three 32-bit
+// seeds come from one hash: its halves (the shuffle, dimension 0) and the top half of its
+// product with an odd constant (dimension 1; every bit of the hash reaches it).
+inline Vec2f scrambled_point(const Draw2D& d) {
+  // Each dimension visits the pixel's samples in its own Owen-scrambled order, so no two
+  // dimensions are correlated. The shuffled index is born bit-reversed.
+  const uint32_t index =
+      reverse_bits(laine_karras_permutation(d.reversed_index, static_cast<uint32_t>(d.hash)));
+  return {to_unit_float(scrambled_sobol0(index, static_cast<uint32_t>(d.hash >> 32))),
+          to_unit_float(scrambled_sobol1(
+              index, static_cast<uint32_t>((d.hash * 0xd1342543de82ef95ull) >> 32)))};
+}
+
+// Plain Monte Carlo: the hash's halves (it already depends on the sample index).
+inline Vec2f independent_point(const Draw2D& d) {
+  return {to_unit_float(static_cast<uint32_t>(d.hash)),
+          to_unit_float(static_cast<uint32_t>(d.hash >> 32))};
+}
+
+// points[i] = the point of draws[i]: scrambled_point or independent_point, the same bits,
+// several at a time (an AVX2 build of the loop is chosen at run time where the CPU has it).
+void points_2d(std::span<const Draw2D> draws, SampleSequence sequence, std::span<Vec2f> points);
 
 class Sampler {
  public:
@@ -146,35 +136,19 @@ class Sampler {
     if (sequence_ == SampleSequence::Independent) return to_unit_float(static_cast<uint32_t>(h));
     return to_unit_float(scrambled_sobol0(shuffled_index(h), static_cast<uint32_t>(h >> 32)));
   }
+  // The next 2-D draw, to make a point of later (points_2d), or now (next_2d).
+  Draw2D draw_2d() { return {next_hash(), reversed_index_}; }
   Vec2f next_2d() {
-    const uint64_t h = next_hash();
-    if (sequence_ == SampleSequence::Independent) {
-      return {to_unit_float(static_cast<uint32_t>(h)),
-              to_unit_float(static_cast<uint32_t>(h >> 32))};
-    }
-    // Three 32-bit seeds from one hash: its halves, and the top half of its product with
-    // an odd constant (every bit of h reaches it), rather than hashing h again.
-    // Dimension 1 reads the shuffled index in the bit-reversed form it is made in.
-    const uint32_t reversed_index = shuffled_index_reversed(h);
-    const uint32_t index = reverse_bits(reversed_index);
-    // scrambled_sobol0(index, ·) and the scrambled dimension 1, sharing the final reversal.
-    const uint64_t scrambled =
-        reverse_bits_pair((uint64_t(laine_karras_permutation(
-                               sobol_dimension1_of_reversed(reversed_index),
-                               static_cast<uint32_t>((h * 0xd1342543de82ef95ull) >> 32)))
-                           << 32) |
-                          laine_karras_permutation(index, static_cast<uint32_t>(h >> 32)));
-    return {to_unit_float(static_cast<uint32_t>(scrambled >> 32)),
-            to_unit_float(static_cast<uint32_t>(scrambled))};
+    const Draw2D d = draw_2d();
+    return sequence_ == SampleSequence::Independent ? independent_point(d) : scrambled_point(d);
   }
+  SampleSequence sequence() const { return sequence_; }
 
  private:
   uint64_t next_hash() { return mix64(key_ + 0x632be59bd9b4e019ull * ++dimension_); }
-  // Each dimension visits the pixel's samples in its own Owen-scrambled order, so no two
-  // dimensions are correlated.
-  uint32_t shuffled_index(uint64_t h) const { return reverse_bits(shuffled_index_reversed(h)); }
-  uint32_t shuffled_index_reversed(uint64_t h) const {
-    return laine_karras_permutation(reversed_index_, static_cast<uint32_t>(h));
+  // The 1-D draws' order, shuffled as scrambled_point shuffles the 2-D draws'.
+  uint32_t shuffled_index(uint64_t h) const {
+    return reverse_bits(laine_karras_permutation(reversed_index_, static_cast<uint32_t>(h)));
   }
 
   uint64_t key_;

@@ -36,12 +36,14 @@ std::vector<Vec2f> points_2d(uint32_t seed, uint64_t pixel, int dimension, int c
 
 }  // namespace
 
-TEST_CASE("Sobol' dimension 1 from the byte tables equals its definition") {
+TEST_CASE("Sobol' dimension 1 by the superset-XOR transform equals its definition") {
   uint64_t state = 1;
   for (int i = 0; i < 10000; ++i) {
     const auto index = static_cast<uint32_t>(mix64(++state));
     REQUIRE(reverse_bits(sobol_dimension1_reversed(index)) == sobol1_by_definition(index));
-    REQUIRE(sobol_dimension1_of_reversed(reverse_bits(index)) == sobol_dimension1_reversed(index));
+  }
+  for (uint32_t index = 0; index < 4096; ++index) {
+    REQUIRE(reverse_bits(sobol_dimension1_reversed(index)) == sobol1_by_definition(index));
   }
   // Its first points: 0, 1/2, 3/4, 1/4 (the Pascal matrix's columns).
   CHECK(sobol1_by_definition(1) == 0x80000000u);
@@ -135,12 +137,20 @@ TEST_CASE("a smooth integrand converges far faster than plain Monte Carlo") {
   CHECK(rmse < mc_rmse / 20.0);
 }
 
-TEST_CASE("reverse_bits_pair reverses both halves of a word and swaps them") {
-  uint64_t x = 0x9e3779b97f4a7c15ull;
-  for (int i = 0; i < 1000; ++i) {
-    x = mix64(x);
-    const auto lo = static_cast<uint32_t>(x), hi = static_cast<uint32_t>(x >> 32);
-    CHECK(reverse_bits_pair(x) == ((uint64_t(reverse_bits(lo)) << 32) | reverse_bits(hi)));
+TEST_CASE("points made in a batch equal the sampler's own next_2d, for both sequences") {
+  for (const SampleSequence sequence : {SampleSequence::Sobol, SampleSequence::Independent}) {
+    std::vector<Draw2D> draws;
+    std::vector<Vec2f> expected;
+    for (uint32_t i = 0; i < 1000; ++i) {
+      Sampler a(7u, i % 37, i, sequence), b(7u, i % 37, i, sequence);
+      for (uint32_t d = 0; d < i % 5; ++d) a.next_2d(), b.next_2d();
+      draws.push_back(a.draw_2d());
+      expected.push_back(b.next_2d());
+    }
+    std::vector<Vec2f> points(draws.size());
+    points_2d(draws, sequence, points);
+    int same = 0;
+    for (size_t i = 0; i < points.size(); ++i) same += points[i] == expected[i];
+    CHECK(same == 1000);
   }
-  CHECK(reverse_bits_pair(1) == 0x8000000000000000ull);
 }
