@@ -45,9 +45,9 @@ void Integrator::shade(int depth, std::span<Color> radiance, std::span<FirstHit>
                           : scene_.bsdf(hit);
     if (!first.empty() && depth == 0) first[path.sample] = {bsdf.albedo(), hit.normal, hit.t};
     if (depth >= settings_.max_depth) continue;
-    const ShadingFrame frame(hit.normal);
-    vertices.push_back(
-        {path.sample, path.throughput, hit, bsdf, frame, frame.to_local(-ray.direction), ray.time});
+    PathVertex& vertex = vertices.emplace_back(path.sample, path.throughput, hit, bsdf,
+                                               ShadingFrame(hit.normal), Vec3f(0.0f), ray.time);
+    vertex.wo = vertex.frame.to_local(-ray.direction);
   }
 }
 
@@ -72,13 +72,21 @@ void Integrator::sample_lights(std::span<Sampler> samplers, PathWorkspace& w) co
       float bsdf_pdf;
       const Color f = vx.bsdf.eval_pdf(vx.wo, wi_local, &bsdf_pdf);
       if (is_black(f)) continue;
-      const float weight =
-          settings_.strategy == LightStrategy::Mis ? power_heuristic(ls->pdf, bsdf_pdf) : 1.0f;
-      tests.push_back({static_cast<int>(v), f * ls->radiance * (wi_local.z * weight / ls->pdf)});
-      const Vec3f origin = Scene::offset_origin(vx.hit.position, vx.hit.normal, ls->wi);
+      // The power heuristic's weight over the light's density, w/p = p / (p² + p_bsdf²):
+      // one division where w and then /p would take two.
+      const float weight_over_pdf = settings_.strategy == LightStrategy::Mis
+                                        ? ls->pdf / (ls->pdf * ls->pdf + bsdf_pdf * bsdf_pdf)
+                                        : 1.0f / ls->pdf;
+      // Filled in place: a temporary copied in would stall on store forwarding.
+      ShadowTest& test = tests.emplace_back();
+      test.vertex = static_cast<int>(v);
+      test.contribution = f * ls->radiance * (wi_local.z * weight_over_pdf);
+      Ray& ray = shadow_rays.emplace_back();
+      ray.origin = Scene::offset_origin(vx.hit.position, vx.hit.normal, ls->wi);
+      ray.direction = ls->wi;
       // Stop short of an area light so the light's own quad does not shadow it.
-      const float t_max = std::isinf(ls->distance) ? ls->distance : ls->distance * (1.0f - 1e-3f);
-      shadow_rays.push_back({origin, ls->wi, t_max, vx.time});
+      ray.t_max = std::isinf(ls->distance) ? ls->distance : ls->distance * (1.0f - 1e-3f);
+      ray.time = vx.time;
     }
   }
 }
@@ -131,11 +139,14 @@ void Integrator::scatter(int depth, std::span<Sampler> samplers, PathWorkspace& 
       throughput /= survive;
     }
     const Vec3f wi = vx.frame.to_world(bs->wi);
-    next.push_back({vx.sample,
-                    {Scene::offset_origin(vx.hit.position, vx.hit.normal, wi), wi,
-                     std::numeric_limits<float>::infinity(), vx.time},
-                    throughput,
-                    bs->pdf});
+    PathState& path = next.emplace_back();
+    path.sample = vx.sample;
+    path.ray.origin = Scene::offset_origin(vx.hit.position, vx.hit.normal, wi);
+    path.ray.direction = wi;
+    path.ray.t_max = std::numeric_limits<float>::infinity();
+    path.ray.time = vx.time;
+    path.throughput = throughput;
+    path.bsdf_pdf = bs->pdf;
   }
 }
 
