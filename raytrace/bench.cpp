@@ -141,8 +141,9 @@ int run_bench(const RenderOptions& given) {
   s.integrator = options.integrator;
   s.sequence = options.sequence;
   const std::string where = options.at ? *options.at : "frame " + std::to_string(*options.frame);
-  std::printf("walk-render --bench: %s at %s, %dx%d, %d threads\n", options.walk.figure.c_str(),
-              where.c_str(), width, height, threads);
+  std::printf("walk-render --bench: %s at %s, %dx%d, %d threads, Embree packets of %d\n",
+              options.walk.figure.c_str(), where.c_str(), width, height, threads,
+              scene.packet_width());
 
   // The same rays twice: once timed as the path tracer runs them, once recorded and
   // re-traced bare. Both are timed kRounds times, alternately, and the fastest of each
