@@ -45,9 +45,7 @@ void Integrator::shade(int depth, std::span<Color> radiance, std::span<FirstHit>
                           : scene_.bsdf(hit);
     if (!first.empty() && depth == 0) first[path.sample] = {bsdf.albedo(), hit.normal, hit.t};
     if (depth >= settings_.max_depth) continue;
-    PathVertex& vertex = vertices.emplace_back(path.sample, path.throughput, hit, bsdf,
-                                               ShadingFrame(hit.normal), Vec3f(0.0f), ray.time);
-    vertex.wo = vertex.frame.to_local(-ray.direction);
+    vertices.emplace_back(path, hit, bsdf);
   }
 }
 

@@ -54,6 +54,15 @@ struct PathState {
 
 // A path at a surface it scatters from.
 struct PathVertex {
+  PathVertex(const PathState& path, const SurfaceHit& surface, const Bsdf& surface_bsdf)
+      : sample(path.sample),
+        throughput(path.throughput),
+        hit(surface),
+        bsdf(surface_bsdf),
+        frame(surface.normal),
+        wo(frame.to_local(-path.ray.direction)),
+        time(path.ray.time) {}
+
   int sample;
   Color throughput;  // as the path arrived
   SurfaceHit hit;
