@@ -285,13 +285,19 @@ std::optional<SurfaceHit> Scene::intersect(const Ray& ray) const {
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene_, &context, &rh);
-  return surface_at(ray, rh);
+  std::optional<SurfaceHit> hit;
+  surface_at(ray, rh, hit);
+  return hit;
 }
 
-std::optional<SurfaceHit> Scene::surface_at(const Ray& ray, const RTCRayHit& rh) const {
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-
-  SurfaceHit hit;
+void Scene::surface_at(const Ray& ray, const RTCRayHit& rh, std::optional<SurfaceHit>& out) const {
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+    out.reset();
+    return;
+  }
+  // Filled where it lives: a SurfaceHit returned by value and copied in would be read
+  // back in wider pieces than it was written, and stall on store forwarding.
+  SurfaceHit& hit = out.emplace();
   hit.t = rh.ray.tfar;
   hit.position = ray.origin + hit.t * ray.direction;
   Vec3f n(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
@@ -320,7 +326,6 @@ std::optional<SurfaceHit> Scene::surface_at(const Ray& ray, const RTCRayHit& rh)
       hit.kind = SurfaceKind::Figure;
       hit.index = material_of(rh.hit);
   }
-  return hit;
 }
 
 bool Scene::occluded(const Ray& ray) const {
@@ -398,7 +403,7 @@ void Scene::intersect_packets(std::span<const Ray> rays,
       rh.hit.u = packet.hit.u[k], rh.hit.v = packet.hit.v[k];
       rh.hit.primID = packet.hit.primID[k], rh.hit.geomID = packet.hit.geomID[k];
       rh.hit.instID[0] = packet.hit.instID[0][k];
-      hits[base + k] = surface_at(rays[base + k], rh);
+      surface_at(rays[base + k], rh, hits[base + k]);
     }
   }
 }

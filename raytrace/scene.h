@@ -89,7 +89,7 @@ class Scene {
                 GeometryRole role, int index);
   unsigned attach(RTCGeometry geometry, GeometryRole role, int index);
   int material_of(const RTCHit& hit) const;
-  std::optional<SurfaceHit> surface_at(const Ray& ray, const RTCRayHit& rh) const;
+  void surface_at(const Ray& ray, const RTCRayHit& rh, std::optional<SurfaceHit>& out) const;
   template <int N>
   void intersect_packets(std::span<const Ray> rays,
                          std::span<std::optional<SurfaceHit>> hits) const;
