@@ -57,8 +57,9 @@ class Scene {
   std::optional<SurfaceHit> intersect(const Ray& ray) const;
   bool occluded(const Ray& ray) const;
   // The same for many rays at once, in Embree's SIMD packets (16 lanes where the CPU has
-  // AVX-512, else 8). One bounce's rays of neighbouring paths traverse the same nodes, so
-  // this is about 1.5x faster per ray than one at a time (walk-render --bench).
+  // AVX-512, else 8). One bounce's rays of neighbouring paths traverse the same nodes:
+  // replaying the bench's recorded rays grouped by bounce, packets of 8 were 1.5x and of
+  // 16 1.7x faster per ray than one ray at a time.
   void intersect(std::span<const Ray> rays, std::span<std::optional<SurfaceHit>> hits) const;
   void occluded(std::span<const Ray> rays, std::span<uint8_t> blocked) const;
   int packet_width() const { return packet_width_; }
