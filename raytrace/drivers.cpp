@@ -508,13 +508,19 @@ std::vector<int> strip_frames(const std::vector<std::vector<double>>& tracks, in
     std::vector<int> picks{0};
     for (int i = 1; i < n - 1; ++i) {
       const double target = start + span * i / (n - 1);
-      int best = -1;
+      std::vector<int> nearest;  // every frame as near as the nearest (a standing plateau)
+      double distance = std::numeric_limits<double>::infinity();
       for (int k = picks.back() + 1; k < frames - 1; ++k) {
         if (!clear_of(k, picks.back())) continue;
-        if (best < 0 || std::abs(mean[k] - target) < std::abs(mean[best] - target)) best = k;
+        const double d = std::abs(mean[k] - target);
+        if (d < distance) nearest.clear(), distance = d;
+        if (d == distance) nearest.push_back(k);
       }
-      if (best < 0) break;
-      picks.push_back(best);
+      if (nearest.empty()) break;
+      // Where the body stands still (the hips and head wait while a leg lifts) many frames
+      // tie: take the middle one, the leg lifted, rather than the first, the figure
+      // standing. Otherwise a strip with one pose a step showed only standing figures.
+      picks.push_back(nearest[(nearest.size() - 1) / 2]);
     }
     if (static_cast<int>(picks.size()) == n - 1 && clear_of(frames - 1, picks.back())) {
       picks.push_back(frames - 1);

@@ -102,6 +102,31 @@ TEST_CASE("strip poses are spread evenly in distance, not in frame number") {
   check_spread(two, both, 0.1);
 }
 
+TEST_CASE("a strip pose on a standing plateau is its middle frame, not its first") {
+  // 1 m in 10 frames, standing 11 frames (the leg lifting), 1 m more in 10 frames.
+  std::vector<double> x;
+  for (int k = 0; k < 10; ++k) x.push_back(k / 10.0);
+  for (int k = 0; k < 11; ++k) x.push_back(1.0);
+  for (int k = 1; k <= 10; ++k) x.push_back(1.0 + k / 10.0);
+  const std::vector<int> picks = strip_frames({x}, 3, 0.5);
+  REQUIRE(picks.size() == 3);
+  check_spread(picks, {x}, 0.5);
+  CHECK(picks[1] == 15);  // frames 10…20 stand at 1 m
+  // On the stick walk with one pose a step, the inner poses are mid-lift, not standing:
+  // the swing foot is off the ground there (its height is not tracked, so look at the
+  // frame: it lies strictly inside a plateau of the hip track, not at its first frame).
+  const StickWalk w = stick_walk(4);
+  const std::vector<int> strip = strip_frames(w.tracks, 5, w.width);
+  REQUIRE(strip.size() == 5);
+  const std::vector<double>& hip = w.tracks[0];
+  for (size_t i = 1; i + 1 < strip.size(); ++i) {
+    const int k = strip[i];
+    INFO("pose " << i << " at frame " << k);
+    CHECK(hip[k - 1] == hip[k]);  // inside a plateau …
+    CHECK(hip[k + 1] == hip[k]);  // … not at its edge
+  }
+}
+
 TEST_CASE("strip poses: a walk too short for --poses N gets fewer, one when it does not move") {
   std::vector<double> x;
   for (int k = 0; k <= 100; ++k) x.push_back(k / 100.0);
