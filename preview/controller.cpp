@@ -1,5 +1,8 @@
 #include "preview/controller.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "solver/input_error.h"
 
 namespace preview {
@@ -30,14 +33,56 @@ void nudge_param(ViewState& state, const char* name, const char* label, double d
           (angle ? "\u00b0" : std::string(" ") + spec->unit));
 }
 
+// What a figure switch keeps: every parameter the class has changed from the old figure's
+// defaults (with the keys, or --set at the start), put on the new figure's defaults.
+struct CarriedParams {
+  walk::Params params;
+  std::string names;  // "theta1, N", or empty when nothing was changed
+};
+
+CarriedParams carry_params(const walk::WalkSpec& current, walk::FigureKind figure) {
+  const walk::Params old_defaults = walk::default_params(current.figure);
+  CarriedParams carried{walk::default_params(figure), ""};
+  for (const walk::ParamSpec& spec : walk::param_specs()) {
+    const double value = walk::written_value(spec, current.params);
+    const double standard = walk::written_value(spec, old_defaults);
+    // In written units with a little slack: +5° then −5° is back at the default.
+    if (std::abs(value - standard) <= 1e-9 * std::max(1.0, std::abs(standard))) continue;
+    spec.set(carried.params, spec.get(current.params));
+    carried.names += (carried.names.empty() ? "" : ", ") + std::string(spec.name);
+  }
+  return carried;
+}
+
+// The class compares figures walking the same way: the changed parameters go along. If the
+// new figure cannot walk with them (a step beyond its shorter legs' reach, say), it starts
+// from its own defaults, and the notice says which parameters did not fit and why.
 void switch_figure(ViewState& state, walk::FigureKind figure) {
+  const std::string what = "figure " + std::string(walk::figure_name(figure));
+  const CarriedParams carried = carry_params(state.session.spec(), figure);
+  std::string refusal;
+  if (!carried.names.empty()) {
+    const walk::Timeline before = state.timeline();
+    const auto refused = state.session.change([&](walk::WalkSpec& s) {
+      s.figure = figure;
+      s.params = carried.params;
+    });
+    if (!refused) {
+      state.player.follow(before, state.timeline());
+      state.notice = what + ", keeping " + carried.names;
+      return;
+    }
+    refusal = *refused;
+  }
   change_walk(
       state,
       [figure](walk::WalkSpec& s) {
         s.figure = figure;
         s.params = walk::default_params(figure);
       },
-      std::string("figure ") + std::string(walk::figure_name(figure)));
+      refusal.empty() ? what
+                      : what + " with its own defaults (" + carried.names +
+                            " did not fit it: " + refusal + ")");
 }
 
 }  // namespace

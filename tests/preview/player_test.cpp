@@ -78,3 +78,46 @@ TEST_CASE("a re-solve with more frames keeps the state and its fraction") {
   CHECK(frame.state == walk::StateKind::Step);
   CHECK(frame.frame_in_state == 12);  // 10 of 25 is 12 of 30
 }
+
+TEST_CASE("switching figure keeps the parameters the class changed, where they fit") {
+  ViewState state{Session(monster_walk())};
+  // Nothing changed: the stick person's own defaults.
+  apply(state, Action::FigureStick);
+  CHECK(state.notice == "figure stick");
+  CHECK(state.session.spec().params.theta1 == walk::default_params(walk::FigureKind::Stick).theta1);
+  // θ₁ up twice (+10°) and more frames on the stick person: the monster walks with them too,
+  // on its own body (L = 1 m, not the stick person's 0.43 m).
+  apply(state, Action::Theta1Up);
+  apply(state, Action::Theta1Up);
+  apply(state, Action::FramesUp);
+  const walk::Params stick = state.session.spec().params;
+  apply(state, Action::FigureMonster);
+  INFO(state.notice);
+  CHECK(state.notice == "figure monster, keeping theta1, N");
+  const walk::Params& monster = state.session.spec().params;
+  CHECK(state.session.spec().figure == walk::FigureKind::Monster);
+  CHECK(monster.theta1 == stick.theta1);
+  CHECK(monster.N == stick.N);
+  CHECK(monster.L == walk::default_params(walk::FigureKind::Monster).L);
+  CHECK(state.session.timeline().spec.params.theta1 == stick.theta1);  // the walk shown, too
+  // Back to +5° then −5°: not a change, so not carried.
+  apply(state, Action::Theta1Down);
+  apply(state, Action::Theta1Down);
+  apply(state, Action::FramesDown);
+  apply(state, Action::FigureSnowman);
+  CHECK(state.notice == "figure snowman");
+}
+
+TEST_CASE("a changed step the new figure cannot reach falls back to its defaults and says so") {
+  ViewState state{Session(monster_walk())};
+  // s = 0.6 m: within the monster's reach at the end of its fall (1 m legs), beyond the
+  // stick person's (0.43 m legs: 2·2L·cos α₁ = 0.53 m).
+  for (int i = 0; i < 2; ++i) apply(state, Action::StepUp);
+  REQUIRE(state.notice.rfind("refused", 0) != 0);
+  REQUIRE(state.session.spec().params.s == Approx(0.6));
+  apply(state, Action::FigureStick);
+  INFO(state.notice);
+  CHECK(state.session.spec().figure == walk::FigureKind::Stick);
+  CHECK(state.session.spec().params.s == walk::default_params(walk::FigureKind::Stick).s);
+  CHECK(state.notice.rfind("figure stick with its own defaults (s did not fit it: ", 0) == 0);
+}
