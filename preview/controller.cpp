@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "solver/input_error.h"
 
@@ -9,16 +10,21 @@ namespace preview {
 
 namespace {
 
-// A change of the walk: solve, keep the player at the same place, or say why not.
+// A change of the walk: solve and keep the player at the same place in it; or, when the
+// solver refuses, its reason (the last good walk stays).
+std::optional<std::string> try_change(ViewState& state,
+                                      const std::function<void(walk::WalkSpec&)>& edit) {
+  const walk::Timeline before = state.timeline();
+  if (auto refused = state.session.change(edit)) return refused;
+  state.player.follow(before, state.timeline());
+  return std::nullopt;
+}
+
+// The same, saying on screen what changed, or why not.
 void change_walk(ViewState& state, const std::function<void(walk::WalkSpec&)>& edit,
                  const std::string& what) {
-  const walk::Timeline before = state.timeline();
-  if (const auto refused = state.session.change(edit)) {
-    state.notice = "refused: " + *refused;
-    return;
-  }
-  state.player.follow(before, state.timeline());
-  state.notice = what;
+  const auto refused = try_change(state, edit);
+  state.notice = refused ? "refused: " + *refused : what;
 }
 
 // A parameter moved by `delta` in its written unit (degrees, metres, frames), checked
@@ -62,13 +68,11 @@ void switch_figure(ViewState& state, walk::FigureKind figure) {
   const CarriedParams carried = carry_params(state.session.spec(), figure);
   std::string refusal;
   if (!carried.names.empty()) {
-    const walk::Timeline before = state.timeline();
-    const auto refused = state.session.change([&](walk::WalkSpec& s) {
+    const auto refused = try_change(state, [&](walk::WalkSpec& s) {
       s.figure = figure;
       s.params = carried.params;
     });
     if (!refused) {
-      state.player.follow(before, state.timeline());
       state.notice = what + ", keeping " + carried.names;
       return;
     }
