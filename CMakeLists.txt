@@ -26,15 +26,17 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   add_compile_options(-Wno-restrict)
 endif()
 
+include(cmake/WalkLayers.cmake)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(solver)
-if(WALK_BUILD_RENDER AND EXISTS ${CMAKE_SOURCE_DIR}/raytrace/CMakeLists.txt)
+if(WALK_BUILD_RENDER)
   add_subdirectory(raytrace)
 endif()
-if(WALK_BUILD_PREVIEW AND EXISTS ${CMAKE_SOURCE_DIR}/preview/CMakeLists.txt)
+if(WALK_BUILD_PREVIEW)
   add_subdirectory(preview)
 endif()
 if(WALK_BUILD_TESTS)

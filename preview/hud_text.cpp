@@ -3,7 +3,7 @@
 #include <cstdarg>
 #include <cstdio>
 
-#include "solver/figure.h"
+#include "solver/model/figure.h"
 
 namespace preview {
 

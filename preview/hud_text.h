@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/timeline.h"
+#include "solver/model/timeline.h"
 
 namespace preview {
 

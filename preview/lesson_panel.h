@@ -7,7 +7,7 @@
 #include <array>
 #include <string>
 
-#include "solver/timeline.h"
+#include "solver/model/timeline.h"
 
 namespace preview {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "preview/camera.h"
-#include "solver/cli_walk.h"
+#include "solver/cli/walk_options.h"
 
 namespace preview {
 

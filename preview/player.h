@@ -2,7 +2,7 @@
 // jump by state). Pure logic on a Timeline; no GL, so tests can drive it directly.
 #pragma once
 
-#include "solver/timeline.h"
+#include "solver/model/timeline.h"
 
 namespace preview {
 

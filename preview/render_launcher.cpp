@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "solver/input_error.h"
-#include "solver/params.h"
+#include "solver/model/input_error.h"
+#include "solver/model/params.h"
 
 extern char** environ;
 

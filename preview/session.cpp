@@ -1,7 +1,7 @@
 #include "preview/session.h"
 
-#include "solver/input_error.h"
-#include "solver/walk.h"
+#include "solver/model/input_error.h"
+#include "solver/model/state_machine.h"
 
 namespace preview {
 

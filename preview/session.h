@@ -8,8 +8,8 @@
 #include <optional>
 #include <string>
 
-#include "solver/shapes.h"
-#include "solver/timeline.h"
+#include "solver/model/shapes.h"
+#include "solver/model/timeline.h"
 
 namespace preview {
 

@@ -1,7 +1,7 @@
 #include "preview/status_json.h"
 
 #include "preview/hud_text.h"
-#include "solver/figure.h"
+#include "solver/model/figure.h"
 
 namespace preview {
 

@@ -1,4 +1,4 @@
-#include "bsdf.h"
+#include "raytrace/bsdf.h"
 
 namespace walk::rt {
 

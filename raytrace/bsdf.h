@@ -6,8 +6,8 @@
 
 #include <optional>
 
-#include "math.h"
-#include "microfacet.h"
+#include "raytrace/math.h"
+#include "raytrace/microfacet.h"
 
 namespace walk::rt {
 

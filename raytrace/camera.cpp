@@ -1,4 +1,4 @@
-#include "camera.h"
+#include "raytrace/camera.h"
 
 #include <limits>
 

@@ -5,8 +5,8 @@
 
 #include <array>
 
-#include "scene.h"
-#include "scene_desc.h"
+#include "raytrace/scene.h"
+#include "raytrace/scene_desc.h"
 
 namespace walk::rt {
 

@@ -1,4 +1,4 @@
-#include "distribution.h"
+#include "raytrace/distribution.h"
 
 #include <numeric>
 

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "math.h"
+#include "raytrace/math.h"
 
 namespace walk::rt {
 

@@ -1,4 +1,4 @@
-#include "filter.h"
+#include "raytrace/filter.h"
 
 #include <vector>
 

@@ -6,7 +6,7 @@
 
 #include <array>
 
-#include "math.h"
+#include "raytrace/math.h"
 
 namespace walk::rt {
 

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "math.h"
+#include "raytrace/math.h"
 
 namespace walk::rt {
 

@@ -1,4 +1,4 @@
-#include "integrator.h"
+#include "raytrace/integrator.h"
 
 namespace walk::rt {
 

@@ -13,9 +13,9 @@
 #include <span>
 #include <vector>
 
-#include "lights.h"
-#include "sampler.h"
-#include "scene.h"
+#include "raytrace/lights.h"
+#include "raytrace/sampler.h"
+#include "raytrace/scene.h"
 
 namespace walk::rt {
 

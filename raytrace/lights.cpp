@@ -1,4 +1,4 @@
-#include "lights.h"
+#include "raytrace/lights.h"
 
 #include <limits>
 

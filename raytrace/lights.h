@@ -7,8 +7,8 @@
 #include <optional>
 #include <vector>
 
-#include "math.h"
-#include "sky.h"
+#include "raytrace/math.h"
+#include "raytrace/sky.h"
 
 namespace walk::rt {
 

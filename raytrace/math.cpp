@@ -1,4 +1,4 @@
-#include "math.h"
+#include "raytrace/math.h"
 
 namespace walk::rt {
 

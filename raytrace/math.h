@@ -1,13 +1,11 @@
 // The renderer's small vocabulary of vectors and colours: GLM floats (the solver works in
-// Eigen doubles; the scene converts once, at the edge), an orthonormal frame around a
-// normal, and the few helpers every other file would otherwise write again.
+// Eigen doubles; raytrace/app/walk_scene.cpp converts once, at the edge), an orthonormal frame
+// around a normal, and the few helpers every other file would otherwise write again.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <glm/glm.hpp>
-
-#include "../solver/conventions.h"
 
 namespace walk::rt {
 
@@ -17,10 +15,6 @@ using Color = glm::vec3;  // linear RGB (Rec. 709 primaries)
 
 inline constexpr float kPiF = 3.14159265358979323846f;
 inline constexpr float kInvPiF = 1.0f / kPiF;
-
-inline Vec3f to_vec3f(const Vec3& v) {
-  return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
-}
 
 inline float luminance(const Color& c) {
   return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b;

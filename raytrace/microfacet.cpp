@@ -1,4 +1,4 @@
-#include "microfacet.h"
+#include "raytrace/microfacet.h"
 
 namespace walk::rt {
 

@@ -3,7 +3,7 @@
 // samples. Directions are in the shading frame: z is the normal.
 #pragma once
 
-#include "math.h"
+#include "raytrace/math.h"
 
 namespace walk::rt {
 

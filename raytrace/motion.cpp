@@ -1,4 +1,4 @@
-#include "motion.h"
+#include "raytrace/motion.h"
 
 #include <stdexcept>
 

@@ -10,7 +10,7 @@
 #include <glm/gtx/quaternion.hpp>
 #include <vector>
 
-#include "scene_desc.h"
+#include "raytrace/scene_desc.h"
 
 namespace walk::rt {
 

@@ -1,4 +1,4 @@
-#include "renderer.h"
+#include "raytrace/renderer.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -8,7 +8,7 @@
 #include <chrono>
 #include <mutex>
 
-#include "filter.h"
+#include "raytrace/filter.h"
 
 namespace walk::rt {
 

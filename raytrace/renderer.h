@@ -8,9 +8,9 @@
 #include <functional>
 #include <vector>
 
-#include "camera.h"
-#include "image.h"
-#include "integrator.h"
+#include "raytrace/camera.h"
+#include "raytrace/image.h"
+#include "raytrace/integrator.h"
 
 namespace walk::rt {
 

@@ -1,4 +1,4 @@
-#include "sampler.h"
+#include "raytrace/sampler.h"
 
 namespace walk::rt {
 

@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <span>
 
-#include "math.h"
+#include "raytrace/math.h"
 
 namespace walk::rt {
 

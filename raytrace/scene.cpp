@@ -1,10 +1,10 @@
-#include "scene.h"
+#include "raytrace/scene.h"
 
 #include <glm/gtc/quaternion.hpp>
 #include <stdexcept>
 #include <string>
 
-#include "motion.h"
+#include "raytrace/motion.h"
 
 namespace walk::rt {
 

@@ -12,8 +12,8 @@
 #include <span>
 #include <vector>
 
-#include "bsdf.h"
-#include "scene_desc.h"
+#include "raytrace/bsdf.h"
+#include "raytrace/scene_desc.h"
 
 namespace walk::rt {
 

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "bsdf.h"
-#include "lights.h"
-#include "math.h"
-#include "sky.h"
+#include "raytrace/bsdf.h"
+#include "raytrace/lights.h"
+#include "raytrace/math.h"
+#include "raytrace/sky.h"
 
 namespace walk::rt {
 

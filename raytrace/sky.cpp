@@ -1,4 +1,4 @@
-#include "sky.h"
+#include "raytrace/sky.h"
 
 #include <vector>
 
@@ -131,7 +131,7 @@ Sky::Sky(const SkySettings& settings, bool ground_below) : settings_(settings) {
       }
     }
   }
-  mean_luminance_ = static_cast<float>(sphere_total / (4.0 * kPi));
+  mean_luminance_ = static_cast<float>(sphere_total / (4.0 * std::numbers::pi));
   distribution_ = std::make_unique<Distribution2D>(weights, kGrid, 2 * kGrid);
 }
 

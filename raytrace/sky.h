@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "distribution.h"
-#include "math.h"
+#include "raytrace/distribution.h"
+#include "raytrace/math.h"
 
 namespace walk::rt {
 

@@ -1,6 +1,6 @@
-#include "tonemap.h"
+#include "raytrace/tonemap.h"
 
-#include "sampler.h"
+#include "raytrace/sampler.h"
 
 namespace walk::rt {
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "image.h"
+#include "raytrace/image.h"
 
 namespace walk::rt {
 

@@ -1,30 +1,63 @@
+# The tests mirror the source folders: tests/solver/model/ tests solver/model/, and so on,
+# one *_test.cpp per unit. Each folder is one test binary (quicker to build than one a
+# unit); every TEST_CASE is its own ctest test, named "<binary>:<case>".
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-# The one Catch2 main every test binary shares.
-add_library(walk_catch_main STATIC catch_main.cpp)
-target_link_libraries(walk_catch_main PUBLIC Catch2::Catch2)
+# The one Catch2 main every test binary shares, and the helpers in tests/support/.
+add_library(walk_test_support STATIC support/catch_main.cpp)
+walk_layer(walk_test_support tests/support)
+target_link_libraries(walk_test_support PUBLIC Catch2::Catch2)
 
-# walk_add_test(NAME SOURCES... LIBS ...): one test binary, its cases registered with ctest.
-function(walk_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE walk_catch_main ${T_LIBS})
+# walk_add_tests(NAME FOLDER LIBS ...): FOLDER's *_test.cpp as one binary, linked with LIBS.
+function(walk_add_tests name folder)
+  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE walk_test_support ${T_LIBS})
   target_compile_definitions(${name} PRIVATE
-    WALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}" WALK_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    WALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}" WALK_BINARY_DIR="${CMAKE_BINARY_DIR}"
+    WALK_SOLVE="$<TARGET_FILE:walk-solve>")
+  add_dependencies(${name} walk-solve)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600)
 endfunction()
 
-# Each room's tests, where the room is built (raytrace and preview can be switched off).
-set(WALK_TEST_PARTS solver lessons)
+walk_add_tests(model_tests solver/model LIBS walk_model)
+walk_add_tests(io_tests solver/io LIBS walk_io)
+# course_tests registers, at start-up, one test case per lesson file ("lesson X loads") and
+# one per worked example ("example X/ID"), so ctest counts every worked example; a changed
+# lesson rebuilds the binary, and so re-lists its examples.
+walk_add_tests(course_tests solver/course LIBS walk_course)
+file(GLOB LESSON_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lessons/*.toml)
+set_source_files_properties(solver/course/lessons_test.cpp PROPERTIES OBJECT_DEPENDS "${LESSON_FILES}")
+walk_add_tests(cli_tests solver/cli LIBS walk_cli)
+
 if(WALK_BUILD_RENDER)
-  list(APPEND WALK_TEST_PARTS raytrace)
+  # The engine's tests; determinism renders walk-coloured scenes, so they see the app too.
+  walk_add_tests(raytrace_tests raytrace LIBS walk_render_app)
+  walk_add_tests(render_app_tests raytrace/app LIBS walk_render_app)
+  add_dependencies(render_app_tests walk-render)
 endif()
 if(WALK_BUILD_PREVIEW)
-  list(APPEND WALK_TEST_PARTS preview)
+  find_package(OpenImageIO REQUIRED)
+  walk_add_tests(preview_tests preview LIBS walk_preview_logic)
+  walk_add_tests(preview_gl_tests preview/gl LIBS OpenImageIO::OpenImageIO)
+  add_dependencies(preview_gl_tests walk-preview)
 endif()
-foreach(part ${WALK_TEST_PARTS})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
+
+# The layout: the include rules read from the sources, and the build itself refusing a
+# model file that includes an I/O header (and the engine one that includes the model).
+walk_add_tests(layout_tests layout)
+function(walk_layer_probe name source lib expect_failure)
+  add_library(${name} OBJECT EXCLUDE_FROM_ALL ${source})
+  target_link_libraries(${name} PRIVATE ${lib})
+  add_test(NAME layout:${name}
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${name})
+  set_tests_properties(layout:${name} PROPERTIES WILL_FAIL ${expect_failure})
+endfunction()
+walk_layer_probe(probe_model_includes_model layout/probes/model_includes_model.cpp walk_model FALSE)
+walk_layer_probe(probe_model_includes_io layout/probes/model_includes_io.cpp walk_model TRUE)
+if(WALK_BUILD_RENDER)
+  walk_layer_probe(probe_engine_includes_model layout/probes/engine_includes_model.cpp
+                   walk_raytrace TRUE)
+endif()

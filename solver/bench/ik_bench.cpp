@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "solver/ik.h"
-#include "solver/lift.h"
-#include "solver/walk.h"
+#include "solver/model/ik.h"
+#include "solver/model/state2_lift.h"
+#include "solver/model/state_machine.h"
 
 #ifdef WALK_HAVE_KDL
 #include <kdl/chain.hpp>

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "preview/controller.h"
-#include "solver/walk.h"
+#include "solver/model/state_machine.h"
 
 using namespace preview;
 

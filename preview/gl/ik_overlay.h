@@ -1,0 +1,22 @@
+// The IK at work, drawn into the 3-D view in the swing leg's plane: the state's path of
+// targets and the current target, the swing foot's trail in this step, the knee's allowed
+// range and the stance leg's angle α with the ground.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "solver/model/timeline.h"
+
+namespace preview {
+
+// A few words to be written next to a point of the scene.
+struct SceneLabel {
+  walk::Vec3 at;
+  std::string text;
+};
+
+// Draws with the view's matrices loaded; returns the labels for the 2-D pass.
+std::vector<SceneLabel> draw_ik_overlay(const walk::Timeline& timeline, const walk::Frame& frame);
+
+}  // namespace preview

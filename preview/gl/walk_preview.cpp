@@ -1,0 +1,100 @@
+// walk-preview: the class view of a walk cycle (see docs/preview.md).
+//
+//   walk-preview [--figure NAME] [--lesson F] [--steps K] [--ik M] [--fall F] [--set N=V]...
+//                [--snapshot FILE.png [--frame K | --at STATE:FRACTION[:STEP]] [--size WxH]]
+//                [--keys K1,K2,...] [--print-status] [--print-joints] [--bench-fps N]
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+
+#include "preview/controller.h"
+#include "preview/gl/bench.h"
+#include "preview/gl/display_check.h"
+#include "preview/gl/frame_draw.h"
+#include "preview/gl/gl_context.h"
+#include "preview/gl/snapshot.h"
+#include "preview/gl/window.h"
+#include "preview/options.h"
+#include "preview/render_launcher.h"
+#include "preview/status_json.h"
+#include "solver/cli/walk_options.h"
+#include "solver/model/input_error.h"
+
+namespace {
+
+using namespace preview;
+
+// The frame --frame or --at asks for (the walk's start otherwise).
+int start_frame(const PreviewOptions& options, const walk::Timeline& timeline) {
+  const int frames = static_cast<int>(timeline.frames.size());
+  if (options.frame) {
+    if (*options.frame >= frames) {
+      throw walk::InputError("--frame " + std::to_string(*options.frame) +
+                             " is out of range; allowed [0, " + std::to_string(frames - 1) +
+                             "] for this walk");
+    }
+    return *options.frame;
+  }
+  if (options.at.empty()) return 0;
+  const walk::StateAt at = walk::parse_state_at(options.at);
+  return timeline.at_state(at.state, at.fraction, at.step).index;
+}
+
+int run(int argc, char** argv) {
+  const PreviewOptions options = parse_options(argc, argv);
+  if (options.help_shown) return 0;
+  ViewState state{Session(walk::make_walk_spec(options.walk))};
+  state.flat = options.flat;
+  state.camera.mode = options.view;
+  if (!options.walk.lesson.empty()) state.lesson = LessonPanel::load(options.walk.lesson);
+  state.player.seek(start_frame(options, state.timeline()));
+  const std::vector<Action> keys =
+      options.keys.empty() ? std::vector<Action>{} : parse_key_list(options.keys);
+  const bool keys_draw = std::any_of(keys.begin(), keys.end(), [](Action a) {
+    return a == Action::Screenshot || a == Action::Render;
+  });
+  const bool headless = !options.snapshot.empty() || options.bench_frames > 0 ||
+                        options.print_status || options.print_joints;
+  if (options.print_status && options.snapshot.empty() && options.bench_frames == 0 && !keys_draw) {
+    for (const Action action : keys) apply(state, action);  // no picture wanted: no display
+    std::cout << status_json(state) << std::endl;
+    return 0;
+  }
+  DisplayProbe display = probe_display();
+  if (!display) {
+    std::cerr << "walk-preview: no display (DISPLAY is unset or cannot be opened); "
+                 "for pictures without one, run it under xvfb-run -a\n";
+    return 2;
+  }
+  open_gl_window(argv[0], options.size.width, options.size.height, "walk-preview");
+  display.reset();
+  if (!headless) {
+    run_window(state, options, keys);
+    return 0;
+  }
+  // Headless: replay the keys (screenshots included), then the snapshot or the bench.
+  const FrameDrawer drawer;
+  RenderLauncher launcher;
+  const auto print_joints = [&](const std::string& path) {
+    if (!options.print_joints) return;
+    std::cout << joints_json(path, joint_pixels(state, options.size.width, options.size.height))
+              << std::endl;
+  };
+  for (const Action action : keys) {
+    apply(state, action);
+    serve_requests(state, drawer, launcher, options.size, options.picture_samples, print_joints);
+  }
+  if (options.bench_frames > 0) std::cout << run_bench(state, options, drawer) << std::endl;
+  if (!options.snapshot.empty()) {
+    write_snapshot(drawer, state, options.size, options.picture_samples, options.snapshot);
+    print_joints(options.snapshot);
+  }
+  if (options.print_status) std::cout << status_json(state) << std::endl;
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return walk::guarded_main("walk-preview", [&] { return run(argc, argv); });
+}

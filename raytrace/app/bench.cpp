@@ -1,0 +1,241 @@
+#include "raytrace/app/bench.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <optional>
+
+#include "raytrace/app/drivers.h"
+#include "raytrace/app/image_io.h"
+#include "raytrace/renderer.h"
+#include "raytrace/tonemap.h"
+
+namespace walk::rt {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Re-traces recorded rays with bare rtcIntersect1 / rtcOccluded1: no shading, no sampling.
+double raw_embree_seconds(const Scene& scene, const std::vector<Ray>& hits,
+                          const std::vector<Ray>& shadows, tbb::task_arena& arena) {
+  const RTCScene handle = scene.handle();
+  auto to_rtc = [](const Ray& r) {
+    RTCRay q;
+    q.org_x = r.origin.x, q.org_y = r.origin.y, q.org_z = r.origin.z, q.tnear = 0.0f;
+    q.dir_x = r.direction.x, q.dir_y = r.direction.y, q.dir_z = r.direction.z;
+    q.time = r.time, q.tfar = r.t_max, q.mask = 0xffffffffu, q.id = 0, q.flags = 0;
+    return q;
+  };
+  const auto start = Clock::now();
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, hits.size(), 4096),
+                      [&](const tbb::blocked_range<size_t>& range) {
+                        RTCIntersectContext context;
+                        rtcInitIntersectContext(&context);
+                        for (size_t i = range.begin(); i != range.end(); ++i) {
+                          RTCRayHit rh;
+                          rh.ray = to_rtc(hits[i]);
+                          rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+                          rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+                          rtcIntersect1(handle, &context, &rh);
+                        }
+                      });
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, shadows.size(), 4096),
+                      [&](const tbb::blocked_range<size_t>& range) {
+                        RTCIntersectContext context;
+                        rtcInitIntersectContext(&context);
+                        for (size_t i = range.begin(); i != range.end(); ++i) {
+                          RTCRay r = to_rtc(shadows[i]);
+                          rtcOccluded1(handle, &context, &r);
+                        }
+                      });
+  });
+  return seconds_since(start);
+}
+
+double relative_rmse(const Image& image, const Image& reference) {
+  double error = 0.0, mean = 0.0;
+  for (size_t i = 0; i < image.color.size(); ++i) {
+    const double d = luminance(image.color[i]) - luminance(reference.color[i]);
+    error += d * d;
+    mean += luminance(reference.color[i]);
+  }
+  const double n = static_cast<double>(image.color.size());
+  return std::sqrt(error / n) / (mean / n);
+}
+
+// The share of the squared error that sits in the worst `fraction` of pixels: near
+// `fraction` for even grain, near 1 when a few fireflies dominate.
+double worst_share(const Image& image, const Image& reference, double fraction) {
+  std::vector<double> errors(image.color.size());
+  for (size_t i = 0; i < errors.size(); ++i) {
+    const double d = luminance(image.color[i]) - luminance(reference.color[i]);
+    errors[i] = d * d;
+  }
+  std::sort(errors.begin(), errors.end(), std::greater<>());
+  const size_t worst =
+      std::max<size_t>(1, static_cast<size_t>(fraction * static_cast<double>(errors.size())));
+  const double total = std::accumulate(errors.begin(), errors.end(), 0.0);
+  return total > 0.0 ? std::accumulate(errors.begin(), errors.begin() + worst, 0.0) / total : 0.0;
+}
+
+// |luminance error| × 10 as grey: where the noise is (-o FILE.png).
+void write_error_map(const std::string& path, const Image& image, const Image& reference) {
+  Image map = image;
+  for (size_t i = 0; i < map.color.size(); ++i) {
+    map.color[i] =
+        Color(10.0f * std::abs(luminance(image.color[i]) - luminance(reference.color[i])));
+  }
+  write_image(path, map, ToneSettings{},
+              {{"walk:content", "10 x |luminance error| against the reference"}});
+}
+
+// What a viewer sees: exposure, the tone curve and sRGB encoding, as the PNG has it
+// (before dithering and quantisation).
+Image displayed(const Image& image, float exposure_ev) {
+  Image out = image;
+  const float scale = std::exp2(exposure_ev);
+  for (Color& c : out.color) {
+    const Color t = tone_map(c * scale);
+    c = {srgb_encode(t.r), srgb_encode(t.g), srgb_encode(t.b)};
+  }
+  return out;
+}
+
+}  // namespace
+
+int run_bench(const RenderOptions& given) {
+  // The default scene is the main job's still (scripts/main.sh): the stick person at
+  // mid-stride. --figure, --at and the look options choose another.
+  RenderOptions options = given;
+  if (!options.walk.figure_given && options.walk.lesson.empty()) options.walk.figure = "stick";
+  if (!options.at && !options.frame) options.at = "step:0.5";
+  const int width = options.size_given ? options.width : 320;
+  const int height = options.size_given ? options.height : 180;
+  const SceneDesc desc = still_scene(options, width, height);
+  const EmbreeDevice device;
+  const Scene scene(device, desc);
+  const Lights lights = make_lights(desc);
+  const Camera camera(desc.camera, width, height);
+  const int threads =
+      options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+  tbb::task_arena arena(threads);
+
+  RenderSettings s;
+  s.width = width;
+  s.height = height;
+  s.spp = 8;
+  s.seed = options.seed;
+  s.threads = threads;
+  s.integrator = options.integrator;
+  s.sequence = options.sequence;
+  const std::string where = options.at ? *options.at : "frame " + std::to_string(*options.frame);
+  std::printf("walk-render --bench: %s at %s, %dx%d, %d threads, Embree packets of %d\n",
+              options.walk.figure.c_str(), where.c_str(), width, height, threads,
+              scene.packet_width());
+
+  // The same rays twice: once timed as the path tracer runs them, once recorded and
+  // re-traced bare. Both are timed kRounds times, alternately, and the fastest of each
+  // kept: other load on the machine only ever slows a round down.
+  constexpr int kRounds = 5;
+  RenderSettings recording = s;
+  recording.record_rays = true;
+  const RenderResult recorded = render(scene, lights, camera, recording);
+  RenderResult timed;
+  double raw = std::numeric_limits<double>::infinity();
+  for (int round = 0; round < kRounds; ++round) {
+    RenderResult r = render(scene, lights, camera, s);
+    if (round == 0 || r.seconds < timed.seconds) timed = std::move(r);
+    raw = std::min(
+        raw, raw_embree_seconds(scene, recorded.intersect_rays, recorded.occluded_rays, arena));
+  }
+  const double rays = static_cast<double>(timed.rays.total());
+  const double tracer_rate = rays / timed.seconds;
+  const double raw_rate =
+      static_cast<double>(recorded.intersect_rays.size() + recorded.occluded_rays.size()) / raw;
+  std::printf(
+      "  path tracer     %8.2f Mrays/s  (%llu camera, %llu bounce, %llu shadow rays in %.2f s)\n",
+      tracer_rate * 1e-6, static_cast<unsigned long long>(timed.rays.camera),
+      static_cast<unsigned long long>(timed.rays.bounce),
+      static_cast<unsigned long long>(timed.rays.shadow), timed.seconds);
+  std::printf(
+      "  raw Embree      %8.2f Mrays/s  (rtcIntersect1 + rtcOccluded1, same rays, %.2f s)\n",
+      raw_rate * 1e-6, raw);
+  std::printf("  ratio           %8.2f          (goal >= 0.6)\n", tracer_rate / raw_rate);
+  std::printf("  camera samples  %8.2f M/s\n",
+              static_cast<double>(timed.camera_samples) / timed.seconds * 1e-6);
+
+  // Time to 1% relative RMSE: raise the samples by √2 until the error against a long
+  // reference drops below 1%, measured two ways: on linear radiance (where a sub-pixel
+  // highlight of radiance 20 weighs as much as a hundred pixels of ground), and on the
+  // tone-mapped sRGB values a viewer sees. The reference is the mean of two independent
+  // halves; its own noise, a quarter of their squared difference, is taken out of each
+  // error.
+  RenderSettings half = s;
+  half.spp = std::max(options.spp > 64 ? options.spp : 1024, 64) / 2;
+  half.seed = options.seed + 1000;
+  const RenderResult a = render(scene, lights, camera, half);
+  half.seed = options.seed + 2000;
+  const RenderResult b = render(scene, lights, camera, half);
+  Image reference = a.image;
+  for (size_t i = 0; i < reference.color.size(); ++i) {
+    reference.color[i] = 0.5f * (a.image.color[i] + b.image.color[i]);
+  }
+  const float ev = options.exposure;
+  const Image reference_display = displayed(reference, ev);
+  const double linear_noise = 0.5 * relative_rmse(a.image, b.image);
+  const double display_noise = 0.5 * relative_rmse(displayed(a.image, ev), displayed(b.image, ev));
+  std::printf(
+      "  reference       %d spp in %.1f s (its own relative noise %.4f linear, %.4f display)\n",
+      2 * half.spp, a.seconds + b.seconds, linear_noise, display_noise);
+  auto without_noise = [](double measured, double noise) {
+    return std::sqrt(std::max(0.0, measured * measured - noise * noise));
+  };
+  const double pixels_scale = (1280.0 * 720.0) / (width * height);
+  std::optional<double> linear_time, display_time;
+  const int max_spp = half.spp / 2;
+  std::printf("    spp     time   rel. RMSE linear (worst 1%% of pixels' share)   display\n");
+  for (int k = 4; k <= 2 * static_cast<int>(std::log2(max_spp)); ++k) {
+    // 4, 6, 8, 12, 16, 24, … : powers of two and the midpoints between them.
+    const int spp = (k % 2 == 0) ? 1 << (k / 2) : 3 << (k / 2 - 1);
+    RenderSettings trial = s;
+    trial.spp = spp;
+    const RenderResult r = render(scene, lights, camera, trial);
+    const double linear = without_noise(relative_rmse(r.image, reference), linear_noise);
+    const double display =
+        without_noise(relative_rmse(displayed(r.image, ev), reference_display), display_noise);
+    std::printf("  %5d  %7.2f s   %.4f (%2.0f%%)                              %.4f\n", spp,
+                r.seconds, linear, 100.0 * worst_share(r.image, reference, 0.01), display);
+    if (!display_time && display < 0.01) display_time = r.seconds;
+    if (!linear_time && linear < 0.01) {
+      linear_time = r.seconds;
+      if (!options.output.empty()) write_error_map(options.output, r.image, reference);
+    }
+    if (linear_time && display_time) break;
+  }
+  auto report = [&](const char* what, const std::optional<double>& t) {
+    if (t) {
+      std::printf(
+          "  time to 1%% RMSE, %-7s %6.2f s at %dx%d = %.1f s scaled to 1280x720 (goal < 60 s)\n",
+          what, *t, width, height, *t * pixels_scale);
+    } else {
+      std::printf("  time to 1%% RMSE, %-7s not reached below %d spp\n", what, max_spp);
+    }
+  };
+  report("linear", linear_time);
+  report("display", display_time);
+  return 0;
+}
+
+}  // namespace walk::rt

@@ -1,0 +1,28 @@
+// The four drivers of walk-render (still, turntable, sequence, strip): each turns the
+// solved walk into a list of images to render, each image with its scene, camera and
+// output files; one loop then renders them with --frames, --shard and --resume applied,
+// a progress bar, Ctrl-C handling, and --video at the end.
+#pragma once
+
+#include "raytrace/app/options.h"
+
+namespace walk::rt {
+
+// Runs the driver; returns the exit status (0, or 130 when Ctrl-C stopped it).
+// Throws InputError on bad input, before anything is written.
+int run_render(const RenderOptions& options);
+
+// The scene `still` would render for these options, at this size.
+SceneDesc still_scene(const RenderOptions& options, int width, int height);
+
+// The strip's poses: frame indices, first and last frame included, spread evenly along
+// the walk. `tracks[j][k]` is the forward position (x) of point j of the body in frame k,
+// e.g. the hips and the head: the poses are even in their mean, and every point advances
+// at least `min_spacing` from one pose to the next, so neither the legs' top nor the
+// leaning upper body of one pose stands on the next. Fewer than `wanted` when the walk is
+// too short for that many (at worst one: the last frame). Evenly in frame index instead
+// would stack the poses where the body hardly moves (rest, lift).
+std::vector<int> strip_frames(const std::vector<std::vector<double>>& tracks, int wanted,
+                              double min_spacing);
+
+}  // namespace walk::rt

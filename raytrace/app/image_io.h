@@ -1,0 +1,36 @@
+// Writing images through OpenImageIO: OpenEXR (linear 32-bit float, with
+// albedo, normal and depth layers) and PNG (tone-mapped sRGB, dithered). Both carry the
+// render's parameters as metadata, and both are written to a temporary name in the
+// target folder and renamed, so a crash or Ctrl-C never leaves a half-written file.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+
+#include "raytrace/image.h"
+#include "raytrace/tonemap.h"
+
+namespace walk::rt {
+
+// "walk:seed" → "7", … written into every file (PNG text chunks, EXR header attributes).
+using Metadata = std::map<std::string, std::string>;
+
+enum class ImageFormat { Png, Exr };
+// By the file's extension: .png or .exr; throws InputError for anything else.
+ImageFormat format_of(const std::string& path);
+
+// Throws InputError naming the path when it cannot be written.
+void write_image(const std::string& path, const Image& image, const ToneSettings& tone,
+                 const Metadata& metadata);
+void write_srgb8(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb,
+                 const Metadata& metadata);
+
+// The metadata of an existing image, or nothing when it cannot be read (--resume uses it
+// to tell a finished frame from a partial one).
+std::optional<Metadata> read_metadata(const std::string& path);
+
+// Loads an 8-bit sRGB image (for contact sheets and tests).
+std::optional<std::vector<uint8_t>> read_srgb8(const std::string& path, int* width, int* height);
+
+}  // namespace walk::rt

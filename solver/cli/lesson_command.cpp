@@ -1,0 +1,32 @@
+#include "solver/cli/lesson_command.h"
+
+#include <CLI/CLI.hpp>
+
+#include <ostream>
+
+#include "solver/course/handout.h"
+#include "solver/course/lesson.h"
+#include "solver/course/lesson_check.h"
+
+namespace walk {
+
+void add_lesson_options(CLI::App& app, LessonCommand& command) {
+  app.add_option("--example", command.example,
+                 "with --lesson: check only the worked example with this id");
+  app.add_option("--handout", command.handout,
+                 "with --lesson: write an HTML handout (index.html + images) to this folder");
+}
+
+int run_lesson_command(const LessonCommand& command, const Timeline& timeline,
+                       std::ostream& report) {
+  const Lesson lesson = load_lesson(command.lesson);
+  const LessonReport checked = check_lesson(lesson, command.example);
+  report << format_report(lesson, checked);
+  if (!command.handout.empty()) {
+    const std::string page = write_handout(lesson, checked, timeline, command.handout);
+    report << "handout: " << page << "\n";
+  }
+  return checked.ok() ? 0 : 1;
+}
+
+}  // namespace walk

@@ -1,0 +1,226 @@
+#include "solver/io/gait_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+namespace walk {
+
+namespace {
+
+const Vec3& foot(const Frame& f, Side side) {
+  return at(f.joints, side == Side::Right ? Joint::FootR : Joint::FootL);
+}
+const LegAngles& leg(const Frame& f, Side side) {
+  return side == Side::Right ? f.pose.right : f.pose.left;
+}
+
+// Running minimum and maximum.
+struct Range {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+};
+
+}  // namespace
+
+GaitReport measure_gait(const Timeline& tl) {
+  GaitReport r;
+  const Params& p = tl.spec.params;
+  r.steps = tl.spec.steps;
+  if (tl.frames.empty()) return r;
+  const Frame& first = tl.frames.front();
+  const Frame& last = tl.frames.back();
+  r.duration = (last.index - first.index) * p.dt;
+  r.step_time = r.duration / r.steps;
+  r.cadence = 60.0 / r.step_time;
+  const double advance = at(last.joints, Joint::Hip).x() - at(first.joints, Joint::Hip).x();
+  r.speed = advance / r.duration;
+  // A gait cycle is one step of each leg; the phase-1 monster steps with the right only.
+  r.stride_length = advance / r.steps * (traits(tl.spec.figure).alternates ? 2 : 1);
+  r.froude = r.speed * r.speed / (p.gravity * 2 * p.L);
+
+  Range hip, thigh, knee, knee_swing, swing_foot, trailing_foot, arm;
+  int both_planted = 0;
+  double step_lengths = 0.0;
+  for (const Frame& f : tl.frames) {
+    for (Side side : {Side::Right, Side::Left}) {
+      hip.add(leg(f, side).theta);
+      thigh.add(leg(f, side).theta - f.pose.pitch);
+      knee.add(leg(f, side).zeta);
+    }
+    if (f.state == StateKind::Lift || f.state == StateKind::Step) {
+      knee_swing.add(leg(f, f.swing).zeta);
+      swing_foot.add(foot(f, f.swing).y());
+    }
+    if (f.state == StateKind::Pullup) trailing_foot.add(foot(f, other(f.swing)).y());
+    if (f.state == StateKind::Step && f.frame_in_state == f.frames_in_state - 1) {
+      // Touch-down: the swing foot lands ahead of the stance foot.
+      step_lengths += foot(f, f.swing).x() - foot(f, other(f.swing)).x();
+    }
+    if (f.planted_right && f.planted_left) ++both_planted;
+    if (traits(tl.spec.figure).arms) {
+      arm.add(f.pose.arm_right.swing);
+      arm.add(f.pose.arm_left.swing);
+    }
+  }
+  const auto n = static_cast<double>(tl.frames.size());
+  r.step_length = step_lengths / r.steps;
+  r.hip_min = hip.lo;
+  r.hip_max = hip.hi;
+  r.thigh_min = thigh.lo;
+  r.thigh_max = thigh.hi;
+  r.knee_min = knee.lo;
+  r.knee_max = knee.hi;
+  r.knee_swing_peak = knee_swing.hi;
+  r.swing_foot_peak = swing_foot.hi;
+  r.trailing_foot_peak = trailing_foot.hi;
+  r.double_support = both_planted / n;
+  r.arms = traits(tl.spec.figure).arms;
+  if (r.arms) {
+    r.arm_min = arm.lo;
+    r.arm_max = arm.hi;
+  }
+
+  // Durations: the steps' own spans (the walk's closing rest is not part of a step).
+  std::array<double, 4> frames{};
+  for (const StateSpan& span : tl.spans) {
+    if (&span == &tl.spans.back() && span.state == StateKind::Rest) continue;
+    frames[static_cast<size_t>(span.state)] += span.last - span.first + 1;
+  }
+  double per_step = 0.0;
+  for (double& f : frames) {
+    f /= r.steps;
+    per_step += f;
+  }
+  for (size_t k = 0; k < frames.size(); ++k) {
+    r.states[k] = {frames[k], frames[k] * p.dt, 100.0 * frames[k] / per_step};
+  }
+  return r;
+}
+
+namespace {
+
+// Normative values of healthy adults walking at their preferred speed, from
+//  [P] J. Perry, J. M. Burnfield, Gait Analysis: Normal and Pathological Function,
+//      2nd ed., SLACK, 2010 (ch. 1, 4, 5, 6: cadence ≈ 113 steps/min, 1.37 m/s, stride 1.41 m;
+//      hip 30° flexion to 10° extension; knee ≈ 60° peak in swing, ≈ 15–20° in loading
+//      response; stance 60 % / swing 40 % of the cycle, double support ≈ 20 %);
+//  [W] D. A. Winter, Biomechanics and Motor Control of Human Movement, 4th ed., Wiley, 2009
+//      (cadence ≈ 105–115 steps/min, natural speed ≈ 1.3–1.4 m/s);
+//  [W92] D. A. Winter, "Foot trajectory in human gait: a precise and multifactorial motor
+//      control task", Physical Therapy 72(1):45–53, 1992 (minimum toe clearance ≈ 1.3 cm);
+//  [A] R. McN. Alexander, "Walking made simple", Science 308:58–59, 2005 (people walk at
+//      Froude numbers around 0.25 and change to running near 0.5).
+// Ranges are rounded to what a class remembers.
+struct Row {
+  std::string quantity, model, adult, note;
+};
+
+std::string fmt(const char* format, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, value);
+  return buffer;
+}
+std::string deg_range(double lo, double hi) {
+  return fmt("%+.1f", degrees(lo)) + " … " + fmt("%+.1f", degrees(hi)) + "°";
+}
+
+// Display width of UTF-8 text: the table uses … ° θ ζ α · and the like.
+size_t width(const std::string& s) {
+  size_t w = 0;
+  for (unsigned char c : s) w += (c & 0xC0) != 0x80;
+  return w;
+}
+std::string pad(const std::string& s, size_t w) {
+  return s + std::string(w > width(s) ? w - width(s) : 0, ' ');
+}
+
+std::string table(const std::vector<Row>& rows) {
+  size_t w[4] = {0, 0, 0, 0};
+  for (const Row& r : rows) {
+    w[0] = std::max(w[0], width(r.quantity));
+    w[1] = std::max(w[1], width(r.model));
+    w[2] = std::max(w[2], width(r.adult));
+  }
+  std::string out;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const Row& r = rows[i];
+    out += "  " + pad(r.quantity, w[0]) + "  " + pad(r.model, w[1]) + "  " + pad(r.adult, w[2]) +
+           "  " + r.note + "\n";
+    if (i == 0) {
+      out += "  " + std::string(w[0], '-') + "  " + std::string(w[1], '-') + "  " +
+             std::string(w[2], '-') + "  " + std::string(width(r.note), '-') + "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string format_gait_report(const Timeline& tl, const GaitReport& r) {
+  const Params& p = tl.spec.params;
+  const bool phase1 = !traits(tl.spec.figure).alternates;
+  std::string out = "Gait report: " + std::string(figure_name(tl.spec.figure)) + ", " +
+                    std::to_string(r.steps) + (r.steps == 1 ? " step" : " steps") + ", " +
+                    ik_mode_name(tl.spec.ik) + " IK, " + fall_model_name(tl.spec.fall) +
+                    " fall (L = " + fmt("%.3g", p.L) + " m, s = " + fmt("%.3g", p.s) +
+                    " m, N = " + std::to_string(p.N) + ", dt = " + fmt("%.3g", p.dt) + " s)\n\n";
+  std::vector<Row> rows = {
+      {"quantity", "model", "adult walking", "what it means"},
+      {"step length", fmt("%.3f m", r.step_length), "0.6 … 0.8 m [P]",
+       "swing foot ahead of the stance foot at touch-down (= s)"},
+      {"stride length", fmt("%.3f m", r.stride_length), "1.2 … 1.6 m [P]",
+       phase1 ? "one cycle = one right step (phase 1)" : "one cycle = a right and a left step"},
+      {"step time", fmt("%.3f s", r.step_time), "0.50 … 0.60 s [P]",
+       "rest + lift + step + pull-up, frames · dt"},
+      {"cadence", fmt("%.1f steps/min", r.cadence), "100 … 120 steps/min [P, W]",
+       "60 / step time: raise it with a smaller N or dt"},
+      {"walking speed", fmt("%.3f m/s", r.speed), "1.2 … 1.4 m/s [P, W]", "hip advance / time"},
+      {"Froude number", fmt("%.3f", r.froude), "≈ 0.25 [A]", "speed² / (g · 2L): size-free speed"},
+      {"hip θ range", deg_range(r.hip_min, r.hip_max), "−10 … +30° [P]",
+       "thigh from the body's down axis, + is flexion"},
+      {"thigh from vertical", deg_range(r.thigh_min, r.thigh_max), "−10 … +30° [P]",
+       "θ − pitch: the body leans with the stance leg"},
+      {"knee ζ range", deg_range(r.knee_min, r.knee_max), "0 … 60° [P]", "knee bend, both legs"},
+      {"knee peak in swing", fmt("%.1f°", degrees(r.knee_swing_peak)), "≈ 60° [P]",
+       "largest ζ of the swing leg in lift and step"},
+      {"swing foot height", fmt("%.3f m", r.swing_foot_peak), "toe clears 0.01 … 0.02 m [W92]",
+       "model: peak, L(1 − cos θ₁); people skim the floor"},
+      {"trailing foot height", fmt("%.3f m", r.trailing_foot_peak), "—",
+       phase1 ? "the dragged stick (phase 1)" : "arc of `clearance` in the pull-up"},
+      {"double support", fmt("%.1f %%", 100 * r.double_support), "≈ 20 % [P]",
+       "frames with both feet planted"},
+  };
+  if (r.arms) {
+    rows.push_back({"arm swing range", deg_range(r.arm_min, r.arm_max), "—",
+                    "upper arm from the down axis, opposite the same-side thigh"});
+  }
+  out += table(rows);
+
+  out += "\nHow long each state lasts (mean per step):\n\n";
+  std::vector<Row> states = {{"state", "frames", "seconds", "share of the step"}};
+  for (StateKind kind : {StateKind::Rest, StateKind::Lift, StateKind::Step, StateKind::Pullup}) {
+    const StateDuration& d = r.states[static_cast<size_t>(kind)];
+    states.push_back(
+        {std::string(state_name(kind)) + " (State " + std::to_string(seed_state_number(kind)) + ")",
+         fmt("%.1f", d.frames), fmt("%.3f s", d.seconds), fmt("%.1f %%", d.percent)});
+  }
+  out += table(states);
+  out +=
+      "\n  People: stance 60 %, swing 40 % of the cycle [P]; here the swing leg is off the\n"
+      "  ground in lift and step, and (phase 2+) the trailing leg in the pull-up.\n"
+      "  Each state's first frame repeats the pose the last one ended in (DESIGN), so\n"
+      "  N frames of motion take N + 1 frames.\n"
+      "\nSources: [P] Perry & Burnfield, Gait Analysis, 2nd ed., 2010. [W] Winter, Biomechanics\n"
+      "and Motor Control of Human Movement, 4th ed., 2009. [W92] Winter, Phys. Ther. 72:45, 1992.\n"
+      "[A] Alexander, Science 308:58, 2005.\n";
+  return out;
+}
+
+}  // namespace walk

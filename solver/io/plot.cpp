@@ -1,0 +1,354 @@
+#include "solver/io/plot.h"
+
+#include "solver/io/xml.h"
+#include "solver/model/input_error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+namespace walk {
+
+std::vector<double> nice_ticks(double lo, double hi, int count) {
+  if (!(hi > lo) || count < 1) return {lo};
+  const double raw = (hi - lo) / count;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = 10 * magnitude;
+  for (double m : {1.0, 2.0, 5.0}) {
+    if (m * magnitude >= raw) {
+      step = m * magnitude;
+      break;
+    }
+  }
+  std::vector<double> ticks;
+  const double eps = 1e-9 * step;
+  for (double k = std::ceil((lo - eps) / step); k * step <= hi + eps; k += 1) {
+    ticks.push_back(k * step == 0.0 ? 0.0 : k * step);
+  }
+  return ticks;
+}
+
+std::vector<std::vector<Vec2>> dash_pieces(const std::vector<Vec2>& points,
+                                           const std::vector<double>& dash) {
+  if (dash.empty() || points.size() < 2) return {points};
+  std::vector<std::vector<Vec2>> pieces;
+  size_t k = 0;           // which entry of the pattern we are in
+  double left = dash[0];  // how much of it is left
+  std::vector<Vec2> current = {points[0]};
+  for (size_t i = 1; i < points.size(); ++i) {
+    Vec2 a = points[i - 1];
+    const Vec2 b = points[i];
+    double length = (b - a).norm();
+    while (length > left) {
+      a += (b - a) * (left / length);
+      length -= left;
+      if (k % 2 == 0) {
+        current.push_back(a);
+        pieces.push_back(current);
+      }
+      current = {a};
+      k = (k + 1) % dash.size();
+      left = dash[k];
+    }
+    left -= length;
+    current.push_back(b);
+  }
+  if (k % 2 == 0 && current.size() > 1) pieces.push_back(current);
+  return pieces;
+}
+
+namespace {
+
+// The figure's curves: what to plot, how it looks in the legend.
+struct Curve {
+  const char* label;
+  Rgb colour;
+  double width;
+  std::vector<double> dash;
+  std::function<double(const Frame&)> degrees_at;
+};
+
+// Right leg warm, left leg cool (as the renderer's palette), hips solid, knees dashed,
+// arms dotted in a lighter shade; α dark grey dash-dot.
+constexpr Rgb kRight = 0xd62728, kLeft = 0x1f77b4, kArmRight = 0xf28e2b, kArmLeft = 0x17a2b8;
+
+std::vector<Curve> curves_for(FigureKind figure) {
+  const FigureTraits& t = traits(figure);
+  const std::vector<double> dashed = {9, 5}, dotted = {2.5, 4}, dash_dot = {10, 4, 2.5, 4};
+  std::vector<Curve> c = {
+      {"θ right hip", kRight, 2.4, {}, [](const Frame& f) { return degrees(f.pose.right.theta); }},
+      {"ζ right knee", kRight, 2.0, dashed,
+       [](const Frame& f) { return degrees(f.pose.right.zeta); }},
+      {"θ left hip", kLeft, 2.4, {}, [](const Frame& f) { return degrees(f.pose.left.theta); }},
+  };
+  // The phase-1 left leg is a knee-less stick: its ζ is 0 throughout and says nothing.
+  if (t.left_knee) {
+    c.push_back({"ζ left knee", kLeft, 2.0, dashed,
+                 [](const Frame& f) { return degrees(f.pose.left.zeta); }});
+  }
+  if (t.arms) {
+    c.push_back({"arm swing right", kArmRight, 2.0, dotted,
+                 [](const Frame& f) { return degrees(f.pose.arm_right.swing); }});
+    c.push_back({"arm swing left", kArmLeft, 2.0, dotted,
+                 [](const Frame& f) { return degrees(f.pose.arm_left.swing); }});
+  }
+  c.push_back({"α stance leg to ground", 0x333333, 1.8, dash_dot,
+               [](const Frame& f) { return degrees(f.alpha); }});
+  return c;
+}
+
+// Light fills for the states' spans and a darker ink for their labels.
+struct StateLook {
+  Rgb fill, ink;
+  const char* label;
+};
+StateLook look(StateKind state) {
+  switch (state) {
+    case StateKind::Rest:
+      return {0x9a9a9a, 0x666666, "rest"};
+    case StateKind::Lift:
+      return {0xe4eefb, 0x3c6ea8, "lift"};
+    case StateKind::Step:
+      return {0xfdebd6, 0xb0651c, "step"};
+    case StateKind::Pullup:
+      return {0xe3f2df, 0x3f8a3a, "pull-up"};
+  }
+  return {0xffffff, 0x000000, ""};
+}
+
+std::string number(const char* format, double v) {
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, format, v);
+  return buffer;
+}
+
+// What the title calls the figure.
+std::string display_name(FigureKind figure) {
+  switch (figure) {
+    case FigureKind::Monster:
+      return "one-kneed monster (phase 1)";
+    case FigureKind::Monster2:
+      return "two-kneed monster (phase 2)";
+    case FigureKind::Snowman:
+      return "snowman (phase 3)";
+    case FigureKind::Stick:
+      return "stick person (phase 3)";
+  }
+  return std::string(figure_name(figure));
+}
+
+// A rough text width for layout decisions (labels that do not fit are left out).
+double text_width(const std::string& s, double size) {
+  size_t glyphs = 0;
+  for (unsigned char c : s) glyphs += (c & 0xC0) != 0x80;
+  return 0.6 * size * static_cast<double>(glyphs);
+}
+
+}  // namespace
+
+PlotScene plot_scene(const Timeline& tl, int width, int height) {
+  PlotScene scene;
+  scene.width = width;
+  scene.height = height;
+  if (tl.frames.empty()) return scene;
+  const Params& p = tl.spec.params;
+  const FigureKind figure = tl.spec.figure;
+  const std::vector<Curve> curves = curves_for(figure);
+
+  // The plot area, leaving room for the title above, the legend to the right.
+  const double left = 78, right = width - 250.0, top = 104, bottom = height - 62.0;
+  const double t0 = tl.frames.front().time, t1 = std::max(tl.frames.back().time, t0 + p.dt);
+  double lo = 0.0, hi = 0.0;
+  for (const Frame& f : tl.frames) {
+    for (const Curve& c : curves) {
+      lo = std::min(lo, c.degrees_at(f));
+      hi = std::max(hi, c.degrees_at(f));
+    }
+  }
+  std::vector<double> yticks = nice_ticks(lo, hi, 8);
+  const double ystep = yticks.size() > 1 ? yticks[1] - yticks[0] : 10.0;
+  lo = std::floor(lo / ystep) * ystep;
+  hi = std::ceil(hi / ystep) * ystep;
+  if (hi <= lo) hi = lo + ystep;
+  yticks = nice_ticks(lo, hi, 8);
+  auto X = [&](double t) { return left + (t - t0) / (t1 - t0) * (right - left); };
+  auto Y = [&](double v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
+
+  // Title and subtitle: what is plotted, for which walk.
+  scene.texts.push_back({{left, 36},
+                         "Joint angles of the " + display_name(figure) + " walking " +
+                             std::to_string(tl.spec.steps) +
+                             (tl.spec.steps == 1 ? " step" : " steps"),
+                         22,
+                         0x1a1a1a,
+                         TextAnchor::Start,
+                         true});
+  scene.texts.push_back({{left, 60},
+                         std::string(ik_mode_name(tl.spec.ik)) + " IK, " +
+                             fall_model_name(tl.spec.fall) + " fall · L = " + number("%.3g", p.L) +
+                             " m, s = " + number("%.3g", p.s) +
+                             " m, θ₁ = " + number("%.3g", degrees(p.theta1)) +
+                             "°, N = " + std::to_string(p.N) + ", dt = " + number("%.3g", p.dt) +
+                             " s · " + std::to_string(tl.frames.size()) + " frames",
+                         13,
+                         0x555555});
+
+  // The states' spans: shaded bands for States 2–4, a grey line for each rest (one frame).
+  for (const StateSpan& span : tl.spans) {
+    const StateLook l = look(span.state);
+    const double ta = tl.frames[static_cast<size_t>(span.first)].time;
+    const double tb = tl.frames[static_cast<size_t>(span.last)].time;
+    if (span.state == StateKind::Rest) {
+      scene.lines.push_back({{{X(ta), top}, {X(ta), bottom}}, l.fill, 1.2, {3, 3}});
+      continue;
+    }
+    // Half a frame either side, so that neighbouring states' bands meet.
+    const double x0 = std::max(left, X(ta - 0.5 * p.dt)), x1 = std::min(right, X(tb + 0.5 * p.dt));
+    scene.rects.push_back({x0, top, x1 - x0, bottom - top, l.fill});
+    if (x1 - x0 >= text_width(l.label, 12) + 6) {
+      scene.texts.push_back({{0.5 * (x0 + x1), top + 17}, l.label, 12, l.ink, TextAnchor::Middle});
+    }
+  }
+  // Each step labelled above the plot with its swing leg.
+  for (int k = 0; k < tl.spec.steps; ++k) {
+    double x0 = right, x1 = left;
+    Side swing = Side::Right;
+    for (const StateSpan& span : tl.spans) {
+      if (span.step != k || span.state == StateKind::Rest) continue;
+      x0 = std::min(x0, X(tl.frames[static_cast<size_t>(span.first)].time));
+      x1 = std::max(x1, X(tl.frames[static_cast<size_t>(span.last)].time));
+      swing = span.swing;
+    }
+    const std::string label = "step " + std::to_string(k + 1) + " · " +
+                              (swing == Side::Right ? "right" : "left") + " leg";
+    if (x1 - x0 >= text_width(label, 13) + 8) {
+      scene.texts.push_back({{0.5 * (x0 + x1), top - 9}, label, 13, 0x333333, TextAnchor::Middle});
+    }
+  }
+
+  // Grid, zero line and the frame.
+  for (double v : yticks) {
+    const bool zero = std::abs(v) < 1e-9;
+    scene.lines.push_back({{{left, Y(v)}, {right, Y(v)}},
+                           zero ? Rgb{0x9a9a9a} : Rgb{0xd9d9d9},
+                           zero ? 1.3 : 1.0,
+                           {}});
+  }
+  const Rgb axis = 0x444444;
+  scene.lines.push_back({{{left, top}, {right, top}, {right, bottom}}, 0xbbbbbb, 1.0, {}});
+  scene.lines.push_back({{{left, top}, {left, bottom}, {right, bottom}}, axis, 1.4, {}});
+
+  // The curves.
+  for (const Curve& c : curves) {
+    PlotLine line{{}, c.colour, c.width, c.dash};
+    line.points.reserve(tl.frames.size());
+    for (const Frame& f : tl.frames) line.points.emplace_back(X(f.time), Y(c.degrees_at(f)));
+    scene.lines.push_back(std::move(line));
+  }
+
+  // Ticks and their labels.
+  for (double v : yticks) {
+    scene.lines.push_back({{{left - 6, Y(v)}, {left, Y(v)}}, axis, 1.2, {}});
+    scene.texts.push_back({{left - 10, Y(v) + 4.5}, number("%g", v), 12, axis, TextAnchor::End});
+  }
+  for (double t : nice_ticks(t0, t1, 12)) {
+    scene.lines.push_back({{{X(t), bottom}, {X(t), bottom + 6}}, axis, 1.2, {}});
+    scene.texts.push_back({{X(t), bottom + 21}, number("%g", t), 12, axis, TextAnchor::Middle});
+  }
+  scene.texts.push_back(
+      {{0.5 * (left + right), height - 16.0}, "time (s)", 14, 0x222222, TextAnchor::Middle});
+  scene.texts.push_back({{left - 10, top - 30}, "angle (°)", 14, 0x222222, TextAnchor::Start});
+
+  // Legend: the curves, then the states' shading.
+  const double lx = right + 26, lw = 212;
+  double ly = top + 6;
+  const double rows = static_cast<double>(curves.size()) + 5.5;
+  scene.rects.push_back({lx - 12, top - 4, lw, 24 * rows + 12, 0xf6f6f6});
+  scene.texts.push_back({{lx, ly + 10}, "curves (degrees)", 13, 0x222222, TextAnchor::Start, true});
+  ly += 24;
+  for (const Curve& c : curves) {
+    scene.lines.push_back({{{lx, ly + 6}, {lx + 34, ly + 6}}, c.colour, c.width, c.dash});
+    scene.texts.push_back({{lx + 44, ly + 10}, c.label, 13});
+    ly += 24;
+  }
+  ly += 8;
+  scene.texts.push_back(
+      {{lx, ly + 10}, "states (seed §3.1)", 13, 0x222222, TextAnchor::Start, true});
+  ly += 24;
+  for (StateKind kind : {StateKind::Lift, StateKind::Step, StateKind::Pullup, StateKind::Rest}) {
+    const StateLook l = look(kind);
+    if (kind == StateKind::Rest) {
+      scene.lines.push_back({{{lx + 17, ly - 2}, {lx + 17, ly + 14}}, l.fill, 1.2, {3, 3}});
+    } else {
+      scene.rects.push_back({lx, ly - 2, 34, 16, l.fill});
+    }
+    scene.texts.push_back(
+        {{lx + 44, ly + 10},
+         std::string(l.label) + " (State " + std::to_string(seed_state_number(kind)) + ")",
+         13});
+    ly += 24;
+  }
+  return scene;
+}
+
+namespace {
+
+std::string hex(Rgb c) {
+  char buffer[8];
+  std::snprintf(buffer, sizeof buffer, "#%06x", static_cast<unsigned>(c & 0xffffff));
+  return buffer;
+}
+
+std::string px(double v) {
+  return number("%.2f", v);
+}
+
+}  // namespace
+
+std::string to_svg(const PlotScene& scene) {
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(scene.width) +
+         "\" height=\"" + std::to_string(scene.height) + "\" viewBox=\"0 0 " +
+         std::to_string(scene.width) + " " + std::to_string(scene.height) +
+         "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
+  out += "<rect width=\"100%\" height=\"100%\" fill=\"" + hex(scene.background) + "\"/>\n";
+  for (const PlotRect& r : scene.rects) {
+    out += "<rect x=\"" + px(r.x) + "\" y=\"" + px(r.y) + "\" width=\"" + px(r.w) + "\" height=\"" +
+           px(r.h) + "\" fill=\"" + hex(r.fill) + "\"";
+    if (r.opacity < 1.0) out += " fill-opacity=\"" + number("%.3g", r.opacity) + "\"";
+    out += "/>\n";
+  }
+  for (const PlotLine& l : scene.lines) {
+    out += "<polyline fill=\"none\" stroke=\"" + hex(l.colour) + "\" stroke-width=\"" +
+           number("%.3g", l.width) + "\" stroke-linejoin=\"round\" stroke-linecap=\"butt\"";
+    if (!l.dash.empty()) {
+      out += " stroke-dasharray=\"";
+      for (size_t i = 0; i < l.dash.size(); ++i) {
+        if (i) out += ' ';
+        out += number("%g", l.dash[i]);
+      }
+      out += "\"";
+    }
+    out += " points=\"";
+    for (size_t i = 0; i < l.points.size(); ++i) {
+      if (i) out += ' ';
+      out += px(l.points[i].x());
+      out += ',';
+      out += px(l.points[i].y());
+    }
+    out += "\"/>\n";
+  }
+  for (const PlotText& t : scene.texts) {
+    const char* anchor = t.anchor == TextAnchor::Start    ? "start"
+                         : t.anchor == TextAnchor::Middle ? "middle"
+                                                          : "end";
+    out += "<text x=\"" + px(t.at.x()) + "\" y=\"" + px(t.at.y()) + "\" font-size=\"" +
+           number("%g", t.size) + "\" fill=\"" + hex(t.colour) + "\" text-anchor=\"" + anchor +
+           "\"" + (t.bold ? " font-weight=\"bold\"" : "") + ">" + xml_escape(t.text) + "</text>\n";
+  }
+  out += "</svg>\n";
+  return out;
+}
+
+}  // namespace walk

@@ -1,0 +1,62 @@
+// The joint-angle plot of a walk (walk-solve --plot): θ and ζ of both legs, the arm swing,
+// and α against time, each state's span shaded and labelled, with axes, ticks, a legend
+// and a title. The layout is computed once as a PlotScene of rectangles, polylines and
+// texts in pixel coordinates (y down); to_svg() writes it as SVG, plot_png.h rasterizes
+// the same scene with OpenImageIO, so the two files always show the same picture.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "solver/model/timeline.h"
+
+namespace walk {
+
+using Rgb = std::uint32_t;  // 0xRRGGBB
+
+struct PlotRect {
+  double x, y, w, h;
+  Rgb fill;
+  double opacity = 1.0;
+};
+
+struct PlotLine {
+  std::vector<Vec2> points;
+  Rgb colour;
+  double width = 1.0;
+  std::vector<double> dash;  // on, off, on, off … in pixels; empty: solid
+};
+
+enum class TextAnchor { Start, Middle, End };
+
+struct PlotText {
+  Vec2 at;  // the baseline's anchor point
+  std::string text;
+  double size = 14.0;  // pixels
+  Rgb colour = 0x222222;
+  TextAnchor anchor = TextAnchor::Start;
+  bool bold = false;
+};
+
+// Drawn in this order: rectangles, then lines, then texts.
+struct PlotScene {
+  int width = 0, height = 0;
+  Rgb background = 0xffffff;
+  std::vector<PlotRect> rects;
+  std::vector<PlotLine> lines;
+  std::vector<PlotText> texts;
+};
+
+PlotScene plot_scene(const Timeline& timeline, int width = 1400, int height = 660);
+std::string to_svg(const PlotScene& scene);
+
+// Splits a polyline into its dashes (the whole line when `dash` is empty), for
+// rasterizers that draw only solid strokes.
+std::vector<std::vector<Vec2>> dash_pieces(const std::vector<Vec2>& points,
+                                           const std::vector<double>& dash);
+
+// Tick positions for an axis over [lo, hi]: 1, 2 or 5 × 10ᵏ apart, about `count` of them.
+std::vector<double> nice_ticks(double lo, double hi, int count);
+
+}  // namespace walk

@@ -1,0 +1,83 @@
+#include "solver/model/pose.h"
+
+#include <algorithm>
+
+namespace walk {
+
+std::string_view joint_name(Joint joint) {
+  static constexpr std::array<std::string_view, kJointCount> names = {
+      "hip",  "hip_r", "knee_r",     "foot_r",  "hip_l",  "knee_l",     "foot_l",  "body",
+      "neck", "head",  "shoulder_r", "elbow_r", "hand_r", "shoulder_l", "elbow_l", "hand_l"};
+  return names[static_cast<size_t>(joint)];
+}
+
+std::array<Vec2, 2> leg_points(double L, const Vec2& hip, double pitch, const LegAngles& leg,
+                               bool has_knee) {
+  const double thigh = leg.theta - pitch;
+  if (!has_knee) {
+    // One straight stick of 2L; its midpoint stands in for the knee (DESIGN's CSV rule).
+    const Vec2 foot = hip + 2 * L * down_rotated(thigh);
+    return {0.5 * (hip + foot), foot};
+  }
+  const Vec2 knee = hip + L * down_rotated(thigh);
+  return {knee, knee + L * down_rotated(thigh - leg.zeta)};
+}
+
+ArmAngles arm_for_leg(const Params& p, double thigh_theta) {
+  ArmAngles arm;
+  arm.swing = -(p.arm_swing / p.theta1) * thigh_theta;
+  // The elbow folds a little more as the arm swings forward, as people's do.
+  arm.elbow = p.elbow + 0.5 * std::max(0.0, arm.swing);
+  return arm;
+}
+
+double shoulder_height(FigureKind figure, const Params& p) {
+  const FigureTraits& t = traits(figure);
+  if (!t.arms) return 0.0;
+  return t.torso ? p.torso : 0.35 * p.w;
+}
+
+Joints pose_joints(FigureKind figure, const Params& p, const PoseAngles& pose) {
+  const FigureTraits& t = traits(figure);
+  Joints j;
+  const Vec3 hip3 = lift_to_3d(pose.hip, 0.0);
+  j.fill(hip3);
+  at(j, Joint::Hip) = hip3;
+  at(j, Joint::Body) = hip3;
+
+  const Vec2 up{std::sin(pose.pitch), std::cos(pose.pitch)};
+  for (Side side : {Side::Right, Side::Left}) {
+    const double z = lateral_sign(side) * p.a / 2;
+    const LegAngles& leg = side == Side::Right ? pose.right : pose.left;
+    const bool knee = side == Side::Right || t.left_knee;
+    const auto [knee_point, foot] = leg_points(p.L, pose.hip, pose.pitch, leg, knee);
+    const bool right = side == Side::Right;
+    at(j, right ? Joint::HipR : Joint::HipL) = lift_to_3d(pose.hip, z);
+    at(j, right ? Joint::KneeR : Joint::KneeL) = lift_to_3d(knee_point, z);
+    at(j, right ? Joint::FootR : Joint::FootL) = lift_to_3d(foot, z);
+  }
+  if (!t.head && !t.arms) return j;
+
+  // Neck: the top of the torso (stick) or of the body sphere (snowman).
+  const Vec2 neck = pose.hip + (t.torso ? p.torso : p.w) * up;
+  at(j, Joint::Neck) = lift_to_3d(neck, 0.0);
+  at(j, Joint::Head) = lift_to_3d(neck + (p.neck + p.head_radius) * up, 0.0);
+  if (!t.arms) return j;
+
+  // Shoulders: on the torso's top (stick) or on the body sphere's sides (snowman).
+  const Vec2 shoulder = pose.hip + shoulder_height(figure, p) * up;
+  const double half_width = t.torso ? p.shoulder_width / 2 : 0.9 * p.w;
+  for (Side side : {Side::Right, Side::Left}) {
+    const bool right = side == Side::Right;
+    const ArmAngles& arm = right ? pose.arm_right : pose.arm_left;
+    const double z = lateral_sign(side) * half_width;
+    const Vec2 elbow = shoulder + p.upper_arm * down_rotated(arm.swing - pose.pitch);
+    const Vec2 hand = elbow + p.forearm * down_rotated(arm.swing - pose.pitch + arm.elbow);
+    at(j, right ? Joint::ShoulderR : Joint::ShoulderL) = lift_to_3d(shoulder, z);
+    at(j, right ? Joint::ElbowR : Joint::ElbowL) = lift_to_3d(elbow, z);
+    at(j, right ? Joint::HandR : Joint::HandL) = lift_to_3d(hand, z);
+  }
+  return j;
+}
+
+}  // namespace walk

@@ -1,0 +1,82 @@
+// A figure's pose: the joint angles of one frame, and the 3-D joint positions they give.
+#pragma once
+
+#include <array>
+#include <string_view>
+
+#include "solver/model/conventions.h"
+#include "solver/model/figure.h"
+#include "solver/model/params.h"
+
+namespace walk {
+
+enum class Joint {
+  Hip,  // midpoint of the two hips (the CSV's hip_x, hip_y)
+  HipR,
+  KneeR,
+  FootR,
+  HipL,
+  KneeL,
+  FootL,
+  Body,  // centre of the body sphere (monster, snowman) or the pelvis (stick)
+  Neck,  // top of the torso (stick) or of the body sphere (snowman)
+  Head,  // centre of the head
+  ShoulderR,
+  ElbowR,
+  HandR,
+  ShoulderL,
+  ElbowL,
+  HandL,
+  Count
+};
+inline constexpr int kJointCount = static_cast<int>(Joint::Count);
+std::string_view joint_name(Joint joint);  // "hip", "knee_r", ...
+
+struct LegAngles {
+  double theta = 0.0;  // thigh from the body's down axis, forward positive
+  double zeta = 0.0;   // knee bend, ≥ 0 (a knee-less leg keeps 0)
+};
+
+struct ArmAngles {
+  double swing = 0.0;  // upper arm from the body's down axis, forward positive
+  double elbow = 0.0;  // forearm bend, forward positive
+};
+
+// Everything that places the figure: where the hips are, how the body is pitched, and
+// each limb's angles. Positions follow from this alone (pose_joints).
+struct PoseAngles {
+  Vec2 hip = Vec2::Zero();  // sagittal hip midpoint
+  double pitch = 0.0;       // forward tilt of the body from upright (90° − α in State 3)
+  LegAngles right, left;
+  ArmAngles arm_right, arm_left;
+};
+
+using Joints = std::array<Vec3, kJointCount>;
+
+inline const Vec3& at(const Joints& joints, Joint j) {
+  return joints[static_cast<size_t>(j)];
+}
+inline Vec3& at(Joints& joints, Joint j) {
+  return joints[static_cast<size_t>(j)];
+}
+
+// A leg's knee and foot from its hip: the thigh along θ − pitch from world down, the shin
+// along θ − pitch − ζ (eq. 3 and eq. 9 are this with the hip at (0, 2L) and at the fall's
+// hip). Returns {knee, foot}.
+std::array<Vec2, 2> leg_points(double L, const Vec2& hip, double pitch, const LegAngles& leg,
+                               bool has_knee);
+
+// The arm swing that goes with the legs (phase 3): each arm swings opposite to the thigh
+// on its side, arm = −(arm_swing/θ₁)·θ, the elbow bending a little more as it swings forward.
+// (θ relative to the body is ≥ 0 in this gait, so the arms swing back and return; a swing
+// about the vertical would follow θ_right − θ_left instead.)
+ArmAngles arm_for_leg(const Params& p, double thigh_theta);
+
+// Where the shoulders sit above the hip midpoint, along the body's up axis: on top of the
+// torso (stick) or a third of the way up the body sphere (snowman); 0 for armless figures.
+double shoulder_height(FigureKind figure, const Params& p);
+
+// All 3-D joint positions of the figure (unused joints of simpler figures sit at the hip).
+Joints pose_joints(FigureKind figure, const Params& p, const PoseAngles& pose);
+
+}  // namespace walk

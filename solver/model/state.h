@@ -1,0 +1,74 @@
+// What the seed's four states share: a `State` value names one (which state, which step,
+// which leg swings), and each state's run_* (state1_rest.h … state4_pullup.h) appends its
+// frames i = 0 … n to the timeline. A state's first frame is the pose the previous state
+// ended in, so each state ends exactly where the next begins. The state machine
+// (state_machine.h) runs them in order.
+#pragma once
+
+#include <vector>
+
+#include "solver/model/ik.h"
+#include "solver/model/timeline.h"
+
+namespace walk {
+
+struct State {
+  StateKind kind = StateKind::Rest;
+  int step = 0;
+  Side swing = Side::Right;
+};
+
+// What carries over from one state to the next.
+struct WalkCursor {
+  Vec2 origin = Vec2::Zero();   // the step's origin: the stance foot, on the ground
+  PoseAngles pose;              // the pose the last frame ended in
+  Vec2 planted = Vec2::Zero();  // where the swing foot touched down (end of State 3)
+  double alpha1 = kPi / 2;      // the fall's final α (State 3 → State 4)
+};
+
+struct WalkContext {
+  const WalkSpec& spec;
+  IkSettings ik;
+  std::vector<double> alphas;  // the fall of State 3, α at t = 0, dt, …, N·dt
+  Timeline& timeline;
+};
+
+// ---- The pieces every state uses ----------------------------------------------------------
+
+inline LegAngles& leg_of(PoseAngles& pose, Side side) {
+  return side == Side::Right ? pose.right : pose.left;
+}
+
+inline Vec2 angles(const LegAngles& leg) {
+  return {leg.theta, leg.zeta};
+}
+inline LegAngles leg_from(const Vec2& q) {
+  return {q[0], q[1]};
+}
+
+inline Vec2 lerp(const Vec2& a, const Vec2& b, double u) {
+  return a + u * (b - a);
+}
+
+// Appends one frame of `state` with the cursor's pose; IK diagnostics are in sagittal
+// coordinates relative to the step origin and moved to the world here.
+void emit(const State& state, WalkContext& ctx, const WalkCursor& cursor, int i, int n, IkReport ik,
+          const char* equation, bool planted_swing, bool planted_stance, double alpha = kPi / 2,
+          double beta = 0.0);
+
+// Closes the state's span of frames [first, last frame], with the drift its mode reports.
+void close_span(const State& state, WalkContext& ctx, int first, double drift);
+
+// One IK frame of the seed's scheme or the exact one, for any of the chains.
+template <class Chain>
+Vec2 solve_frame(const WalkContext& ctx, const Chain& chain, const Vec2& q, const Vec2& target,
+                 const Vec2& seed_increment, IkReport& report) {
+  if (ctx.spec.ik == IkMode::Exact) return ik_solve(chain, q, target, ctx.ik, &report);
+  report = IkReport{};
+  report.iterations = 1;
+  const Vec2 next = ik_step(chain, q, seed_increment, ctx.ik, &report);
+  describe(chain, next, target, report);
+  return next;
+}
+
+}  // namespace walk

@@ -1,0 +1,147 @@
+#include "solver/model/state_machine.h"
+
+#include <cmath>
+#include <string>
+
+#include "solver/model/input_error.h"
+#include "solver/model/state1_rest.h"
+#include "solver/model/state2_lift.h"
+#include "solver/model/state3_step.h"
+#include "solver/model/state4_pullup.h"
+
+namespace walk {
+
+namespace {
+
+// Runs one state: the seed's States 1–4, in state1_rest.h … state4_pullup.h.
+void run_state(const State& state, WalkContext& ctx, WalkCursor& cursor) {
+  switch (state.kind) {
+    case StateKind::Rest:
+      return run_rest(state, ctx, cursor);
+    case StateKind::Lift:
+      return run_lift(state, ctx, cursor);
+    case StateKind::Step:
+      return run_step(state, ctx, cursor);
+    case StateKind::Pullup:
+      return run_pullup(state, ctx, cursor);
+  }
+}
+
+std::string deg(double radians_value) {
+  return format_number(std::round(degrees(radians_value) * 1000) / 1000) + "°";
+}
+std::string metres(double value) {
+  return format_number(std::round(value * 1e4) / 1e4) + " m";
+}
+
+void validate_fall(const WalkSpec& spec, const std::vector<double>& alphas) {
+  const Params& p = spec.params;
+  for (size_t i = 1; i < alphas.size(); ++i) {
+    const double t = static_cast<double>(i) * p.dt;
+    if (alphas[i] > kPi / 2 + 1e-12) {
+      throw InputError("the fall tips the body backward: alpha = " + deg(alphas[i]) +
+                       " > 90° at t = " + format_number(t) +
+                       " s; alpha must not rise above 90° (make c1 <= 0, or c2 more negative)");
+    }
+    if (alphas[i] <= 0.0) {
+      throw InputError("the fall lays the body flat: alpha = " + deg(alphas[i]) + " at t = " +
+                       format_number(t) + " s; make c1 or c2 less negative, or dt or N smaller");
+    }
+  }
+  if (spec.fall == FallModel::Pendulum && std::abs(p.c1) < 1e-12) {
+    throw InputError(
+        "c1 = 0 with --fall pendulum: an upright pendulum at rest never falls; "
+        "give it a push-off, e.g. --set c1=-30 (deg/s)");
+  }
+}
+
+// Every State 3 target must be within the swing leg's reach from the hip at that frame's α,
+// and not so close that the knee would fold past zeta_max.
+void validate_reach(const WalkSpec& spec, const std::vector<double>& alphas) {
+  const Params& p = spec.params;
+  const Vec2 start = lift_end(p.L, p.theta1), end = step_end(p.s);
+  const double reach = 2 * p.L;
+  const double fold = 2 * p.L * std::cos(p.zeta_max / 2);
+  // The end of the fall first: that is where a too-long step shows, and what to change
+  // (s, or a deeper fall) is clearest there. Then every frame on the way.
+  for (int k = 0; k <= p.N; ++k) {
+    const int i = k == 0 ? p.N : k - 1;
+    const double alpha = alphas[static_cast<size_t>(i)];
+    const Vec2 hip = step_hip(p.L, alpha);
+    const Vec2 target = start + (end - start) * (static_cast<double>(i) / p.N);
+    const double distance = (target - hip).norm();
+    if (distance > reach * (1 + 1e-12)) {
+      const double s_max = hip.x() + std::sqrt(std::max(0.0, reach * reach - hip.y() * hip.y()));
+      const std::string where =
+          i == p.N ? "at the end of the fall (alpha1 = " + deg(alpha) + ")"
+                   : "at frame " + std::to_string(i) + " of the step (alpha = " + deg(alpha) + ")";
+      throw InputError("s = " + metres(p.s) + " is out of reach " + where +
+                       ": the foot target is " + metres(distance) +
+                       " from the hip but the leg reaches 2L = " + metres(reach) + " (short by " +
+                       metres(distance - reach) + "); " +
+                       (i == p.N ? "use s <= " + metres(s_max) +
+                                       ", or let the body fall further (more negative c1 or c2)"
+                                 : "use a smaller s, or a larger theta1"));
+    }
+    if (i == p.N && hip.x() >= p.s) {
+      throw InputError("the fall carries the hip past the landing spot: at alpha1 = " + deg(alpha) +
+                       " the hip is at x = " + metres(hip.x()) + " but s = " + metres(p.s) +
+                       "; the pull-up would move the body backward (use s > " + metres(hip.x()) +
+                       ", or a shallower fall: c1, c2 closer to 0)");
+    }
+    if (distance < fold) {
+      throw InputError("theta1 = " + deg(p.theta1) + " folds the knee past zeta_max = " +
+                       deg(p.zeta_max) + " at frame " + std::to_string(i) +
+                       " of the step; use a smaller theta1 or a larger zeta_max");
+    }
+  }
+}
+
+}  // namespace
+
+void validate_walk(const WalkSpec& spec) {
+  validate_ranges(spec.params, spec.figure);
+  if (spec.steps < 1 || spec.steps > kMaxSteps) {
+    throw InputError("--steps = " + std::to_string(spec.steps) + " is out of range; allowed [1, " +
+                     std::to_string(kMaxSteps) + "]");
+  }
+  const std::vector<double> alphas = fall_angles(spec.params, spec.fall);
+  validate_fall(spec, alphas);
+  validate_reach(spec, alphas);
+  const Params& p = spec.params;
+  // The phase-2 trailing foot arcs up by `clearance`: it must stay within the knee's fold.
+  if (traits(spec.figure).left_knee && p.clearance > p.L) {
+    throw InputError("clearance = " + metres(p.clearance) + " is out of range; allowed [0, L = " +
+                     metres(p.L) + "] (the trailing foot's arc in the pull-up)");
+  }
+}
+
+Timeline solve_walk(const WalkSpec& spec) {
+  validate_walk(spec);
+  Timeline timeline;
+  timeline.spec = spec;
+  const Params& p = spec.params;
+  WalkContext ctx{spec, IkSettings{}, fall_angles(p, spec.fall), timeline};
+  ctx.ik.L = p.L;
+  ctx.ik.zeta_max = p.zeta_max;
+  ctx.ik.sv_threshold = p.sv_threshold;
+  ctx.ik.damping = p.damping;
+  timeline.frames.reserve(static_cast<size_t>(spec.steps) * (4 * static_cast<size_t>(p.N) + 8));
+
+  WalkCursor cursor;
+  cursor.pose = rest_pose(p, spec.figure, cursor.origin);
+  const bool alternates = traits(spec.figure).alternates;
+  for (int k = 0; k < spec.steps; ++k) {
+    // Phase 1 always steps with the right leg; from phase 2 on the legs take turns.
+    const Side swing = (alternates && k % 2 == 1) ? Side::Left : Side::Right;
+    for (StateKind kind : {StateKind::Rest, StateKind::Lift, StateKind::Step, StateKind::Pullup}) {
+      run_state(State{kind, k, swing}, ctx, cursor);
+    }
+  }
+  // The walk ends at rest, shifted by K·s (one more State 1, as part of the last step).
+  const Side last = (alternates && (spec.steps - 1) % 2 == 1) ? Side::Left : Side::Right;
+  run_state(State{StateKind::Rest, spec.steps - 1, last}, ctx, cursor);
+  return timeline;
+}
+
+}  // namespace walk

@@ -1,0 +1,100 @@
+#include "solver/model/timeline.h"
+
+#include <cmath>
+#include <optional>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "solver/model/input_error.h"
+
+namespace walk {
+
+namespace {
+constexpr std::array<const char*, 4> kStateNames = {"rest", "lift", "step", "pullup"};
+}
+
+const char* state_name(StateKind state) {
+  return kStateNames[static_cast<size_t>(state)];
+}
+
+StateKind parse_state(const std::string& name) {
+  for (size_t i = 0; i < kStateNames.size(); ++i) {
+    if (name == kStateNames[i]) return static_cast<StateKind>(i);
+  }
+  std::string message = "unknown state '" + name + "' (allowed: rest, lift, step, pullup)";
+  const std::string guess = nearest_name(name, {"rest", "lift", "step", "pullup"});
+  if (!guess.empty()) message += "; did you mean '" + guess + "'?";
+  throw InputError(message);
+}
+
+int seed_state_number(StateKind state) {
+  return static_cast<int>(state) + 1;
+}
+
+const char* state_equations(StateKind state) {
+  switch (state) {
+    case StateKind::Rest:
+      return "State 1: at rest (Fig. 1)";
+    case StateKind::Lift:
+      return "State 2: eqs. (1)-(6)";
+    case StateKind::Step:
+      return "State 3: eqs. (7)-(10)";
+    case StateKind::Pullup:
+      return "State 4: eqs. (11)-(14)";
+  }
+  return "";
+}
+
+StateAt parse_state_at(const std::string& text) {
+  const size_t colon = text.find(':');
+  if (colon == std::string::npos) {
+    throw InputError("--at " + text + " is not STATE:FRACTION[:STEP] (e.g. step:0.5)");
+  }
+  StateAt at{parse_state(text.substr(0, colon)), 0.0, 0};
+  std::string rest = text.substr(colon + 1);
+  // A whole string as a number, or nothing (std::stod alone accepts "0.5abc").
+  auto number = [](const std::string& s) -> std::optional<double> {
+    size_t used = 0;
+    try {
+      const double v = std::stod(s, &used);
+      if (used == s.size()) return v;
+    } catch (const std::exception&) {
+    }
+    return std::nullopt;
+  };
+  if (const size_t second = rest.find(':'); second != std::string::npos) {
+    const std::optional<double> step = number(rest.substr(second + 1));
+    if (!step || *step != std::floor(*step) || *step < 0.0 || *step > kMaxSteps) {
+      throw InputError("--at " + text + ": the step must be a whole number in [0, " +
+                       std::to_string(kMaxSteps - 1) + "]");
+    }
+    at.step = static_cast<int>(*step);
+    rest = rest.substr(0, second);
+  }
+  const std::optional<double> fraction = number(rest);
+  if (!fraction || !(*fraction >= 0.0 && *fraction <= 1.0)) {
+    throw InputError("--at " + text + ": the fraction must be a number in [0, 1]");
+  }
+  at.fraction = *fraction;
+  return at;
+}
+
+const Frame& Timeline::at_state(StateKind state, double fraction, int step) const {
+  if (!(fraction >= 0.0 && fraction <= 1.0)) {
+    throw InputError("--at fraction " + format_number(fraction) +
+                     " is out of range; allowed [0, 1]");
+  }
+  for (const StateSpan& span : spans) {
+    if (span.state != state || span.step != step) continue;
+    const int count = span.last - span.first;
+    const int offset = static_cast<int>(std::lround(fraction * count));
+    return frames[static_cast<size_t>(span.first + std::clamp(offset, 0, count))];
+  }
+  throw InputError(std::string("the walk has no state '") + state_name(state) + "' in step " +
+                   std::to_string(step) + "; allowed steps [0, " + std::to_string(spec.steps - 1) +
+                   "]");
+}
+
+}  // namespace walk

@@ -1,0 +1,82 @@
+// The solved walk: one Frame per animation frame, and the span of frames of each state.
+// Everything the preview, the renderer and the exports need is here; none of them solves.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "solver/model/fall.h"
+#include "solver/model/figure.h"
+#include "solver/model/ik.h"
+#include "solver/model/params.h"
+#include "solver/model/pose.h"
+
+namespace walk {
+
+enum class StateKind { Rest, Lift, Step, Pullup };
+const char* state_name(StateKind state);         // "rest", "lift", "step", "pullup"
+StateKind parse_state(const std::string& name);  // throws InputError
+
+// A place in the walk by state: "step:0.5" is half-way through the first step's state 3;
+// "step:0.5:1" names the step too (from 0). The --at of walk-render and walk-preview.
+struct StateAt {
+  StateKind state;
+  double fraction;
+  int step = 0;
+};
+StateAt parse_state_at(const std::string& text);  // throws InputError
+// The seed's numbering: rest is State 1, lift 2, step 3, pull-up 4.
+int seed_state_number(StateKind state);
+// The equations a state runs on, for the preview's panel ("eqs. (1)–(6)").
+const char* state_equations(StateKind state);
+
+struct Frame {
+  int index = 0;             // frame number in the whole walk, from 0
+  int step = 0;              // which step, from 0
+  Side swing = Side::Right;  // the leg that steps in this step
+  StateKind state = StateKind::Rest;
+  int frame_in_state = 0;  // i = 0 … frames_in_state − 1
+  int frames_in_state = 1;
+  double t = 0.0;          // time within the state, s (eq. 8's t in State 3)
+  double time = 0.0;       // time since the walk began, s (= index·dt)
+  double alpha = kPi / 2;  // stance leg's angle with the ground
+  double beta = 0.0;       // eq. (13)'s β of the swing leg (pull-up only; else 0)
+  PoseAngles pose;
+  Joints joints{};
+  bool planted_right = true;  // the foot is on the ground and must not slide
+  bool planted_left = true;
+  IkReport ik;                // the state's IK chain this frame (rest: the trivial report)
+  const char* equation = "";  // the equation the IK target comes from, e.g. "eq. (3)"
+};
+
+struct StateSpan {
+  int step = 0;
+  Side swing = Side::Right;
+  StateKind state = StateKind::Rest;
+  int first = 0, last = 0;  // frame indices, inclusive
+  double drift = 0.0;       // seed mode: |end − equation's target| / L at the state's end
+  double seam = 0.0;        // largest joint jump (m) from the previous frame into this state
+};
+
+struct WalkSpec {
+  FigureKind figure = FigureKind::Monster;
+  Params params = default_params(FigureKind::Monster);
+  int steps = 2;
+  IkMode ik = IkMode::Exact;
+  FallModel fall = FallModel::Quadratic;
+};
+
+inline constexpr int kMaxSteps = 1000;  // a cap on --steps: 1000 steps is ~10⁵ frames
+
+struct Timeline {
+  WalkSpec spec;
+  std::vector<Frame> frames;
+  std::vector<StateSpan> spans;
+  double max_drift = 0.0;  // the largest span drift (0 in exact mode, to 1e-9)
+
+  // The frame at a state and a fraction of it ("step:0.5" is the middle of the first step
+  // state); throws InputError when the walk has no such state.
+  const Frame& at_state(StateKind state, double fraction, int step = 0) const;
+};
+
+}  // namespace walk

@@ -1,0 +1,2 @@
+// Must not compile: the raytrace engine knows nothing of walks.
+#include "solver/model/timeline.h"

@@ -1,0 +1,187 @@
+// walk-render as a user runs it: sharded renders equal unsharded ones, --resume skips
+// finished frames, Ctrl-C leaves a partial image marked as such, files carry their
+// metadata, and bad input is one line on stderr, exit status 2, and no file written.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "raytrace/app/image_io.h"
+
+namespace fs = std::filesystem;
+using walk::rt::read_metadata;
+using walk::rt::read_srgb8;
+
+namespace {
+
+const std::string kRender = std::string(WALK_BINARY_DIR) + "/walk-render";
+
+struct Outcome {
+  int status;
+  std::string err;
+};
+
+// Runs walk-render with `args` (a shell word list), capturing stderr; `env` prefixes it.
+Outcome run(const std::string& args, const std::string& env = "") {
+  const fs::path err = fs::temp_directory_path() / ("walk-render-err-" + std::to_string(getpid()));
+  const std::string command = env + kRender + " " + args + " -q 2>" + err.string() + " >/dev/null";
+  const int raw = std::system(command.c_str());
+  std::ifstream in(err);
+  std::stringstream text;
+  text << in.rdbuf();
+  fs::remove(err);
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str()};
+}
+
+fs::path fresh_folder(const std::string& name) {
+  const fs::path p =
+      fs::temp_directory_path() / ("walk-render-test-" + std::to_string(getpid())) / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+std::vector<uint8_t> pixels(const fs::path& file) {
+  int w = 0, h = 0;
+  const auto rgb = read_srgb8(file.string(), &w, &h);
+  REQUIRE(rgb.has_value());
+  return *rgb;
+}
+
+size_t files_in(const fs::path& folder) {
+  size_t n = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(folder)) n += entry.is_regular_file();
+  return n;
+}
+
+const char* kTiny = " --size 32x18 --spp 2 --noise 0 --steps 1";
+
+}  // namespace
+
+TEST_CASE("a sharded sequence equals the unsharded one, frame for frame") {
+  const fs::path whole = fresh_folder("whole"), shards = fresh_folder("shards");
+  REQUIRE(run("sequence --frames 2-6 -o " + whole.string() + kTiny).status == 0);
+  for (const char* shard : {"0/3", "1/3", "2/3"}) {
+    REQUIRE(run(std::string("sequence --frames 2-6 --shard ") + shard + " -o " + shards.string() +
+                kTiny)
+                .status == 0);
+  }
+  REQUIRE(files_in(whole) == 5);
+  REQUIRE(files_in(shards) == 5);
+  for (int f = 2; f <= 6; ++f) {
+    const std::string name = "frame_000" + std::to_string(f) + ".png";
+    INFO(name);
+    CHECK(pixels(whole / name) == pixels(shards / name));
+  }
+  // A different seed changes the pixels: the comparison above can fail.
+  const fs::path other = fresh_folder("other");
+  REQUIRE(run("sequence --frames 2-2 --seed 9 -o " + other.string() + kTiny).status == 0);
+  CHECK(pixels(other / "frame_0002.png") != pixels(whole / "frame_0002.png"));
+}
+
+TEST_CASE("resuming re-renders only frames that are missing") {
+  const fs::path folder = fresh_folder("resume");
+  REQUIRE(run("turntable --turntable-frames 3 -o " + folder.string() + kTiny).status == 0);
+  const auto before = fs::last_write_time(folder / "frame_0001.png");
+  fs::remove(folder / "frame_0002.png");
+  REQUIRE(run("turntable --turntable-frames 3 --resume -o " + folder.string() + kTiny).status == 0);
+  CHECK(fs::last_write_time(folder / "frame_0001.png") == before);
+  CHECK(fs::exists(folder / "frame_0002.png"));
+}
+
+TEST_CASE("images carry their parameters; EXR has albedo, normal and depth layers") {
+  const fs::path folder = fresh_folder("meta");
+  REQUIRE(run("still --seed 5 --format both -o " + (folder / "s.png").string() + kTiny).status ==
+          0);
+  for (const char* name : {"s.png", "s.exr"}) {
+    const auto m = read_metadata((folder / name).string());
+    REQUIRE(m.has_value());
+    CHECK(m->at("walk:seed") == "5");
+    CHECK(m->at("walk:spp") == "2");
+    CHECK(m->at("walk:partial") == "0");
+    CHECK(m->at("walk:params").find("L=") != std::string::npos);
+  }
+  const std::string listing = folder.string() + "/listing.txt";
+  REQUIRE(std::system(
+              ("oiiotool --info -v " + (folder / "s.exr").string() + " > " + listing).c_str()) ==
+          0);
+  std::ifstream in(listing);
+  std::stringstream text;
+  text << in.rdbuf();
+  CHECK(text.str().find("albedo.R") != std::string::npos);
+  CHECK(text.str().find("normal.Z") != std::string::npos);
+  CHECK(text.str().find("10 channel") != std::string::npos);
+}
+
+TEST_CASE("Ctrl-C writes the image so far, marked partial, and exits 130") {
+  const fs::path folder = fresh_folder("interrupt");
+  const std::string out = (folder / "still.png").string();
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    execl(kRender.c_str(), kRender.c_str(), "still", "--size", "320x180", "--spp", "100000",
+          "--noise", "0", "--steps", "1", "-q", "-o", out.c_str(), static_cast<char*>(nullptr));
+    _exit(99);
+  }
+  sleep(3);
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);
+  const auto m = read_metadata(out);
+  REQUIRE(m.has_value());
+  CHECK(m->at("walk:partial") == "1");
+}
+
+TEST_CASE("bad input: one line naming it, exit status 2, nothing written") {
+  const fs::path folder = fresh_folder("bad");
+  const fs::path corrupt = folder.parent_path() / "corrupt.toml";
+  std::ofstream(corrupt) << "[walk\nfigure = = 'monster'\n";
+  const std::string out = " -o " + (folder / "x.png").string();
+  const std::string dir = " -o " + (folder / "seq").string();
+  struct Case {
+    std::string args, mentions;
+  };
+  const std::vector<Case> cases = {
+      {"dance" + out, "dance"},
+      {"still --bogus" + out, "--bogus"},
+      {"still --size 0x10" + out, "--size"},
+      {"still --size 20000x10" + out, "16384"},
+      {"still --size wide" + out, "--size"},
+      {"still --spp 0" + out, "--spp"},
+      {"still --spp many" + out, "--spp"},
+      {"still --frame 100000" + out, "--frame"},
+      {"still --at walk:0.5" + out, "walk"},
+      {"still --at step:1.5" + out, "[0, 1]"},
+      {"sequence --shard 3/3" + dir, "--shard"},
+      {"sequence --frames 5-1" + dir, "--frames"},
+      {"sequence --frames 0-100000" + dir, "--frames"},
+      {"still --sky purple" + out, "--sky"},
+      {"still --sampler halton" + out, "allowed: sobol, independent"},
+      {"still --regularize 1.5" + out, "[0, 1]"},
+      {"still -o " + (folder / "x.jpg").string(), ".jpg"},
+      {"still -o /proc/walk-render-cannot/x.png", "/proc/walk-render-cannot"},
+      {"still --lesson " + corrupt.string() + out, "corrupt.toml"},
+      {"still --set L=-1" + out, "L"},
+      {"turntable --video out.avi" + dir, "--video"},
+  };
+  for (const Case& c : cases) {
+    INFO("walk-render " << c.args);
+    const Outcome o = run(c.args);
+    CHECK(o.status == 2);
+    CHECK(o.err.find(c.mentions) != std::string::npos);
+    CHECK(std::count(o.err.begin(), o.err.end(), '\n') == 1);
+    CHECK(o.err.rfind("walk-render: ", 0) == 0);
+  }
+  // ffmpeg missing: said before anything is rendered.
+  const Outcome no_ffmpeg =
+      run("turntable --video " + (folder / "t.mp4").string() + dir, "PATH=/nonexistent ");
+  CHECK(no_ffmpeg.status == 2);
+  CHECK(no_ffmpeg.err.find("ffmpeg") != std::string::npos);
+  CHECK(files_in(folder) == 0);
+}

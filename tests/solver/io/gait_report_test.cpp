@@ -1,0 +1,180 @@
+// The gait report's numbers against values worked out by hand from the parameters.
+//
+// Frame counts (exact IK, phase 2+, DESIGN's rule that each state's first frame repeats
+// the pose the last one ended in): a step is rest (1 frame) + lift, step and pull-up
+// (N + 1 frames each), F = 1 + 3(N + 1) frames, and the walk ends with one more rest
+// frame: K·F + 1 frames, so the walk lasts K·F·dt from its first frame to its last.
+//
+// Joint ranges come from an independent model of the exact walk: every leg is a two-link
+// chain of equal links L, so for a hip H and a foot F the knee-back solution is
+//   ζ = 2 acos(|F − H| / 2L),   thigh's world angle φ = atan2(dx, −dy) + ζ/2,   θ = φ + pitch
+// with the hip, foot and pitch of each state taken from the seed's equations:
+//   lift:    H = (0, 2L), pitch 0, swing foot on the line from (0, 0) to eq. (2)'s point;
+//   step:    H = 2L(cos α, sin α), pitch 90° − α, α = c₂t² + c₁t + c₀ (eq. 8), swing foot on
+//            the line from eq. (2) to (s, 0), stance leg straight (θ = 0);
+//   pull-up: H on the line from eq. (11) to eq. (12), pitch (90° − α₁)(1 − u), swing foot at
+//            (s, 0), trailing foot at (u·s, clearance·sin πu) — the arc DESIGN's phase-2
+//            rule gives it.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "solver/io/gait_report.h"
+#include "solver/model/state_machine.h"
+
+namespace walk {
+namespace {
+
+WalkSpec spec_of(FigureKind figure, int steps) {
+  WalkSpec spec;
+  spec.figure = figure;
+  spec.params = default_params(figure);
+  spec.steps = steps;
+  return spec;
+}
+
+struct Ranges {
+  double hip_lo = 0, hip_hi = 0, thigh_lo = 0, thigh_hi = 0, knee_hi = 0, knee_swing = 0;
+};
+
+// The oracle: θ and ζ of both legs over one step, by the law of cosines.
+Ranges oracle_ranges(const Params& p) {
+  Ranges r;
+  const double L = p.L;
+  auto leg = [&](const Vec2& hip, const Vec2& foot, double pitch, bool swing_phase) {
+    const Vec2 d = foot - hip;
+    const double zeta = 2 * std::acos(std::min(1.0, d.norm() / (2 * L)));
+    const double theta = std::atan2(d.x(), -d.y()) + zeta / 2 + pitch;
+    r.hip_lo = std::min(r.hip_lo, theta);
+    r.hip_hi = std::max(r.hip_hi, theta);
+    r.thigh_lo = std::min(r.thigh_lo, theta - pitch);
+    r.thigh_hi = std::max(r.thigh_hi, theta - pitch);
+    r.knee_hi = std::max(r.knee_hi, zeta);
+    if (swing_phase) r.knee_swing = std::max(r.knee_swing, zeta);
+  };
+  const Vec2 lift_end(L * std::sin(p.theta1), L - L * std::cos(p.theta1));  // eq. (2)
+  const Vec2 planted(p.s, 0.0);                                             // eq. (7)
+  auto alpha = [&](int i) {
+    const double t = i * p.dt;
+    return p.c2 * t * t + p.c1 * t + p.c0;  // eq. (8)
+  };
+  const double alpha1 = alpha(p.N);
+  const Vec2 hip3 = 2 * L * Vec2(std::cos(alpha1), std::sin(alpha1));  // eq. (11)
+  const Vec2 hip4(p.s, 2 * L);                                         // eq. (12)
+  for (int i = 0; i <= p.N; ++i) {
+    const double u = static_cast<double>(i) / p.N;
+    leg({0, 2 * L}, u * lift_end, 0.0, true);
+    const double a = alpha(i);
+    leg(2 * L * Vec2(std::cos(a), std::sin(a)), lift_end + u * (planted - lift_end), kPi / 2 - a,
+        true);
+    const Vec2 hip = hip3 + u * (hip4 - hip3);
+    const double pitch = (kPi / 2 - alpha1) * (1 - u);
+    leg(hip, planted, pitch, false);
+    leg(hip, Vec2(u * p.s, p.clearance * std::sin(kPi * u)), pitch, false);
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("gait report of monster2: times, lengths and speeds from the frame count", "[gait]") {
+  WalkSpec spec = spec_of(FigureKind::Monster2, 3);
+  spec.params.N = 24;  // even, so that the pull-up's middle frame is u = 1/2
+  const Params& p = spec.params;
+  const Timeline tl = solve_walk(spec);
+  const GaitReport r = measure_gait(tl);
+  const int K = 3, F = 1 + 3 * (p.N + 1);  // 76 frames a step
+  REQUIRE(tl.frames.size() == static_cast<size_t>(K * F + 1));
+  // Defaults: dt = 0.02 s, so a step lasts 76 · 0.02 = 1.52 s: 39.47 steps/min.
+  REQUIRE(r.duration == Approx(K * F * p.dt));
+  REQUIRE(r.step_time == Approx(F * p.dt));
+  REQUIRE(r.cadence == Approx(60.0 / (F * p.dt)));
+  REQUIRE(r.cadence == Approx(39.4737).epsilon(1e-4));
+  // Each step the hips advance s = 0.5 m: 0.5 / 1.52 = 0.3289 m/s; a cycle is two steps.
+  REQUIRE(r.step_length == Approx(p.s).epsilon(1e-9));
+  REQUIRE(r.stride_length == Approx(2 * p.s).epsilon(1e-9));
+  REQUIRE(r.speed == Approx(p.s / (F * p.dt)).epsilon(1e-9));
+  REQUIRE(r.froude == Approx(r.speed * r.speed / (p.gravity * 2 * p.L)));
+  // Lift: the foot rises on a straight line to eq. (2)'s y₁ = L(1 − cos θ₁) = 0.1170 m;
+  // the step then lowers it on a straight line, so y₁ is the swing's peak.
+  REQUIRE(r.swing_foot_peak == Approx(p.L * (1 - std::cos(p.theta1))).epsilon(1e-9));
+  // Pull-up: the trailing foot is the eased hip path minus the foot→hip vector plus the
+  // arc, so its height is y(u) = h sin²(πu) + (u − v(u))·Δy, v = 3u² − 2u³, with Δy the
+  // hip's rise 2L(1 − sin α₁), α₁ from eq. (8) at T = N·dt = 0.48 s (72.835°). At u = 1/2
+  // that is exactly h; the peak over the frames u = i/N is a little earlier and higher.
+  const double T = p.N * p.dt;
+  const double rise = 2 * p.L * (1 - std::sin(p.c0 + p.c1 * T + p.c2 * T * T));
+  double peak = 0;
+  for (int i = 0; i <= p.N; ++i) {
+    const double u = static_cast<double>(i) / p.N, v = u * u * (3 - 2 * u);
+    peak = std::max(peak, p.clearance * std::pow(std::sin(M_PI * u), 2) + (u - v) * rise);
+  }
+  REQUIRE(peak > p.clearance);
+  REQUIRE(r.trailing_foot_peak == Approx(peak).epsilon(1e-9));
+  // Both feet down: rest, the lift's first frame, touch-down, and the pull-up's first and
+  // last frames — 5 a step — and the closing rest.
+  REQUIRE(r.double_support == Approx((5.0 * K + 1) / (K * F + 1)));
+  // States: rest 1 frame, the others N + 1, shares of the F frames of a step.
+  REQUIRE(r.states[0].frames == Approx(1));
+  for (size_t k = 1; k < 4; ++k) {
+    REQUIRE(r.states[k].frames == Approx(p.N + 1));
+    REQUIRE(r.states[k].seconds == Approx((p.N + 1) * p.dt));
+    REQUIRE(r.states[k].percent == Approx(100.0 * (p.N + 1) / F));
+  }
+  REQUIRE_FALSE(r.arms);
+}
+
+TEST_CASE("gait report: hip and knee ranges equal the law-of-cosines model", "[gait]") {
+  for (FigureKind figure : {FigureKind::Monster2, FigureKind::Snowman, FigureKind::Stick}) {
+    WalkSpec spec = spec_of(figure, 2);
+    Params& p = spec.params;
+    // Away from the defaults, so nothing is tuned to them.
+    p.theta1 = radians(33);
+    p.N = 30;
+    p.dt = 0.015;
+    p.s *= 0.9;
+    INFO(figure_name(figure));
+    const Timeline tl = solve_walk(spec);
+    const GaitReport r = measure_gait(tl);
+    const Ranges o = oracle_ranges(p);
+    REQUIRE(r.hip_min == Approx(o.hip_lo).margin(1e-6));
+    REQUIRE(r.hip_max == Approx(o.hip_hi).margin(1e-6));
+    REQUIRE(r.thigh_min == Approx(o.thigh_lo).margin(1e-6));
+    REQUIRE(r.thigh_max == Approx(o.thigh_hi).margin(1e-6));
+    // The stance leg leans back with the body at the fall's end: 90° − α₁ behind vertical.
+    const double T = p.N * p.dt;
+    REQUIRE(r.thigh_min <= -(kPi / 2 - (p.c2 * T * T + p.c1 * T + p.c0)) + 1e-9);
+    REQUIRE(r.knee_min == Approx(0.0).margin(1e-9));
+    REQUIRE(r.knee_max == Approx(o.knee_hi).margin(1e-6));
+    REQUIRE(r.knee_swing_peak == Approx(o.knee_swing).margin(1e-6));
+    // The lift's end alone has ζ = θ₁ (thigh at θ₁, shin vertical), so the peak is ≥ θ₁.
+    REQUIRE(r.knee_swing_peak >= p.theta1 - 1e-9);
+    REQUIRE(r.cadence == Approx(60.0 / ((1 + 3 * (p.N + 1)) * p.dt)));
+    if (traits(figure).arms) {
+      // Arm = −(arm_swing/θ₁)·θ of the same side (pose.cpp): its range mirrors the hip's.
+      REQUIRE(r.arms);
+      REQUIRE(r.arm_min == Approx(-p.arm_swing / p.theta1 * o.hip_hi).margin(1e-6));
+      REQUIRE(r.arm_max == Approx(-p.arm_swing / p.theta1 * o.hip_lo).margin(1e-6));
+    }
+  }
+}
+
+TEST_CASE("gait report of the phase-1 monster: a cycle is one right step", "[gait]") {
+  const WalkSpec spec = spec_of(FigureKind::Monster, 2);
+  const GaitReport r = measure_gait(solve_walk(spec));
+  REQUIRE(r.step_length == Approx(spec.params.s).epsilon(1e-9));
+  REQUIRE(r.stride_length == Approx(spec.params.s).epsilon(1e-9));
+}
+
+TEST_CASE("the gait report table names its sources and the normative ranges", "[gait]") {
+  const Timeline tl = solve_walk(spec_of(FigureKind::Stick, 2));
+  const std::string text = format_gait_report(tl, measure_gait(tl));
+  for (const char* s : {"cadence", "100 … 120 steps/min", "walking speed", "1.2 … 1.4 m/s",
+                        "−10 … +30°", "≈ 60°", "Perry & Burnfield", "Winter", "pullup (State 4)"}) {
+    INFO(s);
+    REQUIRE(text.find(s) != std::string::npos);
+  }
+}
+
+}  // namespace walk
