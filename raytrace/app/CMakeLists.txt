@@ -12,7 +12,12 @@ add_library(walk_render_app STATIC
   progress.cpp
   interrupt.cpp
   video.cpp
-  drivers.cpp
+  job.cpp
+  still.cpp
+  turntable.cpp
+  sequence.cpp
+  strip.cpp
+  run.cpp
   bench.cpp
 )
 walk_layer(walk_render_app raytrace/app)

@@ -1,12 +1,22 @@
-// The four drivers of walk-render (still, turntable, sequence, strip): each turns the
-// solved walk into a list of images to render, each image with its scene, camera and
-// output files; one loop then renders them with --frames, --shard and --resume applied,
-// a progress bar, Ctrl-C handling, and --video at the end.
+// The four drivers of walk-render, one file each (still.cpp, turntable.cpp, sequence.cpp,
+// strip.cpp): each turns the solved walk into a list of images to render, each image with
+// its scene, camera and output files. One loop (run.cpp) then renders them with --frames,
+// --shard and --resume applied, a progress bar, Ctrl-C handling, and --video at the end.
 #pragma once
 
+#include "raytrace/app/job.h"
 #include "raytrace/app/options.h"
 
 namespace walk::rt {
+
+// still: one image of one frame (--frame or --at), or of a scene file (--scene).
+std::vector<ImageJob> still_jobs(const JobContext& ctx);
+// turntable: one frame seen from --turntable-frames azimuths around it, at one distance.
+std::vector<ImageJob> turntable_jobs(const JobContext& ctx);
+// sequence: every frame of the walk, the camera tracking the figure, with motion blur.
+std::vector<ImageJob> sequence_jobs(const JobContext& ctx);
+// strip: --poses poses of the walk in one image, earlier ones fainter (strip_frames below).
+std::vector<ImageJob> strip_jobs(const JobContext& ctx);
 
 // Runs the driver; returns the exit status (0, or 130 when Ctrl-C stopped it).
 // Throws InputError on bad input, before anything is written.
