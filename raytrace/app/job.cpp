@@ -28,19 +28,6 @@ Walk solve_for_render(const RenderOptions& options) {
   return walk;
 }
 
-int chosen_frame(const Walk& walk, const RenderOptions& options) {
-  if (options.frame) {
-    if (*options.frame >= walk.frame_count()) {
-      throw InputError("--frame " + std::to_string(*options.frame) +
-                       " is outside the walk; allowed [0, " +
-                       std::to_string(walk.frame_count() - 1) + "]");
-    }
-    return *options.frame;
-  }
-  const StateAt at = options.at ? parse_state_at(*options.at) : StateAt{StateKind::Step, 0.5, 0};
-  return walk.timeline.at_state(at.state, at.fraction, at.step).index;
-}
-
 int JobContext::chosen_frame() const {
   if (options.frame) {
     if (*options.frame >= walk.frame_count()) {
