@@ -4,7 +4,7 @@
 # and bit-identical whichever task renders them, and --resume lets a re-submitted array
 # skip frames already complete.
 #
-#   sbatch --array=0-15 raytrace/scripts/slurm-sequence.sh --figure stick --steps 8
+#   sbatch --array=0-15 scripts/slurm-sequence.sh --figure stick --steps 8
 #   # when every task has finished, assemble the video once:
 #   ffmpeg -framerate 50 -i out/sequence/frame_%04d.png -pix_fmt yuv420p out/sequence.mp4
 #
