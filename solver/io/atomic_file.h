@@ -1,14 +1,67 @@
-// Every output file of the three programs is written here, atomically.
+// Every output file of the three programs is written here, as a user expects of `-o`:
+// a regular file (or a new name) is replaced atomically, a symlink's file is replaced and
+// the link kept, and a device or FIFO (/dev/null, /dev/stdout, a named pipe) is written
+// straight into, never renamed over. A failed write leaves no new file and the old one
+// untouched.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 
 namespace walk {
 
-// Writes `contents` to `path` atomically: to a temporary name in the same folder, then
-// rename(2). A crash or an error never leaves a half-written file at `path`.
-// Throws InputError naming the path when it cannot be written.
+// An output file in the making. Writers that need a file name (OpenImageIO, ffmpeg) write
+// to path(); others call write(). commit() puts the result in place; destroying an
+// uncommitted AtomicFile removes what was written, so an exception or an error return
+// leaves nothing behind.
+//
+// path() is always a regular file: for a regular target, a temporary created exclusively
+// (O_CREAT|O_EXCL|O_NOFOLLOW, a random name) in the target's folder, with the replaced
+// file's permission bits, renamed over the target by commit(); for a device or FIFO, a
+// temporary in TMPDIR whose bytes commit() copies into the device. So a writer that cannot
+// seek or does not check its writes (OIIO's PNG writer) still writes to a plain file the
+// caller can check before commit().
+class AtomicFile {
+ public:
+  // Candidate suffixes for the temporary's name; the default is random. Tests give their
+  // own to plant files where the temporary would go.
+  using NameSource = std::function<std::string()>;
+
+  // Throws InputError (one line naming `target` and why) when it cannot be written: a
+  // missing folder, a folder as target, no permission.
+  explicit AtomicFile(std::string target, NameSource names = {});
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  // The file name to write to (it has the target's extension, so writers that pick a
+  // format by it pick the right one).
+  const std::string& path() const { return temporary_; }
+  // The name the user gave.
+  const std::string& target() const { return target_; }
+
+  // Appends `bytes` to path(), every write checked (short writes, ENOSPC, EIO).
+  void write(std::string_view bytes);
+  // Puts path()'s contents at the target: rename(2) for a regular file, a checked copy for
+  // a device or FIFO. Throws InputError naming the target on any failure (then nothing
+  // new is left: the temporary is removed, the old file untouched).
+  void commit();
+
+ private:
+  void fail(const std::string& reason) const;  // throws InputError naming the target
+  void discard() noexcept;                     // removes an uncommitted temporary and closes it
+
+  std::string target_;     // as given, for messages
+  std::string final_;      // where commit() puts it: the target, symlinks resolved
+  std::string temporary_;  // path()
+  int fd_ = -1;            // the temporary, held open to write() and to check it is ours
+  bool direct_ = false;    // a device or FIFO: copied into, not renamed over
+  bool committed_ = false;
+};
+
+// Writes `contents` to `path` through an AtomicFile. Throws InputError naming the path
+// when it cannot be written.
 void write_file_atomically(const std::string& path, std::string_view contents);
 
 }  // namespace walk

@@ -1,0 +1,111 @@
+// The one process runner: exit statuses as the shell reports them, a program that cannot
+// be started told apart from one that fails, output captured into a log, and arguments
+// passed as they are (no shell in between).
+#include "solver/io/process.h"
+
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "solver/model/input_error.h"
+
+namespace walk {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("walk-process-test-" + std::to_string(getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST_CASE("exit statuses are the program's own") {
+  CHECK(run_process({"/bin/true"}) == 0);
+  CHECK(run_process({"/bin/false"}) == 1);
+  CHECK(run_process({"sh", "-c", "exit 3"}) == 3);  // found on PATH
+  CHECK(run_process({"sh", "-c", "kill -KILL $$"}) == 128 + 9);
+}
+
+TEST_CASE("a program that cannot be started is an error naming it, not an exit status") {
+  CHECK_THROWS_WITH(run_process({"walk-no-such-program"}),
+                    Catch::Contains("walk-no-such-program") && Catch::Contains("No such file"));
+  CHECK_THROWS_WITH(run_process({"/nonexistent/bin/tool"}),
+                    Catch::Contains("/nonexistent/bin/tool"));
+  CHECK_THROWS_AS(run_process({}), InputError);
+  CHECK_FALSE(program_exists("walk-no-such-program"));
+  CHECK(program_exists("sh"));
+  CHECK(program_exists("/bin/true"));
+}
+
+TEST_CASE("stdout and stderr go into the log") {
+  const fs::path dir = scratch("log");
+  const fs::path log = dir / "run.log";
+  std::ofstream(log) << "an old log that is replaced\n";
+  CHECK(run_process({"sh", "-c", "echo out; echo err >&2; exit 5"}, {log.string()}) == 5);
+  CHECK(read_file(log) == "out\nerr\n");
+  // Throwing the output away, and a log that cannot be opened.
+  CHECK(run_process({"sh", "-c", "echo discarded"}, {"/dev/null"}) == 0);
+  CHECK_THROWS_WITH(run_process({"/bin/true"}, {(dir / "no" / "run.log").string()}),
+                    Catch::Contains("no/run.log"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("arguments with spaces, quotes and shell characters arrive intact") {
+  const fs::path dir = scratch("args");
+  const fs::path log = dir / "args.log";
+  const std::vector<std::string> args = {"two words", "it's", "\"quoted\"", "$HOME", "*",
+                                         "a;b",       ""};
+  std::vector<std::string> argv = {"printf", "[%s]\\n"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  REQUIRE(run_process(argv, {log.string()}) == 0);
+  std::string expected;
+  for (const std::string& a : args) expected += "[" + a + "]\n";
+  CHECK(read_file(log) == expected);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a child reads /dev/null, not our input") {
+  const fs::path dir = scratch("stdin");
+  CHECK(run_process({"sh", "-c", "test \"$(cat)\" = ''"}, {(dir / "log").string()}) == 0);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a started program is polled without blocking, then reports its status") {
+  const fs::path dir = scratch("poll");
+  const fs::path flag = dir / "go";
+  // It waits for a file we create, so the first poll certainly finds it running.
+  ChildProcess child = ChildProcess::start(
+      {"sh", "-c", "while [ ! -e \"$1\" ]; do sleep 0.01; done; exit 4", "sh", flag.string()});
+  CHECK(child.running());
+  CHECK_FALSE(child.poll().has_value());
+  std::ofstream(flag) << "";
+  std::optional<int> status;
+  for (int i = 0; i < 1000 && !status; ++i) {
+    status = child.poll();
+    if (!status) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  CHECK(status == 4);
+  CHECK_FALSE(child.running());
+  CHECK(child.poll() == 4);  // asked again, the same answer
+  CHECK(child.wait() == 4);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace walk
