@@ -18,6 +18,7 @@ option(WALK_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(WALK_BUILD_RENDER "Build raytrace/ and walk-render (Embree, OIIO)" ON)
 option(WALK_BUILD_PREVIEW "Build preview/ and walk-preview (freeglut, OpenGL)" ON)
 option(WALK_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ON)
+option(WALK_WERROR "Treat compiler warnings as errors (scripts/test.sh turns it on)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 # GCC 12 warns -Wrestrict inside libstdc++ for plain std::string concatenation at -O2/-O3
@@ -25,12 +26,17 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-con
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options(-Wno-restrict)
 endif()
+if(WALK_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 include(cmake/WalkLayers.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(solver)
 if(WALK_BUILD_RENDER)

@@ -11,6 +11,7 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libeigen3-dev libglm-dev libembree-dev libtbb-dev \
   libopenimageio-dev openimageio-tools libopencv-core-dev \
   freeglut3-dev libgl-dev libglu1-mesa-dev libgl1-mesa-dri mesa-utils \
-  catch2 libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev liborocos-kdl-dev \
+  catch2 libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev libbenchmark-dev liborocos-kdl-dev \
   libpng-dev libfreetype-dev fonts-dejavu-core \
+  clang-format clang-tidy \
   xvfb xauth ffmpeg python3 >/dev/null
