@@ -66,7 +66,7 @@ Vec2 solve_frame(const WalkContext& ctx, const Chain& chain, const Vec2& q, cons
   if (ctx.spec.ik == IkMode::Exact) return ik_solve(chain, q, target, ctx.ik, &report);
   report = IkReport{};
   report.iterations = 1;
-  const Vec2 next = ik_step(chain, q, seed_increment, ctx.ik, &report);
+  Vec2 next = ik_step(chain, q, seed_increment, ctx.ik, &report);
   describe(chain, next, target, report);
   return next;
 }

@@ -4,7 +4,7 @@
 
 namespace walk {
 
-PoseAngles rest_pose(const Params& p, FigureKind /*figure*/, const Vec2& origin) {
+PoseAngles rest_pose(const Params& p, const Vec2& origin) {
   PoseAngles pose;
   pose.hip = origin + Vec2(0.0, 2 * p.L);
   return pose;
@@ -12,7 +12,7 @@ PoseAngles rest_pose(const Params& p, FigureKind /*figure*/, const Vec2& origin)
 
 void run_rest(const State& state, WalkContext& ctx, WalkCursor& cursor) {
   const int first = static_cast<int>(ctx.timeline.frames.size());
-  cursor.pose = rest_pose(ctx.spec.params, ctx.spec.figure, cursor.origin);
+  cursor.pose = rest_pose(ctx.spec.params, cursor.origin);
   IkReport ik;
   describe(LiftChain{ctx.spec.params.L}, Vec2::Zero(), lift_start(), ik);
   emit(state, ctx, cursor, 0, 0, ik, "Fig. 1", true, true);

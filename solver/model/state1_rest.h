@@ -7,7 +7,7 @@
 namespace walk {
 
 // The rest pose standing at `origin` (both legs straight, under the hip).
-PoseAngles rest_pose(const Params& p, FigureKind figure, const Vec2& origin);
+PoseAngles rest_pose(const Params& p, const Vec2& origin);
 
 // One frame of rest: the rest pose at the cursor's origin.
 void run_rest(const State& state, WalkContext& ctx, WalkCursor& cursor);

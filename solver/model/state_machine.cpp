@@ -129,7 +129,7 @@ Timeline solve_walk(const WalkSpec& spec) {
   timeline.frames.reserve(static_cast<size_t>(spec.steps) * (4 * static_cast<size_t>(p.N) + 8));
 
   WalkCursor cursor;
-  cursor.pose = rest_pose(p, spec.figure, cursor.origin);
+  cursor.pose = rest_pose(p, cursor.origin);
   const bool alternates = traits(spec.figure).alternates;
   for (int k = 0; k < spec.steps; ++k) {
     // Phase 1 always steps with the right leg; from phase 2 on the legs take turns.
