@@ -22,9 +22,4 @@ std::string write_handout(const Lesson& lesson, const LessonReport& report,
                           const Timeline& timeline, const std::string& dir,
                           const std::string& walk_render = walk_render_beside());
 
-// The plain-text equation notation of lessons ("x₁ = L sin θ₁", "J⁺ = V D⁺ Uᵀ") as
-// MathML: names in <mi>, numbers in <mn>, operators in <mo>, a_b and Unicode sub- and
-// superscripts as <msub>/<msup>. Exposed for the tests.
-std::string equation_mathml(const std::string& text);
-
 }  // namespace walk

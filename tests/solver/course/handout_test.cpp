@@ -2,13 +2,17 @@
 // place of the ray-traced figures when walk-render is missing or fails.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <vector>
 
 #include "solver/course/handout.h"
 #include "solver/course/lesson.h"
 #include "solver/course/lesson_check.h"
+#include "solver/io/plot.h"
 #include "solver/model/state_machine.h"
 #include "tests/support/text_file.h"
 
@@ -21,19 +25,53 @@ bool has(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-}  // namespace
-
-TEST_CASE("the equation notation becomes MathML", "[lessons][handout]") {
-  const std::string m = walk::equation_mathml("x₁ = L sin θ₁, J⁺ = V D⁺ Uᵀ, y_hip - 2L");
-  CHECK(m.rfind("<math display=\"block\">", 0) == 0);
-  CHECK(has(m, "<msub><mi>x</mi><mrow><mn>1</mn></mrow></msub>"));
-  CHECK(has(m, "<mi>sin</mi>"));
-  CHECK(has(m, "<msub><mi>θ</mi><mrow><mn>1</mn></mrow></msub>"));
-  CHECK(has(m, "<msup><mi>J</mi><mrow><mo>+</mo></mrow></msup>"));
-  CHECK(has(m, "<msup><mi>U</mi><mrow><mi>T</mi></mrow></msup>"));
-  CHECK(has(m, "<msub><mi>y</mi><mrow><mi>hip</mi></mrow></msub>"));
-  CHECK(has(m, "<mo>&#x2212;</mo><mn>2</mn><mi>L</mi>"));
+// "" when every tag of `html` that opens is closed, in order (void elements like <img> and
+// <meta> have no end tag); otherwise what is wrong first.
+std::string unbalanced_tag(const std::string& html) {
+  static const std::set<std::string> kVoid = {"area",   "base",  "br",    "col",  "embed",
+                                              "hr",     "img",   "input", "link", "meta",
+                                              "source", "track", "wbr"};
+  std::vector<std::string> open;
+  size_t at = 0;
+  while ((at = html.find('<', at)) != std::string::npos) {
+    const size_t end = html.find('>', at);
+    if (end == std::string::npos) return "a tag without > at offset " + std::to_string(at);
+    const std::string tag = html.substr(at + 1, end - at - 1);
+    at = end + 1;
+    if (tag.starts_with('!')) continue;  // <!DOCTYPE html>
+    const size_t start = tag.starts_with('/') ? 1 : 0;
+    const std::string name = tag.substr(start, tag.find_first_of(" \t\n/>", start) - start);
+    if (start == 1) {
+      if (open.empty()) return "</" + name + "> closes nothing";
+      if (open.back() != name) return "</" + name + "> closes <" + open.back() + ">";
+      open.pop_back();
+    } else if (kVoid.count(name) == 0 && !tag.ends_with('/')) {
+      open.push_back(name);
+    }
+  }
+  return open.empty() ? "" : "<" + open.back() + "> is never closed";
 }
+
+std::vector<fs::path> lesson_files() {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(fs::path(WALK_SOURCE_DIR) / "lessons")) {
+    if (entry.path().extension() == ".toml") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// A stand-in for walk-render that writes an empty file where -o says, so the page takes
+// the key frames' <img> path without ray tracing.
+fs::path fake_walk_render(const fs::path& dir) {
+  const fs::path script = dir / "walk-render";
+  std::ofstream(script) << "#!/bin/sh\nwhile [ $# -gt 0 ]; do [ \"$1\" = -o ] && : > \"$2\"; "
+                           "shift; done\n";
+  fs::permissions(script, fs::perms::owner_all);
+  return script;
+}
+
+}  // namespace
 
 TEST_CASE("a lesson's handout has its narrative, equations, examples, plot and questions",
           "[lessons][handout]") {
@@ -65,4 +103,45 @@ TEST_CASE("a lesson's handout has its narrative, equations, examples, plot and q
     CHECK(has(html, "walk-render failed"));
     CHECK_FALSE(has(html, "<img src=\"lift.png\""));
   }
+}
+
+TEST_CASE("the tag checker finds what it is for", "[handout]") {
+  CHECK(unbalanced_tag("<p>a <b>b</b><img src=\"x\"><br/></p>") == "");
+  CHECK(unbalanced_tag("<p><b>x</p>") == "</p> closes <b>");
+  CHECK(unbalanced_tag("<div>") == "<div> is never closed");
+  CHECK(unbalanced_tag("</i>") == "</i> closes nothing");
+  CHECK_FALSE(unbalanced_tag("<p").empty());
+}
+
+TEST_CASE("every lesson's handout is the whole template filled and its tags balanced",
+          "[lessons][handout]") {
+  const fs::path tmp = fs::temp_directory_path() / "walk-handout-pages-test";
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  const std::string css = read_text(fs::path(WALK_SOURCE_DIR) / "solver/course/handout.css");
+  REQUIRE_FALSE(css.empty());
+  const fs::path render = fake_walk_render(tmp);
+  for (const fs::path& file : lesson_files()) {
+    const walk::Lesson lesson = walk::load_lesson(file.string());
+    const walk::LessonReport report = walk::check_lesson(lesson);
+    const walk::Timeline timeline = walk::solve_walk(lesson.walk);
+    for (const std::string& walk_render : {std::string(), render.string()}) {
+      INFO(file.filename().string() << (walk_render.empty() ? ", no walk-render" : ", frames"));
+      const fs::path dir = tmp / (file.stem().string() + (walk_render.empty() ? "" : "-frames"));
+      const std::string html =
+          read_text(walk::write_handout(lesson, report, timeline, dir.string(), walk_render));
+      CHECK(html.rfind("<!DOCTYPE html>\n<html lang=\"en\">\n", 0) == 0);  // no comment left
+      CHECK_FALSE(has(html, "{{"));
+      CHECK_FALSE(has(html, "}}"));
+      CHECK(unbalanced_tag(html) == "");
+      // The stylesheet compiled in is the source's handout.css.
+      CHECK(has(html, "<style>\n" + css + "</style>\n"));
+      CHECK(has(html, "<h1>" + lesson.title + "</h1>"));
+      CHECK(has(html, "--lesson " + lesson.path + " --handout"));
+      CHECK(has(html, "<img src=\"lift.png\"") == !walk_render.empty());
+      // The plot is walk-solve --plot's, at the handout's size.
+      CHECK(read_text(dir / "angles.svg") == walk::to_svg(walk::plot_scene(timeline, 1100, 520)));
+    }
+  }
+  fs::remove_all(tmp);
 }
