@@ -136,7 +136,6 @@ void read_states(const std::string& path, const toml::table& root, Lesson& lesso
     LessonState state{parse_state(name), get_string(path, t, t, "narrative", context, true),
                       get_string(path, t, t, "equation", context, false)};
     lesson.states.push_back(state);
-    lesson.narrative.emplace_back(state.state, state.narrative);
   }
 }
 

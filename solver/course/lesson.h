@@ -61,7 +61,6 @@ struct Lesson {
   std::string summary;  // an opening paragraph
   WalkSpec walk;
   WalkOverrides walk_overrides;  // the [walk] table as written (figure, modes, params)
-  std::vector<std::pair<StateKind, std::string>> narrative;  // per state, for the preview
   std::vector<LessonState> states;
   std::vector<LessonQuestion> questions;
   std::vector<LessonExample> examples;
