@@ -11,12 +11,23 @@ add_library(walk_io STATIC
 walk_layer(walk_io solver/io)
 target_link_libraries(walk_io PUBLIC walk_model)
 
-# PNG plots go through FreeType (the labels) and libpng, in a library of their own so
-# walk_io stays free of image libraries; without them --plot writes SVG only. (Not
-# OpenImageIO: its ~250 shared libraries cost walk-solve a second of start-up every run.)
-find_package(PNG QUIET)
-find_package(Freetype QUIET)
-if(PNG_FOUND AND FREETYPE_FOUND)
+# PNG plots: the plot's SVG rendered by librsvg into cairo's PNG (plot_png.h), so the two
+# files are one drawing. librsvg brings glib and pango, ~60 ms of start-up, so it lives in
+# a module, walk_svg_png.so beside the programs, that walk_plot_png dlopens only for a .png
+# plot; without librsvg and cairo --plot writes SVG only.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(RSVG QUIET IMPORTED_TARGET librsvg-2.0)
+  pkg_check_modules(CAIRO QUIET IMPORTED_TARGET cairo)
+endif()
+if(RSVG_FOUND AND CAIRO_FOUND)
+  add_library(walk_svg_png MODULE svg_png_module.cpp)
+  target_include_directories(walk_svg_png PRIVATE
+                             $<TARGET_PROPERTY:walk_io,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_link_libraries(walk_svg_png PRIVATE PkgConfig::RSVG PkgConfig::CAIRO)
+  set_target_properties(walk_svg_png PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
   add_library(walk_plot_png STATIC plot_png.cpp)
-  target_link_libraries(walk_plot_png PUBLIC walk_io PRIVATE PNG::PNG Freetype::Freetype)
+  target_link_libraries(walk_plot_png PUBLIC walk_io PRIVATE ${CMAKE_DL_LIBS})
+  add_dependencies(walk_plot_png walk_svg_png)
 endif()

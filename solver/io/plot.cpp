@@ -1,7 +1,6 @@
 #include "solver/io/plot.h"
 
 #include "solver/io/xml.h"
-#include "solver/model/input_error.h"
 
 #include <algorithm>
 #include <cmath>
@@ -27,35 +26,6 @@ std::vector<double> nice_ticks(double lo, double hi, int count) {
     ticks.push_back(k * step == 0.0 ? 0.0 : k * step);
   }
   return ticks;
-}
-
-std::vector<std::vector<Vec2>> dash_pieces(const std::vector<Vec2>& points,
-                                           const std::vector<double>& dash) {
-  if (dash.empty() || points.size() < 2) return {points};
-  std::vector<std::vector<Vec2>> pieces;
-  size_t k = 0;           // which entry of the pattern we are in
-  double left = dash[0];  // how much of it is left
-  std::vector<Vec2> current = {points[0]};
-  for (size_t i = 1; i < points.size(); ++i) {
-    Vec2 a = points[i - 1];
-    const Vec2 b = points[i];
-    double length = (b - a).norm();
-    while (length > left) {
-      a += (b - a) * (left / length);
-      length -= left;
-      if (k % 2 == 0) {
-        current.push_back(a);
-        pieces.push_back(current);
-      }
-      current = {a};
-      k = (k + 1) % dash.size();
-      left = dash[k];
-    }
-    left -= length;
-    current.push_back(b);
-  }
-  if (k % 2 == 0 && current.size() > 1) pieces.push_back(current);
-  return pieces;
 }
 
 namespace {
@@ -315,9 +285,7 @@ std::string to_svg(const PlotScene& scene) {
   out += "<rect width=\"100%\" height=\"100%\" fill=\"" + hex(scene.background) + "\"/>\n";
   for (const PlotRect& r : scene.rects) {
     out += "<rect x=\"" + px(r.x) + "\" y=\"" + px(r.y) + "\" width=\"" + px(r.w) + "\" height=\"" +
-           px(r.h) + "\" fill=\"" + hex(r.fill) + "\"";
-    if (r.opacity < 1.0) out += " fill-opacity=\"" + number("%.3g", r.opacity) + "\"";
-    out += "/>\n";
+           px(r.h) + "\" fill=\"" + hex(r.fill) + "\"/>\n";
   }
   for (const PlotLine& l : scene.lines) {
     out += "<polyline fill=\"none\" stroke=\"" + hex(l.colour) + "\" stroke-width=\"" +

@@ -1,8 +1,8 @@
 // The joint-angle plot of a walk (walk-solve --plot): θ and ζ of both legs, the arm swing,
 // and α against time, each state's span shaded and labelled, with axes, ticks, a legend
 // and a title. The layout is computed once as a PlotScene of rectangles, polylines and
-// texts in pixel coordinates (y down); to_svg() writes it as SVG, plot_png.h rasterizes
-// the same scene with OpenImageIO, so the two files always show the same picture.
+// texts in pixel coordinates (y down); to_svg() writes it as SVG, and plot_png.h renders
+// that SVG text as the PNG, so the two files are one drawing.
 #pragma once
 
 #include <cstdint>
@@ -18,7 +18,6 @@ using Rgb = std::uint32_t;  // 0xRRGGBB
 struct PlotRect {
   double x, y, w, h;
   Rgb fill;
-  double opacity = 1.0;
 };
 
 struct PlotLine {
@@ -50,11 +49,6 @@ struct PlotScene {
 
 PlotScene plot_scene(const Timeline& timeline, int width = 1400, int height = 660);
 std::string to_svg(const PlotScene& scene);
-
-// Splits a polyline into its dashes (the whole line when `dash` is empty), for
-// rasterizers that draw only solid strokes.
-std::vector<std::vector<Vec2>> dash_pieces(const std::vector<Vec2>& points,
-                                           const std::vector<double>& dash);
 
 // Tick positions for an axis over [lo, hi]: 1, 2 or 5 × 10ᵏ apart, about `count` of them.
 std::vector<double> nice_ticks(double lo, double hi, int count);

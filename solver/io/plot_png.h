@@ -1,7 +1,6 @@
-// The plot's scene (plot.h) as a PNG, through FreeType (labels) and libpng. A library of its
-// own (walk_plot_png) so that walk_solver links no image library; walk-solve links both.
-// (Not OpenImageIO: it pulls ~250 shared libraries into walk-solve, a second of start-up
-// on every run, and its 2.4 render_text cannot draw the Greek labels.)
+// The plot as a PNG: the SVG text that to_svg() writes, rendered by librsvg, so the PNG and
+// the SVG are one drawing and cannot differ. librsvg lives in a module loaded only for a
+// .png plot (svg_png_module.h), so walk-solve itself starts as fast as without it.
 #pragma once
 
 #include <string>
@@ -10,9 +9,11 @@
 
 namespace walk {
 
-// Rasterizes the scene (antialiased rectangles and strokes, FreeType for the labels in
-// DejaVu Sans, the font the SVG asks for first), and writes it atomically to `path` with
-// libpng. Throws InputError when the font is missing or the file cannot be written.
+// The scene's PNG encoding: to_svg(scene) rendered at scene.width × scene.height pixels.
+// Throws InputError when the module cannot be loaded or cannot draw the SVG.
+std::string plot_png(const PlotScene& scene);
+
+// plot_png(scene), written atomically to `path` (write_file_atomically).
 void write_plot_png(const PlotScene& scene, const std::string& path);
 
 }  // namespace walk

@@ -1,14 +1,16 @@
 // The joint-angle plot: its helpers against hand-worked cases, the SVG parsed as XML by
-// python3's parser and not blank, and the PNG written by walk-solve not blank and drawing
-// the curves where the scene says (read back with oiiotool, so this binary links no OIIO).
+// python3's parser and not blank, and the PNG written by walk-solve read back by oiiotool
+// (an independent decoder, so this binary links no image library): the SVG's size, and
+// each curve's colour where the scene puts the curve.
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
-#include <memory>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -18,15 +20,6 @@
 
 namespace walk {
 namespace {
-
-std::string run_output(const std::string& command) {
-  std::string out;
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  REQUIRE(pipe);
-  std::array<char, 4096> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe.get())) out += buffer.data();
-  return out;
-}
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -64,20 +57,6 @@ TEST_CASE("nice_ticks picks 1, 2 or 5 times a power of ten", "[plot]") {
   const auto b = nice_ticks(0, 4.74, 12);
   REQUIRE(b.size() == 10);
   REQUIRE(b.back() == Approx(4.5));
-}
-
-TEST_CASE("dash_pieces cuts a line by the pattern's arc length", "[plot]") {
-  // A 30 px line with dash {5, 5}: dashes over [0, 5], [10, 15], [20, 25].
-  const std::vector<Vec2> line = {{0, 0}, {12, 0}, {30, 0}};
-  const auto pieces = dash_pieces(line, {5, 5});
-  REQUIRE(pieces.size() == 3);
-  for (size_t k = 0; k < 3; ++k) {
-    REQUIRE(pieces[k].front().x() == Approx(10.0 * static_cast<double>(k)));
-    REQUIRE(pieces[k].back().x() == Approx(10.0 * static_cast<double>(k) + 5));
-  }
-  // The middle dash crosses the vertex at x = 12 and keeps it.
-  REQUIRE(pieces[1].size() == 3);
-  REQUIRE(dash_pieces(line, {}).size() == 1);
 }
 
 TEST_CASE("the plot scene has every curve, each state's band and label, a legend", "[plot]") {
@@ -150,45 +129,158 @@ TEST_CASE("walk-solve --plot writes SVG that parses as XML and is not blank", "[
   std::remove(path.c_str());
 }
 
-TEST_CASE("walk-solve --plot writes a PNG that is not blank and draws the curves", "[plot][cli]") {
+namespace {
+
+// A binary PPM (P6, 8-bit) as oiiotool writes it.
+struct Pixels {
+  int width = 0, height = 0;
+  std::string rgb;
+  std::array<int, 3> at(int x, int y) const {
+    const size_t i = 3 * (static_cast<size_t>(y) * width + x);
+    return {static_cast<unsigned char>(rgb[i]), static_cast<unsigned char>(rgb[i + 1]),
+            static_cast<unsigned char>(rgb[i + 2])};
+  }
+};
+
+Pixels read_ppm(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string magic;
+  int maximum = 0;
+  Pixels p;
+  in >> magic >> p.width >> p.height >> maximum;
+  in.get();  // the one whitespace byte before the pixels
+  REQUIRE(magic == "P6");
+  REQUIRE(maximum == 255);
+  p.rgb.resize(3 * static_cast<size_t>(p.width) * p.height);
+  in.read(p.rgb.data(), static_cast<std::streamsize>(p.rgb.size()));
+  REQUIRE(in.gcount() == static_cast<std::streamsize>(p.rgb.size()));
+  return p;
+}
+
+double distance_to(const PlotLine& line, const Vec2& q) {
+  double best = 1e30;
+  for (size_t i = 1; i < line.points.size(); ++i) {
+    const Vec2 a = line.points[i - 1], d = line.points[i] - a;
+    const double u = std::clamp((q - a).dot(d) / std::max(d.squaredNorm(), 1e-12), 0.0, 1.0);
+    best = std::min(best, (q - (a + u * d)).norm());
+  }
+  return best;
+}
+
+int exit_status(const std::string& command) {
+  const int rc = std::system(command.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string hex_of(const std::array<int, 3>& c) {
+  char buffer[8];
+  std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x", c[0], c[1], c[2]);
+  return buffer;
+}
+
+}  // namespace
+
+TEST_CASE("walk-solve --plot writes the SVG's drawing as a PNG", "[plot][cli]") {
   if (std::system("oiiotool --help > /dev/null 2>&1") != 0) {
     WARN("oiiotool is not installed; skipping the PNG read-back");
     return;
   }
-  const std::string path = std::string(WALK_BINARY_DIR) + "/plot_test_monster2.png";
-  std::remove(path.c_str());
-  const int rc = std::system(
-      (std::string(WALK_SOLVE) + " --figure monster2 --steps 2 --plot " + path).c_str());
-  if (rc != 0) {
-    // A build without OpenImageIO refuses .png up front (exit 2) and writes nothing.
-    REQUIRE(std::ifstream(path).good() == false);
+  const std::string stem = std::string(WALK_BINARY_DIR) + "/plot_test_monster2";
+  std::remove((stem + ".png").c_str());
+  const std::string solve = std::string(WALK_SOLVE) + " --figure monster2 --steps 2 --plot ";
+  if (exit_status(solve + stem + ".png") != 0) {
+    // A build without librsvg and cairo refuses .png up front (exit 2) and writes nothing.
+    REQUIRE(std::ifstream(stem + ".png").good() == false);
     WARN("walk-solve was built without PNG plots");
     return;
   }
-  const std::string stats = run_output("oiiotool --stats " + path + " 2>&1");
-  INFO(stats);
-  REQUIRE(stats.find("1400 x  660") != std::string::npos);
-  REQUIRE(stats.find("Constant: No") != std::string::npos);
-  REQUIRE(stats.find("Monochrome: No") != std::string::npos);
+  REQUIRE(exit_status(solve + stem + ".svg") == 0);
+  REQUIRE(exit_status("oiiotool " + stem + ".png -o " + stem + ".ppm") == 0);
+  const Pixels png = read_ppm(stem + ".ppm");
 
-  // The θ-right curve's pixel halfway through the first lift is the right leg's red
-  // (#d62728): the PNG draws what the scene says, where it says.
+  // The SVG's own width and height.
+  const std::string svg = slurp(stem + ".svg");
+  std::smatch size;
+  REQUIRE(std::regex_search(svg, size, std::regex("<svg [^>]*width=\"(\\d+)\" height=\"(\\d+)\"")));
+  REQUIRE(png.width == std::stoi(size[1]));
+  REQUIRE(png.height == std::stoi(size[2]));
+
+  // Each solid curve (the hips' θ), at vertices that no other curve comes within 5 px of,
+  // below the states' labels, is the curve's colour: the 2.4 px stroke covers the pixel,
+  // so only the antialiased corner of a steep stroke may blend a little background in.
   const Timeline tl = walk_of(FigureKind::Monster2, 2);
   const PlotScene scene = plot_scene(tl);
-  const PlotLine* theta = curve_through(scene, tl.frames.size());
-  REQUIRE(theta);
-  const Vec2 p = theta->points[13];
-  const std::string cut =
-      run_output("oiiotool " + path + " --cut 1x1+" + std::to_string(static_cast<int>(p.x())) +
-                 "+" + std::to_string(static_cast<int>(p.y())) + " --printstats 2>&1");
-  std::smatch avg;
-  REQUIRE(std::regex_search(cut, avg, std::regex("Avg: ([0-9.]+) ([0-9.]+) ([0-9.]+)")));
-  const double r = std::stod(avg[1]), g = std::stod(avg[2]), b = std::stod(avg[3]);
-  INFO("pixel " << r << " " << g << " " << b);
-  // #d62728 is (0.84, 0.15, 0.16); the curve is 2.4 px wide, so its centre pixel is solid.
-  REQUIRE(r > g + 0.4);
-  REQUIRE(r > b + 0.4);
-  std::remove(path.c_str());
+  REQUIRE(png.width == scene.width);
+  std::vector<const PlotLine*> curves;
+  for (const PlotLine& l : scene.lines) {
+    if (l.points.size() == tl.frames.size()) curves.push_back(&l);
+  }
+  REQUIRE(curves.size() == 5);  // θ, ζ of both legs and α
+  int solid = 0;
+  for (const PlotLine* curve : curves) {
+    if (!curve->dash.empty()) continue;
+    ++solid;
+    int checked = 0;
+    for (size_t i = 1; i + 1 < curve->points.size() && checked < 4; i += 5) {
+      const Vec2 p = curve->points[i];
+      bool clear = p.y() > 130;
+      for (const PlotLine* other : curves) {
+        if (other != curve) clear = clear && distance_to(*other, p) > 5.0;
+      }
+      if (!clear) continue;
+      const auto pixel = png.at(static_cast<int>(p.x()), static_cast<int>(p.y()));
+      const std::array<int, 3> want = {static_cast<int>(curve->colour >> 16) & 0xff,
+                                       static_cast<int>(curve->colour >> 8) & 0xff,
+                                       static_cast<int>(curve->colour) & 0xff};
+      INFO("at (" << p.x() << ", " << p.y() << "): " << hex_of(pixel) << ", the curve is "
+                  << hex_of(want));
+      for (int k = 0; k < 3; ++k) REQUIRE(std::abs(pixel[k] - want[k]) <= 40);
+      ++checked;
+    }
+    REQUIRE(checked > 0);
+  }
+  REQUIRE(solid == 2);
+  // The page's white below the legend, and the legend's grey box.
+  REQUIRE(png.at(scene.width - 4, scene.height - 4) == std::array<int, 3>{255, 255, 255});
+  const PlotRect& legend = *std::find_if(scene.rects.begin(), scene.rects.end(),
+                                         [](const PlotRect& r) { return r.fill == 0xf6f6f6; });
+  REQUIRE(png.at(static_cast<int>(legend.x + legend.w) - 3,
+                 static_cast<int>(legend.y + legend.h) - 3) == std::array<int, 3>{246, 246, 246});
+  for (const char* ext : {".png", ".svg", ".ppm"}) std::remove((stem + ext).c_str());
+}
+
+TEST_CASE("walk-solve --plot refuses a PNG it cannot write, and leaves no file", "[plot][cli]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(WALK_BINARY_DIR) / "plot_test_refusals";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string solve = std::string(WALK_SOLVE) + " --figure stick --steps 1 --plot ";
+  // A folder that does not exist: exit 2, one line naming the file.
+  const std::string missing = (dir / "no-such-folder" / "angles.png").string();
+  const std::string err = (dir / "stderr.txt").string();
+  REQUIRE(exit_status(solve + missing + " 2>" + err) == 2);
+  const std::string message = slurp(err);
+  INFO(message);
+  REQUIRE(message.find("angles.png") != std::string::npos);
+  REQUIRE(std::count(message.begin(), message.end(), '\n') == 1);
+  REQUIRE(!fs::exists(missing));
+
+  // A walk-solve without the PNG module beside it: exit 2, one line naming the module, no
+  // file; the SVG still works (the module is needed only for a .png).
+  const fs::path lone = dir / "walk-solve";
+  fs::copy_file(WALK_SOLVE, lone);
+  const std::string lone_solve = lone.string() + " --figure stick --steps 1 --plot ";
+  REQUIRE(exit_status(lone_solve + (dir / "a.png").string() + " 2>" + err) == 2);
+  const std::string why = slurp(err);
+  INFO(why);
+  // (A build without librsvg refuses every .png up front, naming the types it writes.)
+  REQUIRE((why.find("walk_svg_png.so") != std::string::npos ||
+           why.find("must end in") != std::string::npos));
+  REQUIRE(std::count(why.begin(), why.end(), '\n') == 1);
+  REQUIRE(!fs::exists(dir / "a.png"));
+  REQUIRE(exit_status(lone_solve + (dir / "a.svg").string()) == 0);
+  REQUIRE(fs::file_size(dir / "a.svg") > 1000);
+  fs::remove_all(dir);
 }
 
 }  // namespace walk
