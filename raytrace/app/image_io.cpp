@@ -1,12 +1,10 @@
 #include "raytrace/app/image_io.h"
 
 #include <OpenImageIO/imageio.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cstring>
 #include <filesystem>
 
+#include "solver/io/atomic_file.h"
 #include "solver/model/input_error.h"
 
 namespace walk::rt {
@@ -21,46 +19,64 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-// A fresh, unique temporary file beside `path`, with the same extension (OIIO picks the
-// format by it).
-std::string temporary_beside(const std::string& path) {
-  const fs::path target(path);
-  const std::string ext = target.extension().string();
-  fs::path dir = target.parent_path();
-  if (dir.empty()) dir = ".";
-  std::string name = (dir / ("." + target.stem().string() + ".tmp-XXXXXX" + ext)).string();
-  const int fd = mkstemps(name.data(), static_cast<int>(ext.size()));
-  if (fd < 0) throw InputError("cannot write " + path + ": " + std::strerror(errno));
-  fchmod(fd, 0644);  // mkstemps makes it private; images are for sharing
-  ::close(fd);
-  return name;
-}
-
 void apply_metadata(OIIO::ImageSpec& spec, const Metadata& metadata) {
   spec.attribute("Software", "walk-render");
   for (const auto& [key, value] : metadata) spec.attribute(key, value);
 }
 
-// Writes through OIIO to a temporary file and renames it over `path`.
-void write_atomically(const std::string& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
-                      const void* pixels) {
-  const std::string temp = temporary_beside(path);
-  auto out = OIIO::ImageOutput::create(temp);
-  bool ok = out && out->open(temp, spec) && out->write_image(type, pixels) && out->close();
-  std::string error = out ? out->geterror() : OIIO::geterror();
-  if (ok) {
-    std::error_code ec;
-    fs::rename(temp, path, ec);
-    if (ec) {
-      ok = false;
-      error = ec.message();
+// Why the image OIIO wrote at `path` is not the one asked for, or "" when it is. OIIO's
+// PNG writer reports no failed write (a full disk gives a short file and success), so the
+// file is read back, pixels and all, before it may replace anything.
+std::string read_back_error(const std::string& path, const OIIO::ImageSpec& spec,
+                            OIIO::TypeDesc type, const void* pixels) {
+  std::error_code ec;
+  if (fs::file_size(path, ec) == 0 || ec) return "the image writer wrote nothing";
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) return "the written file does not read back: " + OIIO::geterror();
+  const OIIO::ImageSpec& got = in->spec();
+  if (got.width != spec.width || got.height != spec.height || got.nchannels != spec.nchannels) {
+    return "the written file reads back as a different image";
+  }
+  // OpenEXR stores channels by name, so they may come back in another order.
+  std::vector<int> where(size_t(spec.nchannels));
+  for (int c = 0; c < spec.nchannels; ++c) {
+    where[size_t(c)] = spec.channelnames.empty() ? c : got.channelindex(spec.channelnames[c]);
+    if (where[size_t(c)] < 0) return "the written file lacks channel " + spec.channelnames[c];
+  }
+  const size_t value = type.size(), channels = size_t(spec.nchannels);
+  const size_t count = size_t(spec.width) * spec.height;
+  std::vector<unsigned char> back(count * channels * value);
+  const bool read = in->read_image(0, 0, 0, spec.nchannels, type, back.data());
+  std::string error = read ? "" : "the written file does not read back: " + in->geterror();
+  in->close();
+  const auto* wrote = static_cast<const unsigned char*>(pixels);
+  for (size_t i = 0; read && error.empty() && i < count; ++i) {
+    for (size_t c = 0; c < channels; ++c) {
+      if (std::memcmp(&wrote[(i * channels + c) * value],
+                      &back[(i * channels + size_t(where[c])) * value], value) != 0) {
+        error = "the written file reads back with other pixels";
+        break;
+      }
     }
   }
-  if (!ok) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
+  return error;
+}
+
+// Writes through OIIO into an AtomicFile, checks it, and puts it in place.
+void write_atomically(const std::string& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
+                      const void* pixels) {
+  AtomicFile file(path);
+  // By the name the user gave: the temporary of a link to a device has no extension.
+  auto out = OIIO::ImageOutput::create(format_of(path) == ImageFormat::Png ? "png" : "exr");
+  bool ok = out && out->open(file.path(), spec) && out->write_image(type, pixels);
+  std::string error = out ? out->geterror() : OIIO::geterror();
+  if (out) ok = out->close() && ok;
+  if (ok) error = read_back_error(file.path(), spec, type, pixels);
+  if (!ok || !error.empty()) {
+    if (error.empty()) error = out ? out->geterror() : "the image writer failed";
     throw InputError("cannot write " + path + ": " + error);
   }
+  file.commit();
 }
 
 }  // namespace
