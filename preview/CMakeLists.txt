@@ -16,6 +16,6 @@ add_library(walk_preview_logic STATIC
   render_launcher.cpp
 )
 walk_layer(walk_preview_logic preview)
-target_link_libraries(walk_preview_logic PUBLIC walk_cli glm::glm)
+target_link_libraries(walk_preview_logic PUBLIC walk_cli glm::glm fmt::fmt)
 
 add_subdirectory(gl)

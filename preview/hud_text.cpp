@@ -1,20 +1,10 @@
 #include "preview/hud_text.h"
 
-#include <cstdarg>
-#include <cstdio>
+#include <fmt/format.h>
 
 #include "solver/model/figure.h"
 
 namespace preview {
-
-std::string printf_string(const char* format, ...) {
-  char buffer[512];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buffer, sizeof buffer, format, args);
-  va_end(args);
-  return buffer;
-}
 
 namespace {
 
@@ -25,8 +15,7 @@ const walk::LegAngles& swing_leg(const walk::Frame& frame) {
 std::string ik_line(const walk::Timeline& timeline, const walk::Frame& frame) {
   std::string line = std::string("IK ") + walk::ik_mode_name(timeline.spec.ik);
   if (frame.state == walk::StateKind::Rest) return line;
-  line +=
-      printf_string(", %d iteration%s", frame.ik.iterations, frame.ik.iterations == 1 ? "" : "s");
+  line += fmt::format(", {} iteration{}", frame.ik.iterations, frame.ik.iterations == 1 ? "" : "s");
   if (frame.ik.branch) line += ", knee-back branch";
   if (frame.ik.limited) line += ", knee limit";
   return line;
@@ -40,46 +29,45 @@ std::vector<HudLine> hud_lines(const walk::Timeline& timeline, const walk::Frame
   const walk::FigureTraits& figure = walk::traits(spec.figure);
   const walk::IkReport& ik = frame.ik;
   std::vector<HudLine> lines;
-  lines.push_back(
-      {printf_string("%s \u00b7 phase %d", figure.name, figure.phase), LineStyle::Title});
-  lines.push_back({printf_string("step %d of %d \u00b7 swing %s", frame.step + 1, spec.steps,
-                                 frame.swing == walk::Side::Right ? "right" : "left"),
+  lines.push_back({fmt::format("{} \u00b7 phase {}", figure.name, figure.phase), LineStyle::Title});
+  lines.push_back({fmt::format("step {} of {} \u00b7 swing {}", frame.step + 1, spec.steps,
+                               frame.swing == walk::Side::Right ? "right" : "left"),
                    LineStyle::Body});
   lines.push_back(
-      {printf_string("%d %s", walk::seed_state_number(frame.state), walk::state_name(frame.state)),
+      {fmt::format("{} {}", walk::seed_state_number(frame.state), walk::state_name(frame.state)),
        LineStyle::Heading});
   lines.push_back({walk::state_equations(frame.state), LineStyle::Dim});
   if (frame.equation && *frame.equation) {
     lines.push_back({std::string("target from ") + frame.equation, LineStyle::Dim});
   }
-  lines.push_back({printf_string("frame %d of %d", frame.frame_in_state, frame.frames_in_state - 1),
+  lines.push_back({fmt::format("frame {} of {}", frame.frame_in_state, frame.frames_in_state - 1),
                    LineStyle::Body});
   lines.push_back(
-      {printf_string("t = %.2f s   (walk %.2f s)", frame.t, frame.time), LineStyle::Body});
-  lines.push_back({printf_string("\u03b1 = %.1f\u00b0", degrees(frame.alpha)), LineStyle::Body});
+      {fmt::format("t = {:.2f} s   (walk {:.2f} s)", frame.t, frame.time), LineStyle::Body});
+  lines.push_back({fmt::format("\u03b1 = {:.1f}\u00b0", degrees(frame.alpha)), LineStyle::Body});
   const walk::LegAngles& leg = swing_leg(frame);
-  lines.push_back({printf_string("\u03b8 = %.1f\u00b0   \u03b6 = %.1f\u00b0", degrees(leg.theta),
-                                 degrees(leg.zeta)),
+  lines.push_back({fmt::format("\u03b8 = {:.1f}\u00b0   \u03b6 = {:.1f}\u00b0", degrees(leg.theta),
+                               degrees(leg.zeta)),
                    LineStyle::Body});
   if (frame.state == walk::StateKind::Pullup) {
-    lines.push_back({printf_string("\u03b2 = %.1f\u00b0", degrees(frame.beta)), LineStyle::Body});
+    lines.push_back({fmt::format("\u03b2 = {:.1f}\u00b0", degrees(frame.beta)), LineStyle::Body});
   }
   if (frame.state != walk::StateKind::Rest) {
     lines.push_back(
-        {printf_string("J = \u23a1%7.3f %7.3f\u23a4", ik.J(0, 0), ik.J(0, 1)), LineStyle::Body});
+        {fmt::format("J = \u23a1{:7.3f} {:7.3f}\u23a4", ik.J(0, 0), ik.J(0, 1)), LineStyle::Body});
     lines.push_back(
-        {printf_string("    \u23a3%7.3f %7.3f\u23a6", ik.J(1, 0), ik.J(1, 1)), LineStyle::Body});
+        {fmt::format("    \u23a3{:7.3f} {:7.3f}\u23a6", ik.J(1, 0), ik.J(1, 1)), LineStyle::Body});
     lines.push_back(
-        {printf_string("\u03c3 = %.3f, %.3f", ik.sigma[0], ik.sigma[1]), LineStyle::Body});
+        {fmt::format("\u03c3 = {:.3f}, {:.3f}", ik.sigma[0], ik.sigma[1]), LineStyle::Body});
     const std::string kappa = ik.condition >= 1e12 ? std::string("\u221e (singular)")
-                                                   : printf_string("%.1f", ik.condition);
+                                                   : fmt::format("{:.1f}", ik.condition);
     lines.push_back({"\u03ba = " + kappa, LineStyle::Body});
-    lines.push_back({printf_string("residual %.1e m", ik.residual), LineStyle::Body});
+    lines.push_back({fmt::format("residual {:.1e} m", ik.residual), LineStyle::Body});
   }
   lines.push_back({ik_line(timeline, frame), LineStyle::Dim});
   lines.push_back(
-      {printf_string("\u03b8\u2081 %.0f\u00b0  s %.2f m  N %d  %s", degrees(spec.params.theta1),
-                     spec.params.s, spec.params.N, walk::fall_model_name(spec.fall)),
+      {fmt::format("\u03b8\u2081 {:.0f}\u00b0  s {:.2f} m  N {}  {}", degrees(spec.params.theta1),
+                   spec.params.s, spec.params.N, walk::fall_model_name(spec.fall)),
        LineStyle::Dim});
   return lines;
 }

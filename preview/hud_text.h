@@ -2,6 +2,8 @@
 // the frame on the screen. Pure, so tests can check it without a window.
 #pragma once
 
+#include <fmt/printf.h>
+
 #include <string>
 #include <vector>
 
@@ -18,7 +20,12 @@ struct HudLine {
 
 std::vector<HudLine> hud_lines(const walk::Timeline& timeline, const walk::Frame& frame);
 
-// printf-style formatting for the few numbers the panels show.
-std::string printf_string(const char* format, ...) __attribute__((format(printf, 1, 2)));
+// printf-style formatting for the panels preview/gl draws (through fmt, so no buffer
+// limits the text); new code writes fmt::format, whose format strings are checked when
+// the program is compiled.
+template <typename... Args>
+std::string printf_string(const char* format, const Args&... args) {
+  return fmt::sprintf(format, args...);
+}
 
 }  // namespace preview

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstdio>
 
@@ -30,13 +32,13 @@ void ProgressBar::update(int image, double fraction, const std::string& label) {
   const int filled = static_cast<int>(overall * kWidth);
   std::string bar(static_cast<size_t>(filled), '#');
   bar.resize(kWidth, '.');
-  char eta[32] = "--:--";
+  std::string eta = "--:--";
   if (overall > 0.01) {
     const int left = static_cast<int>(elapsed / overall - elapsed + 0.5);
-    std::snprintf(eta, sizeof eta, "%d:%02d", left / 60, left % 60);
+    eta = fmt::format("{}:{:02}", left / 60, left % 60);
   }
-  std::fprintf(stderr, "\r[%s] %3d%%  %s  %d/%d  ETA %s   ", bar.c_str(),
-               static_cast<int>(overall * 100.0), label.c_str(), image + 1, images_, eta);
+  fmt::print(stderr, "\r[{}] {:3}%  {}  {}/{}  ETA {}   ", bar, static_cast<int>(overall * 100.0),
+             label, image + 1, images_, eta);
   std::fflush(stderr);
 }
 

@@ -4,13 +4,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <unordered_map>
 
 #include "raytrace/app/options.h"
+#include "solver/io/json_layout.h"
+#include "solver/io/number_text.h"
 #include "solver/model/input_error.h"
 
 namespace walk::rt {
@@ -32,156 +33,106 @@ const char* kind_name(BsdfKind k) {
 }
 
 // ---------------------------------------------------------------------------------------
-// Writing: a tiny writer, objects and arrays with commas handled, numbers to float
-// precision, one material or primitive a line (so the reader's line numbers mean something).
+// Writing: the scene as an nlohmann document, one material or primitive a line (so that the
+// reader's line numbers mean something), every number to float precision.
 
-class Json {
- public:
-  std::string str() const { return out_.str(); }
-  // The next item (or the closing bracket) starts a new line indented by `indent`.
-  Json& line(int indent) {
-    indent_ = indent;
-    return *this;
-  }
-  Json& key(const char* k) {
-    comma();
-    out_ << '"' << k << "\": ";
-    fresh_ = true;
-    return *this;
-  }
-  Json& open(char bracket) {
-    comma();
-    out_ << bracket;
-    fresh_ = true;
-    return *this;
-  }
-  Json& close(char bracket) {
-    if (indent_ >= 0 && !fresh_) out_ << '\n' << std::string(static_cast<size_t>(indent_), ' ');
-    indent_ = -1;
-    out_ << bracket;
-    fresh_ = false;
-    return *this;
-  }
-  Json& number(double v) {
-    comma();
-    out_ << std::setprecision(9) << v;
-    return *this;
-  }
-  Json& string(const std::string& s) {
-    comma();
-    out_ << '"';
-    for (const char ch : s) {
-      const auto c = static_cast<unsigned char>(ch);
-      if (c == '"' || c == '\\') {
-        out_ << '\\' << ch;
-      } else if (c < 0x20) {
-        char escaped[8];
-        std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-        out_ << escaped;
-      } else {
-        out_ << ch;
-      }
-    }
-    out_ << '"';
-    return *this;
-  }
-  Json& boolean(bool b) {
-    comma();
-    out_ << (b ? "true" : "false");
-    return *this;
-  }
-  Json& null() {
-    comma();
-    out_ << "null";
-    return *this;
-  }
-  Json& vec(const Vec3f& v) {
-    open('[');
-    number(v.x).number(v.y).number(v.z);
-    return close(']');
-  }
+using nlohmann::ordered_json;
 
- private:
-  void comma() {
-    if (!fresh_) out_ << ',';
-    if (indent_ >= 0) {
-      out_ << '\n' << std::string(static_cast<size_t>(indent_), ' ');
-      indent_ = -1;
-    } else if (!fresh_) {
-      out_ << ' ';
-    }
-    fresh_ = false;
-  }
-  std::ostringstream out_;
-  bool fresh_ = true;
-  int indent_ = -1;
-};
+// 9 significant digits read every float back bit for bit.
+ordered_json number(double v) {
+  return rounded_to_digits(v, 9);
+}
+ordered_json vec(const Vec3f& v) {
+  return {number(v.x), number(v.y), number(v.z)};
+}
+
+const JsonLayout& scene_layout() {
+  static const JsonLayout layout{
+      {"", "/materials", "/time_steps", "/time_steps/*", "/time_steps/*/spheres",
+       "/time_steps/*/capsules", "/ground/footprints", "/rect_lights"},
+      {},
+      false};
+  return layout;
+}
 
 }  // namespace
 
 std::string scene_to_json(const SceneDesc& s, int width, int height) {
-  Json j;
-  j.open('{');
-  j.line(2).key("schema").string(kSchema);
-  j.line(2).key("image").open('{').key("width").number(width).key("height").number(height);
-  j.close('}');
   const CameraDesc& c = s.camera;
-  j.line(2).key("camera").open('{');
-  j.key("eye").vec(c.eye).key("target").vec(c.target).key("up").vec(c.up);
-  j.key("vfov_degrees").number(c.vfov_degrees).key("aperture_radius").number(c.aperture_radius);
-  j.key("focus_distance").number(c.focus_distance).close('}');
-  j.line(2).key("materials").open('[');
+  ordered_json materials = ordered_json::array();
   for (const MaterialDesc& m : s.materials) {
-    j.line(4).open('{').key("name").string(m.name).key("kind").string(kind_name(m.kind));
-    j.key("color").vec(m.color).key("roughness").number(m.roughness).close('}');
+    materials.push_back({{"name", m.name},
+                         {"kind", kind_name(m.kind)},
+                         {"color", vec(m.color)},
+                         {"roughness", number(m.roughness)}});
   }
-  j.line(2).close(']');
-  j.line(2).key("time_steps").open('[');
+  ordered_json time_steps = ordered_json::array();
   for (const PoseDesc& pose : s.poses) {
-    j.line(4).open('{').line(6).key("spheres").open('[');
+    ordered_json spheres = ordered_json::array(), capsules = ordered_json::array();
     for (const SphereDesc& p : pose.spheres) {
-      j.line(8).open('{').key("center").vec(p.center).key("radius").number(p.radius);
-      j.key("material").number(p.material).key("part").number(p.part).close('}');
+      spheres.push_back({{"center", vec(p.center)},
+                         {"radius", number(p.radius)},
+                         {"material", p.material},
+                         {"part", p.part}});
     }
-    j.line(6).close(']').line(6).key("capsules").open('[');
     for (const CapsuleDesc& p : pose.capsules) {
-      j.line(8).open('{').key("a").vec(p.a).key("b").vec(p.b).key("radius").number(p.radius);
-      j.key("material").number(p.material).key("part").number(p.part).close('}');
+      capsules.push_back({{"a", vec(p.a)},
+                          {"b", vec(p.b)},
+                          {"radius", number(p.radius)},
+                          {"material", p.material},
+                          {"part", p.part}});
     }
-    j.line(6).close(']').line(4).close('}');
+    time_steps.push_back({{"spheres", std::move(spheres)}, {"capsules", std::move(capsules)}});
   }
-  j.line(2).close(']');
   const GroundDesc& g = s.ground;
-  j.line(2).key("ground").open('{').key("enabled").boolean(g.enabled);
-  j.key("height").number(g.height).key("checker_size").number(g.checker_size);
-  j.key("material_a").number(g.material_a).key("material_b").number(g.material_b);
-  j.key("footprint_tint").vec(g.footprint_tint).key("footprints").open('[');
+  ordered_json footprints = ordered_json::array();
   for (const Footprint& f : g.footprints) {
-    j.line(4).open('{').key("x").number(f.x).key("z").number(f.z);
-    j.key("radius").number(f.radius).close('}');
+    footprints.push_back({{"x", number(f.x)}, {"z", number(f.z)}, {"radius", number(f.radius)}});
   }
-  j.line(2).close(']').close('}');
-  j.line(2).key("sky").open('{').key("kind").string(sky_name(s.sky.kind));
-  j.key("uniform").vec(s.sky.uniform).key("zenith").vec(s.sky.zenith);
-  j.key("horizon").vec(s.sky.horizon).key("below").vec(s.sky.below);
-  j.key("turbidity").number(s.sky.turbidity).key("sun_direction").vec(s.sky.sun_direction);
-  j.key("scale").number(s.sky.scale).close('}');
-  j.line(2).key("sun");
+  ordered_json sun = nullptr;
   if (s.sun) {
-    j.open('{').key("direction").vec(s.sun->direction);
-    j.key("angular_radius").number(s.sun->angular_radius).key("irradiance").vec(s.sun->irradiance);
-    j.close('}');
-  } else {
-    j.null();
+    sun = {{"direction", vec(s.sun->direction)},
+           {"angular_radius", number(s.sun->angular_radius)},
+           {"irradiance", vec(s.sun->irradiance)}};
   }
-  j.line(2).key("rect_lights").open('[');
+  ordered_json rect_lights = ordered_json::array();
   for (const RectLight& r : s.rect_lights) {
-    j.line(4).open('{').key("corner").vec(r.corner).key("edge_u").vec(r.edge_u);
-    j.key("edge_v").vec(r.edge_v).key("radiance").vec(r.radiance).close('}');
+    rect_lights.push_back({{"corner", vec(r.corner)},
+                           {"edge_u", vec(r.edge_u)},
+                           {"edge_v", vec(r.edge_v)},
+                           {"radiance", vec(r.radiance)}});
   }
-  j.line(2).close(']');
-  j.line(0).close('}');
-  return j.str() + "\n";
+  const ordered_json scene = {{"schema", kSchema},
+                              {"image", {{"width", width}, {"height", height}}},
+                              {"camera",
+                               {{"eye", vec(c.eye)},
+                                {"target", vec(c.target)},
+                                {"up", vec(c.up)},
+                                {"vfov_degrees", number(c.vfov_degrees)},
+                                {"aperture_radius", number(c.aperture_radius)},
+                                {"focus_distance", number(c.focus_distance)}}},
+                              {"materials", std::move(materials)},
+                              {"time_steps", std::move(time_steps)},
+                              {"ground",
+                               {{"enabled", g.enabled},
+                                {"height", number(g.height)},
+                                {"checker_size", number(g.checker_size)},
+                                {"material_a", g.material_a},
+                                {"material_b", g.material_b},
+                                {"footprint_tint", vec(g.footprint_tint)},
+                                {"footprints", std::move(footprints)}}},
+                              {"sky",
+                               {{"kind", sky_name(s.sky.kind)},
+                                {"uniform", vec(s.sky.uniform)},
+                                {"zenith", vec(s.sky.zenith)},
+                                {"horizon", vec(s.sky.horizon)},
+                                {"below", vec(s.sky.below)},
+                                {"turbidity", number(s.sky.turbidity)},
+                                {"sun_direction", vec(s.sky.sun_direction)},
+                                {"scale", number(s.sky.scale)}}},
+                              {"sun", std::move(sun)},
+                              {"rect_lights", std::move(rect_lights)}};
+  return dump_json(scene, scene_layout()) + "\n";
 }
 
 namespace {

@@ -1,7 +1,6 @@
 #include "solver/course/lesson_check.h"
 
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <memory>
 
@@ -38,13 +37,6 @@ class SolveCache {
 };
 
 }  // namespace
-
-std::string full_number(double value) {
-  if (value == 0.0) return "0";
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.12g", value);
-  return buffer;
-}
 
 LessonReport check_lesson(const Lesson& lesson, const std::string& only) {
   LessonReport report;

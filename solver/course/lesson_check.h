@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "solver/course/lesson.h"
+#include "solver/io/number_text.h"  // full_number, the precision of the report
 
 namespace walk {
 
@@ -31,8 +32,5 @@ LessonReport check_lesson(const Lesson& lesson, const std::string& only = "");
 // One line per example ("passed  lift-end-x  lift.end.foot_r.x = 0.321393804843 (expected
 // 0.3213938048, tolerance 1e-09)") and a summary line.
 std::string format_report(const Lesson& lesson, const LessonReport& report);
-
-// Formats a value in full precision without noise ("0.321393804843", "72").
-std::string full_number(double value);
 
 }  // namespace walk

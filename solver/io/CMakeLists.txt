@@ -2,14 +2,18 @@
 # report. Uses the model; knows nothing of lessons or command lines.
 add_library(walk_io STATIC
   atomic_file.cpp
+  process.cpp
   xml.cpp
   export.cpp
   bvh.cpp
   plot.cpp
   gait_report.cpp
+  number_text.cpp
+  utf8.cpp
+  json_layout.cpp
 )
 walk_layer(walk_io solver/io)
-target_link_libraries(walk_io PUBLIC walk_model)
+target_link_libraries(walk_io PUBLIC walk_model fmt::fmt nlohmann_json::nlohmann_json)
 
 # PNG plots: the plot's SVG rendered by librsvg into cairo's PNG (plot_png.h), so the two
 # files are one drawing. librsvg brings glib and pango, ~60 ms of start-up, so it lives in

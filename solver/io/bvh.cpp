@@ -1,7 +1,10 @@
 #include "solver/io/bvh.h"
 
-#include <cstdio>
+#include <fmt/format.h>
+
 #include <string_view>
+
+#include "solver/io/number_text.h"
 
 namespace walk {
 
@@ -80,9 +83,7 @@ namespace {
 // Nine decimals: 1e-9 m in positions and 1e-9° in angles (a 2 m limb then errs by 4e-11 m),
 // far inside the round trip's 1e-6 m.
 std::string fixed(double value) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%.9f", value == 0.0 ? 0.0 : value);
-  return buffer;
+  return fmt::format("{:.9f}", value == 0.0 ? 0.0 : value);
 }
 
 std::string triple(const Vec3& v) {
@@ -131,9 +132,8 @@ std::string to_bvh(const Timeline& timeline) {
   std::string out = "HIERARCHY\n";
   write_node(out, nodes, rest_joints, 0, 0);
   out += "MOTION\nFrames: " + std::to_string(timeline.frames.size()) + "\n";
-  char frame_time[48];  // dt in full: the reader's clock must not drift from the timeline's
-  std::snprintf(frame_time, sizeof frame_time, "%.12g", p.dt);
-  out += "Frame Time: " + std::string(frame_time) + "\n";
+  // dt in full: the reader's clock must not drift from the timeline's.
+  out += "Frame Time: " + full_number(p.dt) + "\n";
   for (const Frame& f : timeline.frames) {
     out += triple(at(f.joints, Joint::Hip));
     const std::vector<double> angles = bvh_rotations(figure, f.pose);

@@ -1,19 +1,13 @@
 #include "solver/io/export.h"
 
-#include <cmath>
-#include <cstdio>
 #include <sstream>
+
+#include "solver/io/json_layout.h"
+#include "solver/io/number_text.h"
 
 namespace walk {
 
 namespace {
-
-std::string number(double value) {
-  if (value == 0.0) return "0";  // also folds −0
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.12g", value);
-  return buffer;
-}
 
 // The extra joints a figure has beyond the legs, for CSV columns and JSON.
 std::vector<Joint> extra_joints(FigureKind figure) {
@@ -55,27 +49,28 @@ std::string to_csv(const Timeline& timeline) {
   out << '\n';
   for (const Frame& f : timeline.frames) {
     const auto& j = f.joints;
-    auto xy = [&](Joint k) { return number(at(j, k).x()) + "," + number(at(j, k).y()); };
+    auto xy = [&](Joint k) { return full_number(at(j, k).x()) + "," + full_number(at(j, k).y()); };
     out << f.index << ',' << f.step << ',' << side_letter(f.swing) << ',' << state_name(f.state)
-        << ',' << number(f.t) << ',' << number(degrees(f.alpha)) << ',' << xy(Joint::Hip) << ','
-        << xy(Joint::KneeR) << ',' << xy(Joint::FootR) << ',' << xy(Joint::KneeL) << ','
-        << xy(Joint::FootL) << ',' << number(degrees(f.pose.right.theta)) << ','
-        << number(degrees(f.pose.right.zeta)) << ',' << number(degrees(f.pose.left.theta)) << ','
-        << number(degrees(f.pose.left.zeta));
-    out << ',' << number(f.time) << ',' << f.frame_in_state << ',' << number(degrees(f.pose.pitch))
-        << ',' << number(degrees(f.beta)) << ',' << int(f.planted_right) << ','
-        << int(f.planted_left) << ',' << number(f.ik.target.x()) << ',' << number(f.ik.target.y())
-        << ',' << number(f.ik.residual) << ',' << number(f.ik.sigma[0]) << ','
-        << number(f.ik.sigma[1]) << ',' << number(f.ik.condition) << ',' << f.ik.iterations;
+        << ',' << full_number(f.t) << ',' << full_number(degrees(f.alpha)) << ',' << xy(Joint::Hip)
+        << ',' << xy(Joint::KneeR) << ',' << xy(Joint::FootR) << ',' << xy(Joint::KneeL) << ','
+        << xy(Joint::FootL) << ',' << full_number(degrees(f.pose.right.theta)) << ','
+        << full_number(degrees(f.pose.right.zeta)) << ',' << full_number(degrees(f.pose.left.theta))
+        << ',' << full_number(degrees(f.pose.left.zeta));
+    out << ',' << full_number(f.time) << ',' << f.frame_in_state << ','
+        << full_number(degrees(f.pose.pitch)) << ',' << full_number(degrees(f.beta)) << ','
+        << int(f.planted_right) << ',' << int(f.planted_left) << ',' << full_number(f.ik.target.x())
+        << ',' << full_number(f.ik.target.y()) << ',' << full_number(f.ik.residual) << ','
+        << full_number(f.ik.sigma[0]) << ',' << full_number(f.ik.sigma[1]) << ','
+        << full_number(f.ik.condition) << ',' << f.ik.iterations;
     if (traits(figure).arms) {
-      out << ',' << number(degrees(f.pose.arm_right.swing)) << ','
-          << number(degrees(f.pose.arm_right.elbow)) << ','
-          << number(degrees(f.pose.arm_left.swing)) << ','
-          << number(degrees(f.pose.arm_left.elbow));
+      out << ',' << full_number(degrees(f.pose.arm_right.swing)) << ','
+          << full_number(degrees(f.pose.arm_right.elbow)) << ','
+          << full_number(degrees(f.pose.arm_left.swing)) << ','
+          << full_number(degrees(f.pose.arm_left.elbow));
     }
     for (Joint k : extra_joints(figure)) {
-      out << ',' << number(at(j, k).x()) << ',' << number(at(j, k).y()) << ','
-          << number(at(j, k).z());
+      out << ',' << full_number(at(j, k).x()) << ',' << full_number(at(j, k).y()) << ','
+          << full_number(at(j, k).z());
     }
     out << '\n';
   }
@@ -83,70 +78,99 @@ std::string to_csv(const Timeline& timeline) {
 }
 
 namespace {
-std::string json_vec(const Vec2& v) {
-  return "[" + number(v.x()) + "," + number(v.y()) + "]";
+
+using nlohmann::ordered_json;
+
+// Every number at the precision the CSV writes it, so that both files hold the same values.
+ordered_json number_json(double value) {
+  return rounded_to_full_number(value);
 }
-std::string json_vec(const Vec3& v) {
-  return "[" + number(v.x()) + "," + number(v.y()) + "," + number(v.z()) + "]";
+template <typename Vector>
+ordered_json vector_json(const Vector& v) {
+  ordered_json out = ordered_json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(number_json(v[i]));
+  return out;
 }
+
+ordered_json frame_json(const Frame& f) {
+  ordered_json joints = ordered_json::object();
+  for (int k = 0; k < kJointCount; ++k) {
+    joints[std::string(joint_name(static_cast<Joint>(k)))] =
+        vector_json(f.joints[static_cast<size_t>(k)]);
+  }
+  const IkReport& ik = f.ik;
+  return {{"frame", f.index},
+          {"step", f.step},
+          {"leg", side_letter(f.swing)},
+          {"state", state_name(f.state)},
+          {"frame_in_state", f.frame_in_state},
+          {"frames_in_state", f.frames_in_state},
+          {"t", number_json(f.t)},
+          {"time", number_json(f.time)},
+          {"alpha_deg", number_json(degrees(f.alpha))},
+          {"beta_deg", number_json(degrees(f.beta))},
+          {"pitch_deg", number_json(degrees(f.pose.pitch))},
+          {"theta_r_deg", number_json(degrees(f.pose.right.theta))},
+          {"zeta_r_deg", number_json(degrees(f.pose.right.zeta))},
+          {"theta_l_deg", number_json(degrees(f.pose.left.theta))},
+          {"zeta_l_deg", number_json(degrees(f.pose.left.zeta))},
+          {"arm_r_deg", number_json(degrees(f.pose.arm_right.swing))},
+          {"arm_l_deg", number_json(degrees(f.pose.arm_left.swing))},
+          {"planted_r", f.planted_right},
+          {"planted_l", f.planted_left},
+          {"joints", std::move(joints)},
+          {"ik",
+           {{"equation", f.equation},
+            {"target", vector_json(ik.target)},
+            {"reached", vector_json(ik.reached)},
+            {"J", {vector_json(ik.J.row(0)), vector_json(ik.J.row(1))}},
+            {"sigma", vector_json(ik.sigma)},
+            {"condition", number_json(ik.condition)},
+            {"residual", number_json(ik.residual)},
+            {"iterations", ik.iterations},
+            {"branch", ik.branch},
+            {"limited", ik.limited}}}};
+}
+
+// A line per parameter, span and frame (the joints and the IK each on a line of their own).
+const JsonLayout& timeline_layout() {
+  static const JsonLayout layout{
+      {"", "/params", "/spans", "/frames"}, {"/frames/*/joints", "/frames/*/ik"}, true};
+  return layout;
+}
+
 }  // namespace
 
-std::string to_json(const Timeline& timeline) {
+nlohmann::ordered_json timeline_json(const Timeline& timeline) {
   const WalkSpec& spec = timeline.spec;
-  std::ostringstream out;
-  out << "{\n  \"figure\": \"" << figure_name(spec.figure)
-      << "\",\n  \"phase\": " << traits(spec.figure).phase << ",\n  \"ik\": \""
-      << ik_mode_name(spec.ik) << "\",\n  \"fall\": \"" << fall_model_name(spec.fall)
-      << "\",\n  \"steps\": " << spec.steps << ",\n  \"max_drift\": " << number(timeline.max_drift)
-      << ",\n  \"params\": {";
-  bool first = true;
+  ordered_json params = ordered_json::object();
   for (const ParamSpec& p : param_specs()) {
-    out << (first ? "" : ",") << "\n    \"" << p.name
-        << "\": " << number(written_value(p, spec.params));
-    first = false;
+    params[std::string(p.name)] = number_json(written_value(p, spec.params));
   }
-  out << "\n  },\n  \"spans\": [";
-  for (size_t i = 0; i < timeline.spans.size(); ++i) {
-    const StateSpan& s = timeline.spans[i];
-    out << (i ? "," : "") << "\n    {\"step\": " << s.step << ", \"leg\": \""
-        << side_letter(s.swing) << "\", \"state\": \"" << state_name(s.state)
-        << "\", \"first\": " << s.first << ", \"last\": " << s.last
-        << ", \"drift\": " << number(s.drift) << "}";
+  ordered_json spans = ordered_json::array();
+  for (const StateSpan& s : timeline.spans) {
+    spans.push_back({{"step", s.step},
+                     {"leg", side_letter(s.swing)},
+                     {"state", state_name(s.state)},
+                     {"first", s.first},
+                     {"last", s.last},
+                     {"drift", number_json(s.drift)}});
   }
-  out << "\n  ],\n  \"frames\": [";
-  for (size_t i = 0; i < timeline.frames.size(); ++i) {
-    const Frame& f = timeline.frames[i];
-    out << (i ? "," : "") << "\n    {\"frame\": " << f.index << ", \"step\": " << f.step
-        << ", \"leg\": \"" << side_letter(f.swing) << "\", \"state\": \"" << state_name(f.state)
-        << "\", \"frame_in_state\": " << f.frame_in_state
-        << ", \"frames_in_state\": " << f.frames_in_state << ", \"t\": " << number(f.t)
-        << ", \"time\": " << number(f.time) << ", \"alpha_deg\": " << number(degrees(f.alpha))
-        << ", \"beta_deg\": " << number(degrees(f.beta))
-        << ", \"pitch_deg\": " << number(degrees(f.pose.pitch))
-        << ", \"theta_r_deg\": " << number(degrees(f.pose.right.theta))
-        << ", \"zeta_r_deg\": " << number(degrees(f.pose.right.zeta))
-        << ", \"theta_l_deg\": " << number(degrees(f.pose.left.theta))
-        << ", \"zeta_l_deg\": " << number(degrees(f.pose.left.zeta))
-        << ", \"arm_r_deg\": " << number(degrees(f.pose.arm_right.swing))
-        << ", \"arm_l_deg\": " << number(degrees(f.pose.arm_left.swing))
-        << ", \"planted_r\": " << (f.planted_right ? "true" : "false")
-        << ", \"planted_l\": " << (f.planted_left ? "true" : "false") << ",\n     \"joints\": {";
-    for (int k = 0; k < kJointCount; ++k) {
-      out << (k ? ", " : "") << '"' << joint_name(static_cast<Joint>(k))
-          << "\": " << json_vec(f.joints[static_cast<size_t>(k)]);
-    }
-    const IkReport& ik = f.ik;
-    out << "},\n     \"ik\": {\"equation\": \"" << f.equation
-        << "\", \"target\": " << json_vec(ik.target) << ", \"reached\": " << json_vec(ik.reached)
-        << ", \"J\": [[" << number(ik.J(0, 0)) << "," << number(ik.J(0, 1)) << "],["
-        << number(ik.J(1, 0)) << "," << number(ik.J(1, 1))
-        << "]], \"sigma\": " << json_vec(ik.sigma) << ", \"condition\": " << number(ik.condition)
-        << ", \"residual\": " << number(ik.residual) << ", \"iterations\": " << ik.iterations
-        << ", \"branch\": " << (ik.branch ? "true" : "false")
-        << ", \"limited\": " << (ik.limited ? "true" : "false") << "}}";
-  }
-  out << "\n  ]\n}\n";
-  return out.str();
+  ordered_json frames = ordered_json::array();
+  for (const Frame& f : timeline.frames) frames.push_back(frame_json(f));
+  return {{"figure", figure_name(spec.figure)},
+          {"phase", traits(spec.figure).phase},
+          {"ik", ik_mode_name(spec.ik)},
+          {"fall", fall_model_name(spec.fall)},
+          {"steps", spec.steps},
+          {"max_drift", number_json(timeline.max_drift)},
+          {"params", std::move(params)},
+          {"spans", std::move(spans)},
+          {"frames", std::move(frames)}};
+}
+
+std::string to_json(const Timeline& timeline) {
+  return dump_json(timeline_json(timeline), timeline_layout()) + "\n";
 }
 
 }  // namespace walk

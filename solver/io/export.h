@@ -2,6 +2,7 @@
 // (the same plus the IK diagnostics). BVH lives in export_bvh.h.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,10 @@ namespace walk {
 // set for a figure; arm and head columns only for figures that have them).
 std::vector<std::string> csv_columns(FigureKind figure);
 std::string to_csv(const Timeline& timeline);
+// The timeline as a JSON document: the walk, its parameters, the state spans and every
+// frame with its joints and IK diagnostics, every number at full_number's precision.
+nlohmann::ordered_json timeline_json(const Timeline& timeline);
+// timeline_json as text, one parameter, span and frame a line.
 std::string to_json(const Timeline& timeline);
 
 }  // namespace walk

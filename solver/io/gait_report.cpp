@@ -1,10 +1,13 @@
 #include "solver/io/gait_report.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <vector>
+
+#include "solver/io/utf8.h"
 
 namespace walk {
 
@@ -122,31 +125,21 @@ struct Row {
   std::string quantity, model, adult, note;
 };
 
-std::string fmt(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
 std::string deg_range(double lo, double hi) {
-  return fmt("%+.1f", degrees(lo)) + " … " + fmt("%+.1f", degrees(hi)) + "°";
+  return fmt::format("{:+.1f}", degrees(lo)) + " … " + fmt::format("{:+.1f}", degrees(hi)) + "°";
 }
 
-// Display width of UTF-8 text: the table uses … ° θ ζ α · and the like.
-size_t width(const std::string& s) {
-  size_t w = 0;
-  for (unsigned char c : s) w += (c & 0xC0) != 0x80;
-  return w;
-}
+// The table's text uses … ° θ ζ α · and the like: columns are code points, not bytes.
 std::string pad(const std::string& s, size_t w) {
-  return s + std::string(w > width(s) ? w - width(s) : 0, ' ');
+  return s + std::string(w > display_width(s) ? w - display_width(s) : 0, ' ');
 }
 
 std::string table(const std::vector<Row>& rows) {
   size_t w[4] = {0, 0, 0, 0};
   for (const Row& r : rows) {
-    w[0] = std::max(w[0], width(r.quantity));
-    w[1] = std::max(w[1], width(r.model));
-    w[2] = std::max(w[2], width(r.adult));
+    w[0] = std::max(w[0], display_width(r.quantity));
+    w[1] = std::max(w[1], display_width(r.model));
+    w[2] = std::max(w[2], display_width(r.adult));
   }
   std::string out;
   for (size_t i = 0; i < rows.size(); ++i) {
@@ -155,7 +148,7 @@ std::string table(const std::vector<Row>& rows) {
            "  " + r.note + "\n";
     if (i == 0) {
       out += "  " + std::string(w[0], '-') + "  " + std::string(w[1], '-') + "  " +
-             std::string(w[2], '-') + "  " + std::string(width(r.note), '-') + "\n";
+             std::string(w[2], '-') + "  " + std::string(display_width(r.note), '-') + "\n";
     }
   }
   return out;
@@ -169,32 +162,35 @@ std::string format_gait_report(const Timeline& tl, const GaitReport& r) {
   std::string out = "Gait report: " + std::string(figure_name(tl.spec.figure)) + ", " +
                     std::to_string(r.steps) + (r.steps == 1 ? " step" : " steps") + ", " +
                     ik_mode_name(tl.spec.ik) + " IK, " + fall_model_name(tl.spec.fall) +
-                    " fall (L = " + fmt("%.3g", p.L) + " m, s = " + fmt("%.3g", p.s) +
-                    " m, N = " + std::to_string(p.N) + ", dt = " + fmt("%.3g", p.dt) + " s)\n\n";
+                    " fall (L = " + fmt::format("{:.3g}", p.L) +
+                    " m, s = " + fmt::format("{:.3g}", p.s) + " m, N = " + std::to_string(p.N) +
+                    ", dt = " + fmt::format("{:.3g}", p.dt) + " s)\n\n";
   std::vector<Row> rows = {
       {"quantity", "model", "adult walking", "what it means"},
-      {"step length", fmt("%.3f m", r.step_length), "0.6 … 0.8 m [P]",
+      {"step length", fmt::format("{:.3f} m", r.step_length), "0.6 … 0.8 m [P]",
        "swing foot ahead of the stance foot at touch-down (= s)"},
-      {"stride length", fmt("%.3f m", r.stride_length), "1.2 … 1.6 m [P]",
+      {"stride length", fmt::format("{:.3f} m", r.stride_length), "1.2 … 1.6 m [P]",
        phase1 ? "one cycle = one right step (phase 1)" : "one cycle = a right and a left step"},
-      {"step time", fmt("%.3f s", r.step_time), "0.50 … 0.60 s [P]",
+      {"step time", fmt::format("{:.3f} s", r.step_time), "0.50 … 0.60 s [P]",
        "rest + lift + step + pull-up, frames · dt"},
-      {"cadence", fmt("%.1f steps/min", r.cadence), "100 … 120 steps/min [P, W]",
+      {"cadence", fmt::format("{:.1f} steps/min", r.cadence), "100 … 120 steps/min [P, W]",
        "60 / step time: raise it with a smaller N or dt"},
-      {"walking speed", fmt("%.3f m/s", r.speed), "1.2 … 1.4 m/s [P, W]", "hip advance / time"},
-      {"Froude number", fmt("%.3f", r.froude), "≈ 0.25 [A]", "speed² / (g · 2L): size-free speed"},
+      {"walking speed", fmt::format("{:.3f} m/s", r.speed), "1.2 … 1.4 m/s [P, W]",
+       "hip advance / time"},
+      {"Froude number", fmt::format("{:.3f}", r.froude), "≈ 0.25 [A]",
+       "speed² / (g · 2L): size-free speed"},
       {"hip θ range", deg_range(r.hip_min, r.hip_max), "−10 … +30° [P]",
        "thigh from the body's down axis, + is flexion"},
       {"thigh from vertical", deg_range(r.thigh_min, r.thigh_max), "−10 … +30° [P]",
        "θ − pitch: the body leans with the stance leg"},
       {"knee ζ range", deg_range(r.knee_min, r.knee_max), "0 … 60° [P]", "knee bend, both legs"},
-      {"knee peak in swing", fmt("%.1f°", degrees(r.knee_swing_peak)), "≈ 60° [P]",
+      {"knee peak in swing", fmt::format("{:.1f}°", degrees(r.knee_swing_peak)), "≈ 60° [P]",
        "largest ζ of the swing leg in lift and step"},
-      {"swing foot height", fmt("%.3f m", r.swing_foot_peak), "toe clears 0.01 … 0.02 m [W92]",
-       "model: peak, L(1 − cos θ₁); people skim the floor"},
-      {"trailing foot height", fmt("%.3f m", r.trailing_foot_peak), "—",
+      {"swing foot height", fmt::format("{:.3f} m", r.swing_foot_peak),
+       "toe clears 0.01 … 0.02 m [W92]", "model: peak, L(1 − cos θ₁); people skim the floor"},
+      {"trailing foot height", fmt::format("{:.3f} m", r.trailing_foot_peak), "—",
        phase1 ? "the dragged stick (phase 1)" : "arc of `clearance` in the pull-up"},
-      {"double support", fmt("%.1f %%", 100 * r.double_support), "≈ 20 % [P]",
+      {"double support", fmt::format("{:.1f} %", 100 * r.double_support), "≈ 20 % [P]",
        "frames with both feet planted"},
   };
   if (r.arms) {
@@ -209,7 +205,8 @@ std::string format_gait_report(const Timeline& tl, const GaitReport& r) {
     const StateDuration& d = r.states[static_cast<size_t>(kind)];
     states.push_back(
         {std::string(state_name(kind)) + " (State " + std::to_string(seed_state_number(kind)) + ")",
-         fmt("%.1f", d.frames), fmt("%.3f s", d.seconds), fmt("%.1f %%", d.percent)});
+         fmt::format("{:.1f}", d.frames), fmt::format("{:.3f} s", d.seconds),
+         fmt::format("{:.1f} %", d.percent)});
   }
   out += table(states);
   out +=

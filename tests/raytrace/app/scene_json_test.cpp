@@ -158,6 +158,43 @@ TEST_CASE(
   }
 }
 
+TEST_CASE("scene JSON: every float reads back bit for bit, one material or primitive a line") {
+  const SceneDesc desc = everything();
+  const std::string text = scene_to_json(desc, 64, 36);
+  const SceneFile file = scene_from_json(text, "bits.json");
+  auto same = [](const Vec3f& a, const Vec3f& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
+  CHECK(same(file.scene.camera.eye, desc.camera.eye));
+  REQUIRE(file.scene.materials.size() == desc.materials.size());
+  for (size_t i = 0; i < desc.materials.size(); ++i) {
+    CHECK(same(file.scene.materials[i].color, desc.materials[i].color));
+    CHECK(file.scene.materials[i].roughness == desc.materials[i].roughness);
+  }
+  REQUIRE(file.scene.poses.size() == desc.poses.size());
+  size_t primitives = 0;
+  for (size_t k = 0; k < desc.poses.size(); ++k) {
+    const PoseDesc &a = file.scene.poses[k], &b = desc.poses[k];
+    REQUIRE(a.spheres.size() == b.spheres.size());
+    REQUIRE(a.capsules.size() == b.capsules.size());
+    for (size_t i = 0; i < b.spheres.size(); ++i) {
+      CHECK(same(a.spheres[i].center, b.spheres[i].center));
+      CHECK(a.spheres[i].radius == b.spheres[i].radius);
+    }
+    for (size_t i = 0; i < b.capsules.size(); ++i) {
+      CHECK(same(a.capsules[i].a, b.capsules[i].a));
+      CHECK(same(a.capsules[i].b, b.capsules[i].b));
+    }
+    primitives += b.spheres.size() + b.capsules.size();
+  }
+  // Each material and primitive opens its own line: "{" right after the indent.
+  size_t records = 0;
+  for (size_t at = text.find("\n"); at != std::string::npos; at = text.find("\n", at + 1)) {
+    const size_t first = text.find_first_not_of(' ', at + 1);
+    records += first != std::string::npos && text[first] == '{';
+  }
+  CHECK(records == desc.materials.size() + primitives + desc.poses.size() +
+                       desc.ground.footprints.size() + desc.rect_lights.size());
+}
+
 TEST_CASE(
     "scene JSON round trip: the loaded scene renders bit-identical to the original (64x36, 4 "
     "spp)") {
