@@ -1,18 +1,10 @@
 #include "preview/render_launcher.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include "solver/model/input_error.h"
 #include "solver/model/params.h"
-
-extern char** environ;
 
 namespace preview {
 
@@ -56,31 +48,21 @@ std::string RenderLauncher::launch(const walk::WalkSpec& spec, int frame,
   if (renderer.empty()) return "walk-render is not built (looked beside walk-preview)";
   std::vector<std::string> args = arguments(spec, frame, output);
   args.insert(args.begin(), renderer);
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
   log_ = output + ".log";
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = 0;
-  const int error = posix_spawn(&pid, renderer.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (error != 0) return "cannot start walk-render: " + std::string(strerror(error));
-  pid_ = pid;
+  try {
+    child_ = walk::ChildProcess::start(args, {log_});
+  } catch (const walk::InputError& error) {
+    return error.what();
+  }
   output_ = output;
   return "walk-render is rendering frame " + std::to_string(frame) + " to " + output + " ...";
 }
 
 std::optional<std::string> RenderLauncher::poll() {
   if (!running()) return std::nullopt;
-  int status = 0;
-  if (waitpid(pid_, &status, WNOHANG) != pid_) return std::nullopt;
-  pid_ = 0;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "walk-render wrote " + output_;
+  const std::optional<int> status = child_->poll();
+  if (!status) return std::nullopt;
+  if (*status == 0) return "walk-render wrote " + output_;
   // The renderer's own last line says why.
   std::ifstream log(log_);
   std::string line, last;

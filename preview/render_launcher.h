@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/io/process.h"
 #include "solver/model/timeline.h"
 
 namespace preview {
@@ -20,14 +21,14 @@ class RenderLauncher {
   std::string launch(const walk::WalkSpec& spec, int frame, const std::string& output);
   // When the running render has finished: what to tell the class.
   std::optional<std::string> poll();
-  bool running() const { return pid_ > 0; }
+  bool running() const { return child_ && child_->running(); }
 
   // The arguments for walk-render still (without the program's name), per DESIGN.md.
   static std::vector<std::string> arguments(const walk::WalkSpec& spec, int frame,
                                             const std::string& output);
 
  private:
-  int pid_ = 0;
+  std::optional<walk::ChildProcess> child_;  // the last render started
   std::string output_, log_;
 };
 

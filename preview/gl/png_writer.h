@@ -1,5 +1,6 @@
-// Saves a picture as PNG through OpenImageIO, atomically: written to a temporary name in
-// the same folder and renamed, so a failure never leaves a half-written file.
+// Saves a picture as PNG through OpenImageIO into a walk::AtomicFile, read back before it
+// replaces anything: a failure (a full disk included) never leaves a half-written file, a
+// symlink stays a link and a device a device.
 #pragma once
 
 #include <cstdint>
