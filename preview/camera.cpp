@@ -12,15 +12,7 @@ constexpr double kMargin = 1.08;      // room around the walk
 }  // namespace
 
 const char* view_name(ViewMode mode) {
-  switch (mode) {
-    case ViewMode::Orbit:
-      return "orbit";
-    case ViewMode::Side:
-      return "side";
-    case ViewMode::Front:
-      return "front";
-  }
-  return "";
+  return walk::name_of(kViewNames, mode);
 }
 
 void Camera::orbit(double dyaw, double dpitch) {

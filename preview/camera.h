@@ -6,10 +6,16 @@
 #include <glm/glm.hpp>
 
 #include "preview/session.h"
+#include "solver/model/enum_names.h"
 
 namespace preview {
 
 enum class ViewMode { Orbit, Side, Front };
+inline constexpr walk::EnumTable<ViewMode, 3> kViewNames{{
+    {ViewMode::Orbit, "orbit"},
+    {ViewMode::Side, "side"},
+    {ViewMode::Front, "front"},
+}};
 const char* view_name(ViewMode mode);
 
 struct Camera {

@@ -43,13 +43,8 @@ Vec3f SkyMap::from_disc(const Vec2f& p, bool lower) {
 }
 
 const char* sky_name(SkyKind kind) {
-  switch (kind) {
-    case SkyKind::Uniform:
-      return "uniform";
-    case SkyKind::Gradient:
-      return "gradient";
-    case SkyKind::Daylight:
-      return "daylight";
+  for (const SkyName& entry : kSkyNames) {
+    if (entry.value == kind) return entry.name;
   }
   return "?";
 }

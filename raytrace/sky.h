@@ -4,6 +4,7 @@
 // (lights.h); this is only the scattered skylight. y is up.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 
@@ -13,6 +14,17 @@
 namespace walk::rt {
 
 enum class SkyKind { Uniform, Gradient, Daylight };
+// The names, in the shape of solver/model/enum_names.h's tables (which this engine cannot
+// include), so the programs parse them with its parse_enum.
+struct SkyName {
+  SkyKind value;
+  const char* name;
+};
+inline constexpr std::array<SkyName, 3> kSkyNames{{
+    {SkyKind::Uniform, "uniform"},
+    {SkyKind::Gradient, "gradient"},
+    {SkyKind::Daylight, "daylight"},
+}};
 const char* sky_name(SkyKind kind);  // "uniform", "gradient", "daylight"
 
 struct SkySettings {

@@ -1,6 +1,7 @@
 # The seed's model, as a student reads it: Eigen and the standard library, nothing else.
 add_library(walk_model STATIC
   input_error.cpp
+  enum_names.cpp
   figure.cpp
   params.cpp
   pseudo_inverse.cpp

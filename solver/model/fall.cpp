@@ -7,13 +7,11 @@
 namespace walk {
 
 const char* fall_model_name(FallModel model) {
-  return model == FallModel::Quadratic ? "quadratic" : "pendulum";
+  return name_of(kFallModelNames, model);
 }
 
 FallModel parse_fall_model(const std::string& name) {
-  if (name == "quadratic") return FallModel::Quadratic;
-  if (name == "pendulum") return FallModel::Pendulum;
-  throw InputError("--fall = '" + name + "' is not a fall model (allowed: quadratic, pendulum)");
+  return parse_enum(kFallModelNames, name, "fall model");
 }
 
 PendulumBody pendulum_body(const Params& p) {

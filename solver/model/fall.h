@@ -14,11 +14,14 @@
 #include <string>
 #include <vector>
 
+#include "solver/model/enum_names.h"
 #include "solver/model/params.h"
 
 namespace walk {
 
 enum class FallModel { Quadratic, Pendulum };
+inline constexpr EnumTable<FallModel, 2> kFallModelNames{
+    {{FallModel::Quadratic, "quadratic"}, {FallModel::Pendulum, "pendulum"}}};
 const char* fall_model_name(FallModel model);
 FallModel parse_fall_model(const std::string& name);  // throws InputError
 

@@ -6,6 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include "solver/model/enum_names.h"
+
 namespace walk {
 
 enum class FigureKind {
@@ -14,6 +16,12 @@ enum class FigureKind {
   Snowman,   // phase 3: monster2 with a head and two swinging arms
   Stick,     // phase 3: the stick person: torso, neck, head, two-segment arms and legs
 };
+inline constexpr EnumTable<FigureKind, 4> kFigureNames{{
+    {FigureKind::Monster, "monster"},
+    {FigureKind::Monster2, "monster2"},
+    {FigureKind::Snowman, "snowman"},
+    {FigureKind::Stick, "stick"},
+}};
 
 struct FigureTraits {
   const char* name;
@@ -28,7 +36,7 @@ struct FigureTraits {
 const FigureTraits& traits(FigureKind figure);
 std::string_view figure_name(FigureKind figure);
 std::vector<std::string> figure_names();
-// Parses a figure name; throws InputError naming the allowed names otherwise.
+// Parses a figure name; throws InputError (parse_enum) naming the allowed names otherwise.
 FigureKind parse_figure(std::string_view name);
 
 }  // namespace walk

@@ -5,13 +5,11 @@
 namespace walk {
 
 const char* ik_mode_name(IkMode mode) {
-  return mode == IkMode::Exact ? "exact" : "seed";
+  return name_of(kIkModeNames, mode);
 }
 
 IkMode parse_ik_mode(const std::string& name) {
-  if (name == "exact") return IkMode::Exact;
-  if (name == "seed") return IkMode::Seed;
-  throw InputError("--ik = '" + name + "' is not an IK mode (allowed: exact, seed)");
+  return parse_enum(kIkModeNames, name, "IK mode");
 }
 
 }  // namespace walk

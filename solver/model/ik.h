@@ -21,6 +21,7 @@
 #include <string>
 
 #include "solver/model/conventions.h"
+#include "solver/model/enum_names.h"
 #include "solver/model/ik_chain.h"
 #include "solver/model/pseudo_inverse.h"
 #include "solver/model/two_link_ik.h"
@@ -28,6 +29,8 @@
 namespace walk {
 
 enum class IkMode { Exact, Seed };
+inline constexpr EnumTable<IkMode, 2> kIkModeNames{
+    {{IkMode::Exact, "exact"}, {IkMode::Seed, "seed"}}};
 const char* ik_mode_name(IkMode mode);
 IkMode parse_ik_mode(const std::string& name);  // throws InputError
 

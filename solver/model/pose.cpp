@@ -5,10 +5,7 @@
 namespace walk {
 
 std::string_view joint_name(Joint joint) {
-  static constexpr std::array<std::string_view, kJointCount> names = {
-      "hip",  "hip_r", "knee_r",     "foot_r",  "hip_l",  "knee_l",     "foot_l",  "body",
-      "neck", "head",  "shoulder_r", "elbow_r", "hand_r", "shoulder_l", "elbow_l", "hand_l"};
-  return names[static_cast<size_t>(joint)];
+  return name_of(kJointNames, joint);
 }
 
 std::array<Vec2, 2> leg_points(double L, const Vec2& hip, double pitch, const LegAngles& leg,

@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "solver/model/conventions.h"
+#include "solver/model/enum_names.h"
 #include "solver/model/figure.h"
 #include "solver/model/params.h"
 
@@ -30,6 +31,24 @@ enum class Joint {
   Count
 };
 inline constexpr int kJointCount = static_cast<int>(Joint::Count);
+inline constexpr EnumTable<Joint, kJointCount> kJointNames{{
+    {Joint::Hip, "hip"},
+    {Joint::HipR, "hip_r"},
+    {Joint::KneeR, "knee_r"},
+    {Joint::FootR, "foot_r"},
+    {Joint::HipL, "hip_l"},
+    {Joint::KneeL, "knee_l"},
+    {Joint::FootL, "foot_l"},
+    {Joint::Body, "body"},
+    {Joint::Neck, "neck"},
+    {Joint::Head, "head"},
+    {Joint::ShoulderR, "shoulder_r"},
+    {Joint::ElbowR, "elbow_r"},
+    {Joint::HandR, "hand_r"},
+    {Joint::ShoulderL, "shoulder_l"},
+    {Joint::ElbowL, "elbow_l"},
+    {Joint::HandL, "hand_l"},
+}};
 std::string_view joint_name(Joint joint);  // "hip", "knee_r", ...
 
 struct LegAngles {

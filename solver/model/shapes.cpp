@@ -6,9 +6,7 @@
 namespace walk {
 
 std::string_view material_name(Material material) {
-  static constexpr std::array<std::string_view, static_cast<size_t>(Material::Count)> names = {
-      "body", "head", "leg_right", "leg_left", "arm_right", "arm_left", "joint", "foot"};
-  return names[static_cast<size_t>(material)];
+  return name_of(kMaterialNames, material);
 }
 
 namespace {

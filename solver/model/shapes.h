@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "solver/model/conventions.h"
+#include "solver/model/enum_names.h"
 #include "solver/model/figure.h"
 #include "solver/model/params.h"
 #include "solver/model/timeline.h"
@@ -17,6 +18,16 @@ namespace walk {
 // (a palette per figure); the right side and the left side differ so a class can tell
 // the legs apart.
 enum class Material { Body, Head, LegRight, LegLeft, ArmRight, ArmLeft, Joint, Foot, Count };
+inline constexpr EnumTable<Material, static_cast<size_t>(Material::Count)> kMaterialNames{{
+    {Material::Body, "body"},
+    {Material::Head, "head"},
+    {Material::LegRight, "leg_right"},
+    {Material::LegLeft, "leg_left"},
+    {Material::ArmRight, "arm_right"},
+    {Material::ArmLeft, "arm_left"},
+    {Material::Joint, "joint"},
+    {Material::Foot, "foot"},
+}};
 std::string_view material_name(Material material);
 
 // A part id names one rigid piece (e.g. "right shin"): the same piece has the same id in

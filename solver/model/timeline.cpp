@@ -11,22 +11,12 @@
 
 namespace walk {
 
-namespace {
-constexpr std::array<const char*, 4> kStateNames = {"rest", "lift", "step", "pullup"};
-}
-
 const char* state_name(StateKind state) {
-  return kStateNames[static_cast<size_t>(state)];
+  return name_of(kStateNames, state);
 }
 
 StateKind parse_state(const std::string& name) {
-  for (size_t i = 0; i < kStateNames.size(); ++i) {
-    if (name == kStateNames[i]) return static_cast<StateKind>(i);
-  }
-  std::string message = "unknown state '" + name + "' (allowed: rest, lift, step, pullup)";
-  const std::string guess = nearest_name(name, {"rest", "lift", "step", "pullup"});
-  if (!guess.empty()) message += "; did you mean '" + guess + "'?";
-  throw InputError(message);
+  return parse_enum(kStateNames, name, "state");
 }
 
 int seed_state_number(StateKind state) {

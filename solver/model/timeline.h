@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/model/enum_names.h"
 #include "solver/model/fall.h"
 #include "solver/model/figure.h"
 #include "solver/model/ik.h"
@@ -14,6 +15,12 @@
 namespace walk {
 
 enum class StateKind { Rest, Lift, Step, Pullup };
+inline constexpr EnumTable<StateKind, 4> kStateNames{{
+    {StateKind::Rest, "rest"},
+    {StateKind::Lift, "lift"},
+    {StateKind::Step, "step"},
+    {StateKind::Pullup, "pullup"},
+}};
 const char* state_name(StateKind state);         // "rest", "lift", "step", "pullup"
 StateKind parse_state(const std::string& name);  // throws InputError
 

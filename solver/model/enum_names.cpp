@@ -1,0 +1,16 @@
+#include "solver/model/enum_names.h"
+
+namespace walk {
+
+std::string unknown_name_message(std::string_view what, std::string_view text,
+                                 const std::vector<std::string>& allowed) {
+  std::string message = "unknown " + std::string(what) + " '" + std::string(text) + "'";
+  if (const std::string guess = nearest_name(text, allowed); !guess.empty()) {
+    message += "; did you mean '" + guess + "'?";
+  }
+  std::string list;
+  for (const std::string& name : allowed) list += (list.empty() ? "" : ", ") + name;
+  return message + " (allowed: " + list + ")";
+}
+
+}  // namespace walk
