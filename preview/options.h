@@ -19,7 +19,7 @@ struct PreviewOptions {
   walk::WalkOptions walk;
   std::string snapshot;      // write this PNG and exit
   std::optional<int> frame;  // --frame K
-  std::string at;            // --at STATE:FRACTION
+  std::string at;            // --at STATE:FRACTION[:STEP]; empty: not given
   Size size;
   std::string keys;  // replayed before anything is shown
   bool print_status = false;
@@ -38,6 +38,8 @@ struct PreviewOptions {
 // Throws walk::InputError for bad input; prints the help and sets help_shown for --help.
 PreviewOptions parse_options(int argc, char** argv);
 
-Size parse_size(const std::string& text);
+// The window's and the snapshot's sides walk-preview has always allowed (walk-render's are
+// wider: it renders thumbnails down to 1 pixel and stills up to 16384).
+inline constexpr walk::SideLimits kSideLimits{64, 8192};
 
 }  // namespace preview

@@ -13,11 +13,19 @@
 #include "raytrace/integrator.h"
 #include "raytrace/sampler.h"
 #include "solver/cli/walk_options.h"
+#include "solver/model/enum_names.h"
 
 namespace walk::rt {
 
 enum class Driver { Still, Turntable, Sequence, Strip, Bench };
-const char* driver_name(Driver driver);
+// The drivers the positional argument names; Bench is --bench's.
+inline constexpr EnumTable<Driver, 4> kDriverNames{{
+    {Driver::Still, "still"},
+    {Driver::Turntable, "turntable"},
+    {Driver::Sequence, "sequence"},
+    {Driver::Strip, "strip"},
+}};
+const char* driver_name(Driver driver);  // the names above, and "bench"
 
 inline constexpr int kMaxImageSide = 16384;  // pixels, either side
 inline constexpr int kMaxSpp = 1 << 20;

@@ -2,6 +2,8 @@
 # lesson command, and walk-solve itself.
 add_library(walk_cli STATIC
   walk_options.cpp
+  option_checks.cpp
+  output_set.cpp
   lesson_command.cpp
 )
 walk_layer(walk_cli solver/cli)

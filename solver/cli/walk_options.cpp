@@ -4,23 +4,64 @@
 #include <iostream>
 
 #include "solver/course/lesson.h"
+#include "solver/model/enum_names.h"
 #include "solver/model/input_error.h"
 
 namespace walk {
 
 void add_walk_options(CLI::App& app, WalkOptions& options) {
-  app.add_option("--figure", options.figure, "monster | monster2 | snowman | stick")
-      ->each([&options](const std::string&) { options.figure_given = true; });
-  app.add_option("--steps", options.steps,
-                 "number of steps K, 1 to " + std::to_string(kMaxSteps) + " (default 2)")
-      ->each([&options](const std::string&) { options.steps_given = true; });
-  app.add_option("--ik", options.ik,
-                 "exact (default: each frame solved) | seed (the paper's one step a frame)")
-      ->each([&options](const std::string&) { options.ik_given = true; });
-  app.add_option("--fall", options.fall, "quadratic (eq. 8, default) | pendulum (gravity)")
-      ->each([&options](const std::string&) { options.fall_given = true; });
+  auto given = [](bool& flag) { return [&flag](const std::string&) { flag = true; }; };
+  check_name(app.add_option("--figure", options.figure, "the figure that walks"), figure_names(),
+             "figure")
+      ->capture_default_str()
+      ->each(given(options.figure_given));
+  check_range(app.add_option("--steps", options.steps, "number of steps K"), 1, kMaxSteps)
+      ->capture_default_str()
+      ->each(given(options.steps_given));
+  check_name(app.add_option("--ik", options.ik,
+                            "exact: each frame solved; seed: the paper's one step a frame"),
+             names(kIkModeNames), "IK mode")
+      ->capture_default_str()
+      ->each(given(options.ik_given));
+  check_name(app.add_option("--fall", options.fall, "quadratic: eq. 8; pendulum: gravity"),
+             names(kFallModelNames), "fall model")
+      ->capture_default_str()
+      ->each(given(options.fall_given));
   app.add_option("--set", options.sets, "NAME=VALUE, a parameter in its written unit (repeatable)");
   app.add_option("--lesson", options.lesson, "a lesson TOML whose walk to use");
+}
+
+void add_frame_options(CLI::App& app, std::optional<int>& frame, std::optional<std::string>& at) {
+  // Far above any walk's frame count (kMaxSteps steps of four states of at most 10000
+  // frames); the walk itself says how many it has.
+  constexpr double kMaxFrame = 1 << 30;
+  auto* frame_option =
+      check_range(app.add_option("--frame", frame, "the frame K to show, from 0"), 0, kMaxFrame);
+  app.add_option("--at", at,
+                 "STATE:FRACTION[:STEP], e.g. step:0.5 (mid-stride, first step) or pullup:1:1")
+      ->excludes(frame_option)
+      ->each([](const std::string& text) { parse_state_at(text); });
+}
+
+CLI::Option* add_size_option(CLI::App& app, int& width, int& height, SideLimits limits,
+                             const std::string& description) {
+  auto* option = app.add_option_function<std::string>(
+      "--size",
+      [&width, &height, limits](const std::string& text) {
+        const ImageSize size = parse_image_size("--size", text, limits);
+        width = size.width;
+        height = size.height;
+      },
+      description);
+  option->type_name("WxH")->default_str(std::to_string(width) + "x" + std::to_string(height));
+  option->check(CLI::Validator(
+      [limits](std::string& text) {
+        parse_image_size("--size", text, limits);  // throws InputError
+        return std::string();
+      },
+      "each side in [" + std::to_string(limits.min_side) + ", " + std::to_string(limits.max_side) +
+          "]"));
+  return option;
 }
 
 WalkSpec make_walk_spec(const WalkOptions& options) {

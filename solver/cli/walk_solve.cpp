@@ -13,8 +13,9 @@
 #include <vector>
 
 #include "solver/cli/lesson_command.h"
+#include "solver/cli/option_checks.h"
+#include "solver/cli/output_set.h"
 #include "solver/cli/walk_options.h"
-#include "solver/io/atomic_file.h"
 #include "solver/io/bvh.h"
 #include "solver/io/export.h"
 #include "solver/io/gait_report.h"
@@ -50,12 +51,12 @@ bool ends_with(const std::string& s, const std::string& tail) {
 }
 
 // --plot FILE: the joint-angle plot, SVG written by the solver, PNG by walk_plot_png.
-void write_plot(const walk::Timeline& timeline, const std::string& path) {
+std::string plot_contents(const walk::Timeline& timeline, const std::string& path) {
   const walk::PlotScene scene = walk::plot_scene(timeline);
 #ifdef WALK_HAVE_PNG_PLOT
-  if (ends_with(path, ".png")) return walk::write_plot_png(scene, path);
+  if (ends_with(path, ".png")) return walk::plot_png(scene);
 #endif
-  walk::write_file_atomically(path, walk::to_svg(scene));
+  return walk::to_svg(scene);
 }
 
 int run(int argc, char** argv) {
@@ -67,8 +68,11 @@ int run(int argc, char** argv) {
   walk::add_walk_options(app, options);
   std::string format = "csv";
   std::string output;
-  app.add_option("--format", format, "csv | json | bvh (Blender: File > Import > Motion Capture)")
-      ->check(CLI::IsMember({"csv", "json", "bvh"}));
+  walk::check_name(
+      app.add_option("--format", format,
+                     "the timeline's format; bvh is for Blender (File > Import > Motion Capture)"),
+      {"csv", "json", "bvh"}, "format")
+      ->capture_default_str();
   app.add_option("-o,--output", output, "output file (default: standard output)");
   std::string plot;
   app.add_option("--plot", plot,
@@ -103,12 +107,12 @@ int run(int argc, char** argv) {
                            : format == "json" ? walk::to_json(timeline)
                            : format == "bvh"  ? walk::to_bvh(timeline)
                                               : walk::to_csv(timeline);
-  if (output.empty()) {
-    std::cout << text;
-  } else {
-    walk::write_file_atomically(output, text);
-  }
-  if (!plot.empty()) write_plot(timeline, plot);
+  // Every file's contents first, then all of them or none (output_set.h).
+  walk::OutputSet files;
+  if (!output.empty()) files.add(output, text);
+  if (!plot.empty()) files.add(plot, plot_contents(timeline, plot));
+  files.check_all();  // before anything is printed, too
+  if (output.empty()) std::cout << text;
   if (report) {
     const bool timeline_on_stdout = write_timeline && output.empty();
     (timeline_on_stdout ? std::cerr : std::cout)
@@ -118,12 +122,15 @@ int run(int argc, char** argv) {
     std::cerr << "walk-solve: seed mode drift: largest state-end error " << timeline.max_drift
               << " L (see the JSON spans for each state)\n";
   }
+  int status = 0;
   if (lesson_mode) {
     lesson_command.lesson = options.lesson;
-    return walk::run_lesson_command(lesson_command, timeline,
-                                    write_timeline ? std::cerr : std::cout);
+    status =
+        walk::run_lesson_command(lesson_command, timeline, write_timeline ? std::cerr : std::cout);
   }
-  return 0;
+  // Last, so that a bad lesson or handout leaves no file either.
+  files.write_all();
+  return status;
 }
 
 }  // namespace

@@ -11,6 +11,9 @@
 #include <sstream>
 
 #include "raytrace/app/image_io.h"
+#include "raytrace/app/options.h"
+#include "solver/cli/option_checks.h"
+#include "solver/model/input_error.h"
 
 namespace fs = std::filesystem;
 using walk::rt::read_metadata;
@@ -183,5 +186,90 @@ TEST_CASE("bad input: one line naming it, exit status 2, nothing written") {
       run("turntable --video " + (folder / "t.mp4").string() + dir, "PATH=/nonexistent ");
   CHECK(no_ffmpeg.status == 2);
   CHECK(no_ffmpeg.err.find("ffmpeg") != std::string::npos);
+  CHECK(files_in(folder) == 0);
+}
+
+namespace {
+// walk-render --help, the line of `option` and its wrapped continuation.
+std::string help_of(const std::string& option) {
+  const fs::path out = fs::temp_directory_path() / ("walk-render-help-" + std::to_string(getpid()));
+  REQUIRE(std::system((kRender + " --help >" + out.string()).c_str()) == 0);
+  std::ifstream in(out);
+  std::stringstream text;
+  text << in.rdbuf();
+  fs::remove(out);
+  const std::string help = text.str();
+  const size_t at = help.find("  " + option + " ");
+  REQUIRE(at != std::string::npos);
+  return help.substr(at, help.find("\n  -", at + 1) - at);
+}
+
+// A float as CLI11 shows a default (through a stream).
+std::string shown(float value) {
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
+}  // namespace
+
+// Whether --help shows `value` as `option`'s default (CLI11: "--spp INT:[1, 1048576]=64").
+bool shows_default(const std::string& option, const std::string& value) {
+  const std::string line = help_of(option);
+  const size_t at = line.find("=" + value);
+  const size_t after = at + 1 + value.size();
+  return at != std::string::npos && after < line.size() &&
+         (line[after] == ' ' || line[after] == '\n');
+}
+
+TEST_CASE("--help shows the defaults the options really start from") {
+  const walk::rt::RenderOptions defaults;
+  CHECK(shows_default("--checker", shown(defaults.look.checker_size)));
+  CHECK(shows_default("--sky-intensity", shown(defaults.look.sky_intensity)));
+  CHECK(shows_default("--clamp", shown(defaults.integrator.clamp)));
+  CHECK(shows_default("--regularize", shown(defaults.integrator.regularize_alpha)));
+  CHECK(shows_default("--spp", std::to_string(defaults.spp)));
+  CHECK(shows_default("--size",
+                      std::to_string(defaults.width) + "x" + std::to_string(defaults.height)));
+  CHECK(shows_default("--sky", walk::rt::sky_name(defaults.look.sky)));
+  // No hand-written "(default ...)" left to disagree with the code.
+  CHECK(help_of("--checker").find("(default") == std::string::npos);
+  CHECK(help_of("--sky-intensity").find("(default") == std::string::npos);
+}
+
+TEST_CASE("--size, --frame and --at are the shared options' checks") {
+  const fs::path folder = fresh_folder("shared");
+  const std::string out = " -o " + (folder / "x.png").string();
+  for (const std::string size : {"wide", "0x10", "20000x10", "12x", "x12", "1.5x2"}) {
+    INFO(size);
+    std::string expected;
+    try {
+      walk::parse_image_size("--size", size, {1, walk::rt::kMaxImageSide});
+    } catch (const walk::InputError& e) {
+      expected = e.what();
+    }
+    REQUIRE_FALSE(expected.empty());
+    const Outcome o = run("still --size " + size + out);
+    CHECK(o.status == 2);
+    CHECK(o.err == "walk-render: " + expected + "\n");
+  }
+  const Outcome both = run("still --frame 1 --at step:0.5" + out);
+  CHECK(both.status == 2);
+  CHECK(both.err.find("excludes") != std::string::npos);
+  const Outcome negative = run("still --frame -1" + out);
+  CHECK(negative.status == 2);
+  CHECK(negative.err.find("--frame = -1 is out of range") != std::string::npos);
+  CHECK(files_in(folder) == 0);
+}
+
+TEST_CASE("an out-of-range value names the option, the value and the range with its unit") {
+  const fs::path folder = fresh_folder("ranges");
+  const std::string out = " -o " + (folder / "x.png").string();
+  const Outcome o = run("still --sun-radius 30" + out);
+  CHECK(o.status == 2);
+  CHECK(o.err == "walk-render: --sun-radius = 30 is out of range; allowed [0.05, 20] deg\n");
+  const Outcome time = run("still --time 0.001" + out);
+  CHECK(time.err.find("--time = 0.001 is out of range; allowed 0 or [0.01, ") != std::string::npos);
+  const Outcome sky = run("still --sky daylite" + out);
+  CHECK(sky.err.find("did you mean 'daylight'?") != std::string::npos);
   CHECK(files_in(folder) == 0);
 }

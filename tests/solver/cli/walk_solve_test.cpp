@@ -6,7 +6,12 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
+
+#include "solver/cli/walk_options.h"
+#include "solver/model/timeline.h"
 
 namespace {
 
@@ -83,8 +88,11 @@ TEST_CASE("walk-solve rejects a fall that tips backward or never falls") {
 
 TEST_CASE("walk-solve rejects unknown figures, modes and step counts") {
   check_rejected("--figure monstre", {"unknown figure 'monstre'", "did you mean 'monster'"});
-  check_rejected("--ik fast", {"--ik = 'fast'", "exact, seed"});
-  check_rejected("--fall linear", {"--fall = 'linear'", "quadratic, pendulum"});
+  check_rejected("--figure Stick", {"unknown figure 'Stick'", "did you mean 'stick'"});
+  check_rejected("--ik fast", {"--ik", "unknown IK mode 'fast'", "(allowed: exact, seed)"});
+  check_rejected("--ik sed", {"--ik", "did you mean 'seed'"});
+  check_rejected("--fall linear", {"--fall", "'linear'", "(allowed: quadratic, pendulum)"});
+  check_rejected("--format jsn", {"--format", "did you mean 'json'", "csv, json, bvh"});
   check_rejected("--steps 0", {"--steps = 0", "[1, 1000]"});
   check_rejected("--steps 5000", {"--steps = 5000", "[1, 1000]"});
   check_rejected("--set L", {"not NAME=VALUE"});
@@ -111,4 +119,61 @@ TEST_CASE("walk-solve writes the contract's CSV header") {
             "frame,step,leg,state,t,alpha_deg,hip_x,hip_y,knee_r_x,knee_r_y,foot_r_x,foot_r_y,"
             "knee_l_x,knee_l_y,foot_l_x,foot_l_y,theta_r_deg,zeta_r_deg,theta_l_deg,zeta_l_deg",
             0) == 0);
+}
+
+namespace {
+// The --help line of `option` and the lines that continue it (CLI11 wraps long ones).
+std::string help_of(const std::string& option) {
+  const std::string command = std::string(WALK_SOLVE) + " --help";
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe);
+  std::string help;
+  std::array<char, 512> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe)) help += buffer.data();
+  pclose(pipe);
+  const size_t at = help.find("  " + option + " ");
+  REQUIRE(at != std::string::npos);
+  const size_t end = help.find("\n  -", at + 1);
+  return help.substr(at, end - at);
+}
+}  // namespace
+
+TEST_CASE("walk-solve --help shows the defaults and ranges the code uses") {
+  const walk::WalkOptions defaults;
+  CHECK(help_of("--figure").find("=" + defaults.figure) != std::string::npos);
+  CHECK(help_of("--figure").find("{monster,monster2,snowman,stick}") != std::string::npos);
+  CHECK(help_of("--steps").find("[1, " + std::to_string(walk::kMaxSteps) +
+                                "]=" + std::to_string(defaults.steps)) != std::string::npos);
+  CHECK(help_of("--ik").find("=" + defaults.ik) != std::string::npos);
+  CHECK(help_of("--fall").find("=" + defaults.fall) != std::string::npos);
+}
+
+TEST_CASE("a failing --plot leaves no -o file, and an existing -o file untouched") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "walk_cli_all_or_none";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path out = dir / "walk.csv";
+  // The plot's folder does not exist.
+  Run run = walk_solve("-o " + out.string() + " --plot " + (dir / "no" / "p.svg").string());
+  CHECK(run.status == 2);
+  CHECK(lines(run.err) == 1);
+  CHECK(run.err.find("no/p.svg") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  // The plot's path is a folder; the old -o file keeps its contents.
+  std::ofstream(out) << "old\n";
+  fs::create_directories(dir / "folder.svg");
+  run = walk_solve("-o " + out.string() + " --plot " + (dir / "folder.svg").string());
+  CHECK(run.status == 2);
+  CHECK(lines(run.err) == 1);
+  std::ifstream in(out);
+  std::stringstream text;
+  text << in.rdbuf();
+  CHECK(text.str() == "old\n");
+  // Both writable: both written.
+  run = walk_solve("-o " + out.string() + " --plot " + (dir / "p.svg").string());
+  CHECK(run.status == 0);
+  CHECK(fs::file_size(out) > 100);
+  CHECK(fs::file_size(dir / "p.svg") > 100);
+  fs::remove_all(dir);
 }
