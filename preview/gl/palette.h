@@ -1,5 +1,6 @@
-// The colours of the class view: one body colour per figure (so a class sees which phase
-// is on screen), the right side warm and the left side cool, and the screen's own colours.
+// The colours of the class view: the figure's from the product's one palette
+// (solver/model/palette.h: one body colour a figure, the right side warm, the left side
+// cool), and the screen's own colours.
 #pragma once
 
 #include <array>
@@ -11,6 +12,7 @@ namespace preview {
 
 using Rgb = std::array<float, 3>;
 
+// walk::material_colour as OpenGL takes it (sRGB-encoded fractions of full scale).
 Rgb material_colour(walk::FigureKind figure, walk::Material material);
 
 namespace colours {

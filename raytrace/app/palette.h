@@ -1,6 +1,6 @@
-// Colours and surfaces per figure: each walk::Material of a figure gets a material (the
-// left and right limbs differ, so a class can tell the legs apart), and the ground gets
-// two for its checkerboard.
+// Surfaces per figure: each walk::Material of a figure gets a material whose albedo is the
+// product's one palette (solver/model/palette.h) in linear light, so a limb has the colour
+// it has in the class view and the plots; the ground gets two for its checkerboard.
 #pragma once
 
 #include <vector>
@@ -13,6 +13,9 @@ namespace walk::rt {
 
 inline constexpr int kGroundMaterialA = static_cast<int>(Material::Count);
 inline constexpr int kGroundMaterialB = kGroundMaterialA + 1;
+
+// The palette's colour of `material` on `figure` as a linear-light albedo.
+Color albedo(FigureKind figure, Material material);
 
 // Indexed by walk::Material, then the two ground materials.
 std::vector<MaterialDesc> figure_palette(FigureKind figure);

@@ -1,6 +1,7 @@
 #include "solver/io/plot.h"
 
 #include "solver/io/xml.h"
+#include "solver/model/palette.h"
 
 #include <algorithm>
 #include <cmath>
@@ -39,28 +40,29 @@ struct Curve {
   std::function<double(const Frame&)> degrees_at;
 };
 
-// Right leg warm, left leg cool (as the renderer's palette), hips solid, knees dashed,
-// arms dotted in a lighter shade; α dark grey dash-dot.
-constexpr Rgb kRight = 0xd62728, kLeft = 0x1f77b4, kArmRight = 0xf28e2b, kArmLeft = 0x17a2b8;
-
+// Each limb in its colour of the one palette (solver/model/palette.h: right warm, left
+// cool): hips solid, knees dashed, arms dotted; α, no limb, dark grey dash-dot.
 std::vector<Curve> curves_for(FigureKind figure) {
   const FigureTraits& t = traits(figure);
+  auto colour = [figure](Material m) { return material_colour(figure, m).hex(); };
+  const Rgb right = colour(Material::LegRight), left = colour(Material::LegLeft);
+  const Rgb arm_right = colour(Material::ArmRight), arm_left = colour(Material::ArmLeft);
   const std::vector<double> dashed = {9, 5}, dotted = {2.5, 4}, dash_dot = {10, 4, 2.5, 4};
   std::vector<Curve> c = {
-      {"θ right hip", kRight, 2.4, {}, [](const Frame& f) { return degrees(f.pose.right.theta); }},
-      {"ζ right knee", kRight, 2.0, dashed,
+      {"θ right hip", right, 2.4, {}, [](const Frame& f) { return degrees(f.pose.right.theta); }},
+      {"ζ right knee", right, 2.0, dashed,
        [](const Frame& f) { return degrees(f.pose.right.zeta); }},
-      {"θ left hip", kLeft, 2.4, {}, [](const Frame& f) { return degrees(f.pose.left.theta); }},
+      {"θ left hip", left, 2.4, {}, [](const Frame& f) { return degrees(f.pose.left.theta); }},
   };
   // The phase-1 left leg is a knee-less stick: its ζ is 0 throughout and says nothing.
   if (t.left_knee) {
-    c.push_back({"ζ left knee", kLeft, 2.0, dashed,
+    c.push_back({"ζ left knee", left, 2.0, dashed,
                  [](const Frame& f) { return degrees(f.pose.left.zeta); }});
   }
   if (t.arms) {
-    c.push_back({"arm swing right", kArmRight, 2.0, dotted,
+    c.push_back({"arm swing right", arm_right, 2.0, dotted,
                  [](const Frame& f) { return degrees(f.pose.arm_right.swing); }});
-    c.push_back({"arm swing left", kArmLeft, 2.0, dotted,
+    c.push_back({"arm swing left", arm_left, 2.0, dotted,
                  [](const Frame& f) { return degrees(f.pose.arm_left.swing); }});
   }
   c.push_back({"α stance leg to ground", 0x333333, 1.8, dash_dot,

@@ -16,6 +16,7 @@ add_library(walk_model STATIC
   state4_pullup.cpp
   state_machine.cpp
   shapes.cpp
+  palette.cpp
 )
 walk_layer(walk_model solver/model)
 target_link_libraries(walk_model PUBLIC Eigen3::Eigen)

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "solver/io/plot.h"
+#include "solver/model/palette.h"
 #include "solver/model/state_machine.h"
 
 namespace walk {
@@ -93,6 +94,40 @@ TEST_CASE("the plot scene has every curve, each state's band and label, a legend
   std::sort(grid.begin(), grid.end());
   REQUIRE(grid.size() >= 3);
   REQUIRE(rise == Approx(2 * (grid[1] - grid[0])).epsilon(1e-9));
+}
+
+TEST_CASE("the plot draws each limb in the one palette's colour", "[plot][palette]") {
+  const Timeline tl = walk_of(FigureKind::Stick, 1);
+  const PlotScene scene = plot_scene(tl);
+  // The legend's swatches, by their labels' rows: the swatch line ends 44 px left of the
+  // label at the same height.
+  auto swatch = [&](const std::string& label) -> Rgb {
+    for (const PlotText& t : scene.texts) {
+      if (t.text != label) continue;
+      for (const PlotLine& l : scene.lines) {
+        if (l.points.size() == 2 && l.points[1].x() + 10 == Approx(t.at.x()) &&
+            l.points[0].y() + 4 == Approx(t.at.y())) {
+          return l.colour;
+        }
+      }
+    }
+    FAIL("no swatch for " << label);
+    return 0;
+  };
+  REQUIRE(swatch("θ right hip") == material_colour(FigureKind::Stick, Material::LegRight).hex());
+  REQUIRE(swatch("ζ right knee") == material_colour(FigureKind::Stick, Material::LegRight).hex());
+  REQUIRE(swatch("θ left hip") == material_colour(FigureKind::Stick, Material::LegLeft).hex());
+  REQUIRE(swatch("arm swing right") ==
+          material_colour(FigureKind::Stick, Material::ArmRight).hex());
+  REQUIRE(swatch("arm swing left") == material_colour(FigureKind::Stick, Material::ArmLeft).hex());
+  // The SVG strokes the first curve (θ right) in the right leg's hex, written out here
+  // from the palette's bytes.
+  const SrgbColour right = material_colour(FigureKind::Stick, Material::LegRight);
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "#%02x%02x%02x", right.r, right.g, right.b);
+  const std::string svg = to_svg(scene);
+  const std::string needle = "<polyline fill=\"none\" stroke=\"" + std::string(hex) + "\"";
+  REQUIRE(svg.find(needle) != std::string::npos);
 }
 
 TEST_CASE("walk-solve --plot writes SVG that parses as XML and is not blank", "[plot][cli]") {
