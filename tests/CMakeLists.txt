@@ -37,12 +37,14 @@ if(WALK_BUILD_RENDER)
   walk_add_tests(raytrace_tests raytrace LIBS walk_render_app)
   walk_add_tests(render_app_tests raytrace/app LIBS walk_render_app)
   add_dependencies(render_app_tests walk-render)
+  add_dependencies(io_tests walk-render)  # atomic_file_cli_test writes through every program
 endif()
 if(WALK_BUILD_PREVIEW)
   find_package(OpenImageIO REQUIRED)
   walk_add_tests(preview_tests preview LIBS walk_preview_logic)
   walk_add_tests(preview_gl_tests preview/gl LIBS OpenImageIO::OpenImageIO)
   add_dependencies(preview_gl_tests walk-preview)
+  add_dependencies(io_tests walk-preview)
 endif()
 
 # The layout: the include rules read from the sources, and the build itself refusing a

@@ -1,5 +1,7 @@
 #include "preview/gl/text.h"
 
+#include "solver/io/utf8.h"
+
 #include <GL/freeglut.h>
 #include <GL/gl.h>
 
@@ -12,21 +14,6 @@
 #endif
 
 namespace preview {
-
-std::u32string decode_utf8(std::string_view text) {
-  std::u32string out;
-  for (size_t i = 0; i < text.size();) {
-    const auto byte = static_cast<unsigned char>(text[i]);
-    const int length = byte < 0x80 ? 1 : byte < 0xE0 ? 2 : byte < 0xF0 ? 3 : 4;
-    char32_t code = length == 1 ? byte : byte & (0x7F >> length);
-    for (int k = 1; k < length && i + k < text.size(); ++k) {
-      code = (code << 6) | (static_cast<unsigned char>(text[i + k]) & 0x3F);
-    }
-    out += code;
-    i += length;
-  }
-  return out;
-}
 
 namespace {
 
@@ -59,7 +46,7 @@ class StrokeText final : public TextRenderer {
         {U'←', "<"}, {U'↑', "^"}, {U'↓', "v"},  {U'∞', "inf"}, {U'⎡', "["}, {U'⎣', "["},
         {U'⎤', "]"}, {U'⎦', "]"}, {U'δ', "d"},  {U'⁺', "+"}};
     std::string out;
-    for (char32_t c : decode_utf8(utf8)) {
+    for (char32_t c : walk::decode_utf8(utf8)) {
       if (c < 0x80) {
         out += static_cast<char>(c);
       } else if (const auto it = words.find(c); it != words.end()) {
@@ -114,7 +101,7 @@ class AtlasText final : public TextRenderer {
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
     glColor4f(colour[0], colour[1], colour[2], opacity);
     glBegin(GL_QUADS);
-    for (char32_t c : decode_utf8(utf8)) {
+    for (char32_t c : walk::decode_utf8(utf8)) {
       const Glyph& g = glyph(c);
       const double gx = x + g.left * scale, gy = y - g.top * scale;
       const double gw = g.width * scale, gh = g.height * scale;
@@ -133,7 +120,7 @@ class AtlasText final : public TextRenderer {
   }
   double width(std::string_view utf8, double px) const override {
     double w = 0;
-    for (char32_t c : decode_utf8(utf8)) w += glyph(c).advance;
+    for (char32_t c : walk::decode_utf8(utf8)) w += glyph(c).advance;
     return w * px / kAtlasPx;
   }
   const char* kind() const override { return "DejaVu Sans Mono (FreeType atlas)"; }

@@ -24,6 +24,4 @@ class TextRenderer {
 // Needs a current GL context.
 std::unique_ptr<TextRenderer> make_text_renderer();
 
-std::u32string decode_utf8(std::string_view text);
-
 }  // namespace preview

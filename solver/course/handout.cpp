@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdlib>
 #include <filesystem>
 
 #include "solver/course/handout_template.h"
@@ -11,6 +10,7 @@
 #include "solver/course/probe.h"
 #include "solver/io/atomic_file.h"
 #include "solver/io/plot.h"
+#include "solver/io/process.h"
 #include "solver/io/xml.h"
 #include "solver/model/input_error.h"
 
@@ -67,12 +67,6 @@ std::string walk_render_beside() {
 
 namespace {
 
-std::string shell_quote(const std::string& text) {
-  std::string out = "'";
-  for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 // Ray-traces the key frame of `state` to DIR/<state>.png; returns the file name, or "" with
 // `note` saying why not.
 std::string render_key_frame(const Timeline& timeline, StateKind state, const fs::path& dir,
@@ -86,17 +80,32 @@ std::string render_key_frame(const Timeline& timeline, StateKind state, const fs
   if (frame < 0) return "";
   const WalkSpec& spec = timeline.spec;
   // The same walk as the timeline's, setting by setting.
-  std::string command = shell_quote(render) + " still --quiet --figure " +
-                        std::string(figure_name(spec.figure)) + " --steps " +
-                        std::to_string(spec.steps) + " --ik " + ik_mode_name(spec.ik) + " --fall " +
-                        fall_model_name(spec.fall);
+  // The same walk as the timeline's, setting by setting (no shell: no quoting needed).
+  std::vector<std::string> argv = {render,
+                                   "still",
+                                   "--quiet",
+                                   "--figure",
+                                   std::string(figure_name(spec.figure)),
+                                   "--steps",
+                                   std::to_string(spec.steps),
+                                   "--ik",
+                                   ik_mode_name(spec.ik),
+                                   "--fall",
+                                   fall_model_name(spec.fall)};
   for (const ParamSpec& p : param_specs()) {
-    command += std::string(" --set ") + p.name + "=" + full_number(written_value(p, spec.params));
+    argv.push_back("--set");
+    argv.push_back(std::string(p.name) + "=" + full_number(written_value(p, spec.params)));
   }
   const std::string file = std::string(state_name(state)) + ".png";
-  command += " --frame " + std::to_string(frame) + " --size 480x270 --spp 16 -o " +
-             shell_quote((dir / file).string()) + " > /dev/null 2>&1";
-  if (std::system(command.c_str()) != 0 || !fs::exists(dir / file)) {
+  argv.insert(argv.end(), {"--frame", std::to_string(frame), "--size", "480x270", "--spp", "16",
+                           "-o", (dir / file).string()});
+  int status = -1;
+  try {
+    status = run_process(argv, {"/dev/null"});
+  } catch (const InputError&) {
+    // not startable: the same note as a failed render
+  }
+  if (status != 0 || !fs::exists(dir / file)) {
     note =
         "walk-render failed for the key frames (run it by hand to see why); this handout has "
         "no rendered figures.";

@@ -4,42 +4,12 @@
 #include <utility>
 #include <vector>
 
+#include "solver/io/utf8.h"
 #include "solver/io/xml.h"
 
 namespace walk {
 
 namespace {
-
-// One UTF-8 code point from text[i], advancing i.
-char32_t next_code_point(const std::string& text, size_t& i) {
-  const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char c = byte(i);
-  int extra = c < 0x80 ? 0 : c < 0xE0 ? 1 : c < 0xF0 ? 2 : 3;
-  char32_t cp = extra == 0 ? c : extra == 1 ? (c & 0x1F) : extra == 2 ? (c & 0x0F) : (c & 0x07);
-  ++i;
-  while (extra-- > 0 && i < text.size()) cp = (cp << 6) | (byte(i++) & 0x3F);
-  return cp;
-}
-
-std::string utf8(char32_t cp) {
-  std::string out;
-  if (cp < 0x80) {
-    out += static_cast<char>(cp);
-  } else if (cp < 0x800) {
-    out += static_cast<char>(0xC0 | (cp >> 6));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else if (cp < 0x10000) {
-    out += static_cast<char>(0xE0 | (cp >> 12));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else {
-    out += static_cast<char>(0xF0 | (cp >> 18));
-    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  }
-  return out;
-}
 
 // Unicode sub- and superscript characters as MathML content ("" when cp is neither).
 std::string subscript_of(char32_t cp) {
@@ -122,7 +92,7 @@ std::string equation_mathml(const std::string& text) {
         size_t k = j;
         const char32_t c = next_code_point(text, k);
         if (!is_letter(c) && !is_digit(c)) break;
-        word += utf8(c);
+        word += encode_utf8(c);
         j = k;
       }
       i = j;
@@ -148,10 +118,10 @@ std::string equation_mathml(const std::string& text) {
       continue;
     }
     if (is_letter(cp)) {
-      items.push_back("<mi>" + utf8(cp) + "</mi>");
+      items.push_back("<mi>" + encode_utf8(cp) + "</mi>");
       continue;
     }
-    const std::string op = cp == '-' ? "&#x2212;" : xml_escape(utf8(cp));
+    const std::string op = cp == '-' ? "&#x2212;" : xml_escape(encode_utf8(cp));
     items.push_back("<mo>" + op + "</mo>");
   }
   std::string out = "<math display=\"block\"><mrow>";

@@ -1,5 +1,6 @@
 #include "solver/io/plot.h"
 
+#include "solver/io/utf8.h"
 #include "solver/io/xml.h"
 #include "solver/model/palette.h"
 
@@ -112,9 +113,7 @@ std::string display_name(FigureKind figure) {
 
 // A rough text width for layout decisions (labels that do not fit are left out).
 double text_width(const std::string& s, double size) {
-  size_t glyphs = 0;
-  for (unsigned char c : s) glyphs += (c & 0xC0) != 0x80;
-  return 0.6 * size * static_cast<double>(glyphs);
+  return 0.6 * size * static_cast<double>(display_width(s));
 }
 
 }  // namespace
