@@ -14,6 +14,7 @@ add_library(walk_preview_logic STATIC
   status_json.cpp
   options.cpp
   render_launcher.cpp
+  palette.cpp
 )
 walk_layer(walk_preview_logic preview)
 target_link_libraries(walk_preview_logic PUBLIC walk_cli glm::glm fmt::fmt)

@@ -13,7 +13,6 @@ add_executable(walk-preview
   snapshot.cpp
   bench.cpp
   display_check.cpp
-  palette.cpp
   shapes_draw.cpp
   ik_overlay.cpp
   text.cpp

@@ -5,7 +5,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "preview/gl/ik_overlay.h"
-#include "preview/gl/palette.h"
+#include "preview/palette.h"
 #include "solver/model/pose.h"
 
 namespace preview {

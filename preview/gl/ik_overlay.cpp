@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "preview/gl/palette.h"
+#include "preview/palette.h"
 #include "preview/hud_text.h"
 #include "preview/player.h"
 #include "solver/model/pose.h"

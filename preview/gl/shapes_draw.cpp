@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "preview/gl/palette.h"
+#include "preview/palette.h"
 
 namespace preview {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "preview/gl/palette.h"
+#include "preview/palette.h"
 
 namespace preview {
 

@@ -1,4 +1,4 @@
-#include "preview/gl/palette.h"
+#include "preview/palette.h"
 
 #include "solver/model/palette.h"
 
