@@ -40,7 +40,16 @@ void add_frame_options(CLI::App& app, std::optional<int>& frame, std::optional<s
   app.add_option("--at", at,
                  "STATE:FRACTION[:STEP], e.g. step:0.5 (mid-stride, first step) or pullup:1:1")
       ->excludes(frame_option)
-      ->each([](const std::string& text) { parse_state_at(text); });
+      ->each([](const std::string& text) {
+        try {
+          parse_state_at(text);
+        } catch (const InputError& e) {
+          // parse_state's "unknown state" does not say where the state was written.
+          const std::string message = e.what();
+          throw InputError(message.rfind("--at ", 0) == 0 ? message
+                                                          : "--at " + text + ": " + message);
+        }
+      });
 }
 
 CLI::Option* add_size_option(CLI::App& app, int& width, int& height, SideLimits limits,
