@@ -221,7 +221,7 @@ bool shows_default(const std::string& option, const std::string& value) {
          (line[after] == ' ' || line[after] == '\n');
 }
 
-TEST_CASE("--help shows the defaults the options really start from") {
+TEST_CASE("walk-render --help shows the defaults the options really start from") {
   const walk::rt::RenderOptions defaults;
   CHECK(shows_default("--checker", shown(defaults.look.checker_size)));
   CHECK(shows_default("--sky-intensity", shown(defaults.look.sky_intensity)));
@@ -236,7 +236,7 @@ TEST_CASE("--help shows the defaults the options really start from") {
   CHECK(help_of("--sky-intensity").find("(default") == std::string::npos);
 }
 
-TEST_CASE("--size, --frame and --at are the shared options' checks") {
+TEST_CASE("walk-render checks --size, --frame and --at with the shared options' code") {
   const fs::path folder = fresh_folder("shared");
   const std::string out = " -o " + (folder / "x.png").string();
   for (const std::string size : {"wide", "0x10", "20000x10", "12x", "x12", "1.5x2"}) {
