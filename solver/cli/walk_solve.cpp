@@ -43,7 +43,7 @@ constexpr bool kPngPlots = true;
 constexpr const char* kPlotTypes = ".svg or .png";
 #else
 constexpr bool kPngPlots = false;
-constexpr const char* kPlotTypes = ".svg (this build has no libpng/FreeType for .png)";
+constexpr const char* kPlotTypes = ".svg (this build has no librsvg/cairo for .png)";
 #endif
 
 bool ends_with(const std::string& s, const std::string& tail) {
