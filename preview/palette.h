@@ -1,6 +1,6 @@
-// The colours of the class view (no GL here: the drawing in preview/gl/ uses them): the figure's from the product's one palette
-// (solver/model/palette.h: one body colour a figure, the right side warm, the left side
-// cool), and the screen's own colours.
+// The colours of the class view (no GL here: the drawing in preview/gl/ uses them): the figure's
+// from the product's one palette (solver/model/palette.h: one body colour a figure, the right side
+// warm, the left side cool), and the screen's own colours.
 #pragma once
 
 #include <array>

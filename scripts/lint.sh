@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The code's own checks, run by scripts/test.sh after the build: clang-format (the layout of
 # every source file is .clang-format's) and clang-tidy (.clang-tidy's bug and performance
-# checks, as errors) on every source file of the three programs. Needs build/ configured
+# checks, as errors) on every source file of the three programs (the tests are formatted
+# but not tidied: parsing Catch2 for 30 more files would add minutes to every CI run). Needs build/ configured
 # (its compile_commands.json). Prints each finding as file:line: message; exits non-zero
 # on any.
 set -euo pipefail
@@ -17,7 +18,7 @@ if ! clang-format --dry-run --Werror "${sources[@]}" 2>/tmp/walk-format.$$; then
 fi
 rm -f /tmp/walk-format.$$
 
-mapfile -t units < <(git ls-files 'solver/*.cpp' 'raytrace/*.cpp' 'preview/*.cpp' 'tests/*.cpp')
+mapfile -t units < <(git ls-files 'solver/*.cpp' 'raytrace/*.cpp' 'preview/*.cpp')
 jobs=$(nproc)
 if ! printf '%s\n' "${units[@]}" |
   xargs -P "$jobs" -n 4 clang-tidy -p "$build" --quiet 2>/dev/null |

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "preview/palette.h"
 #include "preview/hud_text.h"
+#include "preview/palette.h"
 #include "preview/player.h"
 #include "solver/model/pose.h"
 

@@ -96,7 +96,7 @@ std::string render_key_frame(const Timeline& timeline, StateKind state, const fs
     argv.push_back("--set");
     argv.push_back(std::string(p.name) + "=" + full_number(written_value(p, spec.params)));
   }
-  const std::string file = std::string(state_name(state)) + ".png";
+  std::string file = std::string(state_name(state)) + ".png";
   argv.insert(argv.end(), {"--frame", std::to_string(frame), "--size", "480x270", "--spp", "16",
                            "-o", (dir / file).string()});
   int status = -1;
@@ -262,7 +262,7 @@ std::string write_handout(const Lesson& lesson, const LessonReport& report,
        {"examples", examples_section(report)},
        {"questions", questions_section(lesson)},
        {"lesson_path", xml_escape(lesson.path)}});
-  const std::string path = (dir / "index.html").string();
+  std::string path = (dir / "index.html").string();
   write_file_atomically(path, page);
   return path;
 }

@@ -13,8 +13,6 @@
 
 #include "solver/model/input_error.h"
 
-extern char** environ;
-
 namespace walk {
 
 namespace {

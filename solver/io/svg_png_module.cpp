@@ -30,7 +30,7 @@ int fail(const std::string& reason, char* error, std::size_t error_size) {
 
 // Takes ownership of a GError and says what it said.
 std::string message(GError* e) {
-  const std::string text = e ? e->message : "unknown error";
+  std::string text = e ? e->message : "unknown error";
   if (e) g_error_free(e);
   return text;
 }
