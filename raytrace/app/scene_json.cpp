@@ -12,6 +12,7 @@
 #include "raytrace/app/options.h"
 #include "solver/io/json_layout.h"
 #include "solver/io/number_text.h"
+#include "solver/model/enum_names.h"
 #include "solver/model/input_error.h"
 
 namespace walk::rt {
@@ -20,16 +21,13 @@ namespace {
 
 constexpr const char* kSchema = "walk-render-scene/1";
 
+constexpr EnumTable<BsdfKind, 3> kBsdfKindNames{{
+    {BsdfKind::Diffuse, "diffuse"},
+    {BsdfKind::Plastic, "rough_plastic"},
+    {BsdfKind::Metal, "rough_metal"},
+}};
 const char* kind_name(BsdfKind k) {
-  switch (k) {
-    case BsdfKind::Diffuse:
-      return "diffuse";
-    case BsdfKind::Plastic:
-      return "rough_plastic";
-    case BsdfKind::Metal:
-      return "rough_metal";
-  }
-  return "?";
+  return name_of(kBsdfKindNames, k);
 }
 
 // ---------------------------------------------------------------------------------------

@@ -11,17 +11,6 @@ namespace walk {
 
 namespace {
 
-// The whole text as a number, or nothing ("12abc" is no number).
-std::optional<double> whole_number(const std::string& text) {
-  size_t used = 0;
-  try {
-    const double value = std::stod(text, &used);
-    if (used == text.size()) return value;
-  } catch (const std::exception&) {
-  }
-  return std::nullopt;
-}
-
 std::optional<int> whole_int(std::string_view text) {
   int value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -39,7 +28,7 @@ CLI::Option* add_range(CLI::Option* option, double lo, double hi, const std::str
   const std::string allowed = (zero_allowed ? "0 or " : "") + range_text(lo, hi);
   option->check(CLI::Validator(
       [=](std::string& text) {
-        const std::optional<double> value = whole_number(text);
+        const std::optional<double> value = parse_whole_number(text);
         if (!value) return std::string();  // CLI11's conversion says it is no number
         if ((zero_allowed && *value == 0.0) || (*value >= lo && *value <= hi)) {
           return std::string();

@@ -1,5 +1,6 @@
 #include "solver/io/export.h"
 
+#include <array>
 #include <sstream>
 
 #include "solver/io/json_layout.h"
@@ -12,11 +13,17 @@ namespace {
 // The extra joints a figure has beyond the legs, for CSV columns and JSON.
 std::vector<Joint> extra_joints(FigureKind figure) {
   const FigureTraits& t = traits(figure);
+  static constexpr std::array kHead{Joint::Neck, Joint::Head};
+  static constexpr std::array kArms{Joint::ShoulderR, Joint::ElbowR, Joint::HandR,
+                                    Joint::ShoulderL, Joint::ElbowL, Joint::HandL};
+  // Appended one by one: GCC 12 warns falsely (-Wstringop-overflow) on vector::insert of a
+  // list into an empty vector.
   std::vector<Joint> joints;
-  if (t.head) joints.insert(joints.end(), {Joint::Neck, Joint::Head});
+  if (t.head) {
+    for (const Joint j : kHead) joints.push_back(j);
+  }
   if (t.arms) {
-    joints.insert(joints.end(), {Joint::ShoulderR, Joint::ElbowR, Joint::HandR, Joint::ShoulderL,
-                                 Joint::ElbowL, Joint::HandL});
+    for (const Joint j : kArms) joints.push_back(j);
   }
   return joints;
 }

@@ -2,11 +2,13 @@
 
 #include "solver/io/utf8.h"
 #include "solver/io/xml.h"
+#include "solver/model/enum_names.h"
 #include "solver/model/palette.h"
 
+#include <fmt/format.h>
+#include <fmt/printf.h>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 
 namespace walk {
@@ -91,25 +93,16 @@ StateLook look(StateKind state) {
 }
 
 std::string number(const char* format, double v) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, format, v);
-  return buffer;
+  return fmt::sprintf(format, v);
 }
 
 // What the title calls the figure.
-std::string display_name(FigureKind figure) {
-  switch (figure) {
-    case FigureKind::Monster:
-      return "one-kneed monster (phase 1)";
-    case FigureKind::Monster2:
-      return "two-kneed monster (phase 2)";
-    case FigureKind::Snowman:
-      return "snowman (phase 3)";
-    case FigureKind::Stick:
-      return "stick person (phase 3)";
-  }
-  return std::string(figure_name(figure));
-}
+constexpr EnumTable<FigureKind, 4> kFigureTitles{{
+    {FigureKind::Monster, "one-kneed monster (phase 1)"},
+    {FigureKind::Monster2, "two-kneed monster (phase 2)"},
+    {FigureKind::Snowman, "snowman (phase 3)"},
+    {FigureKind::Stick, "stick person (phase 3)"},
+}};
 
 // A rough text width for layout decisions (labels that do not fit are left out).
 double text_width(const std::string& s, double size) {
@@ -148,8 +141,8 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
 
   // Title and subtitle: what is plotted, for which walk.
   scene.texts.push_back({{left, 36},
-                         "Joint angles of the " + display_name(figure) + " walking " +
-                             std::to_string(tl.spec.steps) +
+                         "Joint angles of the " + std::string(name_of(kFigureTitles, figure)) +
+                             " walking " + std::to_string(tl.spec.steps) +
                              (tl.spec.steps == 1 ? " step" : " steps"),
                          22,
                          0x1a1a1a,
@@ -266,9 +259,7 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
 namespace {
 
 std::string hex(Rgb c) {
-  char buffer[8];
-  std::snprintf(buffer, sizeof buffer, "#%06x", static_cast<unsigned>(c & 0xffffff));
-  return buffer;
+  return fmt::format("#{:06x}", static_cast<unsigned>(c & 0xffffff));
 }
 
 std::string px(double v) {

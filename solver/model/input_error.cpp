@@ -38,6 +38,16 @@ std::string nearest_name(std::string_view word, const std::vector<std::string>& 
   return best_distance <= limit ? best : std::string{};
 }
 
+std::optional<double> parse_whole_number(const std::string& text) {
+  size_t used = 0;
+  try {
+    const double value = std::stod(text, &used);
+    if (used == text.size()) return value;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
 std::string format_number(double value) {
   std::ostringstream out;
   out.precision(10);

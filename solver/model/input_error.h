@@ -3,6 +3,7 @@
 // The CLIs catch it, print it, and exit with status 2.
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -21,5 +22,9 @@ std::string nearest_name(std::string_view word, const std::vector<std::string>& 
 
 // Formats a double for messages without trailing noise ("0.5", "1e-09", "90").
 std::string format_number(double value);
+
+// The whole text as a number, or nothing: "12abc" is no number (std::stod alone would read
+// 12), nor is "" or an out-of-range value.
+std::optional<double> parse_whole_number(const std::string& text);
 
 }  // namespace walk

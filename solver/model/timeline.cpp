@@ -24,17 +24,13 @@ int seed_state_number(StateKind state) {
 }
 
 const char* state_equations(StateKind state) {
-  switch (state) {
-    case StateKind::Rest:
-      return "State 1: at rest (Fig. 1)";
-    case StateKind::Lift:
-      return "State 2: eqs. (1)-(6)";
-    case StateKind::Step:
-      return "State 3: eqs. (7)-(10)";
-    case StateKind::Pullup:
-      return "State 4: eqs. (11)-(14)";
-  }
-  return "";
+  static constexpr EnumTable<StateKind, 4> kStateEquations{{
+      {StateKind::Rest, "State 1: at rest (Fig. 1)"},
+      {StateKind::Lift, "State 2: eqs. (1)-(6)"},
+      {StateKind::Step, "State 3: eqs. (7)-(10)"},
+      {StateKind::Pullup, "State 4: eqs. (11)-(14)"},
+  }};
+  return name_of(kStateEquations, state);
 }
 
 StateAt parse_state_at(const std::string& text) {
@@ -44,18 +40,8 @@ StateAt parse_state_at(const std::string& text) {
   }
   StateAt at{parse_state(text.substr(0, colon)), 0.0, 0};
   std::string rest = text.substr(colon + 1);
-  // A whole string as a number, or nothing (std::stod alone accepts "0.5abc").
-  auto number = [](const std::string& s) -> std::optional<double> {
-    size_t used = 0;
-    try {
-      const double v = std::stod(s, &used);
-      if (used == s.size()) return v;
-    } catch (const std::exception&) {
-    }
-    return std::nullopt;
-  };
   if (const size_t second = rest.find(':'); second != std::string::npos) {
-    const std::optional<double> step = number(rest.substr(second + 1));
+    const std::optional<double> step = parse_whole_number(rest.substr(second + 1));
     if (!step || *step != std::floor(*step) || *step < 0.0 || *step > kMaxSteps) {
       throw InputError("--at " + text + ": the step must be a whole number in [0, " +
                        std::to_string(kMaxSteps - 1) + "]");
@@ -63,7 +49,7 @@ StateAt parse_state_at(const std::string& text) {
     at.step = static_cast<int>(*step);
     rest = rest.substr(0, second);
   }
-  const std::optional<double> fraction = number(rest);
+  const std::optional<double> fraction = parse_whole_number(rest);
   if (!fraction || !(*fraction >= 0.0 && *fraction <= 1.0)) {
     throw InputError("--at " + text + ": the fraction must be a number in [0, 1]");
   }
