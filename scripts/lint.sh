@@ -4,7 +4,8 @@
 # checks, as errors) on every source file of the three programs (the tests are formatted
 # but not tidied: parsing Catch2 for 30 more files would add minutes to every CI run). Needs build/ configured
 # (its compile_commands.json). Prints each finding as file:line: message; exits non-zero
-# on any.
+# on any. The build's GCC flags are clang-tidy's too; GCC-only warning options (-Wno-restrict)
+# are unknown to clang, and with WALK_WERROR=ON that would be an error, so it is silenced.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -21,7 +22,7 @@ rm -f /tmp/walk-format.$$
 mapfile -t units < <(git ls-files 'solver/*.cpp' 'raytrace/*.cpp' 'preview/*.cpp')
 jobs=$(nproc)
 if ! printf '%s\n' "${units[@]}" |
-  xargs -P "$jobs" -n 4 clang-tidy -p "$build" --quiet 2>/dev/null |
+  xargs -P "$jobs" -n 4 clang-tidy -p "$build" --quiet --extra-arg=-Wno-unknown-warning-option 2>/dev/null |
   grep -E '(warning|error):' | sort -u > /tmp/walk-tidy.$$; then
   :  # grep found nothing: clean
 fi
