@@ -52,15 +52,6 @@ std::string unbalanced_tag(const std::string& html) {
   return open.empty() ? "" : "<" + open.back() + "> is never closed";
 }
 
-std::vector<fs::path> lesson_files() {
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(fs::path(WALK_SOURCE_DIR) / "lessons")) {
-    if (entry.path().extension() == ".toml") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 // A stand-in for walk-render that writes an empty file where -o says, so the page takes
 // the key frames' <img> path without ray tracing.
 fs::path fake_walk_render(const fs::path& dir) {
@@ -121,7 +112,7 @@ TEST_CASE("every lesson's handout is the whole template filled and its tags bala
   const std::string css = read_text(fs::path(WALK_SOURCE_DIR) / "solver/course/handout.css");
   REQUIRE_FALSE(css.empty());
   const fs::path render = fake_walk_render(tmp);
-  for (const fs::path& file : lesson_files()) {
+  for (const fs::path& file : walk::testing::lesson_files()) {
     const walk::Lesson lesson = walk::load_lesson(file.string());
     const walk::LessonReport report = walk::check_lesson(lesson);
     const walk::Timeline timeline = walk::solve_walk(lesson.walk);

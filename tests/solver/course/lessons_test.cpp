@@ -14,19 +14,11 @@
 #include "solver/course/lesson_check.h"
 #include "solver/course/probe.h"
 #include "solver/model/input_error.h"
+#include "tests/support/text_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<fs::path> lesson_files() {
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(fs::path(WALK_SOURCE_DIR) / "lessons")) {
-    if (entry.path().extension() == ".toml") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
 // Catch2 keeps only references to test names: they live here for the program's life.
 std::deque<std::string>& names() {
@@ -91,7 +83,7 @@ void add(Catch::ITestInvoker* invoker, const std::string& name, const char* tags
 
 // Runs before main(): one test per lesson file and one per worked example.
 const bool registered = [] {
-  for (const fs::path& file : lesson_files()) {
+  for (const fs::path& file : walk::testing::lesson_files()) {
     const std::string path = file.string();
     const std::string stem = file.stem().string();
     add(new LessonLoads(path), "lesson " + stem + " loads", "[lessons]");
@@ -114,7 +106,7 @@ TEST_CASE("the course covers every equation, both fall models, both IK modes, ev
   std::set<int> equations;
   std::set<std::string> falls, modes, figures;
   size_t examples = 0;
-  const auto files = lesson_files();
+  const auto files = walk::testing::lesson_files();
   CHECK(files.size() >= 8);
   for (const fs::path& file : files) {
     const walk::Lesson lesson = walk::load_lesson(file.string());
