@@ -11,10 +11,15 @@
 namespace walk {
 
 void add_lesson_options(CLI::App& app, LessonCommand& command) {
+  // Both act on a lesson: without --lesson the parse stops ("--example requires --lesson")
+  // instead of ignoring them.
+  CLI::Option* lesson = app.get_option("--lesson");
   app.add_option("--example", command.example,
-                 "with --lesson: check only the worked example with this id");
+                 "with --lesson: check only the worked example with this id")
+      ->needs(lesson);
   app.add_option("--handout", command.handout,
-                 "with --lesson: write an HTML handout (index.html + images) to this folder");
+                 "with --lesson: write an HTML handout (index.html + images) to this folder")
+      ->needs(lesson);
 }
 
 int run_lesson_command(const LessonCommand& command, const Timeline& timeline,

@@ -31,6 +31,8 @@ struct LessonCommand {
   std::string handout;  // folder for the handout
 };
 
+// --example and --handout; each needs the --lesson option that add_walk_options adds first
+// (walk_options.h), so that one given without a lesson is bad input (exit 2), not ignored.
 void add_lesson_options(CLI::App& app, LessonCommand& command);
 
 // Runs the checks (and the handout); `timeline` is the walk walk-solve solved. Returns

@@ -98,6 +98,15 @@ TEST_CASE("walk-solve rejects unknown figures, modes and step counts") {
   check_rejected("--set L", {"not NAME=VALUE"});
 }
 
+TEST_CASE("walk-solve refuses --example and --handout without --lesson") {
+  // Both act on a lesson; without one they would be silently ignored.
+  check_rejected("--example rest-height", {"--example", "--lesson"});
+  const auto handout = std::filesystem::temp_directory_path() / "walk_cli_orphan_handout";
+  std::filesystem::remove_all(handout);
+  check_rejected("--handout " + handout.string(), {"--handout", "--lesson"});
+  CHECK_FALSE(std::filesystem::exists(handout));
+}
+
 TEST_CASE("walk-solve refuses an unwritable output path and leaves nothing") {
   const Run run = walk_solve("-o /nonexistent-dir/walk.csv");
   CHECK(run.status == 2);
