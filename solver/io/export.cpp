@@ -161,7 +161,8 @@ nlohmann::ordered_json timeline_json(const Timeline& timeline) {
                      {"state", state_name(s.state)},
                      {"first", s.first},
                      {"last", s.last},
-                     {"drift", number_json(s.drift)}});
+                     {"drift", number_json(s.drift)},
+                     {"seam", number_json(s.seam)}});
   }
   ordered_json frames = ordered_json::array();
   for (const Frame& f : timeline.frames) frames.push_back(frame_json(f));

@@ -42,6 +42,7 @@ TEST_CASE("the JSON timeline holds every frame's values to 12 significant digits
       CHECK(w["first"] == s.first);
       CHECK(w["last"] == s.last);
       CHECK(same_number(w["drift"], s.drift));
+      CHECK(same_number(w["seam"], s.seam));
     }
     REQUIRE(doc["frames"].size() == timeline.frames.size());
     for (size_t i = 0; i < timeline.frames.size(); ++i) {
@@ -71,6 +72,42 @@ TEST_CASE("the JSON timeline holds every frame's values to 12 significant digits
       CHECK(ik["iterations"] == f.ik.iterations);
     }
   }
+}
+
+TEST_CASE("every JSON span has its seam, the largest joint jump into it, beside its drift") {
+  // Three frames by hand: a pose, the same pose again (a state that begins where the last
+  // one ended: seam 0), then the right knee jumps by (0.3, 0.4, 0) and the right foot by
+  // (0, 0.1, 0): the largest jump is |(0.3, 0.4, 0)| = 0.5 m.
+  Timeline timeline;
+  Frame frame;
+  frame.joints.fill(Vec3(0.0, 1.0, 0.0));
+  for (int i = 0; i < 3; ++i) {
+    frame.index = i;
+    if (i == 2) {
+      frame.joints[static_cast<size_t>(Joint::KneeR)] += Vec3(0.3, 0.4, 0.0);
+      frame.joints[static_cast<size_t>(Joint::FootR)] += Vec3(0.0, 0.1, 0.0);
+    }
+    timeline.frames.push_back(frame);
+  }
+  // What close_span (solver/model/state.cpp) records for these frames; the drift differs
+  // from the seam so that one written in the other's place shows.
+  timeline.spans = {{0, Side::Right, StateKind::Rest, 0, 0, 0.0, 0.0},
+                    {0, Side::Right, StateKind::Lift, 1, 1, 0.0, 0.0},
+                    {0, Side::Right, StateKind::Step, 2, 2, 0.25, 0.5}};
+  const nlohmann::ordered_json doc = nlohmann::ordered_json::parse(to_json(timeline));
+  const auto& spans = doc["spans"];
+  REQUIRE(spans.size() == 3);
+  for (const auto& span : spans) {
+    REQUIRE(span.contains("seam"));
+    // Beside the drift: the key right after it.
+    auto drift = span.find("drift");
+    REQUIRE(drift != span.end());
+    CHECK((++drift).key() == "seam");
+  }
+  CHECK(spans[0]["seam"] == 0.0);
+  CHECK(spans[1]["seam"] == 0.0);
+  CHECK(spans[2]["seam"] == 0.5);
+  CHECK(spans[2]["drift"] == 0.25);
 }
 
 TEST_CASE("the JSON timeline is one parameter, span and frame a line") {
