@@ -20,6 +20,23 @@ const LegAngles& leg(const Frame& f, Side side) {
   return side == Side::Right ? f.pose.right : f.pose.left;
 }
 
+bool has_knee(const FigureTraits& figure, Side side) {
+  return side == Side::Right || figure.left_knee;
+}
+
+bool both_planted(const Frame& f) {
+  return f.planted_right && f.planted_left;
+}
+
+// A hold: the frame repeats the previous frame's pose, every joint to within `tolerance`
+// (a state's first frame repeats the last one's pose up to rounding, ~1e-15 m).
+bool is_hold(const Frame& f, const Frame& previous, double tolerance) {
+  for (size_t k = 0; k < f.joints.size(); ++k) {
+    if ((f.joints[k] - previous.joints[k]).norm() > tolerance) return false;
+  }
+  return true;
+}
+
 // Running minimum and maximum.
 struct Range {
   double lo = std::numeric_limits<double>::infinity();
@@ -48,9 +65,8 @@ GaitReport measure_gait(const Timeline& tl) {
   r.stride_length = advance / r.steps * (traits(tl.spec.figure).alternates ? 2 : 1);
   r.froude = r.speed * r.speed / (p.gravity * 2 * p.L);
 
+  const FigureTraits& figure = traits(tl.spec.figure);
   Range hip, thigh, knee, knee_swing, swing_foot, trailing_foot, arm;
-  int both_planted = 0;
-  double step_lengths = 0.0;
   for (const Frame& f : tl.frames) {
     for (Side side : {Side::Right, Side::Left}) {
       hip.add(leg(f, side).theta);
@@ -61,18 +77,39 @@ GaitReport measure_gait(const Timeline& tl) {
       knee_swing.add(leg(f, f.swing).zeta);
       swing_foot.add(foot(f, f.swing).y());
     }
-    if (f.state == StateKind::Pullup) trailing_foot.add(foot(f, other(f.swing)).y());
-    if (f.state == StateKind::Step && f.frame_in_state == f.frames_in_state - 1) {
-      // Touch-down: the swing foot lands ahead of the stance foot.
-      step_lengths += foot(f, f.swing).x() - foot(f, other(f.swing)).x();
+    if (f.state == StateKind::Pullup) {
+      // The trailing leg swings forward too; the phase-1 monster's is a knee-less stick.
+      const Side trailing = other(f.swing);
+      trailing_foot.add(foot(f, trailing).y());
+      if (has_knee(figure, trailing)) knee_swing.add(leg(f, trailing).zeta);
     }
-    if (f.planted_right && f.planted_left) ++both_planted;
-    if (traits(tl.spec.figure).arms) {
+    if (figure.arms) {
       arm.add(f.pose.arm_right.swing);
       arm.add(f.pose.arm_left.swing);
     }
   }
-  const auto n = static_cast<double>(tl.frames.size());
+  // Touch-down is each step state's last frame: the swing foot lands ahead of the stance
+  // foot. The spans say which frame that is (span indices count from the first frame).
+  double step_lengths = 0.0;
+  for (const StateSpan& span : tl.spans) {
+    if (span.state != StateKind::Step) continue;
+    const Frame& touch_down = tl.frames.at(static_cast<size_t>(span.last - first.index));
+    step_lengths +=
+        foot(touch_down, touch_down.swing).x() - foot(touch_down, other(touch_down.swing)).x();
+  }
+  // Double support as time: the share of frame-to-frame intervals (dt each) with both feet
+  // planted at both ends (a planted foot does not slide, so they are down throughout). A
+  // hold is no time spent walking and counts in neither. "Equal" is to the exact IK's
+  // precision, 1e-9 L; a frame of motion moves the joints by about L/N.
+  const double hold_tolerance = 1e-9 * p.L;
+  int intervals = 0, both_planted_intervals = 0;
+  for (size_t i = 1; i < tl.frames.size(); ++i) {
+    const Frame& previous = tl.frames[i - 1];
+    const Frame& f = tl.frames[i];
+    if (is_hold(f, previous, hold_tolerance)) continue;
+    ++intervals;
+    if (both_planted(previous) && both_planted(f)) ++both_planted_intervals;
+  }
   r.step_length = step_lengths / r.steps;
   r.hip_min = hip.lo;
   r.hip_max = hip.hi;
@@ -83,8 +120,8 @@ GaitReport measure_gait(const Timeline& tl) {
   r.knee_swing_peak = knee_swing.hi;
   r.swing_foot_peak = swing_foot.hi;
   r.trailing_foot_peak = trailing_foot.hi;
-  r.double_support = both_planted / n;
-  r.arms = traits(tl.spec.figure).arms;
+  r.double_support = intervals > 0 ? static_cast<double>(both_planted_intervals) / intervals : 0.0;
+  r.arms = figure.arms;
   if (r.arms) {
     r.arm_min = arm.lo;
     r.arm_max = arm.hi;
@@ -185,13 +222,14 @@ std::string format_gait_report(const Timeline& tl, const GaitReport& r) {
        "θ − pitch: the body leans with the stance leg"},
       {"knee ζ range", deg_range(r.knee_min, r.knee_max), "0 … 60° [P]", "knee bend, both legs"},
       {"knee peak in swing", fmt::format("{:.1f}°", degrees(r.knee_swing_peak)), "≈ 60° [P]",
-       "largest ζ of the swing leg in lift and step"},
+       phase1 ? "largest ζ of the swing leg in lift and step"
+              : "largest ζ of the swing leg in lift and step, the trailing leg in the pull-up"},
       {"swing foot height", fmt::format("{:.3f} m", r.swing_foot_peak),
        "toe clears 0.01 … 0.02 m [W92]", "model: peak, L(1 − cos θ₁); people skim the floor"},
       {"trailing foot height", fmt::format("{:.3f} m", r.trailing_foot_peak), "—",
        phase1 ? "the dragged stick (phase 1)" : "arc of `clearance` in the pull-up"},
       {"double support", fmt::format("{:.1f} %", 100 * r.double_support), "≈ 20 % [P]",
-       "frames with both feet planted"},
+       "time with both feet planted (frame intervals; holds, repeated poses, left out)"},
   };
   if (r.arms) {
     rows.push_back({"arm swing range", deg_range(r.arm_min, r.arm_max), "—",

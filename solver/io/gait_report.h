@@ -35,10 +35,15 @@ struct GaitReport {
   // compares with a gait lab's hip extension.
   double thigh_min = 0.0, thigh_max = 0.0;
   double knee_min = 0.0, knee_max = 0.0;  // ζ over both legs and all frames
-  double knee_swing_peak = 0.0;           // largest ζ of the swing leg in lift and step
-  double swing_foot_peak = 0.0;           // highest the swing foot gets in lift and step, m
-  double trailing_foot_peak = 0.0;        // highest the trailing foot gets in the pull-up, m
-  double double_support = 0.0;            // share of frames with both feet planted
+  // Largest ζ of a leg in swing: the swing leg in lift and step, and (two-kneed figures)
+  // the trailing leg, which swings forward in the pull-up.
+  double knee_swing_peak = 0.0;
+  double swing_foot_peak = 0.0;     // highest the swing foot gets in lift and step, m
+  double trailing_foot_peak = 0.0;  // highest the trailing foot gets in the pull-up, m
+  // Share of the walk's time with both feet planted: of the frame-to-frame intervals, those
+  // with both feet planted at both ends; holds (a frame repeating the previous pose) are
+  // no walking time and count in neither.
+  double double_support = 0.0;
   bool arms = false;
   double arm_min = 0.0, arm_max = 0.0;  // arm swing over both arms (figures with arms)
   std::array<StateDuration, 4> states;  // indexed by StateKind

@@ -34,6 +34,39 @@ WalkSpec spec_of(FigureKind figure, int steps) {
   return spec;
 }
 
+// Hand-built walks, so that a test can count the right answer itself: add_frame appends a
+// frame that starts as a copy of the last one (the first: every joint at the origin, both
+// feet planted) and extends the state's span, or opens a new one.
+Frame& add_frame(Timeline& tl, StateKind state, Side swing) {
+  Frame frame;
+  if (tl.frames.empty()) {
+    frame.joints.fill(Vec3::Zero());
+  } else {
+    frame = tl.frames.back();
+  }
+  frame.index = static_cast<int>(tl.frames.size());
+  frame.state = state;
+  frame.swing = swing;
+  // frame_in_state and frames_in_state keep their defaults (0 of 1): the report must find
+  // a state's last frame from the spans.
+  const bool same_state =
+      !tl.spans.empty() && tl.spans.back().state == state && tl.spans.back().swing == swing;
+  if (same_state) {
+    tl.spans.back().last = frame.index;
+  } else {
+    tl.spans.push_back({0, swing, state, frame.index, frame.index, 0.0, 0.0});
+  }
+  tl.frames.push_back(frame);
+  return tl.frames.back();
+}
+
+LegAngles& leg_of(Frame& f, Side side) {
+  return side == Side::Right ? f.pose.right : f.pose.left;
+}
+Vec3& joint_of(Frame& f, Joint joint) {
+  return f.joints[static_cast<size_t>(joint)];
+}
+
 struct Ranges {
   double hip_lo = 0, hip_hi = 0, thigh_lo = 0, thigh_hi = 0, knee_hi = 0, knee_swing = 0;
 };
@@ -71,7 +104,7 @@ Ranges oracle_ranges(const Params& p) {
     const Vec2 hip = hip3 + u * (hip4 - hip3);
     const double pitch = (kPi / 2 - alpha1) * (1 - u);
     leg(hip, planted, pitch, false);
-    leg(hip, Vec2(u * p.s, p.clearance * std::sin(kPi * u)), pitch, false);
+    leg(hip, Vec2(u * p.s, p.clearance * std::sin(kPi * u)), pitch, true);  // trailing, swings
   }
   return r;
 }
@@ -112,9 +145,11 @@ TEST_CASE("gait report of monster2: times, lengths and speeds from the frame cou
   }
   REQUIRE(peak > p.clearance);
   REQUIRE(r.trailing_foot_peak == Approx(peak).epsilon(1e-9));
-  // Both feet down: rest, the lift's first frame, touch-down, and the pull-up's first and
-  // last frames — 5 a step — and the closing rest.
-  REQUIRE(r.double_support == Approx((5.0 * K + 1) / (K * F + 1)));
+  // Both feet are down at rest, at touch-down and at the pull-up's end, but only at those
+  // instants: the swing foot lifts in the lift's first interval, the trailing foot in the
+  // pull-up's, and every other interval with both feet planted is a hold. The seed's walk
+  // has no double-support phase.
+  REQUIRE(r.double_support == 0.0);
   // States: rest 1 frame, the others N + 1, shares of the F frames of a step.
   REQUIRE(r.states[0].frames == Approx(1));
   for (size_t k = 1; k < 4; ++k) {
@@ -158,6 +193,66 @@ TEST_CASE("gait report: hip and knee ranges equal the law-of-cosines model", "[g
       REQUIRE(r.arm_max == Approx(-p.arm_swing / p.theta1 * o.hip_lo).margin(1e-6));
     }
   }
+}
+
+TEST_CASE("gait report: the trailing leg's knee counts in the pull-up, a knee-less one not",
+          "[gait]") {
+  // One step, a frame a state: the swing leg bends 0.5 in the lift and 0.7 in the step; in
+  // the pull-up the support (planted) leg bends 0.9, which is no swing, and the trailing
+  // leg, swinging forward, 0.8. The phase-1 monster's trailing leg is a knee-less stick:
+  // its 0.8 (a bend it cannot have, so that reading it would show) is no knee bend.
+  struct Case {
+    FigureKind figure;
+    Side swing;
+    double peak;
+  };
+  for (const Case c :
+       {Case{FigureKind::Monster2, Side::Left, 0.8}, Case{FigureKind::Stick, Side::Right, 0.8},
+        Case{FigureKind::Monster, Side::Right, 0.7}}) {
+    INFO(figure_name(c.figure));
+    Timeline tl;
+    tl.spec = spec_of(c.figure, 1);
+    const Side trailing = other(c.swing);
+    add_frame(tl, StateKind::Rest, c.swing);
+    leg_of(add_frame(tl, StateKind::Lift, c.swing), c.swing).zeta = 0.5;
+    leg_of(add_frame(tl, StateKind::Step, c.swing), c.swing).zeta = 0.7;
+    Frame& pullup = add_frame(tl, StateKind::Pullup, c.swing);
+    leg_of(pullup, c.swing).zeta = 0.9;
+    leg_of(pullup, trailing).zeta = 0.8;
+    CHECK(measure_gait(tl).knee_swing_peak == c.peak);
+  }
+}
+
+TEST_CASE("gait report: double support is time with both feet planted, holds left out", "[gait]") {
+  // Seven frames by hand. Frame 1 repeats frame 0's pose (to 1e-14 m: rounding, as a
+  // state's first frame repeats the last one's), frame 6 repeats frame 5's: two holds.
+  // Of the other four intervals, 1→2 has both feet planted at both ends (the hip moves
+  // over them), 2→3 lifts the right foot, 3→4 swings it and 4→5 sets it down: 1 of 4.
+  Timeline tl;
+  tl.spec = spec_of(FigureKind::Monster2, 1);
+  add_frame(tl, StateKind::Rest, Side::Right);
+  joint_of(add_frame(tl, StateKind::Lift, Side::Right), Joint::Hip).x() += 1e-14;
+  joint_of(add_frame(tl, StateKind::Lift, Side::Right), Joint::Hip).x() += 0.1;
+  for (const double foot_x : {0.3, 0.6}) {
+    Frame& swing = add_frame(tl, StateKind::Step, Side::Right);
+    swing.planted_right = false;
+    joint_of(swing, Joint::FootR) = Vec3(foot_x, 0.1, 0.0);
+    joint_of(swing, Joint::Hip).x() += 0.1;
+  }
+  Frame& touch_down = add_frame(tl, StateKind::Step, Side::Right);
+  touch_down.planted_right = true;
+  joint_of(touch_down, Joint::FootR) = Vec3(0.6, 0.0, 0.0);
+  add_frame(tl, StateKind::Rest, Side::Right);
+  REQUIRE(tl.frames.size() == 7);
+  const GaitReport r = measure_gait(tl);
+  CHECK(r.double_support == 0.25);
+  // The step's touch-down is its span's last frame: the right foot 0.6 m ahead of the left,
+  // which stayed at x = 0 (the frames before it in the step are in the air).
+  CHECK(r.step_length == Approx(0.6).epsilon(1e-12));
+  // The report says what it counted.
+  const std::string text = format_gait_report(tl, r);
+  CHECK(text.find("25.0 %") != std::string::npos);
+  CHECK(text.find("holds") != std::string::npos);
 }
 
 TEST_CASE("gait report of the phase-1 monster: a cycle is one right step", "[gait]") {
