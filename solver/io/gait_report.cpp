@@ -62,10 +62,10 @@ GaitReport measure_gait(const Timeline& tl) {
   const double advance = at(last.joints, Joint::Hip).x() - at(first.joints, Joint::Hip).x();
   r.speed = advance / r.duration;
   // A gait cycle is one step of each leg; the phase-1 monster steps with the right only.
-  r.stride_length = advance / r.steps * (traits(tl.spec.figure).alternates ? 2 : 1);
+  const FigureTraits& figure = traits(tl.spec.figure);
+  r.stride_length = advance / r.steps * (figure.alternates ? 2 : 1);
   r.froude = r.speed * r.speed / (p.gravity * 2 * p.L);
 
-  const FigureTraits& figure = traits(tl.spec.figure);
   Range hip, thigh, knee, knee_swing, swing_foot, trailing_foot, arm;
   for (const Frame& f : tl.frames) {
     for (Side side : {Side::Right, Side::Left}) {
