@@ -316,6 +316,10 @@ double timeline_probe(Reader r, const std::vector<ProbeSegment>& path, const Tim
     first = span->first;
     last = span->last;
   }
+  // A state's frames are i = 1 … n; its i = 0 (start, frame(0)) is the pose it starts from,
+  // the previous state's last frame. `frames` counts the state's own n.
+  const int own = last - first + 1;
+  if (span && span->state != StateKind::Rest && first > 0) --first;
   const ProbeSegment& where = r.next(
       "a frame or span quantity",
       {"start", "end", "frame", "at", "min", "max", "frames", "drift", "max_drift", "first"});
@@ -323,8 +327,8 @@ double timeline_probe(Reader r, const std::vector<ProbeSegment>& path, const Tim
   if (where.name == "frames" || where.name == "drift" || where.name == "max_drift" ||
       where.name == "first") {
     r.end();
-    if (where.name == "frames") return count;
-    if (where.name == "first") return first;
+    if (where.name == "frames") return own;
+    if (where.name == "first") return span ? span->first : first;
     if (where.name == "max_drift") return tl.max_drift;
     if (!span) fail(r.probe(), "drift is a state's: write e.g. step.drift");
     return span->drift;

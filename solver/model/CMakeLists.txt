@@ -14,6 +14,8 @@ add_library(walk_model STATIC
   state2_lift.cpp
   state3_step.cpp
   state4_pullup.cpp
+  arm_swing.cpp
+  ground.cpp
   state_machine.cpp
   shapes.cpp
   palette.cpp

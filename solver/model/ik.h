@@ -127,9 +127,15 @@ Vec2 ik_solve(const Chain& chain, const Vec2& q0, const Vec2& target, const IkSe
   }
   // Near the straight knee the end position pins ζ only to second order (the leg's length
   // is 2L cos(ζ/2)), so Newton leaves ζ ~ √tolerance; the closed form settles it there.
-  if (q[1] < 1e-4) {
+  // It also finishes where Newton stalls short of a reachable target: a large sv_threshold
+  // drops the near-singular direction from J⁺, and the step can no longer move along it.
+  if (q[1] < 1e-4 || error > goal) {
     const Vec2 closed = knee_back_ik(chain, settings.L, settings.L, target);
-    if ((target - chain.position(closed)).norm() <= std::max(error, goal)) q = closed;
+    const double closed_error = (target - chain.position(closed)).norm();
+    if (closed[1] <= settings.zeta_max && closed_error <= std::max(error, goal)) {
+      r.branch = r.branch || error > goal;
+      q = closed;
+    }
   }
   describe(chain, q, target, r);
   return q;

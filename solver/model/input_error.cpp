@@ -48,9 +48,9 @@ std::optional<double> parse_whole_number(const std::string& text) {
   return std::nullopt;
 }
 
-std::string format_number(double value) {
+std::string format_number(double value, int significant_digits) {
   std::ostringstream out;
-  out.precision(10);
+  out.precision(significant_digits);
   out << value;
   return out.str();
 }

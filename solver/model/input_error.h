@@ -20,8 +20,9 @@ class InputError : public std::runtime_error {
 // be a plausible typo (used for "did you mean ...?").
 std::string nearest_name(std::string_view word, const std::vector<std::string>& candidates);
 
-// Formats a double for messages without trailing noise ("0.5", "1e-09", "90").
-std::string format_number(double value);
+// Formats a double for messages without trailing noise ("0.5", "1e-09", "90"), to
+// `significant_digits` (advice such as "use s <= 0.5298 m" reads better with 4).
+std::string format_number(double value, int significant_digits = 10);
 
 // The whole text as a number, or nothing: "12abc" is no number (std::stod alone would read
 // 12), nor is "" or an out-of-range value.

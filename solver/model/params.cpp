@@ -26,7 +26,9 @@ Params default_params(FigureKind figure) {
     p.L = 0.43;
     p.w = 0.12;
     p.a = 0.2;
-    p.s = 0.5;  // within reach at the default fall's α₁ = 72° (2·2L·cos α₁ = 0.53 m)
+    // Within reach all through the step: the smoothstep-timed foot target is farthest
+    // ahead of the falling hip around frame 17 of 25, where s = 0.47 m already needs 2L.
+    p.s = 0.45;
     p.clearance = 0.05;
     p.head_radius = 0.115;
     p.neck = 0.095;
@@ -45,8 +47,8 @@ Params default_params(FigureKind figure) {
 
 const std::vector<ParamSpec>& param_specs() {
   static const std::vector<ParamSpec> specs = {
-      {"L", "m", "length of the thigh and of the shin (hip height 2L)", false, 0, 5, true, false,
-       FIELD(L)},
+      {"L", "m", "length of the thigh and of the shin (hip height 2L)", false, 0.05, 5, false,
+       false, FIELD(L)},
       {"w", "m", "radius of the body sphere", false, 0, 5, true, false, FIELD(w)},
       {"a", "m", "separation of the hips R and L (must be < 2w: the hips are inside the body)",
        false, 0, 5, false, false, FIELD(a)},
@@ -76,9 +78,10 @@ const std::vector<ParamSpec>& param_specs() {
        FIELD(gravity)},
       {"clearance", "m", "phase 2+: height of the trailing foot's arc in the pull-up", false, 0, 5,
        false, false, FIELD(clearance)},
-      {"arm_swing", "deg", "phase 3: arm swing amplitude when the thigh is at theta1", true, 0, 90,
+      {"arm_swing", "deg", "phase 3: each arm's swing at the walk's widest stride", true, 0, 60,
        false, false, FIELD(arm_swing)},
-      {"elbow", "deg", "phase 3: elbow bend at rest", true, 0, 150, false, false, FIELD(elbow)},
+      {"elbow", "deg", "phase 3: elbow bend with the arm hanging (+ half the forward swing)", true,
+       0, 120, false, false, FIELD(elbow)},
       {"head_radius", "m", "phase 3: radius of the head", false, 0, 2, true, false,
        FIELD(head_radius)},
       {"neck", "m", "phase 3: gap from the body (or torso) to the head", false, 0, 2, false, false,
@@ -157,6 +160,8 @@ void set_param(Params& params, std::string_view name, std::string_view text,
   double value = 0;
   const auto* begin = text.data();
   const auto* end = text.data() + text.size();
+  // from_chars reads no sign '+'; people write "+0.5" (but not "+-0.5").
+  if (text.size() > 1 && text[0] == '+' && text[1] != '-') ++begin;
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   if (text.empty() || ec != std::errc() || ptr != end) {
     const std::string prefix = where.empty() ? "" : where + ": ";

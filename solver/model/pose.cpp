@@ -1,7 +1,5 @@
 #include "solver/model/pose.h"
 
-#include <algorithm>
-
 namespace walk {
 
 std::string_view joint_name(Joint joint) {
@@ -18,14 +16,6 @@ std::array<Vec2, 2> leg_points(double L, const Vec2& hip, double pitch, const Le
   }
   const Vec2 knee = hip + L * down_rotated(thigh);
   return {knee, knee + L * down_rotated(thigh - leg.zeta)};
-}
-
-ArmAngles arm_for_leg(const Params& p, double thigh_theta) {
-  ArmAngles arm;
-  arm.swing = -(p.arm_swing / p.theta1) * thigh_theta;
-  // The elbow folds a little more as the arm swings forward, as people's do.
-  arm.elbow = p.elbow + 0.5 * std::max(0.0, arm.swing);
-  return arm;
 }
 
 double shoulder_height(FigureKind figure, const Params& p) {

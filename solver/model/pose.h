@@ -85,12 +85,6 @@ inline Vec3& at(Joints& joints, Joint j) {
 std::array<Vec2, 2> leg_points(double L, const Vec2& hip, double pitch, const LegAngles& leg,
                                bool has_knee);
 
-// The arm swing that goes with the legs (phase 3): each arm swings opposite to the thigh
-// on its side, arm = −(arm_swing/θ₁)·θ, the elbow bending a little more as it swings forward.
-// (θ relative to the body is ≥ 0 in this gait, so the arms swing back and return; a swing
-// about the vertical would follow θ_right − θ_left instead.)
-ArmAngles arm_for_leg(const Params& p, double thigh_theta);
-
 // Where the shoulders sit above the hip midpoint, along the body's up axis: on top of the
 // torso (stick) or a third of the way up the body sphere (snowman); 0 for armless figures.
 double shoulder_height(FigureKind figure, const Params& p);

@@ -1,22 +1,15 @@
 #include "solver/model/state.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "solver/model/input_error.h"
 
 namespace walk {
 
-namespace {
-
-// Arms follow the legs (phase 3); simpler figures keep them at zero.
-void swing_arms(const WalkSpec& spec, PoseAngles& pose) {
-  if (!traits(spec.figure).arms) return;
-  pose.arm_right = arm_for_leg(spec.params, pose.right.theta);
-  pose.arm_left = arm_for_leg(spec.params, pose.left.theta);
-}
-
-}  // namespace
-
-// Appends one frame of `state` with the cursor's pose; IK diagnostics are in sagittal
-// coordinates relative to the step origin and moved to the world here.
+// Appends frame i of `state` (of n) with the cursor's pose; IK diagnostics are in sagittal
+// coordinates relative to the step origin and moved to the world here. The arms are set
+// once the whole walk is known (arm_swing.h), and the joints with them.
 void emit(const State& state, WalkContext& ctx, const WalkCursor& cursor, int i, int n, IkReport ik,
           const char* equation, bool planted_swing, bool planted_stance, double alpha,
           double beta) {
@@ -27,14 +20,13 @@ void emit(const State& state, WalkContext& ctx, const WalkCursor& cursor, int i,
   f.swing = state.swing;
   f.state = state.kind;
   f.frame_in_state = i;
-  f.frames_in_state = n + 1;
+  f.frames_in_state = std::max(n, 1);
   f.t = i * spec.params.dt;
   f.time = f.index * spec.params.dt;
   f.alpha = alpha;
   f.beta = beta;
   f.pose = cursor.pose;
-  swing_arms(spec, f.pose);
-  f.joints = pose_joints(spec.figure, spec.params, f.pose);
+  f.joints = pose_joints(spec.figure, spec.params, f.pose);  // again with the arms, later
   const bool swing_right = state.swing == Side::Right;
   f.planted_right = swing_right ? planted_swing : planted_stance;
   f.planted_left = swing_right ? planted_stance : planted_swing;
@@ -53,18 +45,31 @@ void close_span(const State& state, WalkContext& ctx, int first, double drift) {
   span.first = first;
   span.last = static_cast<int>(ctx.timeline.frames.size()) - 1;
   span.drift = drift;
-  // The largest joint jump into this state: 0 wherever a state starts from the pose the
-  // last one ended in; seed mode's drift shows here where it hands over to the rest pose.
-  if (first > 0) {
-    const Frame& before = ctx.timeline.frames[static_cast<size_t>(first - 1)];
-    const Frame& after = ctx.timeline.frames[static_cast<size_t>(first)];
-    for (int j = 0; j < kJointCount; ++j) {
-      const auto k = static_cast<size_t>(j);
-      span.seam = std::max(span.seam, (after.joints[k] - before.joints[k]).norm());
-    }
-  }
   ctx.timeline.spans.push_back(span);
   ctx.timeline.max_drift = std::max(ctx.timeline.max_drift, drift);
+}
+
+std::string describe_frame(const State& state, int i, int n) {
+  std::string text = std::string("the ") + state_name(state.kind) + " (State " +
+                     std::to_string(seed_state_number(state.kind)) + ") of step " +
+                     std::to_string(state.step);
+  if (state.kind != StateKind::Rest) {
+    text += ", frame " + std::to_string(i) + " of " + std::to_string(n);
+  }
+  return text;
+}
+
+void require_reached(const State& state, const WalkContext& ctx, int i, int n, const char* chain,
+                     const Vec2& base, const IkReport& ik, const std::string& advice) {
+  const Params& p = ctx.spec.params;
+  if (ik.residual <= kTargetTolerance * p.L) return;
+  const double distance = (ik.target - base).norm();
+  throw InputError("no exact solution: in " + describe_frame(state, i, n) + " the " + chain +
+                   " target is " + format_number(distance, 4) +
+                   " m from its base, outside the leg's reach [2L cos(zeta_max/2), 2L] = [" +
+                   format_number(2 * p.L * std::cos(p.zeta_max / 2), 4) + ", " +
+                   format_number(2 * p.L, 4) + "] m (missed by " + format_number(ik.residual, 3) +
+                   " m); " + advice);
 }
 
 }  // namespace walk

@@ -1,12 +1,16 @@
 // What the seed's four states share: a `State` value names one (which state, which step,
 // which leg swings), and each state's run_* (state1_rest.h … state4_pullup.h) appends its
-// frames i = 0 … n to the timeline. A state's first frame is the pose the previous state
-// ended in, so each state ends exactly where the next begins. The state machine
-// (state_machine.h) runs them in order.
+// frames i = 1 … n to the timeline. Its i = 0 is the pose the previous state ended in, which
+// is already the timeline's last frame: each seam pose is emitted once, so no state starts
+// with a still frame (rest, a hold of one frame i = 0, is the only state that repeats a
+// pose). Targets move along the seed's paths timed by smoothstep (easing.h). The state
+// machine (state_machine.h) runs the states in order.
 #pragma once
 
+#include <string>
 #include <vector>
 
+#include "solver/model/easing.h"
 #include "solver/model/ik.h"
 #include "solver/model/timeline.h"
 
@@ -50,7 +54,7 @@ inline Vec2 lerp(const Vec2& a, const Vec2& b, double u) {
   return a + u * (b - a);
 }
 
-// Appends one frame of `state` with the cursor's pose; IK diagnostics are in sagittal
+// Appends frame i of `state` (of n) with the cursor's pose; IK diagnostics are in sagittal
 // coordinates relative to the step origin and moved to the world here.
 void emit(const State& state, WalkContext& ctx, const WalkCursor& cursor, int i, int n, IkReport ik,
           const char* equation, bool planted_swing, bool planted_stance, double alpha = kPi / 2,
@@ -59,11 +63,29 @@ void emit(const State& state, WalkContext& ctx, const WalkCursor& cursor, int i,
 // Closes the state's span of frames [first, last frame], with the drift its mode reports.
 void close_span(const State& state, WalkContext& ctx, int first, double drift);
 
-// One IK frame of the seed's scheme or the exact one, for any of the chains.
+// Exact targets are met to this, relative to L; anything worse is refused, never shown.
+inline constexpr double kTargetTolerance = 1e-9;
+
+// "the lift (State 2) of step 0, frame 3 of 25": where a refusal happened.
+std::string describe_frame(const State& state, int i, int n);
+
+// Refuses (InputError) a frame whose IK missed its target by more than kTargetTolerance·L,
+// saying how far the target is from the chain's base against the reach [2L cos(ζmax/2), 2L]
+// and what to change (`advice`).
+void require_reached(const State& state, const WalkContext& ctx, int i, int n, const char* chain,
+                     const Vec2& base, const IkReport& ik, const std::string& advice);
+
+// One IK frame of the seed's scheme or the exact one, for any of the chains: the exact one
+// meets the target or refuses the walk.
 template <class Chain>
-Vec2 solve_frame(const WalkContext& ctx, const Chain& chain, const Vec2& q, const Vec2& target,
-                 const Vec2& seed_increment, IkReport& report) {
-  if (ctx.spec.ik == IkMode::Exact) return ik_solve(chain, q, target, ctx.ik, &report);
+Vec2 solve_frame(const State& state, const WalkContext& ctx, int i, int n, const Chain& chain,
+                 const Vec2& q, const Vec2& target, const Vec2& seed_increment, IkReport& report,
+                 const std::string& advice) {
+  if (ctx.spec.ik == IkMode::Exact) {
+    const Vec2 next = ik_solve(chain, q, target, ctx.ik, &report);
+    require_reached(state, ctx, i, n, "IK", chain.base(), report, advice);
+    return next;
+  }
   report = IkReport{};
   report.iterations = 1;
   Vec2 next = ik_step(chain, q, seed_increment, ctx.ik, &report);

@@ -1,5 +1,7 @@
 #include "solver/model/state1_rest.h"
 
+#include <algorithm>
+
 #include "solver/model/state2_lift.h"
 
 namespace walk {
@@ -16,7 +18,17 @@ void run_rest(const State& state, WalkContext& ctx, WalkCursor& cursor) {
   IkReport ik;
   describe(LiftChain{ctx.spec.params.L}, Vec2::Zero(), lift_start(), ik);
   emit(state, ctx, cursor, 0, 0, ik, "Fig. 1", true, true);
-  close_span(state, ctx, first, 0.0);
+  // Rest holds the pose the pull-up ended in. Where that was not the rest pose (seed mode's
+  // open loop), the figure jumps into it here: the jump is part of the mode's drift.
+  double jump = 0.0;
+  if (first > 0) {
+    const Joints& before = ctx.timeline.frames[static_cast<size_t>(first - 1)].joints;
+    const Joints& after = ctx.timeline.frames.back().joints;
+    for (size_t k = 0; k < before.size(); ++k) {
+      jump = std::max(jump, (after[k] - before[k]).norm());
+    }
+  }
+  close_span(state, ctx, first, jump / ctx.spec.params.L);
 }
 
 }  // namespace walk

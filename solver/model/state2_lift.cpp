@@ -1,5 +1,7 @@
 #include "solver/model/state2_lift.h"
 
+#include <algorithm>
+
 namespace walk {
 
 // ---- State 2: lift, eqs. (1)–(6) ------------------------------------------------------------
@@ -7,22 +9,24 @@ void run_lift(const State& state, WalkContext& ctx, WalkCursor& cursor) {
   const Params& p = ctx.spec.params;
   const int first = static_cast<int>(ctx.timeline.frames.size());
   const LiftChain chain{p.L};
-  const Vec2 start = lift_start();             // eq. (1)
-  const Vec2 end = lift_end(p.L, p.theta1);    // eq. (2)
-  const Vec2 increment = (end - start) / p.N;  // δx = (x₁ − x₀)/N, δy = (y₁ − y₀)/N
+  const Vec2 start = lift_start();           // eq. (1)
+  const Vec2 end = lift_end(p.L, p.theta1);  // eq. (2)
   Vec2 q = angles(leg_of(cursor.pose, state.swing));
+  Vec2 previous = start;
   IkReport ik;
-  for (int i = 0; i <= p.N; ++i) {
-    const Vec2 target = lerp(start, end, static_cast<double>(i) / p.N);
-    if (i == 0) {
-      describe(chain, q, target, ik);
-    } else {
-      q = solve_frame(ctx, chain, q, target, increment, ik);  // eqs. (5)–(6)
-    }
+  double drift = 0.0;
+  for (int i = 1; i <= p.N; ++i) {
+    // The seed's straight line from eq. (1) to eq. (2), timed by smoothstep (easing.h):
+    // δ = (x₁ − x₀)·(v(i/N) − v((i − 1)/N)) instead of the seed's constant (x₁ − x₀)/N.
+    const Vec2 target = lerp(start, end, path_fraction(i, p.N));
+    q = solve_frame(state, ctx, i, p.N, chain, q, target, target - previous, ik,  // eqs. (5)–(6)
+                    "make theta1 at most zeta_max (the lift ends with the knee bent by theta1)");
+    previous = target;
+    drift = std::max(drift, ik.residual / p.L);
     leg_of(cursor.pose, state.swing) = leg_from(q);
-    emit(state, ctx, cursor, i, p.N, ik, "eq. (3)", i == 0, true);
+    emit(state, ctx, cursor, i, p.N, ik, "eq. (3)", false, true);
   }
-  close_span(state, ctx, first, ik.residual / p.L);
+  close_span(state, ctx, first, drift);
 }
 
 }  // namespace walk

@@ -65,6 +65,10 @@ struct PullupChain {
 
 static_assert(IkChain<PullupChain>);
 
+// How many frames the pull-up takes: N for the hip, more when the phase-1 dragged stick
+// (pulled in by dtheta4 a frame) needs them.
+int pullup_frames(const Params& p, bool trailing_knee, double alpha1);
+
 // The pull-up, frame by frame: the hip from eq. (11) to eq. (12) over the planted foot, the
 // trailing leg brought up beside it.
 void run_pullup(const State& state, WalkContext& ctx, WalkCursor& cursor);

@@ -1,8 +1,11 @@
 #include "solver/model/state_machine.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
+#include "solver/model/arm_swing.h"
+#include "solver/model/ground.h"
 #include "solver/model/input_error.h"
 #include "solver/model/state1_rest.h"
 #include "solver/model/state2_lift.h"
@@ -31,7 +34,7 @@ std::string deg(double radians_value) {
   return format_number(std::round(degrees(radians_value) * 1000) / 1000) + "°";
 }
 std::string metres(double value) {
-  return format_number(std::round(value * 1e4) / 1e4) + " m";
+  return format_number(value, 4) + " m";
 }
 
 void validate_fall(const WalkSpec& spec, const std::vector<double>& alphas) {
@@ -65,10 +68,10 @@ void validate_reach(const WalkSpec& spec, const std::vector<double>& alphas) {
   // The end of the fall first: that is where a too-long step shows, and what to change
   // (s, or a deeper fall) is clearest there. Then every frame on the way.
   for (int k = 0; k <= p.N; ++k) {
-    const int i = k == 0 ? p.N : k - 1;
+    const int i = k == 0 ? p.N : k;
     const double alpha = alphas[static_cast<size_t>(i)];
     const Vec2 hip = step_hip(p.L, alpha);
-    const Vec2 target = start + (end - start) * (static_cast<double>(i) / p.N);
+    const Vec2 target = lerp(start, end, path_fraction(i, p.N));
     const double distance = (target - hip).norm();
     if (distance > reach * (1 + 1e-12)) {
       const double s_max = hip.x() + std::sqrt(std::max(0.0, reach * reach - hip.y() * hip.y()));
@@ -89,10 +92,31 @@ void validate_reach(const WalkSpec& spec, const std::vector<double>& alphas) {
                        "; the pull-up would move the body backward (use s > " + metres(hip.x()) +
                        ", or a shallower fall: c1, c2 closer to 0)");
     }
-    if (distance < fold) {
+    if (distance < fold * (1 - 1e-12)) {
       throw InputError("theta1 = " + deg(p.theta1) + " folds the knee past zeta_max = " +
                        deg(p.zeta_max) + " at frame " + std::to_string(i) +
                        " of the step; use a smaller theta1 or a larger zeta_max");
+    }
+  }
+}
+
+// How many frames the walk has: a rest, then per step a lift and a step of N frames, a
+// pull-up of N or more, and a rest.
+double frame_count(const WalkSpec& spec, double alpha1) {
+  const Params& p = spec.params;
+  const bool trailing_knee = traits(spec.figure).left_knee;
+  const double pullup = pullup_frames(p, trailing_knee, alpha1);
+  return 1.0 + spec.steps * (2.0 * p.N + pullup + 1.0);
+}
+
+// Each span's seam: the largest joint move from the frame before it into its first frame.
+void measure_seams(Timeline& timeline) {
+  for (StateSpan& span : timeline.spans) {
+    if (span.first == 0) continue;
+    const Joints& before = timeline.frames[static_cast<size_t>(span.first - 1)].joints;
+    const Joints& after = timeline.frames[static_cast<size_t>(span.first)].joints;
+    for (size_t k = 0; k < before.size(); ++k) {
+      span.seam = std::max(span.seam, (after[k] - before[k]).norm());
     }
   }
 }
@@ -105,10 +129,24 @@ void validate_walk(const WalkSpec& spec) {
     throw InputError("--steps = " + std::to_string(spec.steps) + " is out of range; allowed [1, " +
                      std::to_string(kMaxSteps) + "]");
   }
+  const Params& p = spec.params;
+  // The lift ends with the shin hanging straight down: the knee bent by exactly θ₁ (eq. 2).
+  if (p.theta1 > p.zeta_max) {
+    throw InputError("theta1 = " + deg(p.theta1) + " is more than zeta_max = " + deg(p.zeta_max) +
+                     ": the lift ends with the knee bent by theta1 (eq. 2); use theta1 <= " +
+                     deg(p.zeta_max) + " or a larger zeta_max");
+  }
   const std::vector<double> alphas = fall_angles(spec.params, spec.fall);
   validate_fall(spec, alphas);
+  const double frames = frame_count(spec, alphas.back());
+  if (frames > kMaxFrames) {
+    throw InputError("the walk would have " + format_number(frames, 6) + " frames, more than the " +
+                     std::to_string(kMaxFrames) +
+                     " a walk may have (steps × (2N + pull-up + 1) + 1); use fewer --steps, a "
+                     "smaller N" +
+                     (traits(spec.figure).left_knee ? "" : ", or a larger dtheta4"));
+  }
   validate_reach(spec, alphas);
-  const Params& p = spec.params;
   // The phase-2 trailing foot arcs up by `clearance`: it must stay within the knee's fold.
   if (traits(spec.figure).left_knee && p.clearance > p.L) {
     throw InputError("clearance = " + metres(p.clearance) + " is out of range; allowed [0, L = " +
@@ -126,7 +164,7 @@ Timeline solve_walk(const WalkSpec& spec) {
   ctx.ik.zeta_max = p.zeta_max;
   ctx.ik.sv_threshold = p.sv_threshold;
   ctx.ik.damping = p.damping;
-  timeline.frames.reserve(static_cast<size_t>(spec.steps) * (4 * static_cast<size_t>(p.N) + 8));
+  timeline.frames.reserve(static_cast<size_t>(frame_count(spec, ctx.alphas.back())));
 
   WalkCursor cursor;
   cursor.pose = rest_pose(p, cursor.origin);
@@ -141,6 +179,9 @@ Timeline solve_walk(const WalkSpec& spec) {
   // The walk ends at rest, shifted by K·s (one more State 1, as part of the last step).
   const Side last = (alternates && (spec.steps - 1) % 2 == 1) ? Side::Left : Side::Right;
   run_state(State{StateKind::Rest, spec.steps - 1, last}, ctx, cursor);
+  swing_arms(timeline);
+  measure_seams(timeline);
+  require_above_ground(timeline);
   return timeline;
 }
 

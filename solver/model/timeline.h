@@ -42,7 +42,9 @@ struct Frame {
   int step = 0;              // which step, from 0
   Side swing = Side::Right;  // the leg that steps in this step
   StateKind state = StateKind::Rest;
-  int frame_in_state = 0;  // i = 0 … frames_in_state − 1
+  // The seed's i: a state's frames are i = 1 … n (n = frames_in_state); its i = 0 is the
+  // previous state's last frame. Rest's one frame is i = 0 (frames_in_state = 1).
+  int frame_in_state = 0;
   int frames_in_state = 1;
   double t = 0.0;          // time within the state, s (eq. 8's t in State 3)
   double time = 0.0;       // time since the walk began, s (= index·dt)
@@ -61,8 +63,10 @@ struct StateSpan {
   Side swing = Side::Right;
   StateKind state = StateKind::Rest;
   int first = 0, last = 0;  // frame indices, inclusive
-  double drift = 0.0;       // seed mode: |end − equation's target| / L at the state's end
-  double seam = 0.0;        // largest joint jump (m) from the previous frame into this state
+  // The state's largest distance from its equation's targets, / L (seed mode's open loop;
+  // ≤ 1e-9 in exact mode); a rest's drift is the jump into the rest pose, / L.
+  double drift = 0.0;
+  double seam = 0.0;  // largest joint move (m) from the previous frame into this state
 };
 
 struct WalkSpec {
@@ -73,7 +77,10 @@ struct WalkSpec {
   FallModel fall = FallModel::Quadratic;
 };
 
-inline constexpr int kMaxSteps = 1000;  // a cap on --steps: 1000 steps is ~10⁵ frames
+inline constexpr int kMaxSteps = 1000;  // a cap on --steps
+// A cap on a walk's frames: about 0.2 GB of timeline (a frame is ~0.8 kB); the defaults'
+// 1000 steps are 76,001 frames.
+inline constexpr int kMaxFrames = 250000;
 
 struct Timeline {
   WalkSpec spec;

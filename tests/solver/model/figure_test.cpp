@@ -88,17 +88,25 @@ void check_figure(const Timeline& tl) {
     REQUIRE(at(last.joints, Joint::Hip).y() == Approx(2 * p.L).margin(1e-9 * p.L));
   }
 
-  // Arms swing opposite the thigh on their side: correlation below −0.9 over the walk.
+  // Arms swing about the vertical in opposition to the same-side leg: the right arm goes
+  // back as the right thigh moves ahead of the left, the left arm forward by as much; they
+  // hang straight down when the legs are together and reach ±arm_swing at the widest stride.
   if (t.arms) {
-    std::vector<double> arm_r, arm_l, thigh_r, thigh_l;
+    std::vector<double> arm_r, spread;
+    double widest = 0.0, peak = 0.0;
     for (const Frame& f : tl.frames) {
+      REQUIRE(f.pose.arm_left.swing == Approx(-f.pose.arm_right.swing).margin(1e-15));
+      const double d = f.pose.right.theta - f.pose.left.theta;
+      if (std::abs(d) > 1e-9) REQUIRE(f.pose.arm_right.swing * d < 0.0);
       arm_r.push_back(f.pose.arm_right.swing);
-      arm_l.push_back(f.pose.arm_left.swing);
-      thigh_r.push_back(f.pose.right.theta);
-      thigh_l.push_back(f.pose.left.theta);
+      spread.push_back(d);
+      widest = std::max(widest, std::abs(d));
+      peak = std::max(peak, std::abs(f.pose.arm_right.swing));
     }
-    REQUIRE(correlation(arm_r, thigh_r) < -0.9);
-    REQUIRE(correlation(arm_l, thigh_l) < -0.9);
+    REQUIRE(widest > 0.0);
+    REQUIRE(peak == Approx(p.arm_swing).epsilon(1e-12));
+    REQUIRE(correlation(arm_r, spread) < -0.999999);
+    REQUIRE(tl.frames.front().pose.arm_right.swing == 0.0);
     // The head rides on the hips: always above them, at a fixed distance.
     const double head = (t.torso ? p.torso : p.w) + p.neck + p.head_radius;
     for (const Frame& f : tl.frames) {
@@ -122,25 +130,6 @@ void check_figure(const Timeline& tl) {
       REQUIRE(s.capsules[k].part == first.capsules[k].part);
     }
   }
-}
-
-// KNOWN SOLVER ISSUE (state*.cpp, phase-2 trailing leg in the pull-up; reported to the
-// lead, not fixed here): the trailing foot moves along its chord at full speed from the
-// pull-up's first frame, so at small N its knee bends by up to ~47° in one frame — above
-// the invariants' 45° bound. Returns the largest joint-angle change into a pull-up's
-// second frame (frame_in_state 1) of the trailing leg; other frames are not excused.
-double trailing_first_frame_jump(const Timeline& tl) {
-  double jump = 0.0;
-  for (size_t i = 1; i < tl.frames.size(); ++i) {
-    const Frame& f = tl.frames[i];
-    if (f.state != StateKind::Pullup || f.frame_in_state != 1) continue;
-    const Frame& g = tl.frames[i - 1];
-    const bool right = f.swing == Side::Left;  // the trailing leg is the other one
-    const LegAngles& a = right ? f.pose.right : f.pose.left;
-    const LegAngles& b = right ? g.pose.right : g.pose.left;
-    jump = std::max({jump, std::abs(a.theta - b.theta), std::abs(a.zeta - b.zeta)});
-  }
-  return jump;
 }
 
 struct Run {
@@ -187,8 +176,9 @@ TEST_CASE("every figure keeps every invariant over 200 random walks per IK mode"
 
 // Regression: a walk the random test once found (N = 5, a steep fall to α₁ = 52°) bent the
 // trailing knee 46.8° in the pull-up's first frame, when its foot left full reach at full
-// speed (ζ = 2 acos(r/2L) grows like √u). The foot→hip vector now eases with smoothstep, so
-// r leaves 2L quadratically and ζ grows linearly: about 2·(1/N)·√(2(1 − sin α₁))·… ≈ 15°.
+// speed (ζ = 2 acos(r/2L) grows like √u). Every path is now timed by smoothstep (easing.h),
+// so r leaves 2L quadratically and ζ grows linearly: the pull-up's first frame changes no
+// joint more than twice as much as the frames inside the states around it.
 // (s is 0.9 here: the original s = 0.454 put the hip past the landing spot, now refused.)
 TEST_CASE("the phase-2 trailing knee bends smoothly out of the straight leg at small N",
           "[figures]") {
@@ -210,7 +200,7 @@ TEST_CASE("the phase-2 trailing knee bends smoothly out of the straight leg at s
   p.clearance = 0.0912583;
   spec.steps = 1;
   const Timeline tl = solve_walk(spec);
-  CHECK(trailing_first_frame_jump(tl) <= testing::kMaxAngleStep);
+  CHECK(testing::worst_seam_ratio(tl) <= 2.0);
   testing::check_invariants(tl);
 }
 
@@ -295,9 +285,9 @@ TEST_CASE("walk-solve rejects bad phase-3 input with one line, exit 2", "[figure
   };
   const std::vector<Case> cases = {
       {"--figure snowmen", {"unknown figure 'snowmen'", "did you mean 'snowman'"}},
-      {"--figure stick --set arm_swing=120", {"arm_swing = 120", "[0, 90] deg"}},
+      {"--figure stick --set arm_swing=120", {"arm_swing = 120", "[0, 60] deg"}},
       {"--figure stick --set arm_swing=-5", {"arm_swing = -5", "out of range"}},
-      {"--figure snowman --set elbow=170", {"elbow = 170", "[0, 150] deg"}},
+      {"--figure snowman --set elbow=170", {"elbow = 170", "[0, 120] deg"}},
       {"--figure stick --set torso=0", {"torso = 0", "(0, 5] m"}},
       {"--figure stick --set head_radius=-0.1", {"head_radius = -0.1"}},
       {"--figure stick --set shoulder_width=0", {"shoulder_width = 0"}},

@@ -100,7 +100,7 @@ TEST_CASE("exact mode agrees with the analytic oracle at every frame to 1e-9 L")
       REQUIRE(f.ik.residual <= 1e-12 * p.L);
       ++checked;
     }
-    REQUIRE(checked == 4 * (p.N + 1));
+    REQUIRE(checked == 2 * spec.steps * p.N);  // each lift and step has frames i = 1 … N
   }
 }
 
@@ -116,18 +116,25 @@ TEST_CASE("seed mode's drift shrinks roughly as 1/N") {
       spec.params.N = N;
       spec.params.dt = 0.5 / N;  // the same fall in time, α₁ unchanged
       const Timeline tl = solve_walk(spec);
-      double lift = 0;
+      double lift = 0, states = 0, rest = 0;
       for (const StateSpan& s : tl.spans) {
         if (s.state == StateKind::Lift) lift = s.drift;
+        if (s.state == StateKind::Rest) rest = std::max(rest, s.drift);
+        if (s.state != StateKind::Rest) states = std::max(states, s.drift);
       }
-      return std::pair{lift, tl.max_drift};
+      REQUIRE(tl.max_drift == std::max(states, rest));
+      return std::array{lift, states, rest};
     };
-    const auto [lift20, max20] = drift(20);
-    const auto [lift80, max80] = drift(80);
-    INFO("lift drift " << lift20 << " -> " << lift80 << ", max " << max20 << " -> " << max80);
-    CHECK(lift20 > 1e-4);  // the drift is real, not hidden
-    CHECK(lift20 / lift80 == Approx(4.0).margin(1.5));
-    CHECK(max20 / max80 == Approx(4.0).margin(2.0));
+    const auto d20 = drift(20);
+    const auto d80 = drift(80);
+    INFO("lift drift " << d20[0] << " -> " << d80[0] << ", states " << d20[1] << " -> " << d80[1]
+                       << ", jump into rest " << d20[2] << " -> " << d80[2]);
+    CHECK(d20[0] > 1e-4);  // the drift is real, not hidden
+    CHECK(d20[0] / d80[0] == Approx(4.0).margin(1.5));
+    CHECK(d20[1] / d80[1] == Approx(4.0).margin(2.0));
+    // The jump into rest: the hip left δ ∝ 1/N too low holds the phase-1 stick at
+    // θ ≈ √(δ/L), so its foot jumps by ∝ √δ: quadrupling N halves it.
+    CHECK(d20[2] / d80[2] == Approx(2.0).margin(0.6));
   }
 }
 

@@ -77,35 +77,47 @@ TEST_CASE("worked example: K steps end at rest with the hips at x = K s") {
   }
 }
 
-TEST_CASE("each state ends exactly where the next begins") {
+TEST_CASE("each state starts from the pose the last one ended in, emitted once") {
   for (IkMode ik : {IkMode::Exact, IkMode::Seed}) {
     WalkSpec spec;
     spec.ik = ik;
     spec.steps = 2;
     const Timeline tl = solve_walk(spec);
     for (size_t k = 1; k < tl.spans.size(); ++k) {
-      const Frame& end = tl.frames[static_cast<size_t>(tl.spans[k - 1].last)];
-      const Frame& start = tl.frames[static_cast<size_t>(tl.spans[k].first)];
-      double gap = 0;
-      for (int j = 0; j < kJointCount; ++j) {
-        gap = std::max(
-            gap,
-            (end.joints[static_cast<size_t>(j)] - start.joints[static_cast<size_t>(j)]).norm());
+      const StateSpan& span = tl.spans[k];
+      const Frame& before = tl.frames[static_cast<size_t>(span.first - 1)];
+      const Frame& first = tl.frames[static_cast<size_t>(span.first)];
+      double gap = 0, inside = 0;
+      for (size_t j = 0; j < first.joints.size(); ++j) {
+        gap = std::max(gap, (first.joints[j] - before.joints[j]).norm());
+      }
+      for (int i = span.first + 1; i <= span.last; ++i) {
+        const Frame& f = tl.frames[static_cast<size_t>(i)];
+        const Frame& g = tl.frames[static_cast<size_t>(i - 1)];
+        for (size_t j = 0; j < f.joints.size(); ++j) {
+          inside = std::max(inside, (f.joints[j] - g.joints[j]).norm());
+        }
       }
       INFO(ik_mode_name(ik) << ": " << state_name(tl.spans[k - 1].state) << " -> "
-                            << state_name(tl.spans[k].state));
-      // seed mode's open-loop drift shows where the pull-up hands over to the rest pose:
-      // there, and only there, the frames jump, and the span reports the jump.
-      CHECK(gap == Approx(tl.spans[k].seam).margin(1e-15));
-      const bool seam = ik == IkMode::Seed && tl.spans[k].state == StateKind::Rest;
-      if (seam) {
-        // A hip left δ = drift·L too low holds the phase-1 stick at θ = acos(1 − δ/2L)
-        // ≈ √(δ/L), so its foot jumps by at most 2L·√(δ/L) (+ δ for the hip itself).
+                            << state_name(span.state));
+      CHECK(gap == Approx(span.seam).margin(1e-15));
+      if (span.state != StateKind::Rest) {
+        // The state's i = 0 is the frame before it: its first frame moves on from there,
+        // by no more than its frames move inside (the eased start), never repeating it.
+        CHECK(first.frame_in_state == 1);
+        CHECK(gap > 0);
+        CHECK(gap <= inside);
+      } else if (ik == IkMode::Exact) {
+        CHECK(gap <= 1e-12);  // the pull-up ends in the rest pose
+      } else {
+        // Seed mode's open loop ends the pull-up off the rest pose: the figure jumps into
+        // it, and the jump is the rest's drift. A hip left δ too low holds the phase-1 stick
+        // at θ = acos(1 − δ/2L) ≈ √(δ/L), so its foot jumps by at most 2L·√(δ/L) (+ δ).
         const double delta = tl.spans[k - 1].drift * spec.params.L;
         CHECK(gap <= 2 * spec.params.L * std::sqrt(delta / spec.params.L) * 1.01 + delta);
         CHECK(gap > 0);
-      } else {
-        CHECK(gap <= 1e-12);
+        CHECK(span.drift == Approx(gap / spec.params.L).epsilon(1e-12));
+        CHECK(tl.max_drift >= span.drift);
       }
     }
   }
@@ -135,7 +147,7 @@ TEST_CASE("a slow dtheta4 gives the pull-up extra frames until theta reaches 0")
   const Timeline tl = solve_walk(spec);
   const StateSpan& pull = tl.spans[3];
   REQUIRE(pull.state == StateKind::Pullup);
-  CHECK(pull.last - pull.first == 72);
+  CHECK(pull.last - pull.first + 1 == 72);  // frames i = 1 … 72
   CHECK(std::abs(tl.frames[static_cast<size_t>(pull.last)].pose.left.theta) < 1e-12);
 }
 
