@@ -250,8 +250,8 @@ std::string format_gait_report(const Timeline& tl, const GaitReport& r) {
   out +=
       "\n  People: stance 60 %, swing 40 % of the cycle [P]; here the swing leg is off the\n"
       "  ground in lift and step, and (phase 2+) the trailing leg in the pull-up.\n"
-      "  Each state's first frame repeats the pose the last one ended in (DESIGN), so\n"
-      "  N frames of motion take N + 1 frames.\n"
+      "  Lift, step and pull-up have N frames each (i = 1 … N; a state's i = 0 is the\n"
+      "  previous state's last frame); rest is one frame, a hold.\n"
       "\nSources: [P] Perry & Burnfield, Gait Analysis, 2nd ed., 2010. [W] Winter, Biomechanics\n"
       "and Motor Control of Human Movement, 4th ed., 2009. [W92] Winter, Phys. Ther. 72:45, 1992.\n"
       "[A] Alexander, Science 308:58, 2005.\n";

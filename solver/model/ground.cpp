@@ -22,12 +22,12 @@ bool is_arm(std::string_view part) {
                             std::to_string(f.step) + ", frame " + std::to_string(f.frame_in_state) +
                             " (alpha = " + format_number(std::round(degrees(f.alpha) * 100) / 100) +
                             "°)";
-  const std::string advice =
-      is_arm(part) ? "shorten upper_arm or forearm, or make arm_swing smaller"
-                   : std::string(
-                         "the body falls too deep: make c1 and c2 closer to 0, or s "
-                         "smaller") +
-                         (tl.spec.figure == FigureKind::Monster ? "" : ", or w smaller");
+  const std::string advice = is_arm(part)
+                                 ? "shorten upper_arm or forearm, or make arm_swing smaller"
+                                 : std::string(
+                                       "the body falls too deep: make c1 and c2 closer to 0, or s "
+                                       "smaller") +
+                                       (traits(tl.spec.figure).torso ? "" : ", or w smaller");
   throw InputError("the walk goes below the ground: in " + where + " the " + std::string(part) +
                    " is " + format_number(depth, 3) + " m below it; " + advice);
 }

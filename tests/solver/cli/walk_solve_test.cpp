@@ -52,7 +52,9 @@ void check_rejected(const std::string& args, std::initializer_list<const char*> 
 }  // namespace
 
 TEST_CASE("walk-solve rejects each bad parameter with its value and range") {
-  check_rejected("--set L=0", {"L = 0", "(0, 5] m"});
+  check_rejected("--set L=0", {"L = 0", "[0.05, 5] m"});
+  // Issue 14: a leg of 1e-300 m was accepted and its advice read "use s <= 0 m".
+  check_rejected("--set L=1e-300", {"L = 1e-300", "[0.05, 5] m"});
   check_rejected("--set L=-1", {"L = -1", "out of range"});
   check_rejected("--set N=0", {"N = 0", "[1, 10000]"});
   check_rejected("--set N=2.5", {"N = 2.5", "whole number"});
@@ -66,6 +68,21 @@ TEST_CASE("walk-solve rejects each bad parameter with its value and range") {
   check_rejected("--set s=inf", {"s = inf", "not a finite number"});
   check_rejected("--set c0=80", {"c0 = 80", "exactly 90"});
   check_rejected("--set w=abc", {"w = 'abc'", "not a number"});
+}
+
+TEST_CASE("walk-solve reads a number with a leading plus sign (issue 14: +0.5 was refused)") {
+  const Run plus = walk_solve("--set s=+0.45 --set theta1=+40");
+  INFO(plus.err);
+  CHECK(plus.status == 0);
+  CHECK(plus.err.empty());
+  check_rejected("--set s=+-0.5", {"s = '+-0.5'", "not a number"});
+  check_rejected("--set s=++0.5", {"s = '++0.5'", "not a number"});
+}
+
+TEST_CASE("walk-solve refuses a walk over the frame cap before allocating it (issue 14)") {
+  // 1000 steps of N = 10000 were ~3·10⁷ frames (≈ 40 GB): std::bad_alloc, exit 1.
+  check_rejected("--set N=10000 --set dt=0.00005 --steps 1000",
+                 {"frames", std::to_string(walk::kMaxFrames).c_str(), "--steps", "N"});
 }
 
 TEST_CASE("walk-solve suggests the nearest name for an unknown parameter") {

@@ -96,7 +96,8 @@ Ranges oracle_ranges(const Params& p) {
   const Vec2 hip3 = 2 * L * Vec2(std::cos(alpha1), std::sin(alpha1));  // eq. (11)
   const Vec2 hip4(p.s, 2 * L);                                         // eq. (12)
   for (int i = 0; i <= p.N; ++i) {
-    const double u = static_cast<double>(i) / p.N;
+    // Every path is the seed's line timed by smoothstep v(i/N) (docs/states.md).
+    const double x = static_cast<double>(i) / p.N, u = x * x * (3 - 2 * x);
     leg({0, 2 * L}, u * lift_end, 0.0, true);
     const double a = alpha(i);
     leg(2 * L * Vec2(std::cos(a), std::sin(a)), lift_end + u * (planted - lift_end), kPi / 2 - a,
@@ -104,7 +105,8 @@ Ranges oracle_ranges(const Params& p) {
     const Vec2 hip = hip3 + u * (hip4 - hip3);
     const double pitch = (kPi / 2 - alpha1) * (1 - u);
     leg(hip, planted, pitch, false);
-    leg(hip, Vec2(u * p.s, p.clearance * std::sin(kPi * u)), pitch, true);  // trailing, swings
+    leg(hip, Vec2(u * p.s, p.clearance * std::pow(std::sin(kPi * u), 2)), pitch,
+        true);  // trailing, swings
   }
   return r;
 }
@@ -117,14 +119,16 @@ TEST_CASE("gait report of monster2: times, lengths and speeds from the frame cou
   const Params& p = spec.params;
   const Timeline tl = solve_walk(spec);
   const GaitReport r = measure_gait(tl);
-  const int K = 3, F = 1 + 3 * (p.N + 1);  // 76 frames a step
+  // A step is a rest (one frame) and three states of N frames each (i = 1 … N; a state's
+  // i = 0 is the previous state's last frame): 73 frames, and the walk's closing rest.
+  const int K = 3, F = 1 + 3 * p.N;
   REQUIRE(tl.frames.size() == static_cast<size_t>(K * F + 1));
-  // Defaults: dt = 0.02 s, so a step lasts 76 · 0.02 = 1.52 s: 39.47 steps/min.
+  // Defaults: dt = 0.02 s, so a step lasts 73 · 0.02 = 1.46 s: 41.10 steps/min.
   REQUIRE(r.duration == Approx(K * F * p.dt));
   REQUIRE(r.step_time == Approx(F * p.dt));
   REQUIRE(r.cadence == Approx(60.0 / (F * p.dt)));
-  REQUIRE(r.cadence == Approx(39.4737).epsilon(1e-4));
-  // Each step the hips advance s = 0.5 m: 0.5 / 1.52 = 0.3289 m/s; a cycle is two steps.
+  REQUIRE(r.cadence == Approx(41.0959).epsilon(1e-4));
+  // Each step the hips advance s = 0.5 m: 0.5 / 1.46 = 0.3425 m/s; a cycle is two steps.
   REQUIRE(r.step_length == Approx(p.s).epsilon(1e-9));
   REQUIRE(r.stride_length == Approx(2 * p.s).epsilon(1e-9));
   REQUIRE(r.speed == Approx(p.s / (F * p.dt)).epsilon(1e-9));
@@ -132,30 +136,20 @@ TEST_CASE("gait report of monster2: times, lengths and speeds from the frame cou
   // Lift: the foot rises on a straight line to eq. (2)'s y₁ = L(1 − cos θ₁) = 0.1170 m;
   // the step then lowers it on a straight line, so y₁ is the swing's peak.
   REQUIRE(r.swing_foot_peak == Approx(p.L * (1 - std::cos(p.theta1))).epsilon(1e-9));
-  // Pull-up: the trailing foot is the eased hip path minus the foot→hip vector plus the
-  // arc, so its height is y(u) = h sin²(πu) + (u − v(u))·Δy, v = 3u² − 2u³, with Δy the
-  // hip's rise 2L(1 − sin α₁), α₁ from eq. (8) at T = N·dt = 0.48 s (72.835°). At u = 1/2
-  // that is exactly h; the peak over the frames u = i/N is a little earlier and higher.
-  const double T = p.N * p.dt;
-  const double rise = 2 * p.L * (1 - std::sin(p.c0 + p.c1 * T + p.c2 * T * T));
-  double peak = 0;
-  for (int i = 0; i <= p.N; ++i) {
-    const double u = static_cast<double>(i) / p.N, v = u * u * (3 - 2 * u);
-    peak = std::max(peak, p.clearance * std::pow(std::sin(M_PI * u), 2) + (u - v) * rise);
-  }
-  REQUIRE(peak > p.clearance);
-  REQUIRE(r.trailing_foot_peak == Approx(peak).epsilon(1e-9));
+  // Pull-up: the trailing foot rides the arc h·sin²(πu) on the hip's eased clock; with N
+  // even, frame N/2 is u = v(1/2) = 1/2, the arc's top: the peak is exactly h.
+  REQUIRE(r.trailing_foot_peak == Approx(p.clearance).epsilon(1e-9));
   // Both feet are down at rest, at touch-down and at the pull-up's end, but only at those
   // instants: the swing foot lifts in the lift's first interval, the trailing foot in the
   // pull-up's, and every other interval with both feet planted is a hold. The seed's walk
   // has no double-support phase.
   REQUIRE(r.double_support == 0.0);
-  // States: rest 1 frame, the others N + 1, shares of the F frames of a step.
+  // States: rest 1 frame, the others N, shares of the F frames of a step.
   REQUIRE(r.states[0].frames == Approx(1));
   for (size_t k = 1; k < 4; ++k) {
-    REQUIRE(r.states[k].frames == Approx(p.N + 1));
-    REQUIRE(r.states[k].seconds == Approx((p.N + 1) * p.dt));
-    REQUIRE(r.states[k].percent == Approx(100.0 * (p.N + 1) / F));
+    REQUIRE(r.states[k].frames == Approx(p.N));
+    REQUIRE(r.states[k].seconds == Approx(p.N * p.dt));
+    REQUIRE(r.states[k].percent == Approx(100.0 * p.N / F));
   }
   REQUIRE_FALSE(r.arms);
 }
@@ -185,12 +179,13 @@ TEST_CASE("gait report: hip and knee ranges equal the law-of-cosines model", "[g
     REQUIRE(r.knee_swing_peak == Approx(o.knee_swing).margin(1e-6));
     // The lift's end alone has ζ = θ₁ (thigh at θ₁, shin vertical), so the peak is ≥ θ₁.
     REQUIRE(r.knee_swing_peak >= p.theta1 - 1e-9);
-    REQUIRE(r.cadence == Approx(60.0 / ((1 + 3 * (p.N + 1)) * p.dt)));
+    REQUIRE(r.cadence == Approx(60.0 / ((1 + 3 * p.N) * p.dt)));
     if (traits(figure).arms) {
-      // Arm = −(arm_swing/θ₁)·θ of the same side (pose.cpp): its range mirrors the hip's.
+      // Each arm swings ±arm_swing about the vertical, its extremes at the widest stride
+      // (arm_swing.h): the right arm back when the right leg leads, forward when it trails.
       REQUIRE(r.arms);
-      REQUIRE(r.arm_min == Approx(-p.arm_swing / p.theta1 * o.hip_hi).margin(1e-6));
-      REQUIRE(r.arm_max == Approx(-p.arm_swing / p.theta1 * o.hip_lo).margin(1e-6));
+      REQUIRE(r.arm_min == Approx(-p.arm_swing).margin(1e-12));
+      REQUIRE(r.arm_max == Approx(p.arm_swing).margin(1e-12));
     }
   }
 }

@@ -78,11 +78,12 @@ TEST_CASE("the plot scene has every curve, each state's band and label, a legend
   REQUIRE(lift_labels == 2);
   REQUIRE(title);
   // The θ-right curve spans the plot: its first point is left of its last, and it moves
-  // vertically by θ₁ = 40° between the rest frame and the end of the lift (frame N + 1).
+  // vertically by θ₁ = 40° between the rest frame and the end of the lift (frame N: the
+  // lift's frames are 1 … N after the rest's 0).
   const PlotLine* theta = curve_through(scene, tl.frames.size());
   REQUIRE(theta);
   REQUIRE(theta->points.front().x() < theta->points.back().x());
-  const double rise = theta->points.front().y() - theta->points[26].y();
+  const double rise = theta->points.front().y() - theta->points[25].y();
   REQUIRE(rise > 0.0);
   // The grid (and zero) lines are 20° apart for this range (−40 … 100 in about 8 ticks):
   // θ₁ = 40° is two grid spacings.
