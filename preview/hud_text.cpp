@@ -40,8 +40,11 @@ std::vector<HudLine> hud_lines(const walk::Timeline& timeline, const walk::Frame
   if (frame.equation && *frame.equation) {
     lines.push_back({std::string("target from ") + frame.equation, LineStyle::Dim});
   }
-  lines.push_back({fmt::format("frame {} of {}", frame.frame_in_state, frame.frames_in_state - 1),
-                   LineStyle::Body});
+  lines.push_back(
+      {(frame.state == walk::StateKind::Rest
+            ? std::string("at rest (one frame)")
+            : fmt::format("frame {} of {}", frame.frame_in_state, frame.frames_in_state)),
+       LineStyle::Body});
   lines.push_back(
       {fmt::format("t = {:.2f} s   (walk {:.2f} s)", frame.t, frame.time), LineStyle::Body});
   lines.push_back({fmt::format("\u03b1 = {:.1f}\u00b0", degrees(frame.alpha)), LineStyle::Body});

@@ -97,8 +97,8 @@ void Player::tick(const walk::Timeline& timeline, double seconds) {
 void Player::follow(const walk::Timeline& before, const walk::Timeline& after) {
   const int at = std::min(frame_, last_frame(before));
   const walk::StateSpan& span = before.spans[span_of(before, at)];
-  const int length = span.last - span.first;
-  const double fraction = length > 0 ? double(at - span.first) / length : 0.0;
+  const walk::Frame& frame = before.frames[static_cast<size_t>(at)];
+  const double fraction = double(frame.frame_in_state) / frame.frames_in_state;  // i / n
   try {
     seek(after.at_state(span.state, fraction, span.step).index);
   } catch (const std::exception&) {

@@ -26,9 +26,7 @@ Params default_params(FigureKind figure) {
     p.L = 0.43;
     p.w = 0.12;
     p.a = 0.2;
-    // Within reach all through the step: the smoothstep-timed foot target is farthest
-    // ahead of the falling hip around frame 17 of 25, where s = 0.47 m already needs 2L.
-    p.s = 0.45;
+    p.s = 0.5;  // within reach at the default fall's α₁ = 72° (2·2L·cos α₁ = 0.53 m)
     p.clearance = 0.05;
     p.head_radius = 0.115;
     p.neck = 0.095;

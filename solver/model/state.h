@@ -3,7 +3,7 @@
 // frames i = 1 … n to the timeline. Its i = 0 is the pose the previous state ended in, which
 // is already the timeline's last frame: each seam pose is emitted once, so no state starts
 // with a still frame (rest, a hold of one frame i = 0, is the only state that repeats a
-// pose). Targets move along the seed's paths timed by smoothstep (easing.h). The state
+// pose). Targets move along the seed's paths, eased (easing.h). The state
 // machine (state_machine.h) runs the states in order.
 #pragma once
 

@@ -21,9 +21,9 @@ void run_step(const State& state, WalkContext& ctx, WalkCursor& cursor) {
   for (int i = 1; i <= p.N; ++i) {
     const double alpha = ctx.alphas[static_cast<size_t>(i)];  // eq. (8) or the pendulum
     const StepChain chain{p.L, alpha};
-    // The foot's path is the seed's line from eq. (2) to eq. (7), timed by smoothstep; the
+    // The foot's path is the seed's line from eq. (2) to eq. (7), eased in (easing.h); the
     // body's fall keeps its own clock (eq. 8 at t = i·dt).
-    const Vec2 target = lerp(start, end, path_fraction(i, p.N));
+    const Vec2 target = lerp(start, end, step_fraction(i, p.N));
     // The seed's δ is the foot's motion; the falling body also carries the foot, by
     // eq. (9) at the new α with the old angles, so the joints make up the difference.
     const StepChain before{p.L, ctx.alphas[static_cast<size_t>(i - 1)]};

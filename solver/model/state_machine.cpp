@@ -71,7 +71,7 @@ void validate_reach(const WalkSpec& spec, const std::vector<double>& alphas) {
     const int i = k == 0 ? p.N : k;
     const double alpha = alphas[static_cast<size_t>(i)];
     const Vec2 hip = step_hip(p.L, alpha);
-    const Vec2 target = lerp(start, end, path_fraction(i, p.N));
+    const Vec2 target = lerp(start, end, step_fraction(i, p.N));
     const double distance = (target - hip).norm();
     if (distance > reach * (1 + 1e-12)) {
       const double s_max = hip.x() + std::sqrt(std::max(0.0, reach * reach - hip.y() * hip.y()));

@@ -64,9 +64,11 @@ const Frame& Timeline::at_state(StateKind state, double fraction, int step) cons
   }
   for (const StateSpan& span : spans) {
     if (span.state != state || span.step != step) continue;
-    const int count = span.last - span.first;
-    const int offset = static_cast<int>(std::lround(fraction * count));
-    return frames[static_cast<size_t>(span.first + std::clamp(offset, 0, count))];
+    if (span.state == StateKind::Rest) return frames[static_cast<size_t>(span.first)];
+    // Frames i = 0 … n of the state, its i = 0 the frame before its first (state.h).
+    const int n = span.last - span.first + 1;
+    const int i = std::clamp(static_cast<int>(std::lround(fraction * n)), 0, n);
+    return frames[static_cast<size_t>(span.first - 1 + i)];
   }
   throw InputError(std::string("the walk has no state '") + state_name(state) + "' in step " +
                    std::to_string(step) + "; allowed steps [0, " + std::to_string(spec.steps - 1) +

@@ -89,7 +89,8 @@ struct Timeline {
   double max_drift = 0.0;  // the largest span drift (0 in exact mode, to 1e-9)
 
   // The frame at a state and a fraction of it ("step:0.5" is the middle of the first step
-  // state); throws InputError when the walk has no such state.
+  // state): frame i = round(fraction·n) of its i = 0 … n, where i = 0 is the pose it starts
+  // from (the frame before its first); throws InputError when the walk has no such state.
   const Frame& at_state(StateKind state, double fraction, int step = 0) const;
 };
 

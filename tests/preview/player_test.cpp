@@ -76,7 +76,9 @@ TEST_CASE("a re-solve with more frames keeps the state and its fraction") {
   REQUIRE(state.session.spec().params.N == 30);
   const walk::Frame& frame = state.frame();
   CHECK(frame.state == walk::StateKind::Step);
-  CHECK(frame.frame_in_state == 12);  // 10 of 25 is 12 of 30
+  // The step state's first frame is its i = 1 (i = 0 is the lift's last): 10 frames on is
+  // i = 11 of 25, and 11/25 of 30 frames is i = 13.2, rounded to 13.
+  CHECK(frame.frame_in_state == 13);
 }
 
 TEST_CASE("switching figure keeps the parameters the class changed, where they fit") {

@@ -21,7 +21,8 @@ inline bool finite(const Vec3& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
 }
 
-// The test's own smoothstep (docs/states.md: every path is timed by v(u) = 3u² − 2u³).
+// The test's own smoothstep (docs/states.md: the lift and the pull-up are timed by
+// v(u) = 3u² − 2u³, the step by w(u) = u²(2 − u)).
 inline double eased(int i, int n) {
   const double u = std::min(1.0, static_cast<double>(i) / n);
   return u * u * (3 - 2 * u);

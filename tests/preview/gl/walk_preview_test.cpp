@@ -186,20 +186,22 @@ TEST_CASE("replayed keys step the player like a user (status without a display)"
     std::string keys, state;
     int frame_in_state, frame;
   };
+  // A state's own frames are i = 1 … n (its i = 0 is the last state's last frame), so the
+  // state keys land on i = 1; rest is the one frame i = 0.
   const std::vector<Expect> expected = {
-      {"n", "lift", 0, -1},
-      {"n,n", "step", 0, -1},
-      {"n,n,n", "pullup", 0, -1},
+      {"n", "lift", 1, -1},
+      {"n,n", "step", 1, -1},
+      {"n,n,n", "pullup", 1, -1},
       {"n,n,n,n", "rest", 0, -1},
-      {"n,n,n,n,n", "lift", 0, -1},
-      {"n,n,p", "lift", 0, -1},
-      {"n,right,right", "lift", 2, -1},
-      {"up,up,down", "lift", 0, -1},
+      {"n,n,n,n,n", "lift", 1, -1},
+      {"n,n,p", "lift", 1, -1},
+      {"n,right,right", "lift", 3, -1},
+      {"up,up,down", "lift", 1, -1},
       {"end", "rest", 0, last},
       {"end,right", "rest", 0, 0},
       {"end,l,right", "rest", 0, last},
       {"left", "rest", 0, last},
-      {"n,right,left", "lift", 0, -1},
+      {"n,right,left", "lift", 1, -1},
   };
   for (const Expect& e : expected) {
     INFO(e.keys);

@@ -96,11 +96,12 @@ Ranges oracle_ranges(const Params& p) {
   const Vec2 hip3 = 2 * L * Vec2(std::cos(alpha1), std::sin(alpha1));  // eq. (11)
   const Vec2 hip4(p.s, 2 * L);                                         // eq. (12)
   for (int i = 0; i <= p.N; ++i) {
-    // Every path is the seed's line timed by smoothstep v(i/N) (docs/states.md).
+    // Every path is the seed's line, eased: smoothstep v(i/N) for the lift and the pull-up.
     const double x = static_cast<double>(i) / p.N, u = x * x * (3 - 2 * x);
     leg({0, 2 * L}, u * lift_end, 0.0, true);
     const double a = alpha(i);
-    leg(2 * L * Vec2(std::cos(a), std::sin(a)), lift_end + u * (planted - lift_end), kPi / 2 - a,
+    const double w = x * x * (2 - x);  // the step's foot eases in (w(u) = u²(2 − u))
+    leg(2 * L * Vec2(std::cos(a), std::sin(a)), lift_end + w * (planted - lift_end), kPi / 2 - a,
         true);
     const Vec2 hip = hip3 + u * (hip4 - hip3);
     const double pitch = (kPi / 2 - alpha1) * (1 - u);
