@@ -119,7 +119,8 @@ int run(int argc, char** argv) {
         << walk::format_gait_report(timeline, walk::measure_gait(timeline));
   }
   if (spec.ik == walk::IkMode::Seed) {
-    std::cerr << "walk-solve: seed mode drift: largest state-end error " << timeline.max_drift
+    std::cerr << "walk-solve: seed mode drift: largest miss of a target or jump into rest "
+              << timeline.max_drift
               << " L (see the JSON spans for each state)\n";
   }
   int status = 0;

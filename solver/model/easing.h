@@ -6,8 +6,8 @@
 // Why: every state starts or ends at a straight knee (the foot under the hip, the leg at
 // full reach 2L), where the knee bend ζ = 2 acos(r / 2L) grows like the square root of the
 // distance from full reach. A target that leaves (or reaches) the straight leg at constant
-// speed therefore bends the knee by ~√(1/N) in its first frame — 17× the state's mean at the
-// defaults — and the velocity jumps at every seam. Smoothstep leaves and reaches each end
+// speed therefore bends the knee by ~√(1/N) in its first frame — 11° at the defaults, 7× the
+// lift's mean of θ₁/N = 1.6° a frame — and the velocity jumps at every seam. Smoothstep leaves and reaches each end
 // with zero speed, the distance changes like u², and ζ like u: the knee moves as smoothly at
 // the seams as inside the state.
 //

@@ -34,7 +34,7 @@ struct Params {
   double leg_mass = 10.0;          // kg, each leg (pendulum fall)
   double gravity = 9.81;           // m/s²
   double clearance = 0.05;         // phase 2+: height of the trailing foot's arc in the pull-up, m
-  double arm_swing = radians(20);  // phase 3: arm swing amplitude at θ = theta1, rad
+  double arm_swing = radians(20);  // phase 3: each arm's swing at the widest stride, rad
   double elbow = radians(15);      // phase 3: elbow bend at rest, rad
   double head_radius = 0.16;       // phase 3: m
   double neck = 0.08;           // phase 3: from the body's top (or the torso's end) to the head, m
