@@ -120,8 +120,7 @@ int run(int argc, char** argv) {
   }
   if (spec.ik == walk::IkMode::Seed) {
     std::cerr << "walk-solve: seed mode drift: largest miss of a target or jump into rest "
-              << timeline.max_drift
-              << " L (see the JSON spans for each state)\n";
+              << timeline.max_drift << " L (see the JSON spans for each state)\n";
   }
   int status = 0;
   if (lesson_mode) {

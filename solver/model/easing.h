@@ -7,9 +7,9 @@
 // full reach 2L), where the knee bend ζ = 2 acos(r / 2L) grows like the square root of the
 // distance from full reach. A target that leaves (or reaches) the straight leg at constant
 // speed therefore bends the knee by ~√(1/N) in its first frame — 11° at the defaults, 7× the
-// lift's mean of θ₁/N = 1.6° a frame — and the velocity jumps at every seam. Smoothstep leaves and reaches each end
-// with zero speed, the distance changes like u², and ζ like u: the knee moves as smoothly at
-// the seams as inside the state.
+// lift's mean of θ₁/N = 1.6° a frame — and the velocity jumps at every seam. Smoothstep
+// leaves and reaches each end with zero speed, the distance changes like u², and ζ like u:
+// the knee moves as smoothly at the seams as inside the state.
 //
 //   v(u) = 3u² − 2u³,  v(0) = 0, v(1) = 1, v′(0) = v′(1) = 0
 //   frame i of N:  target = x₀ + v(i/N)·(x₁ − x₀),  δᵢ = (x₁ − x₀)·(v(i/N) − v((i − 1)/N))

@@ -82,7 +82,7 @@ Vec2 solve_frame(const State& state, const WalkContext& ctx, int i, int n, const
                  const Vec2& q, const Vec2& target, const Vec2& seed_increment, IkReport& report,
                  const std::string& advice) {
   if (ctx.spec.ik == IkMode::Exact) {
-    const Vec2 next = ik_solve(chain, q, target, ctx.ik, &report);
+    Vec2 next = ik_solve(chain, q, target, ctx.ik, &report);
     require_reached(state, ctx, i, n, "IK", chain.base(), report, advice);
     return next;
   }
