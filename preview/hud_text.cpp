@@ -1,5 +1,7 @@
 #include "preview/hud_text.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "solver/model/figure.h"
@@ -7,6 +9,12 @@
 namespace preview {
 
 namespace {
+
+// A value as the HUD prints it to `decimals`: what rounds to zero is shown as 0, never as
+// "-0.000" (a tiny negative entry of J at the straight knee read as a sign to explain).
+double shown(double value, int decimals) {
+  return std::abs(value) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : value;
+}
 
 const walk::LegAngles& swing_leg(const walk::Frame& frame) {
   return frame.swing == walk::Side::Right ? frame.pose.right : frame.pose.left;
@@ -49,17 +57,19 @@ std::vector<HudLine> hud_lines(const walk::Timeline& timeline, const walk::Frame
       {fmt::format("t = {:.2f} s   (walk {:.2f} s)", frame.t, frame.time), LineStyle::Body});
   lines.push_back({fmt::format("\u03b1 = {:.1f}\u00b0", degrees(frame.alpha)), LineStyle::Body});
   const walk::LegAngles& leg = swing_leg(frame);
-  lines.push_back({fmt::format("\u03b8 = {:.1f}\u00b0   \u03b6 = {:.1f}\u00b0", degrees(leg.theta),
-                               degrees(leg.zeta)),
+  lines.push_back({fmt::format("\u03b8 = {:.1f}\u00b0   \u03b6 = {:.1f}\u00b0",
+                               shown(degrees(leg.theta), 1), shown(degrees(leg.zeta), 1)),
                    LineStyle::Body});
   if (frame.state == walk::StateKind::Pullup) {
     lines.push_back({fmt::format("\u03b2 = {:.1f}\u00b0", degrees(frame.beta)), LineStyle::Body});
   }
   if (frame.state != walk::StateKind::Rest) {
     lines.push_back(
-        {fmt::format("J = \u23a1{:7.3f} {:7.3f}\u23a4", ik.J(0, 0), ik.J(0, 1)), LineStyle::Body});
+        {fmt::format("J = \u23a1{:7.3f} {:7.3f}\u23a4", shown(ik.J(0, 0), 3), shown(ik.J(0, 1), 3)),
+         LineStyle::Body});
     lines.push_back(
-        {fmt::format("    \u23a3{:7.3f} {:7.3f}\u23a6", ik.J(1, 0), ik.J(1, 1)), LineStyle::Body});
+        {fmt::format("    \u23a3{:7.3f} {:7.3f}\u23a6", shown(ik.J(1, 0), 3), shown(ik.J(1, 1), 3)),
+         LineStyle::Body});
     lines.push_back(
         {fmt::format("\u03c3 = {:.3f}, {:.3f}", ik.sigma[0], ik.sigma[1]), LineStyle::Body});
     const std::string kappa = ik.condition >= 1e12 ? std::string("\u221e (singular)")

@@ -1,0 +1,38 @@
+// The class view's text panel: what the HUD says about a frame.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "preview/hud_text.h"
+#include "solver/model/state_machine.h"
+
+namespace {
+
+std::string all_text(const walk::Timeline& tl, const walk::Frame& f) {
+  std::string text;
+  for (const preview::HudLine& line : preview::hud_lines(tl, f)) text += line.text + "\n";
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("the HUD counts a state's frames 1 to n and never shows -0.000", "[hud]") {
+  walk::WalkSpec spec;
+  spec.steps = 1;
+  const walk::Timeline tl = walk::solve_walk(spec);
+  const int N = spec.params.N;
+  // Rest is one frame; the lift's are i = 1 … N.
+  CHECK(all_text(tl, tl.frames[0]).find("at rest") != std::string::npos);
+  CHECK(all_text(tl, tl.frames[1]).find("frame 1 of " + std::to_string(N)) != std::string::npos);
+  CHECK(
+      all_text(tl, tl.frames[static_cast<size_t>(N)]).find("frame " + std::to_string(N) + " of ") !=
+      std::string::npos);
+  // The pull-up's last frame has the straight support leg: J's ∂y/∂ζ = −L cos(β − ζ) at
+  // β = 90°, ζ = 0 is −L·cos 90° ≈ −3e-17, which printed as "-0.000".
+  const walk::Frame& last_pullup = tl.frames[tl.frames.size() - 2];
+  REQUIRE(last_pullup.state == walk::StateKind::Pullup);
+  const std::string text = all_text(tl, last_pullup);
+  INFO(text);
+  CHECK(text.find("-0.000") == std::string::npos);
+  CHECK(text.find("-0.0\u00b0") == std::string::npos);
+}
