@@ -15,6 +15,7 @@ add_library(walk_preview_logic STATIC
   options.cpp
   render_launcher.cpp
   palette.cpp
+  glyphs.cpp
 )
 walk_layer(walk_preview_logic preview)
 target_link_libraries(walk_preview_logic PUBLIC walk_cli glm::glm fmt::fmt)

@@ -1,5 +1,7 @@
 #include "preview/gl/text.h"
 
+#include "preview/glyphs.h"
+
 #include "solver/io/utf8.h"
 
 #include <GL/freeglut.h>
@@ -62,7 +64,6 @@ class StrokeText final : public TextRenderer {
 #if WALK_PREVIEW_FREETYPE
 constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf";
 constexpr int kAtlasPx = 48;  // glyphs are drawn scaled from this size (mipmapped)
-constexpr char32_t kExtra[] = U"αβγδζθκλσφψΔΣ°±·×−–—₀₁₂₃⁺⁻²→←↑↓⎡⎣⎤⎦│…∞≈≤≥";
 
 struct Glyph {
   float u0, v0, u1, v1;  // in the atlas
@@ -82,9 +83,7 @@ class AtlasText final : public TextRenderer {
       return nullptr;
     }
     FT_Set_Pixel_Sizes(face, 0, kAtlasPx);
-    std::u32string codes;
-    for (char32_t c = 32; c < 127; ++c) codes += c;
-    codes += kExtra;
+    const std::u32string& codes = drawable_characters();  // preview/glyphs.h
     auto text = std::unique_ptr<AtlasText>(new AtlasText);
     text->build(face, codes);
     FT_Done_Face(face);
