@@ -57,21 +57,27 @@ void draw_panel(const PixelRect& r, float opacity) {
   glEnd();
 }
 
+// The HUD's font size follows the panel, never its text: sized so that kHudColumns of the
+// monospace font fit the panel's width (the HUD's longest lines are ~33 characters), it
+// stays put while a key changes what the lines say (F7 made "quadratic" "pendulum" and
+// every line jumped in size). A line longer than that is drawn smaller on its own.
+constexpr int kHudColumns = 34;
+
 void draw_hud(const TextRenderer& text, const std::vector<HudLine>& lines, const PixelRect& rect) {
   draw_panel(rect, 0.85f);
-  // Shrink the font if the panel is narrow, so the widest line still fits.
   double px = font_px(static_cast<int>(rect.height));
+  const double budget = text.width(std::string(kHudColumns, 'M'), px);
+  const double fits = rect.width - 1.2 * px;  // the margins, 0.6 px each side
+  if (budget > fits) px *= fits / budget;
   const double margin = 0.6 * px;
-  double widest = 0;
-  for (const HudLine& line : lines) {
-    widest = std::max(widest, text.width(line.text, px * style_scale(line.style)));
-  }
-  if (widest > rect.width - 2 * margin) px *= (rect.width - 2 * margin) / widest;
   double y = rect.y + margin;
   for (const HudLine& line : lines) {
-    const double size = px * style_scale(line.style);
+    double size = px * style_scale(line.style);
     y += size * kLineSpacing;
-    text.draw(rect.x + margin, y - 0.3 * size, line.text, size, style_colour(line.style));
+    const double width = text.width(line.text, size);
+    const double room = rect.width - 2 * margin;
+    const double own = width > room ? size * room / width : size;
+    text.draw(rect.x + margin, y - 0.3 * size, line.text, own, style_colour(line.style));
   }
 }
 

@@ -330,6 +330,31 @@ TEST_CASE("lit snapshots show the figure and the panel and move between frames")
   CHECK(hud < 100);
 }
 
+TEST_CASE("the HUD's text keeps its size when a key changes what it says") {
+  // Issue 13: the panel shrank its font to fit its longest line, so F7 ("quadratic" →
+  // "pendulum") resized every line. The first HUD line ("stick · phase 3") must be the
+  // same pixels in both snapshots.
+  const fs::path dir = scratch("hud-size");
+  const Run run =
+      under_xvfb(dir, {"--figure stick --snapshot quadratic.png --at lift:0.5",
+                       "--figure stick --snapshot pendulum.png --at lift:0.5 --keys f7"});
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const Image a = load(dir / "quadratic.png"), b = load(dir / "pendulum.png");
+  REQUIRE(a.width == b.width);
+  REQUIRE(a.height == b.height);
+  // The top 6 % of the left quarter: the first line of the HUD.
+  int differing = 0, inked = 0;
+  for (int y = 0; y < a.height * 6 / 100; ++y) {
+    for (int x = 0; x < a.width / 4; ++x) {
+      differing += difference(a.at(x, y), b.at(x, y)) > 24;
+      inked += a.at(x, y)[0] > 128;
+    }
+  }
+  CHECK(inked > 50);  // there is text there
+  CHECK(differing == 0);
+}
+
 TEST_CASE("r says on screen when walk-render is not beside walk-preview") {
   const fs::path dir = scratch("no-renderer");
   const fs::path alone = dir / "walk-preview";  // a copy with no walk-render next to it
