@@ -39,6 +39,24 @@ void nudge_param(ViewState& state, const char* name, const char* label, double d
           (angle ? "\u00b0" : std::string(" ") + spec->unit));
 }
 
+// N ± delta frames a state over the same time: dt = N·dt / N′, so the fall reaches the same
+// α₁ and every step stays within reach — only the resolution changes (a bare N − 5 at the
+// defaults shortened the fall to 0.4 s and was refused as out of reach, for every figure).
+void change_frames(ViewState& state, int delta) {
+  const walk::Params& p = state.session.spec().params;
+  const int frames = p.N + delta;
+  const double duration = p.N * p.dt;
+  const double dt = duration / frames;
+  change_walk(
+      state,
+      [&](walk::WalkSpec& s) {
+        walk::set_param(s.params, "N", frames, "key");
+        walk::set_param(s.params, "dt", dt, "key");
+      },
+      "N = " + std::to_string(frames) + ", dt = " + walk::format_number(dt, 4) + " s (the same " +
+          walk::format_number(duration, 4) + " s a state)");
+}
+
 // What a figure switch keeps: every parameter the class has changed from the old figure's
 // defaults (with the keys, or --set at the start), put on the new figure's defaults.
 struct CarriedParams {
@@ -177,10 +195,10 @@ void apply(ViewState& state, Action action) {
       nudge_param(state, "s", "s", +0.05);
       break;
     case Action::FramesDown:
-      nudge_param(state, "N", "N", -5);
+      change_frames(state, -5);
       break;
     case Action::FramesUp:
-      nudge_param(state, "N", "N", +5);
+      change_frames(state, +5);
       break;
     case Action::ToggleFall: {
       const bool quadratic = state.session.spec().fall == walk::FallModel::Quadratic;

@@ -36,7 +36,7 @@ const std::vector<KeyBinding>& key_bindings() {
       {{"f2"}, "", Action::Theta1Up, ""},
       {{"f3"}, "F3 F4", Action::StepDown, "s \u2212 / + 0.05 m"},
       {{"f4"}, "", Action::StepUp, ""},
-      {{"f5"}, "F5 F6", Action::FramesDown, "N \u2212 / + 5 frames"},
+      {{"f5"}, "F5 F6", Action::FramesDown, "N \u2212 / + 5 frames, same time a state"},
       {{"f6"}, "", Action::FramesUp, ""},
       {{"f7"}, "F7", Action::ToggleFall, "fall quadratic / pendulum"},
       {{"s"}, "s", Action::Screenshot, "screenshot to out/"},

@@ -95,7 +95,7 @@ TEST_CASE("switching figure keeps the parameters the class changed, where they f
   const walk::Params stick = state.session.spec().params;
   apply(state, Action::FigureMonster);
   INFO(state.notice);
-  CHECK(state.notice == "figure monster, keeping theta1, N");
+  CHECK(state.notice == "figure monster, keeping theta1, N, dt");
   const walk::Params& monster = state.session.spec().params;
   CHECK(state.session.spec().figure == walk::FigureKind::Monster);
   CHECK(monster.theta1 == stick.theta1);
@@ -122,4 +122,25 @@ TEST_CASE("a changed step the new figure cannot reach falls back to its defaults
   CHECK(state.session.spec().figure == walk::FigureKind::Stick);
   CHECK(state.session.spec().params.s == walk::default_params(walk::FigureKind::Stick).s);
   CHECK(state.notice.rfind("figure stick with its own defaults (s did not fit it: ", 0) == 0);
+}
+
+TEST_CASE("fewer or more frames keep the time a state takes, at every figure's defaults") {
+  // Issue 13: F5 (N − 5) was refused at every figure's defaults: a shorter fall (N·dt) left
+  // the step out of reach. N·dt now stays, so α₁ and every reach do too.
+  for (walk::FigureKind figure : {walk::FigureKind::Monster, walk::FigureKind::Monster2,
+                                  walk::FigureKind::Snowman, walk::FigureKind::Stick}) {
+    walk::WalkSpec spec;
+    spec.figure = figure;
+    spec.params = walk::default_params(figure);
+    ViewState state{Session(spec)};
+    const double duration = spec.params.N * spec.params.dt;
+    for (Action action : {Action::FramesDown, Action::FramesDown, Action::FramesUp}) {
+      apply(state, action);
+      INFO(walk::figure_name(figure) << ": " << state.notice);
+      CHECK(state.notice.rfind("refused", 0) != 0);
+      const walk::Params& p = state.session.spec().params;
+      CHECK(p.N * p.dt == Approx(duration).epsilon(1e-12));
+    }
+    CHECK(state.session.spec().params.N == spec.params.N - 5);
+  }
 }

@@ -221,9 +221,14 @@ TEST_CASE("replayed keys step the player like a user (status without a display)"
   CHECK(json_text(modes.out, "view") == "side");
 
   // A value the solver refuses leaves the last good walk and says why.
-  const Run refused = without_display(dir, "--keys f6,f5,f5 --print-status");
-  CHECK(json_number(refused.out, "N") == 25);
+  // (s + 0.05 takes the stick person's step past its reach at the end of the fall.)
+  const Run refused = without_display(dir, "--figure stick --keys f4 --print-status");
+  CHECK(json_number(refused.out, "s") == 0.5);
   CHECK(json_text(refused.out, "notice").rfind("refused: ", 0) == 0);
+  // F5/F6 keep the time a state takes: N − 5 is no longer refused at the defaults.
+  const Run fewer = without_display(dir, "--keys f5 --print-status");
+  CHECK(json_number(fewer.out, "N") == 20);
+  CHECK(json_text(fewer.out, "notice").rfind("N = 20", 0) == 0);
 }
 
 TEST_CASE("each figure is drawn where its projected joints are in every state") {
