@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <unordered_map>
@@ -146,7 +147,8 @@ constexpr size_t kMaxDepth = 32;  // the schema nests 5 deep
 constexpr int kMaxMaterials = 4096;
 constexpr int kMaxTimeSteps = 129;  // Embree's limit on an instance's time steps
 constexpr int kMaxPrimitives = 1000000;
-constexpr int kMaxFootprints = 100000;
+// Every ground hit tests every footprint: 100000 of them made a 32x18 still take minutes.
+constexpr int kMaxFootprints = 4096;
 constexpr int kMaxRectLights = 64;  // every light is sampled at every bounce
 
 std::string join(const std::string& path, const std::string& key) {
@@ -400,6 +402,13 @@ const Range kAlbedo{0.0, 1.0};        // a surface reflects at most what arrives
 const Range kEmission{0.0, 1e6};      // radiance, irradiance
 const Range kDirection{-1.0, 1.0};
 
+// The camera's basis (check_camera_basis): the view at least 0.1 mm long, up at least
+// 1 mm long and at least 0.06° (sine 1e-3) off the view, so every float of the basis is
+// finite. The messages spell these numbers out.
+constexpr float kMinViewLength = 1e-4f;
+constexpr float kMinUpLength = 1e-3f;
+constexpr float kMinUpSine = 1e-3f;
+
 std::string a_type(const json& v) {
   switch (v.type()) {
     case json::value_t::object:
@@ -518,8 +527,17 @@ class Reader {
     return x;
   }
 
+  // The scene holds floats: a number whose float is zero or subnormal (1e-40) would pass
+  // a range such as (0, 1000] as a double and reach Embree as 0.
   float real(const json& v, const std::string& path, const Range& r) const {
-    return static_cast<float>(number(v, path, r));
+    const double x = number(v, path, r);
+    const auto f = static_cast<float>(x);
+    if (x != 0.0 && !std::isnormal(f)) {
+      fail(path, "is " + format_number(x) + ", too small for a float (below " +
+                     format_number(std::numeric_limits<float>::min()) + "); allowed 0 or " +
+                     r.text() + " beyond that");
+    }
+    return f;
   }
 
   int integer(const json& v, const std::string& path, int lo, int hi,
@@ -604,19 +622,36 @@ class Reader {
     if (const json* f = find(v, "focus_distance")) {
       c.focus_distance = real(*f, join(path, "focus_distance"), {0.0, 1e5});
     }
-    // The camera normalises target − eye and cross(forward, up): neither may vanish.
-    const glm::dvec3 forward = glm::dvec3(c.target) - glm::dvec3(c.eye);
-    if (glm::length(forward) < 1e-4) {
+    check_camera_basis(c, path);
+    return c;
+  }
+
+  // The camera builds its basis in float (raytrace/camera.cpp): forward = normalize(target −
+  // eye), right = normalize(cross(forward, up)). That basis is checked in float too: an up
+  // of [1e-30, 0, 0] is not zero in double, but its float cross product underflows, the
+  // rays become NaN and Embree aborts the process.
+  void check_camera_basis(const CameraDesc& c, const std::string& path) const {
+    const Vec3f view = c.target - c.eye;
+    if (!(glm::length(view) >= kMinViewLength)) {
       fail(join(path, "target"),
            "is at the eye; allowed a point at least 0.0001 m from camera.eye");
     }
-    const glm::dvec3 up(c.up);
-    if (glm::length(up) == 0.0 ||
-        glm::length(glm::cross(glm::normalize(forward), glm::normalize(up))) < 1e-3) {
-      fail(join(path, "up"),
-           "is zero or along the view (target − eye); allowed any other direction");
+    const Vec3f forward = glm::normalize(view);
+    const float up_length = glm::length(c.up);
+    const float sine = glm::length(glm::cross(forward, c.up)) / up_length;
+    const Vec3f right = glm::normalize(glm::cross(forward, c.up));  // as the camera does
+    const bool finite = std::isfinite(right.x) && std::isfinite(right.y) && std::isfinite(right.z);
+    if (!(up_length >= kMinUpLength) || !(sine >= kMinUpSine) || !finite) {
+      auto text = [](float x) { return format_number(rounded_to_digits(x, 7)); };
+      const std::string value =
+          "= [" + text(c.up.x) + ", " + text(c.up.y) + ", " + text(c.up.z) + "]: ";
+      const std::string why = !(up_length >= kMinUpLength)
+                                  ? "is zero or too short (length " + format_number(up_length) + ")"
+                                  : "is along the view (target − eye)";
+      fail(join(path, "up"), value + why +
+                                 "; allowed a direction at least 0.001 long and not along the "
+                                 "view (at least 0.06° off it)");
     }
-    return c;
   }
 
   std::vector<MaterialDesc> materials(const json& v, const std::string& path) const {
@@ -679,6 +714,13 @@ class Reader {
           if (const json* part = find(c, "part"))
             d.part = integer(*part, join(p, "part"), 0, 1 << 30);
           pose.capsules.push_back(d);
+        }
+      }
+      if (k == 0) {
+        const size_t total = pose.spheres.size() + pose.capsules.size();
+        if (total > size_t(kMaxPrimitives)) {
+          fail(at, "has " + std::to_string(total) + " primitives (spheres and capsules); allowed " +
+                       "at most " + std::to_string(kMaxPrimitives));
         }
       }
       if (k > 0) same_primitives(poses.front(), pose, at);

@@ -334,7 +334,24 @@ TEST_CASE(
        "\"up\": [0, 0, 0]",
        "[0, 0, 0]",
        0,
-       {"camera.up", "zero or along the view"}},
+       {"camera.up = [0, 0, 0]: is zero or too short", "not along the view"}},
+      // Not zero in double, but its float cross product with the view underflows: this
+      // reached Embree as NaN rays and aborted the process (issue 16).
+      {"\"up\": [0, 1, 0]",
+       "\"up\": [1e-30, 0, 0]",
+       "[1e-30",
+       0,
+       {"camera.up = [1e-30, 0, 0]: is zero or too short (length 0)", "at least 0.001 long"}},
+      {"\"up\": [0, 1, 0]",
+       "\"up\": [0, -1, -8]",
+       "[0, -1",
+       0,
+       {"camera.up = [0, -1, -8]: is along the view"}},
+      {"\"radius\": 0.5,",
+       "\"radius\": 1e-40,",
+       "1e-40",
+       0,
+       {"time_steps[0].spheres[0].radius is 1e-40, too small for a float"}},
       {"\"edge_v\": [0, 0.5, 0]",
        "\"edge_v\": [1, 0, 0]",
        "[",
@@ -436,6 +453,34 @@ TEST_CASE(
       run("still --scene " + (dir / "nothing.json").string() + " -o " + (out / "x.png").string());
   CHECK(missing.status == 2);
   CHECK(missing.err.find("nothing.json") != std::string::npos);
+  CHECK(fs::is_empty(out));
+}
+
+TEST_CASE("scene JSON reader: footprints are capped (each ground hit tests every one)") {
+  SceneDesc d = corruptible();
+  d.ground.enabled = true;
+  d.ground.footprints.assign(4097, Footprint{0.0f, 0.0f, 0.1f});
+  const std::string message = error_of(scene_to_json(d, 64, 36));
+  CHECK(message.find("ground.footprints has 4097 entries; allowed [0, 4096]") != std::string::npos);
+  d.ground.footprints.resize(4096);
+  CHECK(error_of(scene_to_json(d, 64, 36)).empty());
+}
+
+TEST_CASE("walk-render still --scene with a degenerate camera: exit 2, one line, no abort") {
+  const fs::path dir = fresh_folder("cli-camera");
+  const fs::path scene = dir / "scene.json";
+  std::string text = scene_to_json(stick_still(), 32, 18);
+  const size_t at = text.find("\"up\": [0, 1, 0]");
+  REQUIRE(at != std::string::npos);
+  text.replace(at, 15, "\"up\": [1e-30, 0, 0]");
+  std::ofstream(scene) << text;
+  const fs::path out = dir / "out";
+  fs::create_directories(out);
+  const Outcome o =
+      run("still --scene " + scene.string() + " --spp 1 -o " + (out / "x.png").string());
+  CHECK(o.status == 2);  // was 134: SIGABRT in Embree's ray validity assertion
+  CHECK(o.err.find("camera.up = [1e-30, 0, 0]") != std::string::npos);
+  CHECK(std::count(o.err.begin(), o.err.end(), '\n') == 1);
   CHECK(fs::is_empty(out));
 }
 
