@@ -1,8 +1,12 @@
 #include "raytrace/app/image_io.h"
 
 #include <OpenImageIO/imageio.h>
+#include <array>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "solver/io/atomic_file.h"
 #include "solver/model/input_error.h"
@@ -134,6 +138,62 @@ std::optional<Metadata> read_metadata(const std::string& path) {
   }
   in->close();
   return metadata;
+}
+
+namespace {
+
+// CRC-32 as PNG uses it (ISO 3309, polynomial 0xEDB88320), over the chunk type and data.
+uint32_t png_crc(const unsigned char* bytes, size_t size) {
+  static const std::array<uint32_t, 256> table = [] {
+    std::array<uint32_t, 256> t{};
+    for (uint32_t n = 0; n < 256; ++n) {
+      uint32_t c = n;
+      for (int k = 0; k < 8; ++k) c = (c & 1u) != 0 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[n] = c;
+    }
+    return t;
+  }();
+  uint32_t c = 0xFFFFFFFFu;
+  for (size_t i = 0; i < size; ++i) c = table[(c ^ bytes[i]) & 0xFFu] ^ (c >> 8);
+  return c ^ 0xFFFFFFFFu;
+}
+
+// Whether the PNG's chunks run whole, each CRC right, up to IEND. Checked before libpng
+// decodes it: libpng reports a short file on stderr itself ("libpng error: …").
+bool png_chunks_intact(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto* bytes = reinterpret_cast<const unsigned char*>(file.data());
+  constexpr size_t kSignature = 8;
+  auto be32 = [&](size_t at) {
+    return uint32_t(bytes[at]) << 24 | uint32_t(bytes[at + 1]) << 16 |
+           uint32_t(bytes[at + 2]) << 8 | uint32_t(bytes[at + 3]);
+  };
+  for (size_t at = kSignature; at + 12 <= file.size();) {
+    const size_t length = be32(at);
+    if (length > file.size() - at - 12) return false;  // cut short inside this chunk
+    if (png_crc(bytes + at + 4, length + 4) != be32(at + 8 + length)) return false;
+    if (file.compare(at + 4, 4, "IEND") == 0) return true;
+    at += 12 + length;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool reads_whole(const std::string& path) {
+  if (format_of(path) == ImageFormat::Png && !png_chunks_intact(path)) return false;
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) {
+    OIIO::geterror();
+    return false;
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  std::vector<float> pixels(size_t(spec.width) * spec.height * size_t(spec.nchannels));
+  const bool ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
+  in->geterror();  // a short file is an answer here, not an error to report
+  in->close();
+  return ok;
 }
 
 std::optional<std::vector<uint8_t>> read_srgb8(const std::string& path, int* width, int* height) {

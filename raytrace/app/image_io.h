@@ -31,6 +31,10 @@ void write_srgb8(const std::string& path, int width, int height, const std::vect
 // to tell a finished frame from a partial one).
 std::optional<Metadata> read_metadata(const std::string& path);
 
+// Whether every pixel of the image at `path` reads back (a file cut short by a full disk,
+// a killed copy or `truncate` has a whole header and metadata but not its pixels).
+bool reads_whole(const std::string& path);
+
 // Loads an 8-bit sRGB image (for contact sheets and tests).
 std::optional<std::vector<uint8_t>> read_srgb8(const std::string& path, int* width, int* height);
 

@@ -172,6 +172,8 @@ bool Run::complete(const ImageJob& job) const {
   for (const std::string& path : job.paths) {
     const std::optional<Metadata> m = read_metadata(path);
     if (!m || m->count("walk:partial") == 0 || m->at("walk:partial") != "0") return false;
+    // The header and metadata come first in the file: a truncated frame still has them.
+    if (!reads_whole(path)) return false;
   }
   return true;
 }

@@ -96,6 +96,26 @@ TEST_CASE("resuming re-renders only frames that are missing") {
   CHECK(fs::exists(folder / "frame_0002.png"));
 }
 
+TEST_CASE("resuming re-renders a frame cut short (truncated PNG and EXR)") {
+  for (const std::string format : {"png", "exr"}) {
+    INFO(format);
+    const fs::path folder = fresh_folder("resume-truncated-" + format);
+    const std::string args =
+        "turntable --turntable-frames 3 --format " + format + " -o " + folder.string() + kTiny;
+    REQUIRE(run(args).status == 0);
+    const fs::path cut = folder / ("frame_0001." + format);
+    fs::resize_file(cut, fs::file_size(cut) / 2);  // header and metadata survive
+    REQUIRE(read_metadata(cut.string()).has_value());
+    REQUIRE_FALSE(walk::rt::reads_whole(cut.string()));
+    const auto kept = fs::last_write_time(folder / ("frame_0000." + format));
+    const Outcome resumed = run(args + " --resume");
+    REQUIRE(resumed.status == 0);
+    CHECK(resumed.err.empty());  // libpng's own "libpng error: …" stays unsaid
+    CHECK(walk::rt::reads_whole(cut.string()));
+    CHECK(fs::last_write_time(folder / ("frame_0000." + format)) == kept);
+  }
+}
+
 TEST_CASE("images carry their parameters; EXR has albedo, normal and depth layers") {
   const fs::path folder = fresh_folder("meta");
   REQUIRE(run("still --seed 5 --format both -o " + (folder / "s.png").string() + kTiny).status ==
