@@ -1,7 +1,9 @@
 #include "raytrace/app/image_io.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <array>
+#include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -66,44 +68,55 @@ std::string read_back_error(const std::string& path, const OIIO::ImageSpec& spec
   return error;
 }
 
-// Writes through OIIO into an AtomicFile, checks it, and puts it in place.
-void write_atomically(const std::string& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
-                      const void* pixels) {
-  AtomicFile file(path);
+// Writes through OIIO into an AtomicFile and checks it; the caller puts it in place.
+// Appends `bytes` to `file`; a full disk is said as such (AtomicFile reports its errno).
+void write_bytes(AtomicFile& file, std::string_view bytes) {
+  try {
+    file.write(bytes);
+  } catch (const InputError& e) {
+    if (std::string(e.what()).find(std::strerror(ENOSPC)) == std::string::npos) throw;
+    throw InputError("no space left writing " + file.target() + " (" +
+                     std::to_string(bytes.size()) + " bytes)");
+  }
+}
+
+// Encodes through OIIO into memory, writes the bytes into an AtomicFile (every write
+// checked: OIIO's own PNG writer reports no failed write, so a full disk gave a short file
+// and success), and reads the file back; the caller puts it in place.
+std::unique_ptr<AtomicFile> write_checked(const std::string& path, const OIIO::ImageSpec& spec,
+                                          OIIO::TypeDesc type, const void* pixels) {
+  auto made = std::make_unique<AtomicFile>(path);
+  AtomicFile& file = *made;
   // By the name the user gave: the temporary of a link to a device has no extension.
   auto out = OIIO::ImageOutput::create(format_of(path) == ImageFormat::Png ? "png" : "exr");
-  bool ok = out && out->open(file.path(), spec) && out->write_image(type, pixels);
+  OIIO::Filesystem::IOVecOutput memory;
+  bool ok = out && out->supports("ioproxy") && out->set_ioproxy(&memory) &&
+            out->open(file.path(), spec) && out->write_image(type, pixels);
   std::string error = out ? out->geterror() : OIIO::geterror();
   if (out) ok = out->close() && ok;
-  if (ok) error = read_back_error(file.path(), spec, type, pixels);
+  if (ok) {
+    const std::vector<unsigned char>& bytes = memory.buffer();
+    write_bytes(file, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
+    error = read_back_error(file.path(), spec, type, pixels);
+  }
   if (!ok || !error.empty()) {
     if (error.empty()) error = out ? out->geterror() : "the image writer failed";
     throw InputError("cannot write " + path + ": " + error);
   }
-  file.commit();
+  return made;
 }
 
-}  // namespace
-
-ImageFormat format_of(const std::string& path) {
-  const std::string ext = lower_extension(path);
-  if (ext == ".png") return ImageFormat::Png;
-  if (ext == ".exr") return ImageFormat::Exr;
-  throw InputError("-o " + path + ": unknown image type '" + ext + "' (allowed: .png, .exr)");
-}
-
-void write_srgb8(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb,
-                 const Metadata& metadata) {
+std::unique_ptr<AtomicFile> srgb8_file(const std::string& path, int width, int height,
+                                       const std::vector<uint8_t>& rgb, const Metadata& metadata) {
   OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
   apply_metadata(spec, metadata);
-  write_atomically(path, spec, OIIO::TypeDesc::UINT8, rgb.data());
+  return write_checked(path, spec, OIIO::TypeDesc::UINT8, rgb.data());
 }
 
-void write_image(const std::string& path, const Image& image, const ToneSettings& tone,
-                 const Metadata& metadata) {
+std::unique_ptr<AtomicFile> image_file(const std::string& path, const Image& image,
+                                       const ToneSettings& tone, const Metadata& metadata) {
   if (format_of(path) == ImageFormat::Png) {
-    write_srgb8(path, image.width, image.height, to_srgb8(image, tone), metadata);
-    return;
+    return srgb8_file(path, image.width, image.height, to_srgb8(image, tone), metadata);
   }
   // EXR: colour, then the auxiliary layers under their conventional names.
   constexpr int kChannels = 10;
@@ -123,7 +136,55 @@ void write_image(const std::string& path, const Image& image, const ToneSettings
     }
     p[9] = image.depth[i];
   }
-  write_atomically(path, spec, OIIO::TypeDesc::FLOAT, pixels.data());
+  return write_checked(path, spec, OIIO::TypeDesc::FLOAT, pixels.data());
+}
+
+}  // namespace
+
+ImageFormat format_of(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".png") return ImageFormat::Png;
+  if (ext == ".exr") return ImageFormat::Exr;
+  throw InputError("-o " + path + ": unknown image type '" + ext + "' (allowed: .png, .exr)");
+}
+
+OutputBatch::OutputBatch() = default;
+OutputBatch::~OutputBatch() = default;
+
+void OutputBatch::add_image(const std::string& path, const Image& image, const ToneSettings& tone,
+                            const Metadata& metadata) {
+  files_.push_back(image_file(path, image, tone, metadata));
+}
+
+void OutputBatch::add_srgb8(const std::string& path, int width, int height,
+                            const std::vector<uint8_t>& rgb, const Metadata& metadata) {
+  files_.push_back(srgb8_file(path, width, height, rgb, metadata));
+}
+
+void OutputBatch::add_text(const std::string& path, std::string_view text) {
+  auto file = std::make_unique<AtomicFile>(path);
+  write_bytes(*file, text);
+  files_.push_back(std::move(file));
+}
+
+void OutputBatch::commit() {
+  // Everything is written and checked by now; what is left is a rename each.
+  for (const std::unique_ptr<AtomicFile>& file : files_) file->commit();
+  files_.clear();
+}
+
+void write_srgb8(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb,
+                 const Metadata& metadata) {
+  OutputBatch batch;
+  batch.add_srgb8(path, width, height, rgb, metadata);
+  batch.commit();
+}
+
+void write_image(const std::string& path, const Image& image, const ToneSettings& tone,
+                 const Metadata& metadata) {
+  OutputBatch batch;
+  batch.add_image(path, image, tone, metadata);
+  batch.commit();
 }
 
 std::optional<Metadata> read_metadata(const std::string& path) {

@@ -6,11 +6,18 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "raytrace/image.h"
 #include "raytrace/tonemap.h"
+
+namespace walk {
+class AtomicFile;
+}
 
 namespace walk::rt {
 
@@ -21,7 +28,30 @@ enum class ImageFormat { Png, Exr };
 // By the file's extension: .png or .exr; throws InputError for anything else.
 ImageFormat format_of(const std::string& path);
 
-// Throws InputError naming the path when it cannot be written.
+// Files written and checked under temporary names, then put in place together by
+// commit(): a run that fails on one of its outputs (the EXR of --format both, the image
+// beside --dump-scene) leaves none of them, and the old files untouched. Destroying an
+// uncommitted batch removes its temporaries. Each add_* throws InputError naming the path.
+class OutputBatch {
+ public:
+  OutputBatch();
+  ~OutputBatch();
+  OutputBatch(const OutputBatch&) = delete;
+  OutputBatch& operator=(const OutputBatch&) = delete;
+
+  void add_image(const std::string& path, const Image& image, const ToneSettings& tone,
+                 const Metadata& metadata);
+  void add_srgb8(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb,
+                 const Metadata& metadata);
+  void add_text(const std::string& path, std::string_view text);
+  void commit();
+
+ private:
+  std::vector<std::unique_ptr<AtomicFile>> files_;
+};
+
+// One image through a batch of one. Throws InputError naming the path when it cannot be
+// written.
 void write_image(const std::string& path, const Image& image, const ToneSettings& tone,
                  const Metadata& metadata);
 void write_srgb8(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb,

@@ -2,9 +2,12 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <regex>
+#include <set>
 #include <sstream>
 
 #include "raytrace/app/image_io.h"
@@ -61,9 +64,10 @@ class Run {
   std::vector<ImageJob> select(std::vector<ImageJob> jobs) const;
   RenderSettings settings(int width, int height) const;
   Metadata metadata(int number, const RenderResult& result) const;
-  bool render_job(const ImageJob& job, int position, ProgressBar& bar);
+  bool render_job(const ImageJob& job, int position, ProgressBar& bar, const std::string& dump);
   bool render_contact_sheet(const std::string& path, int position, ProgressBar& bar);
   void prepare_folder(const std::string& folder) const;
+  void remove_stale_temporaries(const std::string& folder) const;
   bool complete(const ImageJob& job) const;
 
   const RenderOptions& options_;
@@ -96,6 +100,52 @@ void Run::prepare_folder(const std::string& folder) const {
   if (ec) throw InputError("-o " + folder + ": cannot create the folder (" + ec.message() + ")");
   if (access((folder.empty() ? "." : folder).c_str(), W_OK) != 0) {
     throw InputError("-o " + folder + ": the folder is not writable");
+  }
+}
+
+namespace {
+
+// Probes `path` as the writer will open it (its folder exists, is a folder, may be written
+// into; the path is not a folder), so a bad output is refused before any work. "" is none.
+void check_writable(const char* option, const std::string& path) {
+  if (path.empty()) return;
+  try {
+    const AtomicFile probe(path);  // destroyed uncommitted: its temporary is removed
+  } catch (const InputError& e) {
+    throw InputError(std::string(option) + " " + e.what());
+  }
+}
+
+// A frame's temporary, as AtomicFile names it: ".frame_0042.tmp-" + 12 letters or digits +
+// ".png" or ".exr".
+bool is_frame_temporary(const std::string& name) {
+  static const std::regex pattern(R"(\.frame_[0-9]{4,}\.tmp-[A-Za-z0-9]{12}\.(png|exr))");
+  return std::regex_match(name, pattern);
+}
+
+// How old a frame's temporary must be to count as left behind by a killed run: a shard
+// writing into the same folder holds its temporary only while it writes one frame.
+constexpr auto kStaleTemporaryAge = std::chrono::minutes(10);
+
+}  // namespace
+
+// SIGKILL while a frame is written leaves its temporary; the next run into the folder
+// removes those that are old enough not to be another shard's write in progress.
+void Run::remove_stale_temporaries(const std::string& folder) const {
+  std::error_code ec;
+  const auto now = fs::file_time_type::clock::now();
+  int removed = 0;
+  for (const fs::directory_entry& entry :
+       fs::directory_iterator(folder.empty() ? "." : folder, ec)) {
+    if (!entry.is_regular_file(ec) || !is_frame_temporary(entry.path().filename().string())) {
+      continue;
+    }
+    const auto written = entry.last_write_time(ec);
+    if (!ec && now - written > kStaleTemporaryAge && fs::remove(entry.path(), ec)) ++removed;
+  }
+  if (removed > 0 && !options_.quiet) {
+    std::fprintf(stderr, "walk-render: removed %d stale temporar%s in %s\n", removed,
+                 removed == 1 ? "y" : "ies", folder.empty() ? "." : folder.c_str());
   }
 }
 
@@ -178,15 +228,42 @@ bool Run::complete(const ImageJob& job) const {
   return true;
 }
 
-bool Run::render_job(const ImageJob& job, int position, ProgressBar& bar) {
+// Where an interrupted render's image goes: its own path, unless a file is there already,
+// which a partial image must not replace: then NAME.partial.EXT beside it.
+std::string partial_path(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return path;
+  const fs::path p(path);
+  return (p.parent_path() / (p.stem().string() + ".partial" + p.extension().string())).string();
+}
+
+// The job's images and, for the first job, the --dump-scene file (`dump`, or "") go in
+// place together: all of them or none.
+bool Run::render_job(const ImageJob& job, int position, ProgressBar& bar, const std::string& dump) {
   const SceneDesc desc = job.scene();
   const std::string label = "frame " + std::to_string(job.number);
   const RenderResult result =
       render_scene(device_, desc, settings(ctx_.width, ctx_.height), interrupt_.flag(),
                    [&](double fraction) { bar.update(position, fraction, label); });
   const Metadata md = metadata(job.number, result);
+  OutputBatch outputs;
+  std::vector<std::string> written;
   for (const std::string& path : job.paths) {
-    write_image(path, result.image, ToneSettings{options_.exposure}, md);
+    written.push_back(result.partial ? partial_path(path) : path);
+    outputs.add_image(written.back(), result.image, ToneSettings{options_.exposure}, md);
+  }
+  if (!dump.empty()) outputs.add_text(dump, scene_to_json(desc, ctx_.width, ctx_.height));
+  outputs.commit();
+  if (result.partial) {
+    bar.finish();
+    const std::string& wrote = written.front();
+    const std::string& kept = job.paths.front();
+    if (wrote == kept) {
+      std::fprintf(stderr, "walk-render: interrupted; wrote %s marked partial\n", wrote.c_str());
+    } else {
+      std::fprintf(stderr, "walk-render: interrupted; kept %s, wrote the partial image to %s\n",
+                   kept.c_str(), wrote.c_str());
+    }
   }
   return !result.partial;
 }
@@ -232,25 +309,38 @@ int Run::execute() {
       throw InputError("--video needs png frames; use --format png or both");
     require_ffmpeg();
   }
+  // Every output is checked before the work starts (a missing folder for --video was found
+  // only after the last frame).
+  std::set<std::string> folders;
   for (const ImageJob& job : jobs) {
-    for (const std::string& path : job.paths) prepare_folder(fs::path(path).parent_path().string());
+    for (const std::string& path : job.paths) {
+      const std::string folder = fs::path(path).parent_path().string();
+      if (folders.insert(folder).second) {
+        prepare_folder(folder);
+        remove_stale_temporaries(folder);
+      }
+    }
   }
-  if (!options_.dump_scene.empty() && !jobs.empty()) {
-    write_file_atomically(options_.dump_scene,
-                          scene_to_json(jobs.front().scene(), ctx_.width, ctx_.height));
+  if (!jobs.empty()) {
+    for (const std::string& path : jobs.front().paths) check_writable("-o", path);
   }
-  if (options_.resume) std::erase_if(jobs, [&](const ImageJob& j) { return complete(j); });
+  check_writable("--dump-scene", options_.dump_scene);
+  check_writable("--video", options_.video);
+  // --dump-scene is the first job's scene, written with that job's images.
+  std::string dump = jobs.empty() ? "" : options_.dump_scene;
+  if (options_.resume) {
+    if (!dump.empty() && complete(jobs.front())) {
+      write_file_atomically(dump, scene_to_json(jobs.front().scene(), ctx_.width, ctx_.height));
+      dump.clear();
+    }
+    std::erase_if(jobs, [&](const ImageJob& j) { return complete(j); });
+  }
 
   const bool sheet = options_.driver == Driver::Strip && options_.shard.index == 0;
   const int count = static_cast<int>(jobs.size()) + (sheet ? 1 : 0);
   ProgressBar bar(count, options_.quiet);
   for (size_t i = 0; i < jobs.size(); ++i) {
-    if (!render_job(jobs[i], static_cast<int>(i), bar)) {
-      bar.finish();
-      std::fprintf(stderr, "walk-render: interrupted; wrote %s marked partial\n",
-                   jobs[i].paths.front().c_str());
-      return 130;
-    }
+    if (!render_job(jobs[i], static_cast<int>(i), bar, i == 0 ? dump : "")) return 130;
   }
   if (sheet && !jobs.empty()) {
     const fs::path strip(jobs.front().paths.front());

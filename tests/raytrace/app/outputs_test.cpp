@@ -1,0 +1,173 @@
+// walk-render's outputs when something goes wrong: every output path is checked before the
+// work starts, a run's outputs are written all or none, Ctrl-C never replaces a complete
+// image with a partial one, stale temporaries of killed runs are removed, and a full disk
+// is one line, no temporary left and the old file untouched (issue 16).
+#include <signal.h>
+#include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "raytrace/app/image_io.h"
+#include "solver/model/input_error.h"
+
+namespace fs = std::filesystem;
+using walk::rt::read_metadata;
+
+namespace {
+
+const std::string kRender = std::string(WALK_BINARY_DIR) + "/walk-render";
+const char* kTiny = " --size 32x18 --spp 1 --noise 0 --steps 1";
+
+struct Outcome {
+  int status;
+  std::string err;
+};
+
+Outcome run(const std::string& args) {
+  const fs::path err =
+      fs::temp_directory_path() / ("walk-render-outputs-err-" + std::to_string(getpid()));
+  const std::string command = kRender + " " + args + " -q 2>" + err.string() + " >/dev/null";
+  const int raw = std::system(command.c_str());
+  std::ifstream in(err);
+  std::stringstream text;
+  text << in.rdbuf();
+  fs::remove(err);
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str()};
+}
+
+fs::path fresh_folder(const std::string& name) {
+  const fs::path p =
+      fs::temp_directory_path() / ("walk-render-outputs-" + std::to_string(getpid())) / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+std::string read_bytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::vector<std::string> names_in(const fs::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::recursive_directory_iterator(folder)) {
+    names.push_back(fs::relative(entry.path(), folder).string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+size_t lines(const std::string& s) {
+  return static_cast<size_t>(std::count(s.begin(), s.end(), '\n'));
+}
+
+}  // namespace
+
+TEST_CASE("a batch of outputs that fails on one leaves none of them") {
+  const fs::path folder = fresh_folder("batch");
+  walk::rt::Image image;
+  image.width = 2, image.height = 1;
+  image.color.assign(2, walk::rt::Color(0.5f));
+  image.albedo.assign(2, walk::rt::Color(0.5f));
+  image.normal.assign(2, walk::rt::Vec3f(0.0f, 1.0f, 0.0f));
+  image.depth.assign(2, 1.0f);
+  image.samples.assign(2, 1);
+  {
+    walk::rt::OutputBatch batch;
+    batch.add_text((folder / "scene.json").string(), "{}\n");
+    batch.add_image((folder / "a.png").string(), image, {}, {});
+    CHECK_THROWS_AS(batch.add_image((folder / "missing" / "a.exr").string(), image, {}, {}),
+                    walk::InputError);
+  }
+  CHECK(names_in(folder).empty());  // neither the JSON nor the PNG, nor a temporary
+  walk::rt::OutputBatch batch;
+  batch.add_text((folder / "scene.json").string(), "{}\n");
+  batch.add_image((folder / "a.png").string(), image, {}, {});
+  batch.commit();
+  CHECK(names_in(folder) == std::vector<std::string>{"a.png", "scene.json"});
+}
+
+TEST_CASE("every output is checked before rendering: one line, exit 2, nothing written") {
+  const fs::path folder = fresh_folder("check-first");
+  const fs::path old_png = folder / "s.png";
+  REQUIRE(run("still -o " + old_png.string() + kTiny).status == 0);
+  const std::string old_bytes = read_bytes(old_png);
+  fs::create_directories(folder / "s.exr");  // the EXR of --format both cannot be written
+  const Outcome both = run("still --format both -o " + old_png.string() + kTiny);
+  CHECK(both.status == 2);
+  CHECK(both.err.find("s.exr") != std::string::npos);
+  CHECK(lines(both.err) == 1);
+  CHECK(read_bytes(old_png) == old_bytes);  // was replaced, though the EXR failed
+
+  const fs::path out = fresh_folder("check-first-out");
+  const Outcome dump = run("still --dump-scene " + (out / "none" / "f.json").string() + " -o " +
+                           (out / "x.png").string() + kTiny);
+  CHECK(dump.status == 2);
+  CHECK(dump.err.find("--dump-scene") != std::string::npos);
+  CHECK(lines(dump.err) == 1);
+  CHECK(names_in(out).empty());
+
+  // Found only after every frame had rendered, in two lines.
+  const Outcome video =
+      run("turntable --turntable-frames 2 --video " + (out / "none" / "t.mp4").string() + " -o " +
+          (out / "t").string() + kTiny);
+  CHECK(video.status == 2);
+  CHECK(video.err.find("--video") != std::string::npos);
+  CHECK(video.err.find("none") != std::string::npos);
+  CHECK(lines(video.err) == 1);
+  CHECK((!fs::exists(out / "t") || fs::is_empty(out / "t")));
+}
+
+TEST_CASE("Ctrl-C on a still keeps the complete image and writes the partial one beside it") {
+  const fs::path folder = fresh_folder("interrupt-beside");
+  const fs::path out = folder / "still.png";
+  REQUIRE(run("still -o " + out.string() + kTiny).status == 0);
+  const std::string complete = read_bytes(out);
+  const fs::path err = folder / "err.txt";
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    if (freopen(err.c_str(), "w", stderr) == nullptr) _exit(98);
+    execl(kRender.c_str(), kRender.c_str(), "still", "--size", "320x180", "--spp", "100000",
+          "--noise", "0", "--steps", "1", "-q", "-o", out.c_str(), static_cast<char*>(nullptr));
+    _exit(99);
+  }
+  sleep(3);
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);
+  CHECK(read_bytes(out) == complete);
+  const auto m = read_metadata((folder / "still.partial.png").string());
+  REQUIRE(m.has_value());
+  CHECK(m->at("walk:partial") == "1");
+  const std::string said = read_bytes(err);
+  CHECK(said.find("still.partial.png") != std::string::npos);
+  CHECK(lines(said) == 1);
+}
+
+TEST_CASE("a run into a folder removes stale frame temporaries of killed runs, and only those") {
+  const fs::path folder = fresh_folder("stale");
+  const std::string args = "sequence --frames 0-1 --resume -o " + folder.string() + kTiny;
+  REQUIRE(run(args).status == 0);
+  const fs::path stale = folder / ".frame_0001.tmp-a1B2c3D4e5F6.exr";
+  const fs::path fresh = folder / ".frame_0000.tmp-Z9y8X7w6V5u4.png";  // a shard writing now?
+  const fs::path other = folder / ".notes.tmp-a1B2c3D4e5F6.txt";       // not ours
+  for (const fs::path& p : {stale, fresh, other}) std::ofstream(p) << "half a frame";
+  const auto hour_ago = fs::file_time_type::clock::now() - std::chrono::hours(1);
+  fs::last_write_time(stale, hour_ago);
+  fs::last_write_time(other, hour_ago);
+  REQUIRE(run(args).status == 0);
+  CHECK_FALSE(fs::exists(stale));
+  CHECK(fs::exists(fresh));
+  CHECK(fs::exists(other));
+}
