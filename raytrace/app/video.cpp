@@ -1,6 +1,14 @@
 #include "raytrace/app/video.h"
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <vector>
 
 #include "solver/io/atomic_file.h"
@@ -9,11 +17,51 @@
 
 namespace walk::rt {
 
+namespace fs = std::filesystem;
+
 void require_ffmpeg() {
   if (!program_exists("ffmpeg")) {
     throw InputError("--video needs ffmpeg, which is not on PATH (Debian: apt install ffmpeg)");
   }
 }
+
+namespace {
+
+// A log file for ffmpeg in TMPDIR (never on the disk the video fills), removed after.
+struct FfmpegLog {
+  std::string path;
+  FfmpegLog() {
+    std::error_code ec;
+    fs::path folder = fs::temp_directory_path(ec);
+    if (ec) folder = "/tmp";
+    std::string name = (folder / "walk-render-ffmpeg-XXXXXX").string();
+    const int fd = ::mkstemp(name.data());
+    if (fd >= 0) ::close(fd), path = name;
+  }
+  ~FfmpegLog() {
+    std::error_code ec;
+    if (!path.empty()) fs::remove(path, ec);
+  }
+  FfmpegLog(const FfmpegLog&) = delete;
+  FfmpegLog& operator=(const FfmpegLog&) = delete;
+
+  std::string text() const {
+    std::ifstream in(path);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+};
+
+// The last line ffmpeg said, shortened: the reason for a message of one line.
+std::string last_line(const std::string& text) {
+  std::istringstream in(text);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last.size() > 200 ? last.substr(0, 200) + "..." : last;
+}
+
+}  // namespace
 
 void make_video(const std::string& pattern, int first_number, int fps, const std::string& video) {
   require_ffmpeg();
@@ -30,7 +78,7 @@ void make_video(const std::string& pattern, int first_number, int fps, const std
                                    std::to_string(first_number),
                                    "-i",
                                    pattern};
-  if (std::filesystem::path(video).extension() == ".gif") {
+  if (fs::path(video).extension() == ".gif") {
     args.insert(args.end(), {"-vf", "split[a][b];[a]palettegen[p];[b][p]paletteuse"});
   } else {
     // yuv420p plays everywhere; H.264 needs even sides.
@@ -38,10 +86,17 @@ void make_video(const std::string& pattern, int first_number, int fps, const std
                              "pad=ceil(iw/2)*2:ceil(ih/2)*2"});
   }
   args.push_back(file.path());
-  const int status = run_process(args);
+  // ffmpeg's complaints go to a log, so that a failure is one line of ours.
+  const FfmpegLog log;
+  const int status = run_process(args, {log.path});
   if (status != 0) {
+    const std::string said = log.text();
+    const std::string why = last_line(said);
+    if (said.find(std::strerror(ENOSPC)) != std::string::npos) {
+      throw InputError("no space left writing " + video);
+    }
     throw InputError("--video " + video + ": ffmpeg failed (exit status " + std::to_string(status) +
-                     ")");
+                     (why.empty() ? "" : ": " + why) + ")");
   }
   file.commit();
 }

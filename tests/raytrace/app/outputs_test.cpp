@@ -8,12 +8,15 @@
 #include <unistd.h>
 #include <catch2/catch.hpp>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "raytrace/app/image_io.h"
+#include "solver/io/process.h"
 #include "solver/model/input_error.h"
 
 namespace fs = std::filesystem;
@@ -170,4 +173,94 @@ TEST_CASE("a run into a folder removes stale frame temporaries of killed runs, a
   CHECK_FALSE(fs::exists(stale));
   CHECK(fs::exists(fresh));
   CHECK(fs::exists(other));
+}
+
+namespace {
+
+// A 64 KiB tmpfs mounted in the test's folder, unmounted when done; `mounted` is false
+// (and `why` says why) where mounting is not permitted.
+struct SmallDisk {
+  fs::path root;
+  bool mounted = false;
+  std::string why;
+  explicit SmallDisk(const fs::path& at) : root(at) {
+    fs::create_directories(root);
+    if (::mount("tmpfs", root.c_str(), "tmpfs", 0, "size=64k") == 0) {
+      mounted = true;
+    } else {
+      why = std::string("cannot mount a tmpfs at ") + root.string() + " (" + std::strerror(errno) +
+            "); run as root, or in a container with CAP_SYS_ADMIN";
+    }
+  }
+  ~SmallDisk() {
+    if (mounted) ::umount2(root.c_str(), MNT_DETACH);
+  }
+  SmallDisk(const SmallDisk&) = delete;
+  SmallDisk& operator=(const SmallDisk&) = delete;
+
+  // Writes a filler until the disk refuses another byte.
+  void fill() const {
+    std::ofstream filler(root / "filler", std::ios::binary);
+    const std::string block(512, 'x');
+    while (filler.write(block.data(), static_cast<std::streamsize>(block.size()))) filler.flush();
+    filler.clear();
+    const std::string byte(1, 'x');
+    while (filler.write(byte.data(), 1) && filler.flush()) {
+    }
+  }
+};
+
+}  // namespace
+
+TEST_CASE("onto a full disk: one line 'no space left writing', no temporary, the old file kept") {
+  const fs::path folder = fresh_folder("full");
+  SmallDisk disk(folder / "disk");
+  if (!disk.mounted) {
+    WARN("skipped: " << disk.why);
+    return;
+  }
+  // Old files of every kind, rendered elsewhere and copied onto the small disk.
+  const fs::path elsewhere = fresh_folder("full-old");
+  REQUIRE(run("still --format both -o " + (elsewhere / "old.png").string() + kTiny).status == 0);
+  fs::create_directories(disk.root / "seq");
+  for (const char* name : {"old.png", "old.exr"})
+    fs::copy_file(elsewhere / "old.png", disk.root / name);
+  fs::copy_file(elsewhere / "old.exr", disk.root / "old.exr", fs::copy_options::overwrite_existing);
+  fs::copy_file(elsewhere / "old.png", disk.root / "strip.png");
+  fs::copy_file(elsewhere / "old.png", disk.root / "seq" / "frame_0000.png");
+  std::ofstream(disk.root / "old.mp4") << "an old video";
+  disk.fill();
+  const std::vector<std::string> before = names_in(disk.root);
+
+  struct Case {
+    std::string args, target;
+    std::string size = kTiny;
+  };
+  std::vector<Case> cases = {
+      {"still -o " + (disk.root / "old.png").string(), "old.png"},
+      {"still -o " + (disk.root / "old.exr").string(), "old.exr"},
+      // Two steps hold two poses without a notice on stderr.
+      {"strip --poses 2 -o " + (disk.root / "strip.png").string(), "strip.png",
+       " --size 32x18 --spp 1 --noise 0 --steps 2"},
+      {"sequence --frames 0-0 -o " + (disk.root / "seq").string(), "seq/frame_0000.png"},
+  };
+  if (walk::program_exists("ffmpeg")) {
+    cases.push_back({"turntable --turntable-frames 2 -o " + (elsewhere / "turn").string() +
+                         " --video " + (disk.root / "old.mp4").string(),
+                     "old.mp4"});
+  } else {
+    WARN("video onto a full disk skipped: ffmpeg is not on PATH");
+  }
+  for (const Case& c : cases) {
+    INFO("walk-render " << c.args);
+    const std::string old_bytes = read_bytes(disk.root / c.target);
+    const Outcome o = run(c.args + c.size);
+    INFO(o.err);
+    CHECK(o.status != 0);
+    CHECK(o.err.rfind("walk-render: no space left writing ", 0) == 0);
+    CHECK(o.err.find(c.target) != std::string::npos);
+    CHECK(lines(o.err) == 1);
+    CHECK(read_bytes(disk.root / c.target) == old_bytes);
+    CHECK(names_in(disk.root) == before);  // no temporary left behind
+  }
 }
