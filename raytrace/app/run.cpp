@@ -3,7 +3,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <regex>
@@ -68,6 +70,7 @@ class Run {
   bool render_contact_sheet(const std::string& path, int position, ProgressBar& bar);
   void prepare_folder(const std::string& folder) const;
   void remove_stale_temporaries(const std::string& folder) const;
+  void check_memory(const std::vector<ImageJob>& jobs) const;
   bool complete(const ImageJob& job) const;
 
   const RenderOptions& options_;
@@ -127,7 +130,65 @@ bool is_frame_temporary(const std::string& name) {
 // writing into the same folder holds its temporary only while it writes one frame.
 constexpr auto kStaleTemporaryAge = std::chrono::minutes(10);
 
+// The memory a job holds at its peak, by what it holds per pixel and per primitive
+// (measured with /usr/bin/time: a 2000x2000 EXR still took 640 MB more than a 32x18 one,
+// 160 B a pixel; a scene file of 100 000 spheres 170 MB more than one of 20).
+constexpr double kFilmBytesPerPixel = 104 + 44;  // the renderer's sums, then the Image
+constexpr double kExrBytesPerPixel = 120;        // float pixels, encoded bytes, read back
+constexpr double kPngBytesPerPixel = 10;         // 8-bit pixels, encoded bytes, read back
+constexpr double kBytesPerPrimitive = 2000;      // the JSON document, its positions, the BVH
+
+// What this machine can give: MemAvailable, or WALK_RENDER_MEMORY_MB when that is lower
+// (a documented cap, for batch systems and tests). 0 when neither is known.
+double available_bytes() {
+  double bytes = 0.0;
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  double kib = 0.0;
+  while (meminfo >> key >> kib) {
+    if (key == "MemAvailable:") bytes = kib * 1024.0;
+    meminfo.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  if (const char* cap = std::getenv("WALK_RENDER_MEMORY_MB")) {
+    char* end = nullptr;
+    const double mb = std::strtod(cap, &end);
+    if (end != cap && mb > 0.0 && (bytes == 0.0 || mb * 1e6 < bytes)) bytes = mb * 1e6;
+  }
+  return bytes;
+}
+
+std::string gigabytes(double bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, bytes < 1e9 ? "%.2g GB" : "%.3g GB", bytes / 1e9);
+  return text;
+}
+
 }  // namespace
+
+// Refuses, before anything is built, a job the machine cannot hold: --size 16384x16384
+// needs ~40 GB and ended in "internal error: std::bad_alloc" after the scene was built.
+void Run::check_memory(const std::vector<ImageJob>& jobs) const {
+  if (jobs.empty()) return;
+  const double available = available_bytes();
+  if (available <= 0.0) return;
+  bool exr = false;
+  for (const std::string& path : jobs.front().paths) exr |= format_of(path) == ImageFormat::Exr;
+  const double pixels = double(ctx_.width) * ctx_.height;
+  size_t primitives = 0;
+  if (file_) {
+    primitives =
+        file_->scene.poses.front().spheres.size() + file_->scene.poses.front().capsules.size();
+  }
+  const double needed =
+      pixels * (kFilmBytesPerPixel + (exr ? kExrBytesPerPixel : kPngBytesPerPixel)) +
+      double(primitives) * kBytesPerPrimitive;
+  if (needed <= available) return;
+  throw InputError(
+      "--size " + std::to_string(ctx_.width) + "x" + std::to_string(ctx_.height) +
+      (primitives > 1000 ? " with " + std::to_string(primitives) + " primitives" : "") +
+      " needs about " + gigabytes(needed) + " of memory, more than the " + gigabytes(available) +
+      " available (MemAvailable, or WALK_RENDER_MEMORY_MB); allowed a smaller --size");
+}
 
 // SIGKILL while a frame is written leaves its temporary; the next run into the folder
 // removes those that are old enough not to be another shard's write in progress.
@@ -309,6 +370,7 @@ int Run::execute() {
       throw InputError("--video needs png frames; use --format png or both");
     require_ffmpeg();
   }
+  check_memory(jobs);
   // Every output is checked before the work starts (a missing folder for --video was found
   // only after the last frame).
   std::set<std::string> folders;

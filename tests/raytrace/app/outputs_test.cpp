@@ -32,10 +32,10 @@ struct Outcome {
   std::string err;
 };
 
-Outcome run(const std::string& args) {
+Outcome run(const std::string& args, const std::string& env = "") {
   const fs::path err =
       fs::temp_directory_path() / ("walk-render-outputs-err-" + std::to_string(getpid()));
-  const std::string command = kRender + " " + args + " -q 2>" + err.string() + " >/dev/null";
+  const std::string command = env + kRender + " " + args + " -q 2>" + err.string() + " >/dev/null";
   const int raw = std::system(command.c_str());
   std::ifstream in(err);
   std::stringstream text;
@@ -263,4 +263,17 @@ TEST_CASE("onto a full disk: one line 'no space left writing', no temporary, the
     CHECK(read_bytes(disk.root / c.target) == old_bytes);
     CHECK(names_in(disk.root) == before);  // no temporary left behind
   }
+}
+
+TEST_CASE("a job that will not fit in memory is refused before it starts, naming the estimate") {
+  const fs::path folder = fresh_folder("memory");
+  const std::string cap = "WALK_RENDER_MEMORY_MB=100 ";
+  // 16384x16384 needs ~40 GB and died with "internal error: std::bad_alloc".
+  const Outcome big = run("still --size 4000x4000 -o " + (folder / "big.exr").string(), cap);
+  CHECK(big.status == 2);
+  CHECK(big.err.find("--size 4000x4000 needs about 4.29 GB") != std::string::npos);
+  CHECK(big.err.find("0.1 GB available") != std::string::npos);
+  CHECK(lines(big.err) == 1);
+  CHECK(names_in(folder).empty());
+  CHECK(run(std::string("still -o ") + (folder / "small.png").string() + kTiny, cap).status == 0);
 }
