@@ -96,7 +96,12 @@ std::string default_folder(Driver d) {
 
 std::string JobContext::single_output(const std::string& fallback) const {
   std::string path = options.output.empty() ? fallback : options.output;
-  if (fs::is_directory(path)) path = (fs::path(path) / fs::path(fallback).filename()).string();
+  // A name the file system refuses (longer than NAME_MAX) is no folder; writing it then
+  // says why in one line, rather than a filesystem_error escaping as an internal error.
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    path = (fs::path(path) / fs::path(fallback).filename()).string();
+  }
   format_of(path);  // throws for an unknown extension
   return path;
 }

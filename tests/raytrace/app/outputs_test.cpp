@@ -277,3 +277,18 @@ TEST_CASE("a job that will not fit in memory is refused before it starts, naming
   CHECK(names_in(folder).empty());
   CHECK(run(std::string("still -o ") + (folder / "small.png").string() + kTiny, cap).status == 0);
 }
+
+TEST_CASE("an -o the file system refuses is one line and exit 2, not an internal error") {
+  const fs::path folder = fresh_folder("long-name");
+  const std::string name = (folder / std::string(300, 'a')).string();
+  for (const std::string& out : {name + ".png", name + "/x.png", name}) {
+    const std::string driver = out == name ? "sequence --frames 0-0" : "still";
+    INFO(driver << " -o " << out);
+    const Outcome o = run(driver + " -o " + out + kTiny);
+    CHECK(o.status == 2);  // was 1: "internal error: filesystem error: status: File name too long"
+    CHECK(o.err.find("File name too long") != std::string::npos);
+    CHECK(o.err.find("internal error") == std::string::npos);
+    CHECK(lines(o.err) == 1);
+  }
+  CHECK(names_in(folder).empty());
+}
