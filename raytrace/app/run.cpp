@@ -290,10 +290,11 @@ bool Run::complete(const ImageJob& job) const {
 }
 
 // Where an interrupted render's image goes: its own path, unless a file is there already,
-// which a partial image must not replace: then NAME.partial.EXT beside it.
+// which a partial image must not replace: then NAME.partial.EXT beside it. A device or
+// FIFO (/dev/null) is written into as always: nothing beside it is ours to create.
 std::string partial_path(const std::string& path) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) return path;
+  if (!fs::is_regular_file(path, ec)) return path;
   const fs::path p(path);
   return (p.parent_path() / (p.stem().string() + ".partial" + p.extension().string())).string();
 }
