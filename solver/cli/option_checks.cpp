@@ -33,8 +33,8 @@ CLI::Option* add_range(CLI::Option* option, double lo, double hi, const std::str
         if ((zero_allowed && *value == 0.0) || (*value >= lo && *value <= hi)) {
           return std::string();
         }
-        throw InputError(name + " = " + text + " is out of range; allowed " + allowed +
-                         (unit.empty() ? "" : " " + unit));
+        throw InputError(name + " = " + escaped_text(text) + " is out of range; allowed " +
+                         allowed + (unit.empty() ? "" : " " + unit));
       },
       allowed));  // --help: the range; the option's description says the unit
   return option;
@@ -75,10 +75,11 @@ ImageSize parse_image_size(const std::string& option, const std::string& text, S
       x == std::string::npos ? std::nullopt : whole_int(std::string_view(text).substr(0, x));
   const std::optional<int> height =
       x == std::string::npos ? std::nullopt : whole_int(std::string_view(text).substr(x + 1));
-  if (!width || !height) throw InputError(option + " '" + text + "' is not WxH" + allowed);
+  if (!width || !height)
+    throw InputError(option + " " + quoted_text(text) + " is not WxH" + allowed);
   auto fits = [&](int side) { return side >= limits.min_side && side <= limits.max_side; };
   if (!fits(*width) || !fits(*height)) {
-    throw InputError(option + " '" + text + "' is out of range" + allowed);
+    throw InputError(option + " " + quoted_text(text) + " is out of range" + allowed);
   }
   return {*width, *height};
 }

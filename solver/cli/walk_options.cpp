@@ -46,8 +46,9 @@ void add_frame_options(CLI::App& app, std::optional<int>& frame, std::optional<s
         } catch (const InputError& e) {
           // parse_state's "unknown state" does not say where the state was written.
           const std::string message = e.what();
-          throw InputError(message.rfind("--at ", 0) == 0 ? message
-                                                          : "--at " + text + ": " + message);
+          throw InputError(message.rfind("--at ", 0) == 0
+                               ? message
+                               : "--at " + quoted_text(text) + ": " + message);
         }
       });
 }
@@ -91,7 +92,8 @@ WalkSpec make_walk_spec(const WalkOptions& options) {
   for (const std::string& assignment : options.sets) {
     const auto equals = assignment.find('=');
     if (equals == std::string::npos || equals == 0) {
-      throw InputError("--set '" + assignment + "' is not NAME=VALUE (e.g. --set theta1=35)");
+      throw InputError("--set " + quoted_text(assignment) +
+                       " is not NAME=VALUE (e.g. --set theta1=35)");
     }
     set_param(spec.params, assignment.substr(0, equals), assignment.substr(equals + 1), "--set");
   }
@@ -106,10 +108,13 @@ int guarded_main(const char* program, const std::function<int()>& body) {
   try {
     return body();
   } catch (const InputError& e) {
-    std::cerr << program << ": " << e.what() << '\n';
+    // Messages quote user text already; escaping the whole line once more keeps any that a
+    // library wrote (an OS error naming a path) to one line too.
+    std::cerr << program << ": " << escaped_text(e.what(), kMaxMessageLength) << '\n';
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << program << ": internal error: " << e.what() << '\n';
+    std::cerr << program << ": internal error: " << escaped_text(e.what(), kMaxMessageLength)
+              << '\n';
     return 1;
   }
 }

@@ -80,7 +80,7 @@ int run(int argc, char** argv) {
       ->check(CLI::Validator(
           [](std::string& path) {
             const bool ok = ends_with(path, ".svg") || (kPngPlots && ends_with(path, ".png"));
-            return ok ? std::string() : "'" + path + "' must end in " + kPlotTypes;
+            return ok ? std::string() : walk::quoted_text(path) + " must end in " + kPlotTypes;
           },
           "FILE"));
   bool report = false;
@@ -93,7 +93,9 @@ int run(int argc, char** argv) {
     std::cout << app.help();
     return 0;
   } catch (const CLI::ParseError& e) {
-    std::cerr << "walk-solve: " << e.what() << " (see walk-solve --help)\n";
+    // CLI11's messages quote the value as given: escape it (a newline, ESC).
+    std::cerr << "walk-solve: " << walk::escaped_text(e.what(), walk::kMaxMessageLength)
+              << " (see walk-solve --help)\n";
     return 2;
   }
   const walk::WalkSpec spec = walk::make_walk_spec(options);

@@ -2,6 +2,7 @@
 # against the solver, the MathML and the printable handout.
 add_library(walk_course STATIC
   lesson.cpp
+  lesson_text.cpp
   probe.cpp
   lesson_check.cpp
   mathml.cpp

@@ -3,9 +3,9 @@
 #include <toml++/toml.h>
 
 #include <cmath>
-#include <fstream>
 #include <set>
 
+#include "solver/course/lesson_text.h"
 #include "solver/course/probe.h"
 #include "solver/model/input_error.h"
 #include "solver/model/state_machine.h"
@@ -14,9 +14,9 @@ namespace walk {
 
 namespace {
 
-// "FILE:LINE" of a node, for messages.
+// "FILE:LINE" of a node, for messages (the path escaped: it is user text too).
 std::string where(const std::string& path, const toml::node& node) {
-  return path + ":" + std::to_string(node.source().begin.line);
+  return escaped_text(path, kMaxPathShown) + ":" + std::to_string(node.source().begin.line);
 }
 
 // Every key of `table` must be one of `allowed`; a misspelt one is named with the
@@ -26,7 +26,8 @@ void check_keys(const std::string& path, const toml::table& table, const std::st
   for (const auto& [key, node] : table) {
     const std::string name(key.str());
     if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
-    std::string message = where(path, node) + ": unknown key '" + context + name + "'";
+    std::string message =
+        where(path, node) + ": unknown key '" + context + escaped_text(name) + "'";
     const std::string guess = nearest_name(name, allowed);
     std::string list;
     for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -54,7 +55,8 @@ std::optional<T> get(const std::string& path, const toml::table& table, const to
   } else {
     if (const auto v = node->value_exact<T>()) return *v;
   }
-  throw InputError(where(path, *node) + ": '" + context + key + "' must be " + type_name);
+  throw InputError(where(path, *node) + ": '" + context + escaped_text(key) + "' must be " +
+                   type_name);
 }
 
 std::string get_string(const std::string& path, const toml::table& t, const toml::node& owner,
@@ -86,16 +88,20 @@ WalkOverrides read_overrides(const std::string& path, const toml::table& table,
   o.figure = get_string(path, table, table, "figure", context, false);
   o.ik = get_string(path, table, table, "ik", context, false);
   o.fall = get_string(path, table, table, "fall", context, false);
-  o.steps = static_cast<int>(
-      get<int64_t>(path, table, table, "steps", context, false, "a whole number").value_or(0));
-  if (table.contains("steps") && (o.steps < 1 || o.steps > kMaxSteps)) {
+  // Checked as the 64-bit integer TOML gives, before it becomes an int (4294967297 would
+  // wrap to 1).
+  const int64_t steps =
+      get<int64_t>(path, table, table, "steps", context, false, "a whole number").value_or(0);
+  if (table.contains("steps") && (steps < 1 || steps > kMaxSteps)) {
     throw InputError(where(path, *table.get("steps")) + ": " + context +
-                     "steps = " + std::to_string(o.steps) + " is out of range; allowed [1, " +
+                     "steps = " + std::to_string(steps) + " is out of range; allowed [1, " +
                      std::to_string(kMaxSteps) + "]");
   }
+  o.steps = static_cast<int>(steps);
   auto read_param = [&](const std::string& key, const toml::node& node, const std::string& ctx) {
     const auto value = node.value<double>();
-    if (!value) throw InputError(where(path, node) + ": " + ctx + key + " is not a number");
+    if (!value)
+      throw InputError(where(path, node) + ": " + ctx + escaped_text(key) + " is not a number");
     // Checks the name (nearest valid one) and the range now, with this line.
     Params scratch;
     set_param(scratch, key, *value, where(path, node) + ": " + ctx.substr(0, ctx.size() - 1));
@@ -160,11 +166,11 @@ LessonExample read_example(const std::string& path, const toml::table& t) {
   LessonExample e;
   e.line = static_cast<int>(t.source().begin.line);
   e.id = get_string(path, t, t, "id", c, true);
-  const std::string ctx = c + "(id '" + e.id + "').";
+  const std::string ctx = c + "(id " + quoted_text(e.id) + ").";
   for (const char ch : e.id) {
     if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') {
-      throw InputError(where(path, t) + ": examples.id '" + e.id +
-                       "' may use only letters, digits, '-' and '_' (it names a test)");
+      throw InputError(where(path, t) + ": examples.id " + quoted_text(e.id) +
+                       " may use only letters, digits, '-' and '_' (it names a test)");
     }
   }
   e.title = get_string(path, t, t, "title", ctx, true);
@@ -214,7 +220,7 @@ void read_examples(const std::string& path, const toml::table& root, Lesson& les
   for (const toml::node& item : *array) {
     LessonExample e = read_example(path, as_table(path, item, "examples"));
     if (!ids.insert(e.id).second) {
-      throw InputError(where(path, item) + ": examples.id '" + e.id + "' is used twice");
+      throw InputError(where(path, item) + ": examples.id " + quoted_text(e.id) + " is used twice");
     }
     lesson.examples.push_back(std::move(e));
   }
@@ -260,15 +266,15 @@ WalkSpec Lesson::example_walk(const LessonExample& example) const {
 }
 
 Lesson load_lesson(const std::string& path) {
-  if (!std::ifstream(path)) {
-    throw InputError("--lesson " + path + ": cannot open the file for reading");
-  }
+  const std::string text = read_lesson_text(path);
+  check_lesson_text(path, text);  // before toml++ 3.3 sees what it cannot handle
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
-    throw InputError(path + ":" + std::to_string(e.source().begin.line) + ": " +
-                     std::string(e.description()));
+    throw InputError(escaped_text(path, kMaxPathShown) + ":" +
+                     std::to_string(e.source().begin.line) + ": " +
+                     escaped_text(e.description(), kMaxMessageLength));
   }
   check_keys(path, root, "", {"title", "summary", "walk", "states", "questions", "examples"});
   Lesson lesson;
@@ -276,7 +282,10 @@ Lesson load_lesson(const std::string& path) {
   lesson.title = get_string(path, root, root, "title", "", true);
   lesson.summary = get_string(path, root, root, "summary", "", false);
   const toml::node* walk_node = root.get("walk");
-  if (!walk_node) throw InputError(path + ":1: missing '[walk]' (the figure and parameters)");
+  if (!walk_node) {
+    throw InputError(escaped_text(path, kMaxPathShown) +
+                     ":1: missing '[walk]' (the figure and parameters)");
+  }
   const toml::table& walk_table = as_table(path, *walk_node, "walk");
   lesson.walk_overrides = read_overrides(path, walk_table, "walk.", false);
   if (lesson.walk_overrides.figure.empty()) {

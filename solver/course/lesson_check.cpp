@@ -52,8 +52,8 @@ LessonReport check_lesson(const Lesson& lesson, const std::string& only) {
       r.actual = evaluate_probe(parse_probe(example.probe), r.walk, solve);
       r.passed = std::abs(r.actual - example.expected) <= example.tolerance;
     } catch (const InputError& e) {
-      r.error = lesson.path + ":" + std::to_string(example.line) + ": example '" + example.id +
-                "': " + e.what();
+      r.error = escaped_text(lesson.path, kMaxPathShown) + ":" + std::to_string(example.line) +
+                ": example " + quoted_text(example.id) + ": " + e.what();
     }
     (r.passed ? report.passed : report.failed)++;
     report.results.push_back(std::move(r));
@@ -61,7 +61,8 @@ LessonReport check_lesson(const Lesson& lesson, const std::string& only) {
   if (!only.empty() && report.results.empty()) {
     std::vector<std::string> ids;
     for (const LessonExample& e : lesson.examples) ids.push_back(e.id);
-    std::string message = lesson.path + ": no example with id '" + only + "'";
+    std::string message =
+        escaped_text(lesson.path, kMaxPathShown) + ": no example with id " + quoted_text(only);
     const std::string guess = nearest_name(only, ids);
     if (!guess.empty()) message += "; did you mean '" + guess + "'?";
     throw InputError(message);

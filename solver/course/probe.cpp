@@ -18,10 +18,13 @@ namespace walk {
 
 namespace {
 
+// A probe is shown whole up to twice a usual one's length (the lessons' longest is 70).
+constexpr size_t kMaxProbeShown = 160;
+
 // ---- parsing --------------------------------------------------------------------------------
 
 [[noreturn]] void fail(const std::string& probe, const std::string& message) {
-  throw InputError("probe '" + probe + "': " + message);
+  throw InputError("probe " + quoted_text(probe, kMaxProbeShown) + ": " + message);
 }
 
 // "'x' is not a coordinate (allowed: x, y, z); did you mean 'x'?"
@@ -29,7 +32,7 @@ namespace {
                           const std::string& name, const std::vector<std::string>& allowed) {
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  std::string message = "'" + name + "' is not " + what + " (allowed: " + list + ")";
+  std::string message = quoted_text(name) + " is not " + what + " (allowed: " + list + ")";
   const std::string guess = nearest_name(name, allowed);
   if (!guess.empty()) message += "; did you mean '" + guess + "'?";
   fail(probe, message);
@@ -43,9 +46,21 @@ double to_number(const std::string& probe, const std::string& text) {
   double value = 0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) {
-    fail(probe, "'" + text + "' is not a number");
+    fail(probe, quoted_text(text) + " is not a number");
   }
   return value;
+}
+
+// A whole number in [lo, hi], checked as the double it was read as: converting one out of
+// int's range (frame(2147483648), [1e10]) is undefined behaviour.
+int whole_number_in(const std::string& probe, double value, const std::string& what, int lo,
+                    int hi) {
+  if (!(value >= lo && value <= hi) || value != std::floor(value)) {
+    fail(probe, what + " = " + format_number(value) +
+                    " is out of range; allowed a whole number in [" + std::to_string(lo) + ", " +
+                    std::to_string(hi) + "]");
+  }
+  return static_cast<int>(value);
 }
 
 std::vector<ProbeSegment> parse_path(const std::string& probe, const std::string& text) {
@@ -56,7 +71,7 @@ std::vector<ProbeSegment> parse_path(const std::string& probe, const std::string
     const size_t begin = i;
     while (i < text.size() && is_name_char(text[i])) ++i;
     seg.name = text.substr(begin, i - begin);
-    if (seg.name.empty()) fail(probe, "expected a name at '" + text.substr(begin) + "'");
+    if (seg.name.empty()) fail(probe, "expected a name at " + quoted_text(text.substr(begin)));
     if (i < text.size() && text[i] == '(') {
       const size_t close = text.find(')', i);
       if (close == std::string::npos) fail(probe, "missing ')'");
@@ -79,12 +94,14 @@ std::vector<ProbeSegment> parse_path(const std::string& probe, const std::string
     while (i < text.size() && text[i] == '[') {
       const size_t close = text.find(']', i);
       if (close == std::string::npos) fail(probe, "missing ']'");
-      seg.indices.push_back(static_cast<int>(to_number(probe, text.substr(i + 1, close - i - 1))));
+      // A step (below kMaxSteps) or a matrix row or column.
+      const double index = to_number(probe, text.substr(i + 1, close - i - 1));
+      seg.indices.push_back(whole_number_in(probe, index, "an index [i]", 0, kMaxSteps));
       i = close + 1;
     }
     path.push_back(seg);
     if (i == text.size()) return path;
-    if (text[i] != '.') fail(probe, "unexpected '" + text.substr(i, 1) + "'");
+    if (text[i] != '.') fail(probe, "unexpected " + quoted_text(text.substr(i, 1)));
     ++i;
   }
 }
@@ -115,12 +132,21 @@ ProbeTerm parse_term(const std::string& probe, std::string text) {
       } else if (arg.name == "fall") {
         term.with.fall = arg.value;
       } else if (arg.name == "steps") {
-        term.with.steps = static_cast<int>(to_number(probe, arg.value));
+        term.with.steps =
+            whole_number_in(probe, to_number(probe, arg.value), "with(steps)", 1, kMaxSteps);
       } else {
-        term.with.params.emplace_back(arg.name, to_number(probe, arg.value));
+        // Checked now (name and range), so a lesson with with(N=1e9) does not load.
+        const double value = to_number(probe, arg.value);
+        Params scratch;
+        try {
+          set_param(scratch, arg.name, value, "with(...)");
+        } catch (const InputError& e) {
+          fail(probe, e.what());
+        }
+        term.with.params.emplace_back(arg.name, value);
       }
     }
-    term.with.where = "probe '" + probe + "'";
+    term.with.where = "probe " + quoted_text(probe, kMaxProbeShown);
     text = text.substr(close + 2);
   }
   term.path = parse_path(probe, text);
@@ -158,7 +184,8 @@ class Reader {
     return seg;
   }
   void end() const {
-    if (pos_ < path_.size()) fail(probe_, "unexpected '." + path_[pos_].name + "' at the end");
+    if (pos_ < path_.size())
+      fail(probe_, "unexpected " + quoted_text("." + path_[pos_].name) + " at the end");
   }
   const std::string& probe() const { return probe_; }
 
@@ -345,8 +372,8 @@ double timeline_probe(Reader r, const std::vector<ProbeSegment>& path, const Tim
   if (where.name == "end") offset = count - 1;
   if (where.name == "frame") {
     Args args(r.probe(), where);
-    offset = static_cast<int>(args.positional());
-    if (offset < 0 || offset >= count) {
+    offset = whole_number_in(r.probe(), args.positional(), "frame(i)", 0, kMaxFrames);
+    if (offset >= count) {
       fail(r.probe(), "frame(" + std::to_string(offset) + ") is out of range; this span has " +
                           std::to_string(count) + " frames, 0 to " + std::to_string(count - 1));
     }
@@ -455,8 +482,10 @@ double fall_probe(Reader& r, const WalkSpec& spec) {
     state.alpha = quadratic_alpha(p, t);
     state.omega = 2 * p.c2 * t + p.c1;
   } else {
-    // Whole frames of dt, as the solver steps it (t must be a multiple of dt).
-    const int frames = static_cast<int>(std::lround(t / p.dt));
+    // Whole frames of dt, as the solver steps it (t must be a multiple of dt); no more
+    // than a walk may have, so that fall.pendulum(i=1e12) is refused, not run for hours.
+    const int frames =
+        whole_number_in(r.probe(), std::round(t / p.dt), "the fall's frame t/dt", 0, kMaxFrames);
     const PendulumBody body = pendulum_body(p);
     for (int i = 0; i < frames; ++i) state = pendulum_advance(body, state, p.dt);
   }

@@ -4,7 +4,7 @@ namespace walk {
 
 std::string unknown_name_message(std::string_view what, std::string_view text,
                                  const std::vector<std::string>& allowed) {
-  std::string message = "unknown " + std::string(what) + " '" + std::string(text) + "'";
+  std::string message = "unknown " + std::string(what) + " " + quoted_text(text);
   if (const std::string guess = nearest_name(text, allowed); !guess.empty()) {
     message += "; did you mean '" + guess + "'?";
   }

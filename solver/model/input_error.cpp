@@ -1,6 +1,7 @@
 #include "solver/model/input_error.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <sstream>
 
 namespace walk {
@@ -21,9 +22,97 @@ size_t edit_distance(std::string_view a, std::string_view b) {
   }
   return row[b.size()];
 }
+// The length of the well-formed UTF-8 sequence at text[i] and its code point, or 0 for a
+// byte that does not begin one (model code may not use solver/io/utf8.h).
+size_t utf8_sequence(std::string_view text, size_t i, char32_t& code_point) {
+  const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(i);
+  size_t length = 0;
+  char32_t min = 0;
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+    min = 0x80;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    min = 0x800;
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    min = 0x10000;
+  } else {
+    return 0;
+  }
+  code_point = lead & (0x7F >> length);
+  if (i + length > text.size()) return 0;
+  for (size_t k = 1; k < length; ++k) {
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+    code_point = (code_point << 6) | (byte(i + k) & 0x3F);
+  }
+  const bool surrogate = code_point >= 0xD800 && code_point <= 0xDFFF;
+  if (code_point < min || code_point > 0x10FFFF || surrogate) return 0;
+  return length;
+}
+
+// C1 controls (a terminal may read U+009B as CSI), line and paragraph separators, and the
+// bidirectional embeddings, overrides and isolates that can reorder what a line shows.
+bool is_invisible_control(char32_t c) {
+  return (c >= 0x80 && c <= 0x9F) || c == 0x2028 || c == 0x2029 || (c >= 0x202A && c <= 0x202E) ||
+         (c >= 0x2066 && c <= 0x2069);
+}
+
+std::string hex_escape(const char* format, unsigned value) {
+  char buffer[16];
+  std::snprintf(buffer, sizeof buffer, format, value);
+  return buffer;
+}
+
 }  // namespace
 
+std::string escaped_text(std::string_view text, size_t max_code_points) {
+  std::string shown;
+  size_t count = 0;
+  for (size_t i = 0; i < text.size(); ++count) {
+    if (count == max_code_points) return shown + "…";
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80) {
+      switch (c) {
+        case '\n':
+          shown += "\\n";
+          break;
+        case '\r':
+          shown += "\\r";
+          break;
+        case '\t':
+          shown += "\\t";
+          break;
+        default:
+          shown += c < 0x20 || c == 0x7F ? hex_escape("\\x%02x", c) : std::string(1, char(c));
+      }
+      ++i;
+      continue;
+    }
+    char32_t code_point = 0;
+    const size_t length = utf8_sequence(text, i, code_point);
+    if (length == 0) {
+      shown += hex_escape("\\x%02x", c);  // not UTF-8: the byte's value
+      ++i;
+    } else {
+      shown += is_invisible_control(code_point) ? hex_escape("\\u%04x", code_point)
+                                                : std::string(text.substr(i, length));
+      i += length;
+    }
+  }
+  return shown;
+}
+
+std::string quoted_text(std::string_view text, size_t max_code_points) {
+  return "'" + escaped_text(text, max_code_points) + "'";
+}
+
 std::string nearest_name(std::string_view word, const std::vector<std::string>& candidates) {
+  // A typo of a name is about as long as it; a longer word (a hostile 1 MB key) is none,
+  // and its edit distances would take word.size() × name size each.
+  constexpr size_t kLongestTypo = 64;
+  if (word.size() > kLongestTypo) return {};
   std::string best;
   size_t best_distance = std::string::npos;
   for (const auto& candidate : candidates) {

@@ -16,6 +16,19 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// User text (a name, a key, a value, a path) as a message shows it: control characters
+// and bytes that are not UTF-8 escaped (\n, \t, \x1b, \u009b for a C1 control or a
+// bidirectional override), so that a value cannot forge a second line or drive the
+// terminal; and cut after `max_code_points` with "…", so that a 1 MB value does not make a
+// 1 MB message. escaped_text() gives the text alone, quoted_text() in single quotes.
+inline constexpr size_t kMaxShownCodePoints = 80;
+// A path, which must stay long enough to be found.
+inline constexpr size_t kMaxPathShown = 400;
+// A whole message, when the programs escape it once more before printing it.
+inline constexpr size_t kMaxMessageLength = 1000;
+std::string escaped_text(std::string_view text, size_t max_code_points = kMaxShownCodePoints);
+std::string quoted_text(std::string_view text, size_t max_code_points = kMaxShownCodePoints);
+
 // The candidate closest to `word` by edit distance, or "" when none is close enough to
 // be a plausible typo (used for "did you mean ...?").
 std::string nearest_name(std::string_view word, const std::vector<std::string>& candidates);

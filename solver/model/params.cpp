@@ -130,7 +130,7 @@ void set_param(Params& params, std::string_view name, double value, const std::s
   const ParamSpec* spec = find_param(name);
   const std::string prefix = where.empty() ? "" : where + ": ";
   if (!spec) {
-    std::string message = prefix + "unknown parameter '" + std::string(name) + "'";
+    std::string message = prefix + "unknown parameter " + quoted_text(name);
     const std::string guess = nearest_name(name, param_names());
     if (!guess.empty()) message += "; did you mean '" + guess + "'?";
     throw InputError(message + " (see walk-solve --help)");
@@ -165,7 +165,7 @@ void set_param(Params& params, std::string_view name, std::string_view text,
     const std::string prefix = where.empty() ? "" : where + ": ";
     const ParamSpec* spec = find_param(name);
     std::string message =
-        prefix + std::string(name) + " = '" + std::string(text) + "' is not a number";
+        prefix + escaped_text(name) + " = " + quoted_text(text) + " is not a number";
     if (spec) message += "; allowed " + range_text(*spec);
     // Unknown names are reported as such even when the value is also bad.
     if (!spec) set_param(params, name, 0.0, where);
