@@ -16,7 +16,8 @@ PreviewOptions parse_options(int argc, char** argv) {
   walk::add_walk_options(app, options.walk);
   std::string view = view_name(options.view);
   std::optional<std::string> at;
-  app.add_option("--snapshot", options.snapshot, "draw one frame off-screen to this PNG and exit");
+  walk::check_not_empty(app.add_option("--snapshot", options.snapshot,
+                                       "draw one frame off-screen to this PNG and exit"));
   walk::add_frame_options(app, options.frame, at);
   walk::add_size_option(app, options.size.width, options.size.height, kSideLimits,
                         "the snapshot's or the window's size in pixels");
@@ -28,9 +29,10 @@ PreviewOptions parse_options(int argc, char** argv) {
   app.add_flag("--flat", options.flat, "unlit material colours, no ground or text (for tests)");
   walk::check_name(app.add_option("--view", view, "the camera"), walk::names(kViewNames), "view")
       ->capture_default_str();
+  // Not given is off; a given 0 would open a window that never closes.
   walk::check_range(app.add_option("--bench-fps", options.bench_frames,
-                                   "draw N frames in a window, print the rate; 0 = off"),
-                    0, 100000);
+                                   "draw N frames in a window, print the rate"),
+                    1, 100000);
   int samples = 0;
   auto* samples_option =
       app.add_option("--samples", samples,
@@ -41,7 +43,7 @@ PreviewOptions parse_options(int argc, char** argv) {
                 for (const char* allowed : {"1", "2", "4", "8"}) {
                   if (text == allowed) return std::string();
                 }
-                return text + " is not allowed; allowed 1, 2, 4 or 8";
+                return walk::quoted_text(text) + " is not allowed; allowed 1, 2, 4 or 8";
               },
               "{1,2,4,8}"));
   try {
@@ -51,7 +53,9 @@ PreviewOptions parse_options(int argc, char** argv) {
     options.help_shown = true;
     return options;
   } catch (const CLI::ParseError& e) {
-    throw walk::InputError(std::string(e.what()) + " (see walk-preview --help)");
+    // CLI11 shows the value as given: escaped, it cannot forge a line.
+    throw walk::InputError(walk::escaped_text(e.what(), walk::kMaxMessageLength) +
+                           " (see walk-preview --help)");
   }
   if (at) options.at = *at;
   options.view = walk::parse_enum(kViewNames, view, "view");
@@ -61,7 +65,7 @@ PreviewOptions parse_options(int argc, char** argv) {
   if (!options.snapshot.empty()) {
     const std::string& path = options.snapshot;
     if (path.size() < 4 || path.compare(path.size() - 4, 4, ".png") != 0) {
-      throw walk::InputError("--snapshot '" + path + "' must name a .png file");
+      throw walk::InputError("--snapshot " + walk::quoted_text(path) + " must name a .png file");
     }
   }
   return options;

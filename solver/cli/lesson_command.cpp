@@ -4,6 +4,7 @@
 
 #include <ostream>
 
+#include "solver/cli/option_checks.h"
 #include "solver/course/handout.h"
 #include "solver/course/lesson.h"
 #include "solver/course/lesson_check.h"
@@ -14,11 +15,12 @@ void add_lesson_options(CLI::App& app, LessonCommand& command) {
   // Both act on a lesson: without --lesson the parse stops ("--example requires --lesson")
   // instead of ignoring them.
   CLI::Option* lesson = app.get_option("--lesson");
-  app.add_option("--example", command.example,
-                 "with --lesson: check only the worked example with this id")
+  check_not_empty(app.add_option("--example", command.example,
+                                 "with --lesson: check only the worked example with this id"))
       ->needs(lesson);
-  app.add_option("--handout", command.handout,
-                 "with --lesson: write an HTML handout (index.html + images) to this folder")
+  check_not_empty(
+      app.add_option("--handout", command.handout,
+                     "with --lesson: write an HTML handout (index.html + images) to this folder"))
       ->needs(lesson);
 }
 

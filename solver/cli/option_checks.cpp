@@ -51,6 +51,17 @@ CLI::Option* check_range_or_zero(CLI::Option* option, double lo, double hi,
   return add_range(option, lo, hi, unit, true);
 }
 
+CLI::Option* check_not_empty(CLI::Option* option) {
+  const std::string name = option->get_name();
+  option->check(CLI::Validator(
+      [name](std::string& text) {
+        if (text.empty()) throw InputError(name + " needs a value (it was given as '')");
+        return std::string();
+      },
+      ""));
+  return option;
+}
+
 CLI::Option* check_name(CLI::Option* option, const std::vector<std::string>& allowed,
                         const std::string& what) {
   std::string set;

@@ -26,6 +26,10 @@ CLI::Option* check_range(CLI::Option* option, double lo, double hi, const std::s
 CLI::Option* check_range_or_zero(CLI::Option* option, double lo, double hi,
                                  const std::string& unit = "");
 
+// The value must not be empty: `--lesson ''` or `-o ''` would otherwise quietly mean "not
+// given" (the options keep "" for that).
+CLI::Option* check_not_empty(CLI::Option* option);
+
 // The value must be one of `allowed`; the message (unknown_name_message) suggests the
 // nearest. `what` names the kind of thing ("figure").
 CLI::Option* check_name(CLI::Option* option, const std::vector<std::string>& allowed,

@@ -28,7 +28,7 @@ void add_walk_options(CLI::App& app, WalkOptions& options) {
       ->capture_default_str()
       ->each(given(options.fall_given));
   app.add_option("--set", options.sets, "NAME=VALUE, a parameter in its written unit (repeatable)");
-  app.add_option("--lesson", options.lesson, "a lesson TOML whose walk to use");
+  check_not_empty(app.add_option("--lesson", options.lesson, "a lesson TOML whose walk to use"));
 }
 
 void add_frame_options(CLI::App& app, std::optional<int>& frame, std::optional<std::string>& at) {

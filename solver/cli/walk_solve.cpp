@@ -73,16 +73,18 @@ int run(int argc, char** argv) {
                      "the timeline's format; bvh is for Blender (File > Import > Motion Capture)"),
       {"csv", "json", "bvh"}, "format")
       ->capture_default_str();
-  app.add_option("-o,--output", output, "output file (default: standard output)");
+  walk::check_not_empty(
+      app.add_option("-o,--output", output, "output file (default: standard output)"));
   std::string plot;
-  app.add_option("--plot", plot,
-                 "also draw the joint-angle curves to FILE (" + std::string(kPlotTypes) + ")")
-      ->check(CLI::Validator(
-          [](std::string& path) {
-            const bool ok = ends_with(path, ".svg") || (kPngPlots && ends_with(path, ".png"));
-            return ok ? std::string() : walk::quoted_text(path) + " must end in " + kPlotTypes;
-          },
-          "FILE"));
+  walk::check_not_empty(
+      app.add_option("--plot", plot,
+                     "also draw the joint-angle curves to FILE (" + std::string(kPlotTypes) + ")")
+          ->check(CLI::Validator(
+              [](std::string& path) {
+                const bool ok = ends_with(path, ".svg") || (kPngPlots && ends_with(path, ".png"));
+                return ok ? std::string() : walk::quoted_text(path) + " must end in " + kPlotTypes;
+              },
+              "FILE")));
   bool report = false;
   app.add_flag("--report", report, "print a gait report beside the values of adult walking");
   walk::LessonCommand lesson_command;

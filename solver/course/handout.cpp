@@ -236,16 +236,13 @@ std::string questions_section(const Lesson& lesson) {
   return out + "</ol>\n";
 }
 
-}  // namespace
-
-std::string write_handout(const Lesson& lesson, const LessonReport& report,
-                          const Timeline& timeline, const std::string& dir_name,
-                          const std::string& walk_render) {
-  const fs::path dir(dir_name);
-  std::error_code error;
-  fs::create_directories(dir, error);
-  if (error) throw InputError("--handout " + dir_name + ": " + error.message());
-  write_file_atomically((dir / "angles.svg").string(), to_svg(plot_scene(timeline, 1100, 520)));
+std::string write_handout_files(const Lesson& lesson, const LessonReport& report,
+                                const Timeline& timeline, const fs::path& dir,
+                                const std::string& walk_render) {
+  // The plot and the page are both written before either replaces an older one: a full
+  // disk fails a write, and then neither file is touched (the renames need no space).
+  AtomicFile plot((dir / "angles.svg").string());
+  plot.write(to_svg(plot_scene(timeline, 1100, 520)));
 
   std::string note;
   const std::string states = states_section(lesson, timeline, dir, walk_render, note);
@@ -263,8 +260,32 @@ std::string write_handout(const Lesson& lesson, const LessonReport& report,
        {"questions", questions_section(lesson)},
        {"lesson_path", xml_escape(lesson.path)}});
   std::string path = (dir / "index.html").string();
-  write_file_atomically(path, page);
+  AtomicFile index(path);
+  index.write(page);
+  plot.commit();
+  index.commit();
   return path;
+}
+
+}  // namespace
+
+std::string write_handout(const Lesson& lesson, const LessonReport& report,
+                          const Timeline& timeline, const std::string& dir_name,
+                          const std::string& walk_render) {
+  const fs::path dir(dir_name);
+  std::error_code error;
+  const bool existed = fs::exists(dir, error);
+  fs::create_directories(dir, error);
+  if (error) {
+    throw InputError("--handout " + quoted_text(dir_name, kMaxPathShown) + ": " + error.message());
+  }
+  try {
+    return write_handout_files(lesson, report, timeline, dir, walk_render);
+  } catch (...) {
+    // A handout that could not be written whole (a full disk) leaves no new folder either.
+    if (!existed) fs::remove_all(dir, error);
+    throw;
+  }
 }
 
 }  // namespace walk
