@@ -3,6 +3,7 @@
 // joints' projected pixel positions the program reports, so the figure must be drawn
 // where the camera says it is.
 #include <OpenImageIO/imageio.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -339,4 +340,31 @@ TEST_CASE("r says on screen when walk-render is not beside walk-preview") {
   REQUIRE(run.status == 0);
   CHECK(json_text(run.out, "notice").find("walk-render is not built") != std::string::npos);
   CHECK(json_text(run.out, "state") == "lift");
+}
+
+TEST_CASE(
+    "empty values, a given --bench-fps 0 and a folder or FIFO as lesson are refused "
+    "(issue 16)") {
+  const fs::path dir = scratch("hostile-options");
+  fs::create_directories(dir / "folder.toml");
+  REQUIRE(::mkfifo((dir / "pipe.toml").c_str(), 0600) == 0);
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"--snapshot ''", {"--snapshot needs a value"}},
+      {"--lesson '' --snapshot shot.png", {"--lesson needs a value"}},
+      {"--bench-fps 0", {"--bench-fps = 0 is out of range; allowed [1, 100000]"}},
+      {"--lesson folder.toml --snapshot shot.png", {"'folder.toml' is a folder"}},
+      {"--lesson pipe.toml --snapshot shot.png", {"'pipe.toml' is a named pipe"}},
+      {"--figure $'stick\\nwalk-preview: ok' --snapshot shot.png", {"'stick\\nwalk-preview: ok'"}},
+      {"--snapshot $'a\\x1b[2J.txt'", {"'a\\x1b[2J.txt' must name a .png file"}},
+  };
+  for (const auto& [args, words] : cases) {
+    INFO(args);
+    // bash, for $'...'; the options are checked before the display is looked for.
+    const Run run = run_in(dir, "timeout 20 bash -c \"" + kProgram + " " + args + "\"");
+    CHECK(run.status == 2);
+    CHECK(lines_of(run.err).size() == 1);
+    CHECK(run.err.find('\x1b') == std::string::npos);
+    for (const std::string& word : words) CHECK(run.err.find(word) != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "shot.png"));
+  }
 }
