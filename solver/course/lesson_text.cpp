@@ -93,6 +93,15 @@ size_t scan_ascii(std::string_view text, size_t i, Context& context) {
   return 1;
 }
 
+// Whether text[i] is a line-ending backslash of a multi-line basic string (only blanks
+// follow it on its line): the string then skips the whitespace that follows.
+bool is_line_ending_backslash(std::string_view text, size_t i) {
+  if (text[i] != '\\') return false;
+  size_t k = i + 1;
+  while (k < text.size() && (text[k] == ' ' || text[k] == '\t' || text[k] == '\r')) ++k;
+  return k < text.size() && text[k] == '\n';
+}
+
 }  // namespace
 
 std::string read_lesson_text(const std::string& path) {
@@ -139,6 +148,7 @@ void check_lesson_text(const std::string& path, std::string_view text) {
                      std::to_string(column) + ": " + what);
   };
   Context context = Context::Plain;
+  bool skipping_blanks = false;                            // after a line-ending backslash
   size_t i = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;  // a byte-order mark
   while (i < text.size()) {
     if (static_cast<unsigned char>(text[i]) >= 0x80) {
@@ -148,6 +158,12 @@ void check_lesson_text(const std::string& path, std::string_view text) {
       if (code_point == kReplacementCharacter && character != "\uFFFD") {
         refuse("the file is not UTF-8 text (byte " + escaped_text(character) + ")");
       }
+      if (skipping_blanks) {
+        // toml++ 3.3 reaches TOML_UNREACHABLE here too (its issue #190).
+        refuse(quoted_text(character) +
+               " right after a line-ending backslash in a multi-line string; start the line "
+               "with an ASCII character");
+      }
       if (context == Context::Plain) {
         refuse(quoted_text(character) +
                " outside a string or a comment; TOML allows only ASCII there (write 40, not "
@@ -155,6 +171,12 @@ void check_lesson_text(const std::string& path, std::string_view text) {
       }
       ++column;
       continue;
+    }
+    const char c = text[i];
+    if (context == Context::MultiBasic && is_line_ending_backslash(text, i)) {
+      skipping_blanks = true;
+    } else if (c != ' ' && c != '\t' && c != '\r' && c != '\n') {
+      skipping_blanks = false;
     }
     const size_t length = scan_ascii(text, i, context);
     for (size_t k = 0; k < length && i < text.size(); ++k, ++i) {

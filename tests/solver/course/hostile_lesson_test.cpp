@@ -148,6 +148,10 @@ TEST_CASE("the scanner finds a non-ASCII character after a string on the same li
   CHECK_THROWS_WITH(walk::check_lesson_text("f.toml", "a = '''x'''°"),
                     Catch::Contains("f.toml:1:12: '°'"));
   CHECK_NOTHROW(walk::check_lesson_text("f.toml", "a = \"°\\\"°\" # °\nb = 1\n"));
+  // toml++ issue #190: a non-ASCII character first after a line-ending backslash.
+  CHECK_THROWS_WITH(walk::check_lesson_text("f.toml", "s = \"\"\"\\\n\xc2\xa7\"\"\"\n"),
+                    Catch::Contains("f.toml:2:1: '§' right after a line-ending backslash"));
+  CHECK_NOTHROW(walk::check_lesson_text("f.toml", "s = \"\"\"\\\n  x §\"\"\"\n"));
 }
 
 TEST_CASE("a lesson key with an escape sequence is shown escaped", "[hostile]") {
