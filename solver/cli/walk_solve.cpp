@@ -73,16 +73,18 @@ int run(int argc, char** argv) {
                      "the timeline's format; bvh is for Blender (File > Import > Motion Capture)"),
       {"csv", "json", "bvh"}, "format")
       ->capture_default_str();
-  app.add_option("-o,--output", output, "output file (default: standard output)");
+  walk::check_not_empty(
+      app.add_option("-o,--output", output, "output file (default: standard output)"));
   std::string plot;
-  app.add_option("--plot", plot,
-                 "also draw the joint-angle curves to FILE (" + std::string(kPlotTypes) + ")")
-      ->check(CLI::Validator(
-          [](std::string& path) {
-            const bool ok = ends_with(path, ".svg") || (kPngPlots && ends_with(path, ".png"));
-            return ok ? std::string() : "'" + path + "' must end in " + kPlotTypes;
-          },
-          "FILE"));
+  walk::check_not_empty(
+      app.add_option("--plot", plot,
+                     "also draw the joint-angle curves to FILE (" + std::string(kPlotTypes) + ")")
+          ->check(CLI::Validator(
+              [](std::string& path) {
+                const bool ok = ends_with(path, ".svg") || (kPngPlots && ends_with(path, ".png"));
+                return ok ? std::string() : walk::quoted_text(path) + " must end in " + kPlotTypes;
+              },
+              "FILE")));
   bool report = false;
   app.add_flag("--report", report, "print a gait report beside the values of adult walking");
   walk::LessonCommand lesson_command;
@@ -93,7 +95,9 @@ int run(int argc, char** argv) {
     std::cout << app.help();
     return 0;
   } catch (const CLI::ParseError& e) {
-    std::cerr << "walk-solve: " << e.what() << " (see walk-solve --help)\n";
+    // CLI11's messages quote the value as given: escape it (a newline, ESC).
+    std::cerr << "walk-solve: " << walk::escaped_text(e.what(), walk::kMaxMessageLength)
+              << " (see walk-solve --help)\n";
     return 2;
   }
   const walk::WalkSpec spec = walk::make_walk_spec(options);
