@@ -63,3 +63,8 @@ if(WALK_BUILD_RENDER)
   walk_layer_probe(probe_engine_includes_model layout/probes/engine_includes_model.cpp
                    walk_raytrace TRUE)
 endif()
+
+# Every saved fuzzer finding (tests/fuzz/regressions/<harness>/*) through its reader, in the
+# normal build; the libFuzzer harnesses themselves only with WALK_FUZZ (scripts/fuzz.sh).
+add_subdirectory(fuzz)
+walk_add_tests(fuzz_regression_tests fuzz LIBS walk_fuzz_readers)

@@ -1,0 +1,30 @@
+# The readers hostile input reaches, shared by the harnesses and the regression test
+# (tests/CMakeLists.txt runs every saved finding through them in the normal build).
+add_library(walk_fuzz_readers STATIC readers.cpp)
+walk_layer(walk_fuzz_readers tests/fuzz)
+target_link_libraries(walk_fuzz_readers PUBLIC walk_cli)
+if(WALK_BUILD_RENDER)
+  target_link_libraries(walk_fuzz_readers PUBLIC walk_render_app)
+endif()
+if(WALK_BUILD_PREVIEW)
+  target_link_libraries(walk_fuzz_readers PUBLIC walk_preview_logic)
+endif()
+target_compile_definitions(walk_fuzz_readers PUBLIC
+  WALK_HAVE_RENDER=$<BOOL:${WALK_BUILD_RENDER}> WALK_HAVE_PREVIEW=$<BOOL:${WALK_BUILD_PREVIEW}>)
+
+# The libFuzzer harnesses (WALK_FUZZ=ON, clang): one executable each, run by scripts/fuzz.sh.
+if(WALK_FUZZ)
+  set(harnesses lesson_fuzz solve_args_fuzz)
+  if(WALK_BUILD_RENDER)
+    list(APPEND harnesses scene_fuzz render_args_fuzz)
+  endif()
+  if(WALK_BUILD_PREVIEW)
+    list(APPEND harnesses preview_args_fuzz)
+  endif()
+  foreach(harness ${harnesses})
+    add_executable(${harness} ${harness}.cpp)
+    target_link_libraries(${harness} PRIVATE walk_fuzz_readers)
+    target_link_options(${harness} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+  add_custom_target(fuzz_harnesses DEPENDS ${harnesses})
+endif()

@@ -1,0 +1,121 @@
+#include "tests/fuzz/readers.h"
+
+#include <CLI/CLI.hpp>
+#include <fstream>
+
+#include "solver/cli/lesson_command.h"
+#include "solver/cli/walk_options.h"
+#include "solver/course/lesson.h"
+#include "solver/model/input_error.h"
+#if WALK_HAVE_RENDER
+#include "raytrace/app/options.h"
+#include "raytrace/app/scene_json.h"
+#endif
+#if WALK_HAVE_PREVIEW
+#include "preview/options.h"
+#endif
+
+namespace walk::fuzz {
+
+namespace {
+
+// Runs `read`; an InputError is the promised refusal, anything else escapes.
+template <typename Read>
+bool accepted(const Read& read) {
+  try {
+    read();
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+// argv as the programs get it: pointers into `arguments`, which must outlive it.
+std::vector<char*> argv_of(const char* program, std::vector<std::string>& arguments) {
+  arguments.insert(arguments.begin(), program);
+  std::vector<char*> argv;
+  for (std::string& argument : arguments) argv.push_back(argument.data());
+  argv.push_back(nullptr);
+  return argv;
+}
+
+void solve_without_lesson(WalkOptions walk) {
+  walk.lesson.clear();
+  make_walk_spec(walk);
+}
+
+}  // namespace
+
+std::vector<std::string> split_arguments(std::string_view text) {
+  std::vector<std::string> arguments;
+  while (!text.empty()) {
+    const size_t end = text.find('\n');
+    arguments.emplace_back(text.substr(0, end));
+    if (end == std::string_view::npos) break;
+    text.remove_prefix(end + 1);
+  }
+  return arguments;
+}
+
+bool feed_lesson(std::string_view text, const std::string& scratch_path) {
+  std::ofstream(scratch_path, std::ios::binary | std::ios::trunc)
+      .write(text.data(), static_cast<std::streamsize>(text.size()));
+  return accepted([&] { load_lesson(scratch_path); });
+}
+
+bool feed_scene([[maybe_unused]] std::string_view text) {
+#if WALK_HAVE_RENDER
+  return accepted([&] { rt::scene_from_json(text, "fuzz.json"); });
+#else
+  return false;
+#endif
+}
+
+bool feed_solve_args(std::string_view text) {
+  // walk-solve's own options (--format, -o, --plot, --report) are parsed inside its main();
+  // these are the shared ones and the lesson command's, parsed the way it parses them.
+  std::vector<std::string> arguments = split_arguments(text);
+  std::vector<char*> argv = argv_of("walk-solve", arguments);
+  return accepted([&] {
+    CLI::App app{"walk-solve"};
+    WalkOptions walk;
+    add_walk_options(app, walk);
+    LessonCommand lesson;
+    add_lesson_options(app, lesson);
+    try {
+      app.parse(static_cast<int>(argv.size()) - 1, argv.data());
+    } catch (const CLI::ParseError&) {
+      throw InputError("bad command line");  // walk-solve prints it and exits with 2
+    }
+    solve_without_lesson(walk);
+  });
+}
+
+bool feed_render_args([[maybe_unused]] std::string_view text) {
+#if WALK_HAVE_RENDER
+  std::vector<std::string> arguments = split_arguments(text);
+  std::vector<char*> argv = argv_of("walk-render", arguments);
+  return accepted([&] {
+    const auto options = rt::parse_options(static_cast<int>(argv.size()) - 1, argv.data());
+    if (options) solve_without_lesson(options->walk);
+  });
+#else
+  return false;
+#endif
+}
+
+bool feed_preview_args([[maybe_unused]] std::string_view text) {
+#if WALK_HAVE_PREVIEW
+  std::vector<std::string> arguments = split_arguments(text);
+  std::vector<char*> argv = argv_of("walk-preview", arguments);
+  return accepted([&] {
+    const preview::PreviewOptions options =
+        preview::parse_options(static_cast<int>(argv.size()) - 1, argv.data());
+    if (!options.help_shown) solve_without_lesson(options.walk);
+  });
+#else
+  return false;
+#endif
+}
+
+}  // namespace walk::fuzz
