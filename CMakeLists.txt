@@ -19,6 +19,8 @@ option(WALK_BUILD_RENDER "Build raytrace/ and walk-render (Embree, OIIO)" ON)
 option(WALK_BUILD_PREVIEW "Build preview/ and walk-preview (freeglut, OpenGL)" ON)
 option(WALK_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ON)
 option(WALK_WERROR "Treat compiler warnings as errors (scripts/test.sh turns it on)" OFF)
+option(WALK_SANITIZE "Build everything with AddressSanitizer and UBSan (scripts/sanitize.sh)" OFF)
+option(WALK_FUZZ "Build the libFuzzer harnesses of tests/fuzz/ (clang only; scripts/fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 # GCC 12 warns -Wrestrict inside libstdc++ for plain std::string concatenation at -O2/-O3
@@ -28,6 +30,25 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 if(WALK_WERROR)
   add_compile_options(-Werror)
+endif()
+
+# Any error stops the program (-fno-sanitize-recover), so ctest sees it as a failed test.
+# GCC's -fsanitize=undefined leaves out float-cast-overflow (clang's includes it): a double
+# out of int's range cast to int is how a reader turns a huge number into a wrong one.
+set(WALK_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer)
+if(WALK_SANITIZE)
+  add_compile_options(${WALK_SANITIZER_FLAGS})
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+if(WALK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "WALK_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Every library gets libFuzzer's coverage counters, so it sees inside the readers; only
+  # the harnesses link its main (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link ${WALK_SANITIZER_FLAGS})
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 include(cmake/WalkLayers.cmake)
