@@ -55,6 +55,12 @@ include(cmake/WalkLayers.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
+# Debian's toml++ is a compiled library, out of the sanitizers' and libFuzzer's sight; the
+# instrumented builds compile its parser into the lesson loader instead (header-only mode).
+if(WALK_SANITIZE OR WALK_FUZZ)
+  set_target_properties(tomlplusplus::tomlplusplus PROPERTIES
+                        INTERFACE_COMPILE_OPTIONS "-DTOML_HEADER_ONLY=1")
+endif()
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

@@ -36,6 +36,7 @@ export ASAN_OPTIONS="$(grep -v '^#' tests/sanitizer/asan.options | paste -sd:)"
 export UBSAN_OPTIONS="$(grep -v '^#' tests/sanitizer/ubsan.options | paste -sd:)"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp:print_suppressions=0"
 work=$root/build-fuzz/fuzz
+mkdir -p "$work"
 
 # The seeds: the lessons, dumped scenes, typical command lines (one argument a line).
 write_seeds() {
@@ -63,7 +64,7 @@ write_seeds() {
 
 # Every option name the programs have, for libFuzzer's dictionary of the argument harnesses.
 grep -ohE '"--[a-z][a-z0-9-]*' solver/cli/*.cpp raytrace/app/options.cpp preview/options.cpp |
-  sort -u | sed 's/$/"/' >"$work/options.dict" 2>/dev/null || true
+  sort -u | sed 's/$/"/' >"$work/options.dict"
 
 summary=()
 for harness in "${harnesses[@]}"; do

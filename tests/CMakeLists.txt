@@ -68,3 +68,6 @@ endif()
 # normal build; the libFuzzer harnesses themselves only with WALK_FUZZ (scripts/fuzz.sh).
 add_subdirectory(fuzz)
 walk_add_tests(fuzz_regression_tests fuzz LIBS walk_fuzz_readers)
+# A new finding re-lists the tests (each file is its own case, registered at start-up).
+file(GLOB_RECURSE FUZZ_FINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/*)
+set_source_files_properties(fuzz/regressions_test.cpp PROPERTIES OBJECT_DEPENDS "${FUZZ_FINDINGS}")
