@@ -41,15 +41,19 @@ bool lesson_loads_and_checks(const std::string& text) {
 
 struct Harness {
   const char* folder;
+  bool built;  // this build has the reader (walk-render and walk-preview are options)
   std::function<bool(const std::string&)> feed;  // true: accepted; false: InputError
 };
 
 const Harness kHarnesses[] = {
-    {"lesson", lesson_loads_and_checks},
-    {"scene", [](const std::string& text) { return walk::fuzz::feed_scene(text); }},
-    {"solve_args", [](const std::string& text) { return walk::fuzz::feed_solve_args(text); }},
-    {"render_args", [](const std::string& text) { return walk::fuzz::feed_render_args(text); }},
-    {"preview_args", [](const std::string& text) { return walk::fuzz::feed_preview_args(text); }},
+    {"lesson", true, lesson_loads_and_checks},
+    {"scene", WALK_HAVE_RENDER,
+     [](const std::string& text) { return walk::fuzz::feed_scene(text); }},
+    {"solve_args", true, [](const std::string& text) { return walk::fuzz::feed_solve_args(text); }},
+    {"render_args", WALK_HAVE_RENDER,
+     [](const std::string& text) { return walk::fuzz::feed_render_args(text); }},
+    {"preview_args", WALK_HAVE_PREVIEW,
+     [](const std::string& text) { return walk::fuzz::feed_preview_args(text); }},
 };
 
 class FindingHolds : public Catch::ITestInvoker {
@@ -86,7 +90,7 @@ const bool registered = [] {
   const std::set<std::string> failing = may_fail();
   for (const Harness& harness : kHarnesses) {
     const fs::path folder = kRegressions / harness.folder;
-    if (!fs::is_directory(folder)) continue;
+    if (!harness.built || !fs::is_directory(folder)) continue;
     for (const auto& entry : fs::directory_iterator(folder)) {
       const std::string name = std::string(harness.folder) + "/" + entry.path().filename().string();
       names.push_back("fuzz finding " + name);
