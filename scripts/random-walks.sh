@@ -10,7 +10,7 @@ build=${1:-build}
 export WALK_RANDOM_SETS=${2:-20000}
 export WALK_RANDOM_MAX_N=${3:-10000}
 start=$(date +%s)
-"$build/model_tests" "[random]" --success --reporter compact 2>&1 | grep -v "^.*passed:" || true
-status=${PIPESTATUS[0]}
+status=0
+"$build/model_tests" "[random]" || status=$?
 echo "random-walks: ${WALK_RANDOM_SETS} sets a figure, N up to ${WALK_RANDOM_MAX_N}: $(( $(date +%s) - start )) s"
 exit "$status"
