@@ -276,7 +276,7 @@ TEST_CASE("walk-render checks --size, --frame and --at with the shared options' 
   CHECK(both.status == 2);
   CHECK(both.err.find("excludes") != std::string::npos);
   const Outcome state = run("still --at walk:0.5" + out);
-  CHECK(state.err.rfind("walk-render: --at walk:0.5: unknown state 'walk'", 0) == 0);
+  CHECK(state.err.rfind("walk-render: --at 'walk:0.5': unknown state 'walk'", 0) == 0);
   const Outcome negative = run("still --frame -1" + out);
   CHECK(negative.status == 2);
   CHECK(negative.err.find("--frame = -1 is out of range") != std::string::npos);
