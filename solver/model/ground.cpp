@@ -17,9 +17,7 @@ bool is_arm(std::string_view part) {
 }
 
 [[noreturn]] void refuse(const Timeline& tl, const Frame& f, std::string_view part, double depth) {
-  const std::string where = std::string("the ") + state_name(f.state) + " (State " +
-                            std::to_string(seed_state_number(f.state)) + ") of step " +
-                            std::to_string(f.step) + ", frame " + std::to_string(f.frame_in_state) +
+  const std::string where = describe_frame(f.state, f.step, f.frame_in_state, f.frames_in_state) +
                             " (alpha = " + format_number(std::round(degrees(f.alpha) * 100) / 100) +
                             "°)";
   const std::string advice = is_arm(part)

@@ -1,5 +1,7 @@
 #include "solver/model/pose.h"
 
+#include <algorithm>
+
 namespace walk {
 
 std::string_view joint_name(Joint joint) {
@@ -16,6 +18,12 @@ std::array<Vec2, 2> leg_points(double L, const Vec2& hip, double pitch, const Le
   }
   const Vec2 knee = hip + L * down_rotated(thigh);
   return {knee, knee + L * down_rotated(thigh - leg.zeta)};
+}
+
+double largest_move(const Joints& before, const Joints& after) {
+  double move = 0.0;
+  for (size_t k = 0; k < before.size(); ++k) move = std::max(move, (after[k] - before[k]).norm());
+  return move;
 }
 
 double shoulder_height(FigureKind figure, const Params& p) {

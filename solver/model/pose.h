@@ -89,6 +89,9 @@ std::array<Vec2, 2> leg_points(double L, const Vec2& hip, double pitch, const Le
 // torso (stick) or a third of the way up the body sphere (snowman); 0 for armless figures.
 double shoulder_height(FigureKind figure, const Params& p);
 
+// The largest distance any joint moves from `before` to `after` (a seam, a jump into rest).
+double largest_move(const Joints& before, const Joints& after);
+
 // All 3-D joint positions of the figure (unused joints of simpler figures sit at the hip).
 Joints pose_joints(FigureKind figure, const Params& p, const PoseAngles& pose);
 

@@ -49,16 +49,6 @@ void close_span(const State& state, WalkContext& ctx, int first, double drift) {
   ctx.timeline.max_drift = std::max(ctx.timeline.max_drift, drift);
 }
 
-std::string describe_frame(const State& state, int i, int n) {
-  std::string text = std::string("the ") + state_name(state.kind) + " (State " +
-                     std::to_string(seed_state_number(state.kind)) + ") of step " +
-                     std::to_string(state.step);
-  if (state.kind != StateKind::Rest) {
-    text += ", frame " + std::to_string(i) + " of " + std::to_string(n);
-  }
-  return text;
-}
-
 void require_reached(const State& state, const WalkContext& ctx, int i, int n, const char* chain,
                      const Vec2& base, const IkReport& ik, const std::string& advice) {
   const Params& p = ctx.spec.params;

@@ -67,7 +67,9 @@ void close_span(const State& state, WalkContext& ctx, int first, double drift);
 inline constexpr double kTargetTolerance = 1e-9;
 
 // "the lift (State 2) of step 0, frame 3 of 25": where a refusal happened.
-std::string describe_frame(const State& state, int i, int n);
+inline std::string describe_frame(const State& state, int i, int n) {
+  return describe_frame(state.kind, state.step, i, n);
+}
 
 // Refuses (InputError) a frame whose IK missed its target by more than kTargetTolerance·L,
 // saying how far the target is from the chain's base against the reach [2L cos(ζmax/2), 2L]

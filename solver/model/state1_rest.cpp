@@ -20,14 +20,10 @@ void run_rest(const State& state, WalkContext& ctx, WalkCursor& cursor) {
   emit(state, ctx, cursor, 0, 0, ik, "Fig. 1", true, true);
   // Rest holds the pose the pull-up ended in. Where that was not the rest pose (seed mode's
   // open loop), the figure jumps into it here: the jump is part of the mode's drift.
-  double jump = 0.0;
-  if (first > 0) {
-    const Joints& before = ctx.timeline.frames[static_cast<size_t>(first - 1)].joints;
-    const Joints& after = ctx.timeline.frames.back().joints;
-    for (size_t k = 0; k < before.size(); ++k) {
-      jump = std::max(jump, (after[k] - before[k]).norm());
-    }
-  }
+  const double jump = first > 0
+                          ? largest_move(ctx.timeline.frames[static_cast<size_t>(first - 1)].joints,
+                                         ctx.timeline.frames.back().joints)
+                          : 0.0;
   close_span(state, ctx, first, jump / ctx.spec.params.L);
 }
 

@@ -113,11 +113,8 @@ double frame_count(const WalkSpec& spec, double alpha1) {
 void measure_seams(Timeline& timeline) {
   for (StateSpan& span : timeline.spans) {
     if (span.first == 0) continue;
-    const Joints& before = timeline.frames[static_cast<size_t>(span.first - 1)].joints;
-    const Joints& after = timeline.frames[static_cast<size_t>(span.first)].joints;
-    for (size_t k = 0; k < before.size(); ++k) {
-      span.seam = std::max(span.seam, (after[k] - before[k]).norm());
-    }
+    span.seam = largest_move(timeline.frames[static_cast<size_t>(span.first - 1)].joints,
+                             timeline.frames[static_cast<size_t>(span.first)].joints);
   }
 }
 

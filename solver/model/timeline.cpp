@@ -23,6 +23,13 @@ int seed_state_number(StateKind state) {
   return static_cast<int>(state) + 1;
 }
 
+std::string describe_frame(StateKind state, int step, int i, int n) {
+  std::string text = std::string("the ") + state_name(state) + " (State " +
+                     std::to_string(seed_state_number(state)) + ") of step " + std::to_string(step);
+  if (state != StateKind::Rest) text += ", frame " + std::to_string(i) + " of " + std::to_string(n);
+  return text;
+}
+
 const char* state_equations(StateKind state) {
   static constexpr EnumTable<StateKind, 4> kStateEquations{{
       {StateKind::Rest, "State 1: at rest (Fig. 1)"},

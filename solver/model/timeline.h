@@ -34,6 +34,8 @@ struct StateAt {
 StateAt parse_state_at(const std::string& text);  // throws InputError
 // The seed's numbering: rest is State 1, lift 2, step 3, pull-up 4.
 int seed_state_number(StateKind state);
+// "the lift (State 2) of step 0, frame 3 of 25" (rest: no frame): where a refusal happened.
+std::string describe_frame(StateKind state, int step, int i, int n);
 // The equations a state runs on, for the preview's panel ("eqs. (1)–(6)").
 const char* state_equations(StateKind state);
 
