@@ -27,6 +27,12 @@ void add_walk_options(CLI::App& app, WalkOptions& options) {
              names(kFallModelNames), "fall model")
       ->capture_default_str()
       ->each(given(options.fall_given));
+  check_name(app.add_option("--gait", options.gait,
+                            "seed: the paper's four states; natural: a person's walk "
+                            "(two-kneed figures, docs/natural.md)"),
+             names(kGaitNames), "gait")
+      ->capture_default_str()
+      ->each(given(options.gait_given));
   app.add_option("--set", options.sets, "NAME=VALUE, a parameter in its written unit (repeatable)");
   check_not_empty(app.add_option("--lesson", options.lesson, "a lesson TOML whose walk to use"));
 }
@@ -89,6 +95,7 @@ WalkSpec make_walk_spec(const WalkOptions& options) {
   if (options.steps_given || options.lesson.empty()) spec.steps = options.steps;
   if (options.ik_given || options.lesson.empty()) spec.ik = parse_ik_mode(options.ik);
   if (options.fall_given || options.lesson.empty()) spec.fall = parse_fall_model(options.fall);
+  if (options.gait_given || options.lesson.empty()) spec.gait = parse_gait(options.gait);
   for (const std::string& assignment : options.sets) {
     const auto equals = assignment.find('=');
     if (equals == std::string::npos || equals == 0) {

@@ -1,4 +1,4 @@
-// The options every CLI shares to say which walk: --figure, --steps, --ik, --fall,
+// The options every CLI shares to say which walk: --figure, --steps, --ik, --fall, --gait,
 // --set NAME=VALUE and --lesson. walk-solve, walk-render and walk-preview all use these,
 // so the three read a walk the same way. walk-render and walk-preview also share how they
 // say which frame (--frame K | --at STATE:FRACTION[:STEP]) and how big (--size WxH).
@@ -23,9 +23,11 @@ struct WalkOptions {
   int steps = 2;
   std::string ik = "exact";
   std::string fall = "quadratic";
+  std::string gait = "seed";
   std::vector<std::string> sets;  // NAME=VALUE
   std::string lesson;             // a lesson file whose walk to use (figure, params, steps)
-  bool figure_given = false, steps_given = false, ik_given = false, fall_given = false;
+  bool figure_given = false, steps_given = false, ik_given = false, fall_given = false,
+       gait_given = false;
 };
 
 // Adds the options to a CLI11 app (header-only CLI11 is included only in the .h's users).

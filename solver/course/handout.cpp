@@ -47,6 +47,8 @@ int key_frame(const Timeline& timeline, StateKind state) {
       case StateKind::Lift:
         return span.last;
       case StateKind::Step:
+      case StateKind::Double:
+      case StateKind::Single:
         return span.first + count / 2;
       case StateKind::Pullup:
         return span.first + static_cast<int>(0.4 * count);

@@ -30,7 +30,29 @@ std::vector<Joint> extra_joints(FigureKind figure) {
 
 }  // namespace
 
-std::vector<std::string> csv_columns(FigureKind figure) {
+namespace {
+
+// A natural walk's feet, ankles, trunk and contacts, after every column a seed walk has
+// (foot_* stays the leg's tip, the ankle). Figures without arms write their (zero) arm
+// angles here, so every natural CSV has these columns; figures with arms have them already.
+std::vector<std::string> natural_columns(FigureKind figure) {
+  std::vector<std::string> columns = {"heel_r_x", "heel_r_y",    "toe_r_x",     "toe_r_y",
+                                      "heel_l_x", "heel_l_y",    "toe_l_x",     "toe_l_y",
+                                      "ankle_r_deg", "ankle_l_deg", "trunk_deg"};
+  if (!traits(figure).arms) columns.insert(columns.end(), {"arm_r_deg", "arm_l_deg"});
+  columns.insert(columns.end(), {"contact_r", "contact_l"});
+  return columns;
+}
+
+// The ankle's bend, dorsiflexion positive: the foot's pitch plus the shank's forward tilt
+// (the shin points along θ − pitch − ζ from down, so it tilts forward by ζ + pitch − θ).
+double ankle_angle(const LegAngles& leg, double pitch) {
+  return leg.foot + (leg.zeta + pitch - leg.theta);
+}
+
+}  // namespace
+
+std::vector<std::string> csv_columns(FigureKind figure, Gait gait) {
   std::vector<std::string> columns = {
       "frame", "step", "leg", "state", "t", "alpha_deg", "hip_x", "hip_y", "knee_r_x", "knee_r_y",
       "foot_r_x", "foot_r_y", "knee_l_x", "knee_l_y", "foot_l_x", "foot_l_y", "theta_r_deg",
@@ -45,13 +67,18 @@ std::vector<std::string> csv_columns(FigureKind figure) {
     const std::string name(joint_name(j));
     columns.insert(columns.end(), {name + "_x", name + "_y", name + "_z"});
   }
+  if (gait == Gait::Natural) {
+    const auto natural = natural_columns(figure);
+    columns.insert(columns.end(), natural.begin(), natural.end());
+  }
   return columns;
 }
 
 std::string to_csv(const Timeline& timeline) {
   const FigureKind figure = timeline.spec.figure;
   std::ostringstream out;
-  const auto columns = csv_columns(figure);
+  const Gait gait = timeline.spec.gait;
+  const auto columns = csv_columns(figure, gait);
   for (size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
   out << '\n';
   for (const Frame& f : timeline.frames) {
@@ -78,6 +105,17 @@ std::string to_csv(const Timeline& timeline) {
     for (Joint k : extra_joints(figure)) {
       out << ',' << full_number(at(j, k).x()) << ',' << full_number(at(j, k).y()) << ','
           << full_number(at(j, k).z());
+    }
+    if (gait == Gait::Natural) {
+      for (Joint k : {Joint::HeelR, Joint::ToeR, Joint::HeelL, Joint::ToeL}) out << ',' << xy(k);
+      out << ',' << full_number(degrees(ankle_angle(f.pose.right, f.pose.pitch))) << ','
+          << full_number(degrees(ankle_angle(f.pose.left, f.pose.pitch))) << ','
+          << full_number(degrees(f.pose.pitch));
+      if (!traits(figure).arms) {
+        out << ',' << full_number(degrees(f.pose.arm_right.swing)) << ','
+            << full_number(degrees(f.pose.arm_left.swing));
+      }
+      out << ',' << contact_name(f.contact_right) << ',' << contact_name(f.contact_left);
     }
     out << '\n';
   }

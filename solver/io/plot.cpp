@@ -88,6 +88,10 @@ StateLook look(StateKind state) {
       return {0xfdebd6, 0xb0651c, "step"};
     case StateKind::Pullup:
       return {0xe3f2df, 0x3f8a3a, "pull-up"};
+    case StateKind::Double:
+      return {0xf3e4f5, 0x8a3f8f, "double"};
+    case StateKind::Single:
+      return {0xe6f4f4, 0x2f7f7f, "single"};
   }
   return {0xffffff, 0x000000, ""};
 }

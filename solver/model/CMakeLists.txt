@@ -16,6 +16,8 @@ add_library(walk_model STATIC
   state4_pullup.cpp
   arm_swing.cpp
   ground.cpp
+  natural_timing.cpp
+  natural_gait.cpp
   state_machine.cpp
   shapes.cpp
   palette.cpp

@@ -35,6 +35,10 @@ Params default_params(FigureKind figure) {
     p.forearm = 0.27;
     p.shoulder_width = 0.4;
   }
+  // Feet for the natural gait, in Winter's proportions of the leg (fig. 4.1: foot 0.152 H,
+  // ankle 0.039 H, thigh and shank 0.245 H each): 0.27 m and 0.068 m for the stick person.
+  p.foot_length = 0.152 / 0.245 * p.L;
+  p.ankle_height = 0.039 / 0.245 * p.L;
   return p;
 }
 
@@ -93,6 +97,18 @@ const std::vector<ParamSpec>& param_specs() {
        0.1, false, false, FIELD(sv_threshold)},
       {"damping", "m", "damped least squares lambda; 0 is the plain pseudo-inverse", false, 0, 1,
        false, false, FIELD(damping)},
+      {"froude", "", "natural gait: Froude number v^2/(g l), l the standing hip height (eq. N1)",
+       false, 0.05, 0.5, false, false, FIELD(froude)},
+      {"speed", "m/s", "natural gait: walking speed; 0 takes it from froude (eq. N1)", false, 0,
+       3, false, false, FIELD(speed)},
+      {"duty", "", "natural gait: share of the cycle a foot is down (eq. N3)", false, 0.55, 0.7,
+       false, false, FIELD(duty)},
+      {"foot_length", "m", "natural gait: heel to toe (must be <= L)", false, 0, 5, true, false,
+       FIELD(foot_length)},
+      {"ankle_height", "m", "natural gait: ankle above the flat foot (must be <= L/2)", false, 0,
+       5, true, false, FIELD(ankle_height)},
+      {"knee_swing", "deg", "natural gait: the swing knee's peak (eq. N7)", true, 40, 75, false,
+       false, FIELD(knee_swing)},
   };
   return specs;
 }

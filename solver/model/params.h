@@ -44,6 +44,14 @@ struct Params {
   double shoulder_width = 0.4;  // phase 3: m
   double sv_threshold = 1e-8;  // singular values below this × σ_max are set to 0 (M⁺ = V D⁺ Uᵀ)
   double damping = 0.0;        // damped least squares λ, m; 0 is the plain pseudo-inverse
+
+  // --- the natural gait's (natural_gait.h, docs/natural.md) ---
+  double froude = 0.18;             // Fr = v²/(g·l), walking's dimensionless speed (eq. N1)
+  double speed = 0.0;               // m/s; > 0 picks the speed instead of froude (eq. N1)
+  double duty = 0.6;                // share of a gait cycle a foot is on the ground (eq. N3)
+  double foot_length = 0.31;        // heel to toe, m (the ankle a fifth of it from the heel)
+  double ankle_height = 0.079;      // ankle above the ground with the foot flat, m
+  double knee_swing = radians(60);  // the swing knee's peak, rad (eq. N7)
 };
 
 // Defaults that look right for each figure: 1 m hip height for the monsters and the

@@ -1,6 +1,7 @@
 #include "solver/model/pose.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace walk {
 
@@ -18,6 +19,29 @@ std::array<Vec2, 2> leg_points(double L, const Vec2& hip, double pitch, const Le
   }
   const Vec2 knee = hip + L * down_rotated(thigh);
   return {knee, knee + L * down_rotated(thigh - leg.zeta)};
+}
+
+const char* contact_name(Contact contact) {
+  return name_of(kContactNames, contact);
+}
+
+FootShape foot_shape(const Params& p) {
+  // The ankle sits a fifth of the foot's length ahead of the heel (Winter's foot, fig. 4.1).
+  return {0.2 * p.foot_length, 0.8 * p.foot_length, p.ankle_height};
+}
+
+namespace {
+Vec2 rotated(const Vec2& v, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+}  // namespace
+
+Vec2 heel_point(const FootShape& foot, const Vec2& ankle, double pitch) {
+  return ankle + rotated({-foot.heel, -foot.ankle_height}, pitch);
+}
+Vec2 toe_point(const FootShape& foot, const Vec2& ankle, double pitch) {
+  return ankle + rotated({foot.toe, -foot.ankle_height}, pitch);
 }
 
 double largest_move(const Joints& before, const Joints& after) {
@@ -50,6 +74,10 @@ Joints pose_joints(FigureKind figure, const Params& p, const PoseAngles& pose) {
     at(j, right ? Joint::HipR : Joint::HipL) = lift_to_3d(pose.hip, z);
     at(j, right ? Joint::KneeR : Joint::KneeL) = lift_to_3d(knee_point, z);
     at(j, right ? Joint::FootR : Joint::FootL) = lift_to_3d(foot, z);
+    const Vec2 heel = pose.feet ? heel_point(foot_shape(p), foot, leg.foot) : foot;
+    const Vec2 toe = pose.feet ? toe_point(foot_shape(p), foot, leg.foot) : foot;
+    at(j, right ? Joint::HeelR : Joint::HeelL) = lift_to_3d(heel, z);
+    at(j, right ? Joint::ToeR : Joint::ToeL) = lift_to_3d(toe, z);
   }
   if (!t.head && !t.arms) return j;
 

@@ -28,6 +28,12 @@ enum class Joint {
   ShoulderL,
   ElbowL,
   HandL,
+  // The natural gait's feet (heel and toe under and ahead of the ankle, which is FootR/FootL);
+  // the seed's figures have none, and these sit at the leg's tip.
+  HeelR,
+  ToeR,
+  HeelL,
+  ToeL,
   Count
 };
 inline constexpr int kJointCount = static_cast<int>(Joint::Count);
@@ -48,13 +54,30 @@ inline constexpr EnumTable<Joint, kJointCount> kJointNames{{
     {Joint::ShoulderL, "shoulder_l"},
     {Joint::ElbowL, "elbow_l"},
     {Joint::HandL, "hand_l"},
+    {Joint::HeelR, "heel_r"},
+    {Joint::ToeR, "toe_r"},
+    {Joint::HeelL, "heel_l"},
+    {Joint::ToeL, "toe_l"},
 }};
 std::string_view joint_name(Joint joint);  // "hip", "knee_r", ...
 
 struct LegAngles {
   double theta = 0.0;  // thigh from the body's down axis, forward positive
   double zeta = 0.0;   // knee bend, ≥ 0 (a knee-less leg keeps 0)
+  double foot = 0.0;   // natural gait: the foot's pitch from the ground, toe up positive
 };
+
+// How a foot meets the ground (natural gait; the seed's point feet are flat or in swing):
+// heel strike rolls on the heel, then the foot is flat, then it rolls on the toe until
+// toe-off: Perry's three rockers.
+enum class Contact { Swing, Heel, Flat, Toe };
+inline constexpr EnumTable<Contact, 4> kContactNames{{
+    {Contact::Swing, "swing"},
+    {Contact::Heel, "heel"},
+    {Contact::Flat, "flat"},
+    {Contact::Toe, "toe"},
+}};
+const char* contact_name(Contact contact);
 
 struct ArmAngles {
   double swing = 0.0;  // upper arm from the body's down axis, forward positive
@@ -68,6 +91,7 @@ struct PoseAngles {
   double pitch = 0.0;       // forward tilt of the body from upright (90° − α in State 3)
   LegAngles right, left;
   ArmAngles arm_right, arm_left;
+  bool feet = false;  // the legs end in an ankle and a foot (natural gait)
 };
 
 using Joints = std::array<Vec3, kJointCount>;
@@ -84,6 +108,16 @@ inline Vec3& at(Joints& joints, Joint j) {
 // hip). Returns {knee, foot}.
 std::array<Vec2, 2> leg_points(double L, const Vec2& hip, double pitch, const LegAngles& leg,
                                bool has_knee);
+
+// The natural gait's foot, in its own frame with the ankle at the origin and the foot flat:
+// the heel `heel` behind and `ankle_height` below, the toe `toe` ahead and as far below.
+struct FootShape {
+  double heel = 0.0, toe = 0.0, ankle_height = 0.0;
+};
+FootShape foot_shape(const Params& p);  // from foot_length and ankle_height
+// The heel and the toe of a foot whose ankle is at `ankle`, pitched by `pitch` (toe up > 0).
+Vec2 heel_point(const FootShape& foot, const Vec2& ankle, double pitch);
+Vec2 toe_point(const FootShape& foot, const Vec2& ankle, double pitch);
 
 // Where the shoulders sit above the hip midpoint, along the body's up axis: on top of the
 // torso (stick) or a third of the way up the body sphere (snowman); 0 for armless figures.

@@ -73,8 +73,21 @@ Shapes make_shapes(FigureKind figure, const Params& p, const Frame& frame) {
   } else {
     b.capsule(Joint::HipL, Joint::FootL, limb, Material::LegLeft);
   }
-  b.sphere(Joint::FootR, foot, Material::Foot);
-  b.sphere(Joint::FootL, foot, Material::Foot);
+  // The natural gait's feet: a sole from heel to toe and two bones up to the ankle, thin
+  // enough to read the rockers; the seed's figures stand on a ball.
+  const double sole = 0.45 * limb;
+  if (frame.pose.feet) {
+    for (const auto& [ankle, heel, toe] : {std::array{Joint::FootR, Joint::HeelR, Joint::ToeR},
+                                           std::array{Joint::FootL, Joint::HeelL, Joint::ToeL}}) {
+      b.sphere(ankle, joint * 0.8, Material::Joint);
+      b.capsule(heel, toe, sole, Material::Foot);
+      b.capsule(ankle, heel, sole, Material::Foot);
+      b.capsule(ankle, toe, sole, Material::Foot);
+    }
+  } else {
+    b.sphere(Joint::FootR, foot, Material::Foot);
+    b.sphere(Joint::FootL, foot, Material::Foot);
+  }
 
   if (t.arms) {
     const double arm = 0.8 * limb;
@@ -85,9 +98,10 @@ Shapes make_shapes(FigureKind figure, const Params& p, const Frame& frame) {
     for (Joint k : {Joint::ElbowR, Joint::ElbowL}) b.sphere(k, 1.15 * arm, Material::Joint);
     for (Joint k : {Joint::HandR, Joint::HandL}) b.sphere(k, 1.5 * arm, Material::Joint);
   }
-  // The drawn ground sits one foot radius below y = 0, so a planted foot's sphere rests on
-  // it instead of sinking half into it; the model's ground (and every invariant) is y = 0.
-  return b.take(-foot);
+  // The drawn ground sits one foot radius below y = 0, so a planted foot's sphere (or sole)
+  // rests on it instead of sinking half into it; the model's ground (and every invariant)
+  // is y = 0.
+  return b.take(frame.pose.feet ? -sole : -foot);
 }
 
 std::array<Vec3, 2> bounds(const Shapes& shapes) {

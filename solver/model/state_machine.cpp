@@ -7,6 +7,7 @@
 #include "solver/model/arm_swing.h"
 #include "solver/model/ground.h"
 #include "solver/model/input_error.h"
+#include "solver/model/natural_gait.h"
 #include "solver/model/state1_rest.h"
 #include "solver/model/state2_lift.h"
 #include "solver/model/state3_step.h"
@@ -27,6 +28,9 @@ void run_state(const State& state, WalkContext& ctx, WalkCursor& cursor) {
       return run_step(state, ctx, cursor);
     case StateKind::Pullup:
       return run_pullup(state, ctx, cursor);
+    case StateKind::Double:
+    case StateKind::Single:
+      break;  // the natural gait's phases: natural_gait.h runs them
   }
 }
 
@@ -121,6 +125,7 @@ void measure_seams(Timeline& timeline) {
 }  // namespace
 
 void validate_walk(const WalkSpec& spec) {
+  if (spec.gait == Gait::Natural) return validate_natural_walk(spec);
   validate_ranges(spec.params, spec.figure);
   if (spec.steps < 1 || spec.steps > kMaxSteps) {
     throw InputError("--steps = " + std::to_string(spec.steps) + " is out of range; allowed [1, " +
@@ -152,6 +157,7 @@ void validate_walk(const WalkSpec& spec) {
 }
 
 Timeline solve_walk(const WalkSpec& spec) {
+  if (spec.gait == Gait::Natural) return solve_natural_walk(spec);
   validate_walk(spec);
   Timeline timeline;
   timeline.spec = spec;

@@ -1,11 +1,9 @@
 #include "solver/model/timeline.h"
 
-#include <cmath>
-#include <optional>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "solver/model/input_error.h"
 
@@ -19,23 +17,39 @@ StateKind parse_state(const std::string& name) {
   return parse_enum(kStateNames, name, "state");
 }
 
+const char* gait_name(Gait gait) {
+  return name_of(kGaitNames, gait);
+}
+
+Gait parse_gait(const std::string& name) {
+  return parse_enum(kGaitNames, name, "gait");
+}
+
 int seed_state_number(StateKind state) {
-  return static_cast<int>(state) + 1;
+  return state <= StateKind::Pullup ? static_cast<int>(state) + 1 : 0;
+}
+
+std::string state_label(StateKind state) {
+  if (state == StateKind::Double) return "double support";
+  if (state == StateKind::Single) return "single support";
+  return "State " + std::to_string(seed_state_number(state));
 }
 
 std::string describe_frame(StateKind state, int step, int i, int n) {
-  std::string text = std::string("the ") + state_name(state) + " (State " +
-                     std::to_string(seed_state_number(state)) + ") of step " + std::to_string(step);
+  std::string text = std::string("the ") + state_name(state) + " (" + state_label(state) +
+                     ") of step " + std::to_string(step);
   if (state != StateKind::Rest) text += ", frame " + std::to_string(i) + " of " + std::to_string(n);
   return text;
 }
 
 const char* state_equations(StateKind state) {
-  static constexpr EnumTable<StateKind, 4> kStateEquations{{
+  static constexpr EnumTable<StateKind, kStateCount> kStateEquations{{
       {StateKind::Rest, "State 1: at rest (Fig. 1)"},
       {StateKind::Lift, "State 2: eqs. (1)-(6)"},
       {StateKind::Step, "State 3: eqs. (7)-(10)"},
       {StateKind::Pullup, "State 4: eqs. (11)-(14)"},
+      {StateKind::Double, "double support: eqs. (N1)-(N6)"},
+      {StateKind::Single, "single support: eqs. (N1)-(N7)"},
   }};
   return name_of(kStateEquations, state);
 }

@@ -14,15 +14,29 @@
 
 namespace walk {
 
-enum class StateKind { Rest, Lift, Step, Pullup };
-inline constexpr EnumTable<StateKind, 4> kStateNames{{
+// The seed's four states, and the natural gait's two phases (natural_gait.h): double support
+// (both feet on the ground, the weight passing from the trailing leg to the leading one) and
+// single support (one foot on the ground, the other swinging). A natural walk stands (rest)
+// at its first and last frame.
+enum class StateKind { Rest, Lift, Step, Pullup, Double, Single };
+inline constexpr int kStateCount = 6;
+inline constexpr EnumTable<StateKind, kStateCount> kStateNames{{
     {StateKind::Rest, "rest"},
     {StateKind::Lift, "lift"},
     {StateKind::Step, "step"},
     {StateKind::Pullup, "pullup"},
+    {StateKind::Double, "double"},
+    {StateKind::Single, "single"},
 }};
-const char* state_name(StateKind state);         // "rest", "lift", "step", "pullup"
+const char* state_name(StateKind state);         // "rest", "lift", "step", "pullup", ...
 StateKind parse_state(const std::string& name);  // throws InputError
+
+// Which walk: the seed's (its four states, the default and what the lessons teach), or a
+// person's (natural_gait.h).
+enum class Gait { Seed, Natural };
+inline constexpr EnumTable<Gait, 2> kGaitNames{{{Gait::Seed, "seed"}, {Gait::Natural, "natural"}}};
+const char* gait_name(Gait gait);
+Gait parse_gait(const std::string& name);  // throws InputError
 
 // A place in the walk by state: "step:0.5" is half-way through the first step's state 3;
 // "step:0.5:1" names the step too (from 0). The --at of walk-render and walk-preview.
@@ -32,8 +46,11 @@ struct StateAt {
   int step = 0;
 };
 StateAt parse_state_at(const std::string& text);  // throws InputError
-// The seed's numbering: rest is State 1, lift 2, step 3, pull-up 4.
+// The seed's numbering: rest is State 1, lift 2, step 3, pull-up 4; 0 for the natural
+// gait's phases, which the seed does not have.
 int seed_state_number(StateKind state);
+// "State 2" for the seed's states, "double support" / "single support" for the natural's.
+std::string state_label(StateKind state);
 // "the lift (State 2) of step 0, frame 3 of 25" (rest: no frame): where a refusal happened.
 std::string describe_frame(StateKind state, int step, int i, int n);
 // The equations a state runs on, for the preview's panel ("eqs. (1)–(6)").
@@ -56,6 +73,10 @@ struct Frame {
   Joints joints{};
   bool planted_right = true;  // the foot is on the ground and must not slide
   bool planted_left = true;
+  // How each foot meets the ground: the natural gait's rockers; the seed's feet are Flat
+  // when planted and Swing when not.
+  Contact contact_right = Contact::Flat;
+  Contact contact_left = Contact::Flat;
   IkReport ik;                // the state's IK chain this frame (rest: the trivial report)
   const char* equation = "";  // the equation the IK target comes from, e.g. "eq. (3)"
 };
@@ -77,6 +98,7 @@ struct WalkSpec {
   int steps = 2;
   IkMode ik = IkMode::Exact;
   FallModel fall = FallModel::Quadratic;
+  Gait gait = Gait::Seed;
 };
 
 inline constexpr int kMaxSteps = 1000;  // a cap on --steps

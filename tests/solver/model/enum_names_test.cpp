@@ -44,7 +44,9 @@ std::string error_of(const auto& table, std::string_view text, std::string_view 
 
 TEST_CASE("every model table names each value once and parses it back") {
   check_round_trip(kFigureNames, 4);
-  check_round_trip(kStateNames, 4);
+  check_round_trip(kStateNames, kStateCount);
+  check_round_trip(kGaitNames, 2);
+  check_round_trip(kContactNames, 4);
   check_round_trip(kIkModeNames, 2);
   check_round_trip(kFallModelNames, 2);
   check_round_trip(kMaterialNames, static_cast<size_t>(Material::Count));
@@ -59,6 +61,8 @@ TEST_CASE("the named functions are the tables") {
   }
   for (const auto& [value, name] : kStateNames) CHECK(parse_state(state_name(value)) == value);
   for (const auto& [value, name] : kIkModeNames) CHECK(parse_ik_mode(ik_mode_name(value)) == value);
+  for (const auto& [value, name] : kGaitNames) CHECK(parse_gait(gait_name(value)) == value);
+  for (const auto& [value, name] : kContactNames) CHECK(contact_name(value) == std::string(name));
   for (const auto& [value, name] : kFallModelNames) {
     CHECK(parse_fall_model(fall_model_name(value)) == value);
   }
