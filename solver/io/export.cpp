@@ -36,8 +36,8 @@ namespace {
 // (foot_* stays the leg's tip, the ankle). Figures without arms write their (zero) arm
 // angles here, so every natural CSV has these columns; figures with arms have them already.
 std::vector<std::string> natural_columns(FigureKind figure) {
-  std::vector<std::string> columns = {"heel_r_x", "heel_r_y",    "toe_r_x",     "toe_r_y",
-                                      "heel_l_x", "heel_l_y",    "toe_l_x",     "toe_l_y",
+  std::vector<std::string> columns = {"heel_r_x",    "heel_r_y",    "toe_r_x",  "toe_r_y",
+                                      "heel_l_x",    "heel_l_y",    "toe_l_x",  "toe_l_y",
                                       "ankle_r_deg", "ankle_l_deg", "trunk_deg"};
   if (!traits(figure).arms) columns.insert(columns.end(), {"arm_r_deg", "arm_l_deg"});
   columns.insert(columns.end(), {"contact_r", "contact_l"});

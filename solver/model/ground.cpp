@@ -20,12 +20,20 @@ bool is_arm(std::string_view part) {
   const std::string where = describe_frame(f.state, f.step, f.frame_in_state, f.frames_in_state) +
                             " (alpha = " + format_number(std::round(degrees(f.alpha) * 100) / 100) +
                             "°)";
-  const std::string advice = is_arm(part)
-                                 ? "shorten upper_arm or forearm, or make arm_swing smaller"
-                                 : std::string(
-                                       "the body falls too deep: make c1 and c2 closer to 0, or s "
-                                       "smaller") +
-                                       (traits(tl.spec.figure).torso ? "" : ", or w smaller");
+  const bool natural = tl.spec.gait == Gait::Natural;
+  const bool body_sphere = !traits(tl.spec.figure).torso;
+  std::string advice;
+  if (is_arm(part)) {
+    advice = "shorten upper_arm or forearm, or make arm_swing smaller";
+  } else if (natural) {
+    // The natural walk's hip stays near its standing height: what reaches the ground is the
+    // body sphere, or a swinging foot that scuffs.
+    advice = body_sphere ? "make w smaller than the hip height, or knee_swing larger"
+                         : "make knee_swing larger, or foot_length or ankle_height smaller";
+  } else {
+    advice = std::string("the body falls too deep: make c1 and c2 closer to 0, or s smaller") +
+             (body_sphere ? ", or w smaller" : "");
+  }
   throw InputError("the walk goes below the ground: in " + where + " the " + std::string(part) +
                    " is " + format_number(depth, 3) + " m below it; " + advice);
 }

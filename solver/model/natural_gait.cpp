@@ -33,6 +33,8 @@ constexpr double kLiftPeak = 0.35;
 constexpr double kLoadingKnee = radians(18);
 constexpr double kLoadingEnd = 0.3;
 constexpr double kHeelOff = 0.31;
+// The fewest frames a swing may take: fewer would skip the foot's flight (a coarse dt).
+constexpr int kMinSwingFrames = 8;
 
 std::string deg(double radians_value) {
   return format_number(std::round(degrees(radians_value) * 100) / 100) + "°";
@@ -109,8 +111,8 @@ Vec2 toe_rocker_ankle(const Plan& plan, const Stance& st, double pitch) {
 
 [[noreturn]] void refuse_reach(const Plan& plan, double x, const char* what) {
   throw InputError(std::string("no natural walk: the ") + what +
-                   " cannot reach its foot with the hip at x = " + metres(x) + " (step S = " +
-                   metres(plan.timing.step) +
+                   " cannot reach its foot with the hip at x = " + metres(x) +
+                   " (step S = " + metres(plan.timing.step) +
                    "); make froude or duty smaller, or foot_length shorter");
 }
 
@@ -229,6 +231,23 @@ FootState swing_foot(const Swing& sw, double u) {
   return {ankle, pitch, Contact::Swing};
 }
 
+// A swinging foot turns about its ankle just enough that neither its toe (just after
+// toe-off, still rolling) nor its heel (just before heel strike) dips below the ground;
+// with the ankle itself too low for both, the ground check refuses the walk.
+double clear_the_ground(const FootShape& foot, const Vec2& ankle, double pitch) {
+  // toe_y = a_y + R sin(φ − δ), R = |(toe, −h)|, δ = atan2(h, toe): ≥ 0 needs φ ≥ δ − asin(a_y/R).
+  const double rt = std::hypot(foot.toe, foot.ankle_height);
+  const double rh = std::hypot(foot.heel, foot.ankle_height);
+  if (ankle.y() < rt && toe_point(foot, ankle, pitch).y() < 0) {
+    pitch = std::atan2(foot.ankle_height, foot.toe) - std::asin(ankle.y() / rt);
+  }
+  // heel_y = a_y − R′ sin(φ + δ′), δ′ = atan2(h, heel): ≥ 0 needs φ ≤ asin(a_y/R′) − δ′.
+  if (ankle.y() < rh && heel_point(foot, ankle, pitch).y() < 0) {
+    pitch = std::asin(ankle.y() / rh) - std::atan2(foot.ankle_height, foot.heel);
+  }
+  return pitch;
+}
+
 double swing_u(const Swing& sw, double x) {
   return (x - sw.lift_off) / (sw.land - sw.lift_off);
 }
@@ -282,6 +301,7 @@ FootState foot_at(const Plan& plan, Side side, double x) {
     if ((foot.ankle - hip).norm() > reach) {
       foot.ankle = hip + reach * (foot.ankle - hip).normalized();
     }
+    foot.pitch = clear_the_ground(plan.foot, foot.ankle, foot.pitch);
     return foot;
   }
   return {};  // not reached: every x of the walk is in a stance or a swing of each foot
@@ -339,14 +359,13 @@ Plan make_plan(const WalkSpec& spec) {
       for (const Stance& o : stances_of(plan, other(side))) {
         if (o.from == st.next_strike) next = &o;
       }
-      const Vec2 hip(st.next_strike, height_over(plan, heel_rocker_ankle(plan, *next,
-                                                                         kHeelStrikePitch),
-                                                 kStanceKnee, st.next_strike, "leading leg"));
+      const Vec2 hip(st.next_strike,
+                     height_over(plan, heel_rocker_ankle(plan, *next, kHeelStrikePitch),
+                                 kStanceKnee, st.next_strike, "leading leg"));
       const double reach = 2 * p.L * std::cos(kStanceKnee / 2);
       st.end_pitch = toe_rocker_pitch(plan, st, hip, reach);
-      st.end_knee = st.end_pitch < 0
-                        ? kStanceKnee
-                        : knee_for(p.L, hip, Vec2(st.at, plan.foot.ankle_height));
+      st.end_knee =
+          st.end_pitch < 0 ? kStanceKnee : knee_for(p.L, hip, Vec2(st.at, plan.foot.ankle_height));
     }
   }
   for (Swing& sw : plan.swings) {
@@ -401,14 +420,14 @@ void validate_natural_walk(const WalkSpec& spec) {
         "--gait natural solves its feet exactly (a planted foot must not slide): use --ik exact");
   }
   if (spec.steps < 2 || spec.steps > kMaxSteps) {
-    throw InputError("--steps = " + std::to_string(spec.steps) +
-                     " is out of range for --gait natural; allowed [2, " +
-                     std::to_string(kMaxSteps) +
-                     "] (a natural walk starts and stops standing: a first step and a closing one)");
+    throw InputError(
+        "--steps = " + std::to_string(spec.steps) +
+        " is out of range for --gait natural; allowed [2, " + std::to_string(kMaxSteps) +
+        "] (a natural walk starts and stops standing: a first step and a closing one)");
   }
   if (p.foot_length > p.L) {
-    throw InputError("foot_length = " + metres(p.foot_length) + " is out of range; allowed (0, L = " +
-                     metres(p.L) + "]");
+    throw InputError("foot_length = " + metres(p.foot_length) +
+                     " is out of range; allowed (0, L = " + metres(p.L) + "]");
   }
   if (p.ankle_height > p.L / 2) {
     throw InputError("ankle_height = " + metres(p.ankle_height) +
@@ -416,12 +435,21 @@ void validate_natural_walk(const WalkSpec& spec) {
   }
   const double knee = std::max(p.knee_swing, kToeOffKnee);
   if (knee > p.zeta_max) {
-    throw InputError("zeta_max = " + deg(p.zeta_max) + " is less than the natural gait's knee peak " +
-                     deg(knee) + " (knee_swing, or 35° at toe-off); use zeta_max >= " + deg(knee) +
+    throw InputError("zeta_max = " + deg(p.zeta_max) +
+                     " is less than the natural gait's knee peak " + deg(knee) +
+                     " (knee_swing, or 35° at toe-off); use zeta_max >= " + deg(knee) +
                      " or a smaller knee_swing");
   }
-  // A given speed must be a walk (natural_timing refuses it otherwise).
-  (void)natural_timing(p, standing_hip_height(p));
+  // A given speed must be a walk (natural_timing refuses it otherwise), and the frames must
+  // see each swing: at least kMinSwingFrames of them.
+  const NaturalTiming t = natural_timing(p, standing_hip_height(p));
+  const double swing = (1 - t.duty) * 2 * t.step_time;
+  if (p.dt > swing / kMinSwingFrames) {
+    throw InputError(
+        "dt = " + format_number(p.dt, 4) + " s is too coarse for --gait natural: a swing takes " +
+        format_number(swing, 3) + " s and needs at least " + std::to_string(kMinSwingFrames) +
+        " frames; use dt <= " + format_number(swing / kMinSwingFrames, 3) + " s");
+  }
 }
 
 Timeline solve_natural_walk(const WalkSpec& spec) {
@@ -457,7 +485,8 @@ Timeline solve_natural_walk(const WalkSpec& spec) {
       const FootState foot = foot_at(plan, side, x);
       const HipChain chain{p.L, pose.hip};
       LegAngles& leg = leg_of_pose(pose, side);
-      const Vec2 q0 = k == 0 ? knee_back_ik(chain, p.L, p.L, foot.ankle) : Vec2(leg.theta, leg.zeta);
+      const Vec2 q0 =
+          k == 0 ? knee_back_ik(chain, p.L, p.L, foot.ankle) : Vec2(leg.theta, leg.zeta);
       IkReport report;
       const Vec2 q = ik_solve(chain, q0, foot.ankle, ik, &report);
       const bool planted = foot.contact != Contact::Swing;
@@ -482,9 +511,9 @@ Timeline solve_natural_walk(const WalkSpec& spec) {
       }
     }
     const bool standing = k == 0 || k + 1 == xs.size();
-    f.state = standing                             ? StateKind::Rest
+    f.state = standing                            ? StateKind::Rest
               : f.planted_right && f.planted_left ? StateKind::Double
-                                                   : StateKind::Single;
+                                                  : StateKind::Single;
     f.pose = pose;
     f.joints = pose_joints(spec.figure, p, pose);
     tl.frames.push_back(f);

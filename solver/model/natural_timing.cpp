@@ -17,15 +17,16 @@ NaturalTiming natural_timing(const Params& p, double leg) {
     t.froude = p.speed * p.speed / (p.gravity * leg);
     const ParamSpec& fr = *find_param("froude");
     if (t.froude < fr.lo || t.froude > fr.hi) {
-      throw InputError("speed = " + format_number(p.speed, 4) + " m/s is a Froude number v^2/(g l) = " +
-                       format_number(t.froude, 3) + " for a hip height l = " +
-                       format_number(leg, 4) + " m; allowed froude " + range_text(fr) +
-                       ", so speed in [" + format_number(std::sqrt(fr.lo * p.gravity * leg), 3) +
-                       ", " + format_number(std::sqrt(fr.hi * p.gravity * leg), 3) + "] m/s");
+      throw InputError("speed = " + format_number(p.speed, 4) +
+                       " m/s is a Froude number v^2/(g l) = " + format_number(t.froude, 3) +
+                       " for a hip height l = " + format_number(leg, 4) + " m; allowed froude " +
+                       range_text(fr) + ", so speed in [" +
+                       format_number(std::sqrt(fr.lo * p.gravity * leg), 3) + ", " +
+                       format_number(std::sqrt(fr.hi * p.gravity * leg), 3) + "] m/s");
     }
   }
-  t.speed = std::sqrt(t.froude * p.gravity * leg);            // eq. (N1)
-  t.stride = 2.3 * leg * std::pow(t.froude, 0.3);             // eq. (N2)
+  t.speed = std::sqrt(t.froude * p.gravity * leg);  // eq. (N1)
+  t.stride = 2.3 * leg * std::pow(t.froude, 0.3);   // eq. (N2)
   t.step = t.stride / 2;
   t.step_time = t.step / t.speed;
   t.duty = p.duty;

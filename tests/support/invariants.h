@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "solver/model/input_error.h"
 #include "solver/model/pose.h"
@@ -57,7 +58,10 @@ inline double joint_move(const Frame& g, const Frame& f) {
 //    (u·s, clearance·sin²(πu)), the hips k·s ahead after step k;
 //  * no planted foot slides; arms within ±arm_swing (≤ 60°) of the body's down axis and the
 //    elbow in [0, 150°]; no frame repeats the previous one outside rest;
-//  * the reported drift includes every jump into rest.
+//  * the reported drift includes every jump into rest;
+//  * natural gait (check_natural_invariants): no contact point slides, the hips move
+//    forward every frame, the walk starts and stops standing, the trunk stays upright.
+inline void check_natural_invariants(const Timeline& tl);
 inline void check_invariants(const Timeline& tl) {
   const Params& p = tl.spec.params;
   const FigureTraits& t = traits(tl.spec.figure);
@@ -101,7 +105,7 @@ inline void check_invariants(const Timeline& tl) {
     }
     const bool moving = f.state != StateKind::Rest;
     if (exact && moving) REQUIRE(f.ik.residual <= tol);
-    if (f.state == StateKind::Rest) {
+    if (f.state == StateKind::Rest && tl.spec.gait == Gait::Seed) {
       // The k-th rest stands at the step's origin: the hips k·s ahead in exact mode, and
       // ahead of the last rest in seed mode.
       const double x = at(f.joints, Joint::Hip).x();
@@ -117,7 +121,7 @@ inline void check_invariants(const Timeline& tl) {
       REQUIRE(std::abs(foot.x() - (origin_x + u * p.s)) <= 1e-8 * p.L);
       REQUIRE(std::abs(foot.y() - p.clearance * std::pow(std::sin(kPi * u), 2)) <= 1e-8 * p.L);
     }
-    if (i == 0) continue;
+    if (i == 0 || tl.spec.gait == Gait::Natural) continue;
     const Frame& g = tl.frames[i - 1];
     if (f.planted_right && g.planted_right) {
       REQUIRE((at(f.joints, Joint::FootR) - at(g.joints, Joint::FootR)).norm() <= tol);
@@ -139,6 +143,72 @@ inline void check_invariants(const Timeline& tl) {
     next = span.last + 1;
   }
   REQUIRE(next == static_cast<int>(tl.frames.size()));
+  if (tl.spec.gait == Gait::Natural) check_natural_invariants(tl);
+}
+
+// The points of a foot that touch the ground in a contact: the heel in the heel rocker, the
+// toe in the toe rocker, both when flat.
+inline std::vector<Joint> contact_points(Contact contact, Side side) {
+  const bool r = side == Side::Right;
+  switch (contact) {
+    case Contact::Heel:
+      return {r ? Joint::HeelR : Joint::HeelL};
+    case Contact::Toe:
+      return {r ? Joint::ToeR : Joint::ToeL};
+    case Contact::Flat:
+      return {r ? Joint::HeelR : Joint::HeelL, r ? Joint::ToeR : Joint::ToeL};
+    case Contact::Swing:
+      break;
+  }
+  return {};
+}
+
+inline void check_natural_invariants(const Timeline& tl) {
+  const Params& p = tl.spec.params;
+  const double tol = 1e-9 * p.L;
+  const Frame& first = tl.frames.front();
+  const Frame& last = tl.frames.back();
+  // Starts and stops standing: both feet flat, side by side, under the hips.
+  for (const Frame* f : {&first, &last}) {
+    INFO("frame " << f->index);
+    REQUIRE(f->state == StateKind::Rest);
+    REQUIRE(f->contact_right == Contact::Flat);
+    REQUIRE(f->contact_left == Contact::Flat);
+    REQUIRE(std::abs(at(f->joints, Joint::FootR).x() - at(f->joints, Joint::Hip).x()) <= tol);
+    REQUIRE(std::abs(at(f->joints, Joint::FootL).x() - at(f->joints, Joint::Hip).x()) <= tol);
+  }
+  for (size_t i = 0; i < tl.frames.size(); ++i) {
+    const Frame& f = tl.frames[i];
+    INFO("natural frame " << f.index << ": " << state_name(f.state) << " of step " << f.step);
+    REQUIRE(std::abs(f.pose.pitch) <= radians(5));  // an upright trunk
+    REQUIRE(f.planted_right == (f.contact_right != Contact::Swing));
+    REQUIRE(f.planted_left == (f.contact_left != Contact::Swing));
+    // Never both feet in the air (walking, not running), and double support is both down.
+    REQUIRE((f.planted_right || f.planted_left));
+    if (f.state == StateKind::Double) REQUIRE((f.planted_right && f.planted_left));
+    if (f.state == StateKind::Single) REQUIRE(f.planted_right != f.planted_left);
+    // Every foot joint is the figure's own: the ankle at the leg's tip, the heel and toe on
+    // the foot's sole.
+    for (Side side : {Side::Right, Side::Left}) {
+      const bool r = side == Side::Right;
+      const Contact c = r ? f.contact_right : f.contact_left;
+      for (Joint j : contact_points(c, side)) REQUIRE(std::abs(at(f.joints, j).y()) <= tol);
+    }
+    if (i == 0) continue;
+    const Frame& g = tl.frames[i - 1];
+    // The hips move forward every frame once walking has started.
+    REQUIRE(at(f.joints, Joint::Hip).x() > at(g.joints, Joint::Hip).x());
+    // No contact point slides: a point on the ground in both frames stays put.
+    for (Side side : {Side::Right, Side::Left}) {
+      const bool r = side == Side::Right;
+      const auto now = contact_points(r ? f.contact_right : f.contact_left, side);
+      const auto before = contact_points(r ? g.contact_right : g.contact_left, side);
+      for (Joint j : now) {
+        if (std::find(before.begin(), before.end(), j) == before.end()) continue;
+        REQUIRE((at(f.joints, j) - at(g.joints, j)).norm() <= tol);
+      }
+    }
+  }
 }
 
 // The seams: the largest per-frame joint-angle change at a state's first or last frame,
@@ -231,6 +301,11 @@ inline Params draw_params(std::mt19937& rng, FigureKind figure, int max_N = 200)
     if (name == "c1") preferred = -share * drop / T;
     if (name == "c2") preferred = -(1 - share) * drop / (T * T);
     if (*spec.unit == 'm' && spec.unit[1] == '\0') preferred *= scale;  // lengths
+    // The natural gait's speed: 0 (take it from froude) half the time, else anywhere.
+    if (name == "speed") {
+      p.speed = U(rng) < 0.5 ? 0.0 : spec.hi * U(rng);
+      continue;
+    }
     draw(spec.name, preferred);
   }
   return p;

@@ -12,6 +12,7 @@
 #include <map>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "solver/model/input_error.h"
 #include "solver/model/state_machine.h"
@@ -85,7 +86,63 @@ void run_random_sets(FigureKind figure) {
   CHECK(solved[1] >= sets / 20);
 }
 
+// The natural gait (issue 12) over the same draws: its own parameters and every other one
+// drawn (the seed's own are unused by it and must not break it), 2–6 steps, both falls
+// (which it ignores), exact IK (seed IK is refused in one line).
+void run_random_natural(FigureKind figure) {
+  const int sets = env_int("WALK_RANDOM_SETS", 1000) / 2;
+  std::mt19937 rng(20261220u + static_cast<unsigned>(figure));
+  std::uniform_int_distribution<int> steps(2, 6);
+  int solved = 0, refused = 0;
+  std::map<std::string, int> reasons;
+  std::vector<std::string> examples;
+  for (int n = 0; n < sets; ++n) {
+    WalkSpec spec;
+    spec.figure = figure;
+    spec.params = testing::draw_params(rng, figure);
+    spec.steps = steps(rng);
+    spec.gait = Gait::Natural;
+    spec.fall = n % 2 ? FallModel::Pendulum : FallModel::Quadratic;
+    spec.ik = n % 10 == 9 ? IkMode::Seed : IkMode::Exact;
+    const Params& p = spec.params;
+    INFO(figure_name(figure) << " natural set " << n << " steps " << spec.steps << " L " << p.L
+                             << " froude " << p.froude << " speed " << p.speed << " duty " << p.duty
+                             << " foot " << p.foot_length << " ankle " << p.ankle_height
+                             << " knee_swing " << degrees(p.knee_swing) << " zeta_max "
+                             << degrees(p.zeta_max) << " dt " << p.dt);
+    Timeline tl;
+    try {
+      tl = solve_walk(spec);
+    } catch (const InputError& e) {
+      const std::string message = e.what();
+      REQUIRE(!message.empty());
+      REQUIRE(message.find('\n') == std::string::npos);
+      ++refused;
+      ++reasons[message.substr(0, message.find_first_of(":=("))];
+      if (examples.size() < 40) examples.push_back(message);
+      continue;
+    }
+    REQUIRE(spec.ik == IkMode::Exact);
+    testing::check_invariants(tl);
+    ++solved;
+  }
+  std::cout << figure_name(figure) << " natural: " << sets << " sets: " << solved
+            << " walks solved, " << refused << " refused in one line\n";
+  for (const auto& [reason, count] : reasons) std::cout << "  " << count << "  " << reason << "\n";
+  if (std::getenv("WALK_RANDOM_VERBOSE")) {
+    for (const auto& m : examples) std::cout << "    " << m << "\n";
+  }
+  CHECK(solved >= sets / 4);
+}
+
 }  // namespace
+
+TEST_CASE("random natural walks of the two-kneed figures keep every invariant or are refused",
+          "[random]") {
+  for (FigureKind figure : {FigureKind::Monster2, FigureKind::Snowman, FigureKind::Stick}) {
+    run_random_natural(figure);
+  }
+}
 
 TEST_CASE("random walks of the monster keep every invariant or are refused", "[random]") {
   run_random_sets(FigureKind::Monster);
