@@ -8,7 +8,7 @@
 
 namespace walk {
 
-std::vector<BvhNode> bvh_skeleton(FigureKind figure) {
+std::vector<BvhNode> bvh_skeleton(FigureKind figure, bool feet) {
   const FigureTraits& t = traits(figure);
   // Names follow the common mocap (CMU, Mixamo) convention so that retargeting tools
   // recognise the bones. The pelvis rotation is the body's pitch, negated: pose.cpp tilts
@@ -26,7 +26,14 @@ std::vector<BvhNode> bvh_skeleton(FigureKind figure) {
                         BvhAngle::Theta, side);
     const int knee = add(right ? "RightLeg" : "LeftLeg", right ? Joint::KneeR : Joint::KneeL, hip,
                          BvhAngle::Zeta, side);
-    add("", right ? Joint::FootR : Joint::FootL, knee, BvhAngle::None, side);
+    if (!feet) {
+      add("", right ? Joint::FootR : Joint::FootL, knee, BvhAngle::None, side);
+      continue;
+    }
+    // The foot turns from the shin so that its world turn is its pitch (toe up > 0).
+    const int ankle = add(right ? "RightFoot" : "LeftFoot", right ? Joint::FootR : Joint::FootL,
+                          knee, BvhAngle::Ankle, side);
+    add("", right ? Joint::ToeR : Joint::ToeL, ankle, BvhAngle::None, side);
   }
   if (!t.head) return nodes;
   // The neck and head are rigid with the body: a joint with zero rotation, so that the
@@ -47,7 +54,7 @@ std::vector<BvhNode> bvh_skeleton(FigureKind figure) {
 }
 
 std::vector<double> bvh_rotations(FigureKind figure, const PoseAngles& pose) {
-  const std::vector<BvhNode> nodes = bvh_skeleton(figure);
+  const std::vector<BvhNode> nodes = bvh_skeleton(figure, pose.feet);
   std::vector<double> angles;
   angles.reserve(nodes.size());
   for (const BvhNode& node : nodes) {
@@ -72,6 +79,10 @@ std::vector<double> bvh_rotations(FigureKind figure, const PoseAngles& pose) {
         break;
       case BvhAngle::Elbow:
         angles.push_back(arm.elbow);  // pose.cpp folds the forearm forward
+        break;
+      case BvhAngle::Ankle:
+        // The shin's world turn is θ − pitch − ζ (pose.cpp); the foot's must be its pitch.
+        angles.push_back(leg.foot - (leg.theta - pose.pitch - leg.zeta));
         break;
     }
   }
@@ -122,11 +133,13 @@ void write_node(std::string& out, const std::vector<BvhNode>& nodes, const Joint
 std::string to_bvh(const Timeline& timeline) {
   const FigureKind figure = timeline.spec.figure;
   const Params& p = timeline.spec.params;
-  const std::vector<BvhNode> nodes = bvh_skeleton(figure);
+  const bool feet = timeline.spec.gait == Gait::Natural;
+  const std::vector<BvhNode> nodes = bvh_skeleton(figure, feet);
   // The rest pose the offsets are measured in: every angle zero, so every limb hangs
-  // straight down and the body is upright.
+  // straight down, the feet are flat and the body is upright.
   PoseAngles rest;
   rest.hip = Vec2(0.0, 2 * p.L);
+  rest.feet = feet;
   const Joints rest_joints = pose_joints(figure, p, rest);
 
   std::string out = "HIERARCHY\n";

@@ -18,7 +18,7 @@
 namespace walk {
 
 // Which of the pose's angles turns a node (about +Z, the lateral axis).
-enum class BvhAngle { None, Pitch, Theta, Zeta, Swing, Elbow };
+enum class BvhAngle { None, Pitch, Theta, Zeta, Swing, Elbow, Ankle };
 
 // One node of the BVH hierarchy: a joint with channels, or an End Site (a leaf's tip).
 struct BvhNode {
@@ -31,8 +31,9 @@ struct BvhNode {
 };
 
 // The figure's hierarchy in depth-first order (parents before children). Offsets come
-// from the rest pose: standing, legs straight, arms hanging straight down.
-std::vector<BvhNode> bvh_skeleton(FigureKind figure);
+// from the rest pose: standing, legs straight, arms hanging straight down, feet flat. With
+// `feet` (the natural gait) each leg ends in a foot bone from the ankle to the toe.
+std::vector<BvhNode> bvh_skeleton(FigureKind figure, bool feet = false);
 
 // The rotation about +Z of each node at a frame, radians (0 for End Sites). Applied from
 // the root down, they reproduce the frame's joint positions exactly.

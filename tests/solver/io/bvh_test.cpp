@@ -161,14 +161,18 @@ const std::map<std::string, Joint>& bvh_names() {
       {"LeftArm", Joint::ShoulderL},
       {"LeftForeArm", Joint::ElbowL},
       {"LeftForeArm/End", Joint::HandL},
+      {"RightFoot", Joint::FootR},
+      {"RightFoot/End", Joint::ToeR},
+      {"LeftFoot", Joint::FootL},
+      {"LeftFoot/End", Joint::ToeL},
   };
   return names;
 }
 
 // The joints a figure really has (the others sit at the hip and are not exported).
-size_t expected_joint_count(FigureKind figure) {
+size_t expected_joint_count(FigureKind figure, Gait gait) {
   const FigureTraits& t = traits(figure);
-  return 7 + (t.head ? 2 : 0) + (t.arms ? 6 : 0);
+  return 7 + (t.head ? 2 : 0) + (t.arms ? 6 : 0) + (gait == Gait::Natural ? 2 : 0);
 }
 
 // Reads `text` back and checks every joint of every frame against the timeline.
@@ -176,7 +180,7 @@ void check_round_trip(const Timeline& tl, const std::string& text) {
   const BvhFile bvh = BvhReader(text).read();
   REQUIRE(bvh.frames == static_cast<int>(tl.frames.size()));
   REQUIRE(bvh.frame_time == Approx(tl.spec.params.dt).epsilon(1e-9));
-  REQUIRE(bvh.joints.size() == expected_joint_count(tl.spec.figure));
+  REQUIRE(bvh.joints.size() == expected_joint_count(tl.spec.figure, tl.spec.gait));
   REQUIRE(bvh.joints[0].name == "Hips");
   REQUIRE(bvh.joints[0].channels.size() == 6);
   for (size_t i = 1; i < bvh.joints.size(); ++i) {
@@ -217,6 +221,19 @@ TEST_CASE("BVH round trip: FK of the file equals the timeline to 1e-6 m, every f
       const Timeline tl = solve_walk(default_spec(figure, 3, ik));
       check_round_trip(tl, to_bvh(tl));
     }
+  }
+}
+
+TEST_CASE("BVH round trip of natural walks: the feet's bones reach the toes", "[bvh]") {
+  for (FigureKind figure : {FigureKind::Monster2, FigureKind::Snowman, FigureKind::Stick}) {
+    INFO(figure_name(figure));
+    WalkSpec spec = default_spec(figure, 4, IkMode::Exact);
+    spec.gait = Gait::Natural;
+    const Timeline tl = solve_walk(spec);
+    const std::string bvh = to_bvh(tl);
+    CHECK(bvh.find("JOINT RightFoot") != std::string::npos);
+    CHECK(bvh.find("JOINT LeftFoot") != std::string::npos);
+    check_round_trip(tl, bvh);
   }
 }
 

@@ -118,9 +118,9 @@ TEST_CASE("the JSON timeline is one parameter, span and frame a line") {
   const Timeline timeline = solve_walk(spec);
   const std::string text = to_json(timeline);
   const size_t lines = static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
-  // { + 6 scalars + params (open, one each, close) + spans (open, each, close) + frames
+  // { + 7 scalars + params (open, one each, close) + spans (open, each, close) + frames
   // (open, three lines each, close) + }.
-  CHECK(lines == 1 + 6 + param_specs().size() + 2 + timeline.spans.size() + 2 +
+  CHECK(lines == 1 + 7 + param_specs().size() + 2 + timeline.spans.size() + 2 +
                      3 * timeline.frames.size() + 2 + 1);
   CHECK(text.back() == '\n');
 }
