@@ -18,7 +18,7 @@
 #include "solver/cli/walk_options.h"
 #include "solver/io/bvh.h"
 #include "solver/io/export.h"
-#include "solver/io/gait_report.h"
+#include "solver/io/gait_compare.h"
 #include "solver/io/plot.h"
 #include "solver/model/input_error.h"
 #include "solver/model/state_machine.h"
@@ -119,8 +119,7 @@ int run(int argc, char** argv) {
   if (output.empty()) std::cout << text;
   if (report) {
     const bool timeline_on_stdout = write_timeline && output.empty();
-    (timeline_on_stdout ? std::cerr : std::cout)
-        << walk::format_gait_report(timeline, walk::measure_gait(timeline));
+    (timeline_on_stdout ? std::cerr : std::cout) << walk::compare_gaits(spec);
   }
   if (spec.ik == walk::IkMode::Seed) {
     std::cerr << "walk-solve: seed mode drift: largest miss of a target or jump into rest "

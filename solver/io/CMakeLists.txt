@@ -8,6 +8,8 @@ add_library(walk_io STATIC
   bvh.cpp
   plot.cpp
   gait_report.cpp
+  gait_compare.cpp
+  text_table.cpp
   number_text.cpp
   utf8.cpp
   json_layout.cpp

@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-#include "solver/io/utf8.h"
+#include "solver/io/text_table.h"
 
 namespace walk {
 
@@ -166,29 +166,10 @@ std::string deg_range(double lo, double hi) {
   return fmt::format("{:+.1f}", degrees(lo)) + " … " + fmt::format("{:+.1f}", degrees(hi)) + "°";
 }
 
-// The table's text uses … ° θ ζ α · and the like: columns are code points, not bytes.
-std::string pad(const std::string& s, size_t w) {
-  return s + std::string(w > display_width(s) ? w - display_width(s) : 0, ' ');
-}
-
 std::string table(const std::vector<Row>& rows) {
-  size_t w[4] = {0, 0, 0, 0};
-  for (const Row& r : rows) {
-    w[0] = std::max(w[0], display_width(r.quantity));
-    w[1] = std::max(w[1], display_width(r.model));
-    w[2] = std::max(w[2], display_width(r.adult));
-  }
-  std::string out;
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const Row& r = rows[i];
-    out += "  " + pad(r.quantity, w[0]) + "  " + pad(r.model, w[1]) + "  " + pad(r.adult, w[2]) +
-           "  " + r.note + "\n";
-    if (i == 0) {
-      out += "  " + std::string(w[0], '-') + "  " + std::string(w[1], '-') + "  " +
-             std::string(w[2], '-') + "  " + std::string(display_width(r.note), '-') + "\n";
-    }
-  }
-  return out;
+  std::vector<std::vector<std::string>> cells;
+  for (const Row& r : rows) cells.push_back({r.quantity, r.model, r.adult, r.note});
+  return text_table(cells);
 }
 
 }  // namespace

@@ -30,6 +30,9 @@ void emit(const State& state, WalkContext& ctx, const WalkCursor& cursor, int i,
   const bool swing_right = state.swing == Side::Right;
   f.planted_right = swing_right ? planted_swing : planted_stance;
   f.planted_left = swing_right ? planted_stance : planted_swing;
+  // The seed's point feet are flat on the ground or in the air.
+  f.contact_right = f.planted_right ? Contact::Flat : Contact::Swing;
+  f.contact_left = f.planted_left ? Contact::Flat : Contact::Swing;
   ik.target += cursor.origin;
   ik.reached += cursor.origin;
   f.ik = ik;
