@@ -96,6 +96,29 @@ StateLook look(StateKind state) {
   return {0xffffff, 0x000000, ""};
 }
 
+// Adult walking's peaks (issue 12's ranges; centres as Perry & Burnfield, Gait Analysis,
+// 2nd ed., 2010, ch. 9 knee, ch. 10 hip): where in the cycle (share after heel strike) and
+// how large (degrees) each is. The knee's two humps, the thigh's flexion and extension.
+struct NormBand {
+  const char* what;
+  double from, to;  // share of the gait cycle
+  double lo, hi;    // degrees
+};
+constexpr NormBand kNormBands[] = {
+    {"knee in loading", 0.08, 0.22, 10, 25},
+    {"knee in swing", 0.66, 0.80, 55, 70},
+    {"hip flexion", 0.85, 1.0, 20, 35},
+    {"hip extension", 0.42, 0.58, -20, -5},
+};
+
+Rgb mix_with_white(Rgb colour, double white) {
+  auto channel = [&](int shift) {
+    const double c = (colour >> shift) & 0xff;
+    return static_cast<Rgb>(std::lround(c + (255 - c) * white)) << shift;
+  };
+  return channel(16) | channel(8) | channel(0);
+}
+
 std::string number(const char* format, double v) {
   return fmt::sprintf(format, v);
 }
@@ -152,15 +175,18 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
                          0x1a1a1a,
                          TextAnchor::Start,
                          true});
-  scene.texts.push_back({{left, 60},
-                         std::string(ik_mode_name(tl.spec.ik)) + " IK, " +
-                             fall_model_name(tl.spec.fall) + " fall · L = " + number("%.3g", p.L) +
-                             " m, s = " + number("%.3g", p.s) +
-                             " m, θ₁ = " + number("%.3g", degrees(p.theta1)) +
-                             "°, N = " + std::to_string(p.N) + ", dt = " + number("%.3g", p.dt) +
-                             " s · " + std::to_string(tl.frames.size()) + " frames",
-                         13,
-                         0x555555});
+  const bool natural = tl.spec.gait == Gait::Natural;
+  const std::string walk_line =
+      natural
+          ? "natural gait · L = " + number("%.3g", p.L) + " m, Fr = " + number("%.3g", p.froude) +
+                (p.speed > 0 ? " (speed " + number("%.3g", p.speed) + " m/s)" : std::string()) +
+                ", duty = " + number("%.3g", p.duty) + ", dt = " + number("%.3g", p.dt) + " s"
+          : std::string(ik_mode_name(tl.spec.ik)) + " IK, " + fall_model_name(tl.spec.fall) +
+                " fall · L = " + number("%.3g", p.L) + " m, s = " + number("%.3g", p.s) +
+                " m, θ₁ = " + number("%.3g", degrees(p.theta1)) + "°, N = " + std::to_string(p.N) +
+                ", dt = " + number("%.3g", p.dt) + " s";
+  scene.texts.push_back(
+      {{left, 60}, walk_line + " · " + std::to_string(tl.frames.size()) + " frames", 13, 0x555555});
 
   // The states' spans: shaded bands for States 2–4, a grey line for each rest (one frame).
   for (const StateSpan& span : tl.spans) {
@@ -176,6 +202,26 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
     scene.rects.push_back({x0, top, x1 - x0, bottom - top, l.fill});
     if (x1 - x0 >= text_width(l.label, 12) + 6) {
       scene.texts.push_back({{0.5 * (x0 + x1), top + 17}, l.label, 12, l.ink, TextAnchor::Middle});
+    }
+  }
+  // A natural walk: adult ranges of the right leg's peaks, in each of its gait cycles.
+  if (natural) {
+    const Rgb band = mix_with_white(material_colour(figure, Material::LegRight).hex(), 0.72);
+    std::vector<double> strikes;
+    for (size_t i = 1; i < tl.frames.size(); ++i) {
+      if (tl.frames[i - 1].contact_right == Contact::Swing &&
+          tl.frames[i].contact_right != Contact::Swing) {
+        strikes.push_back(tl.frames[i].time);
+      }
+    }
+    for (size_t k = 0; k + 1 < strikes.size(); ++k) {
+      const double c0 = strikes[k], c1 = strikes[k + 1];
+      for (const NormBand& b : kNormBands) {
+        const double x0 = X(c0 + b.from * (c1 - c0)), x1 = X(c0 + b.to * (c1 - c0));
+        const double y0 = Y(std::min(b.hi, hi)), y1 = Y(std::max(b.lo, lo));
+        if (y1 <= y0) continue;
+        scene.rects.push_back({x0, y0, x1 - x0, y1 - y0, band});
+      }
     }
   }
   // Each step labelled above the plot with its swing leg.
@@ -231,7 +277,8 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
   // Legend: the curves, then the states' shading.
   const double lx = right + 26, lw = 212;
   double ly = top + 6;
-  const double rows = static_cast<double>(curves.size()) + 5.5;
+  const double rows =
+      static_cast<double>(curves.size()) + 5.5;  // + the states (or phases and the adult band)
   scene.rects.push_back({lx - 12, top - 4, lw, 24 * rows + 12, 0xf6f6f6});
   scene.texts.push_back({{lx, ly + 10}, "curves (degrees)", 13, 0x222222, TextAnchor::Start, true});
   ly += 24;
@@ -241,20 +288,33 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
     ly += 24;
   }
   ly += 8;
-  scene.texts.push_back(
-      {{lx, ly + 10}, "states (seed §3.1)", 13, 0x222222, TextAnchor::Start, true});
+  scene.texts.push_back({{lx, ly + 10},
+                         natural ? "phases (docs/natural.md)" : "states (seed §3.1)",
+                         13,
+                         0x222222,
+                         TextAnchor::Start,
+                         true});
   ly += 24;
-  for (StateKind kind : {StateKind::Lift, StateKind::Step, StateKind::Pullup, StateKind::Rest}) {
+  const std::vector<StateKind> kinds =
+      natural ? std::vector<StateKind>{StateKind::Double, StateKind::Single, StateKind::Rest}
+              : std::vector<StateKind>{StateKind::Lift, StateKind::Step, StateKind::Pullup,
+                                       StateKind::Rest};
+  for (StateKind kind : kinds) {
     const StateLook l = look(kind);
     if (kind == StateKind::Rest) {
       scene.lines.push_back({{{lx + 17, ly - 2}, {lx + 17, ly + 14}}, l.fill, 1.2, {3, 3}});
     } else {
       scene.rects.push_back({lx, ly - 2, 34, 16, l.fill});
     }
-    scene.texts.push_back(
-        {{lx + 44, ly + 10},
-         std::string(l.label) + " (State " + std::to_string(seed_state_number(kind)) + ")",
-         13});
+    const std::string label = natural && kind == StateKind::Rest ? "standing" : state_label(kind);
+    scene.texts.push_back({{lx + 44, ly + 10}, std::string(l.label) + " (" + label + ")", 13});
+    ly += 24;
+  }
+  if (natural) {
+    scene.rects.push_back(
+        {lx, ly - 2, 34, 16,
+         mix_with_white(material_colour(figure, Material::LegRight).hex(), 0.72)});
+    scene.texts.push_back({{lx + 44, ly + 10}, "adult peaks, right leg [P]", 13});
     ly += 24;
   }
   return scene;
