@@ -10,10 +10,16 @@ struct Solved {
   walk::Timeline exact, seed;
 };
 
+// The walk and what it is shown beside: the seed's walk in exact and in seed IK; a natural
+// walk (which needs exact IK) beside the seed's walk of the same figure and parameters.
 Solved solve_both(const walk::WalkSpec& spec) {
   walk::WalkSpec exact = spec, seed = spec;
   exact.ik = walk::IkMode::Exact;
   seed.ik = walk::IkMode::Seed;
+  if (spec.gait == walk::Gait::Natural) {
+    seed.ik = walk::IkMode::Exact;
+    seed.gait = walk::Gait::Seed;
+  }
   return {walk::solve_walk(exact), walk::solve_walk(seed)};
 }
 }  // namespace
