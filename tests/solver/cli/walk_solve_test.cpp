@@ -147,6 +147,36 @@ TEST_CASE("walk-solve writes the contract's CSV header") {
             0) == 0);
 }
 
+TEST_CASE("walk-solve --gait natural keeps the contract's columns and adds the feet's (issue 12)") {
+  const auto out = std::filesystem::temp_directory_path() / "walk_cli_natural.csv";
+  const Run run = walk_solve("--figure stick --gait natural --steps 3 -o " + out.string());
+  REQUIRE(run.status == 0);
+  FILE* f = std::fopen(out.c_str(), "r");
+  REQUIRE(f);
+  std::array<char, 8192> line{};
+  REQUIRE(std::fgets(line.data(), line.size(), f));
+  const std::string header = line.data();
+  REQUIRE(std::fgets(line.data(), line.size(), f));
+  std::fclose(f);
+  const std::string first = line.data();
+  CHECK(header.rfind(
+            "frame,step,leg,state,t,alpha_deg,hip_x,hip_y,knee_r_x,knee_r_y,foot_r_x,foot_r_y,"
+            "knee_l_x,knee_l_y,foot_l_x,foot_l_y,theta_r_deg,zeta_r_deg,theta_l_deg,zeta_l_deg",
+            0) == 0);
+  CHECK(header.find(",heel_r_x,heel_r_y,toe_r_x,toe_r_y,heel_l_x,heel_l_y,toe_l_x,toe_l_y,"
+                    "ankle_r_deg,ankle_l_deg,trunk_deg,contact_r,contact_l\n") !=
+        std::string::npos);
+  // The stick person has arms: arm_r_deg and arm_l_deg once, with the other arm columns.
+  CHECK(header.find("arm_r_deg") == header.rfind("arm_r_deg"));
+  // The first frame stands: rest, both feet flat.
+  CHECK(first.find(",rest,") != std::string::npos);
+  CHECK(first.substr(first.size() - 11) == ",flat,flat\n");
+  // A figure without arms writes them in the natural block; the monster is refused.
+  const Run monster = walk_solve("--figure monster --gait natural -o " + out.string());
+  CHECK(monster.status == 2);
+  CHECK(lines(monster.err) == 1);
+}
+
 namespace {
 // The --help line of `option` and the lines that continue it (CLI11 wraps long ones).
 std::string help_of(const std::string& option) {
