@@ -52,6 +52,10 @@ optional = [("Neck", "head", "neck"), ("Neck", "tail", "head"),
 for bone, end, joint in optional:
     if bone in bones and joint + "_x" in rows[0]:
         checks.append((bone, end, joint, 0.0))
+# A natural walk's feet: the foot bone from the ankle to the toe (the CSV is sagittal there).
+for bone, joint, lateral in (("RightFoot", "toe_r", half_hip), ("LeftFoot", "toe_l", -half_hip)):
+    if bone in bones and joint + "_x" in rows[0]:
+        checks.append((bone, "tail", joint, lateral))
 
 worst = {joint: 0.0 for _, _, joint, _ in checks}
 for i, row in enumerate(rows):
