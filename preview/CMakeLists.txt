@@ -16,6 +16,9 @@ add_library(walk_preview_logic STATIC
   render_launcher.cpp
   palette.cpp
   glyphs.cpp
+  text_wrap.cpp
+  param_panel.cpp
+  screen_layout.cpp
 )
 walk_layer(walk_preview_logic preview)
 target_link_libraries(walk_preview_logic PUBLIC walk_cli glm::glm fmt::fmt)

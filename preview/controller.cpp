@@ -107,7 +107,65 @@ void switch_figure(ViewState& state, walk::FigureKind figure) {
                             " did not fit it: " + refusal + ")");
 }
 
+std::string param_label(const walk::ParamSpec& spec, double value) {
+  return std::string(spec.name) + " = " + walk::format_number(value) + " " + spec.unit;
+}
+
 }  // namespace
+
+void step_param(ViewState& state, int index, int direction) {
+  state.params.select(index);
+  const walk::ParamSpec& spec = state.params.spec();
+  if (spec.integer && std::string_view(spec.name) == "N") {
+    change_frames(state, direction * static_cast<int>(nudge_step(spec)));  // as F5/F6
+    return;
+  }
+  const double value =
+      walk::written_value(spec, state.session.spec().params) + direction * nudge_step(spec);
+  change_walk(
+      state, [&](walk::WalkSpec& s) { walk::set_param(s.params, spec.name, value, "panel"); },
+      param_label(spec, value));
+}
+
+void set_param_text(ViewState& state, int index, const std::string& text) {
+  state.params.select(index);
+  const walk::ParamSpec& spec = state.params.spec();
+  change_walk(
+      state, [&](walk::WalkSpec& s) { walk::set_param(s.params, spec.name, text, "typed"); },
+      std::string(spec.name) + " = " + text + " " + spec.unit);
+}
+
+void scroll_lesson(ViewState& state, int lines) {
+  LessonScroll& scroll = state.lesson_scroll;
+  const int span = span_of(state.timeline(), state.player.frame());
+  if (scroll.span != span) scroll = {span, 0};
+  scroll.offset = std::max(0, scroll.offset + lines);
+  if (!state.lesson) state.notice = "no lesson to scroll (open one with --lesson FILE)";
+}
+
+void press(ViewState& state, std::string_view key) {
+  ParamEditor& editor = state.params;
+  if (editor.typing) {
+    std::string& text = *editor.typing;
+    if (is_value_character(key)) {
+      text += key;
+    } else if (key == "backspace") {
+      if (!text.empty()) text.pop_back();
+    } else if (key == "enter") {
+      const std::string typed = text;
+      editor.typing.reset();
+      if (!typed.empty()) set_param_text(state, editor.selected, typed);
+    } else if (key == "esc") {
+      editor.typing.reset();
+      state.notice = "typing cancelled";
+    } else {
+      state.notice = std::string("typing ") + editor.spec().name +
+                     ": digits . - e, Backspace; Enter sets it, Esc cancels";
+    }
+    return;
+  }
+  if (const auto action = action_for_key(key)) apply(state, *action);
+}
 
 void apply(ViewState& state, Action action) {
   Player& player = state.player;
@@ -176,11 +234,44 @@ void apply(ViewState& state, Action action) {
     case Action::ResetCamera:
       state.camera.reset();
       break;
-    case Action::ZoomIn:
-      state.camera.zoom_by(1.15);
+    case Action::ZoomIn:  // with the panel open, + and − step its parameter
+      if (state.params.open) {
+        step_param(state, state.params.selected, +1);
+      } else {
+        state.camera.zoom_by(1.15);
+      }
       break;
     case Action::ZoomOut:
-      state.camera.zoom_by(1 / 1.15);
+      if (state.params.open) {
+        step_param(state, state.params.selected, -1);
+      } else {
+        state.camera.zoom_by(1 / 1.15);
+      }
+      break;
+    case Action::ToggleParams:
+      state.params.open = !state.params.open;
+      state.params.typing.reset();
+      break;
+    case Action::NextParam:
+      state.params.open = true;
+      state.params.select(state.params.selected + 1);
+      break;
+    case Action::PreviousParam:
+      state.params.open = true;
+      state.params.select(state.params.selected - 1);
+      break;
+    case Action::TypeParam:
+      state.params.open = true;
+      state.params.typing = "";
+      state.notice = std::string("type ") + state.params.spec().name + " in " +
+                     state.params.spec().unit + ", allowed " +
+                     walk::range_text(state.params.spec()) + "; Enter sets it, Esc cancels";
+      break;
+    case Action::LessonUp:
+      scroll_lesson(state, -3);
+      break;
+    case Action::LessonDown:
+      scroll_lesson(state, +3);
       break;
     case Action::Theta1Down:
       nudge_param(state, "theta1", "\u03b8\u2081", -5);

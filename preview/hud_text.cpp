@@ -38,7 +38,8 @@ std::vector<HudLine> hud_lines(const walk::Timeline& timeline, const walk::Frame
   const walk::IkReport& ik = frame.ik;
   std::vector<HudLine> lines;
   lines.push_back({fmt::format("{} \u00b7 phase {}", figure.name, figure.phase), LineStyle::Title});
-  lines.push_back({fmt::format("step {} of {} \u00b7 swing {}", frame.step + 1, spec.steps,
+  // Steps count from 0, as --at STATE:FRACTION:STEP, the CSV and the status JSON count them.
+  lines.push_back({fmt::format("step {} of 0\u2013{} \u00b7 swing {}", frame.step, spec.steps - 1,
                                frame.swing == walk::Side::Right ? "right" : "left"),
                    LineStyle::Body});
   lines.push_back(

@@ -30,8 +30,8 @@ const std::vector<KeyBinding>& key_bindings() {
       {{"v"}, "v", Action::ViewSide, "side view (y\u2013x)"},
       {{"f"}, "f", Action::ViewFront, "front view (y\u2013z)"},
       {{"c"}, "c", Action::ResetCamera, "reset camera"},
-      {{"+", "="}, "+ wheel", Action::ZoomIn, "zoom in"},
-      {{"-"}, "- wheel", Action::ZoomOut, "zoom out"},
+      {{"+", "="}, "+ wheel", Action::ZoomIn, "zoom in (panel: value +)"},
+      {{"-"}, "- wheel", Action::ZoomOut, "zoom out (panel: value \u2212)"},
       {{"f1"}, "F1 F2", Action::Theta1Down, "\u03b8\u2081 \u2212 / + 5\u00b0"},
       {{"f2"}, "", Action::Theta1Up, ""},
       {{"f3"}, "F3 F4", Action::StepDown, "s \u2212 / + 0.05 m"},
@@ -39,6 +39,12 @@ const std::vector<KeyBinding>& key_bindings() {
       {{"f5"}, "F5 F6", Action::FramesDown, "N \u2212 / + 5 frames, same time a state"},
       {{"f6"}, "", Action::FramesUp, ""},
       {{"f7"}, "F7", Action::ToggleFall, "fall quadratic / pendulum"},
+      {{"e"}, "e", Action::ToggleParams, "parameter panel (every parameter)"},
+      {{"tab", "."}, "Tab . ,", Action::NextParam, "next / previous parameter"},
+      {{","}, "", Action::PreviousParam, ""},
+      {{"enter"}, "Enter", Action::TypeParam, "type the parameter's value"},
+      {{"pageup"}, "PgUp PgDn", Action::LessonUp, "scroll the lesson (or wheel)"},
+      {{"pagedown"}, "", Action::LessonDown, ""},
       {{"s"}, "s", Action::Screenshot, "screenshot to out/"},
       {{"r"}, "r", Action::Render, "ray-trace this frame"},
       {{"h"}, "h", Action::ToggleHelp, "this help"},
@@ -56,14 +62,22 @@ std::optional<Action> action_for_key(std::string_view name) {
   return std::nullopt;
 }
 
-std::vector<Action> parse_key_list(std::string_view list) {
-  std::vector<Action> actions;
+namespace {
+// Keys with no action of their own that a typed value uses.
+bool is_typing_key(std::string_view name) {
+  return name == "backspace" ||
+         (name.size() == 1 &&
+          std::string_view("0123456789.-+e").find(name[0]) != std::string_view::npos);
+}
+}  // namespace
+
+std::vector<std::string> parse_key_list(std::string_view list) {
+  std::vector<std::string> keys;
   size_t begin = 0;
   while (begin <= list.size()) {
     const size_t end = std::min(list.find(',', begin), list.size());
     const std::string_view name = list.substr(begin, end - begin);
-    const auto action = action_for_key(name);
-    if (!action) {
+    if (!action_for_key(name) && !is_typing_key(name)) {
       std::vector<std::string> names;
       for (const KeyBinding& binding : key_bindings()) {
         for (std::string_view n : binding.names) names.emplace_back(n);
@@ -73,15 +87,18 @@ std::vector<Action> parse_key_list(std::string_view list) {
       if (!guess.empty()) message += " (did you mean '" + guess + "'?)";
       throw walk::InputError(message + "; the keys are those of walk-preview's help (h)");
     }
-    actions.push_back(*action);
+    keys.emplace_back(name);
     begin = end + 1;
   }
-  return actions;
+  return keys;
 }
 
 std::string key_name_of_char(unsigned char key) {
   if (key == ' ') return "space";
   if (key == 27) return "esc";
+  if (key == '\t') return "tab";
+  if (key == '\r' || key == '\n') return "enter";
+  if (key == 8 || key == 127) return "backspace";
   return std::string(1, static_cast<char>(key));
 }
 
@@ -100,9 +117,9 @@ std::string key_name_of_special(int key) {
     case GLUT_KEY_END:
       return "end";
     case GLUT_KEY_PAGE_UP:
-      return "+";
+      return "pageup";
     case GLUT_KEY_PAGE_DOWN:
-      return "-";
+      return "pagedown";
     default:
       break;
   }

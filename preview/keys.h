@@ -39,6 +39,12 @@ enum class Action {
   FramesDown,
   FramesUp,
   ToggleFall,
+  ToggleParams,
+  NextParam,
+  PreviousParam,
+  TypeParam,
+  LessonUp,
+  LessonDown,
   Screenshot,
   Render,
   ToggleHelp,
@@ -57,8 +63,9 @@ const std::vector<KeyBinding>& key_bindings();
 // The action of a key name, or nothing for a key with no binding.
 std::optional<Action> action_for_key(std::string_view name);
 
-// "space,right,n" → actions; throws walk::InputError naming the first unknown key.
-std::vector<Action> parse_key_list(std::string_view list);
+// "space,right,n" → key names; throws walk::InputError naming the first unknown key. A name
+// is a key of the table or one typed into a parameter's value (digits, '.', "backspace").
+std::vector<std::string> parse_key_list(std::string_view list);
 
 // GLUT's key codes as key names: an ASCII key, and a special key (GLUT_KEY_*).
 std::string key_name_of_char(unsigned char key);

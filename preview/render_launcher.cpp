@@ -55,21 +55,53 @@ std::string RenderLauncher::launch(const walk::WalkSpec& spec, int frame,
     return error.what();
   }
   output_ = output;
-  return "walk-render is rendering frame " + std::to_string(frame) + " to " + output + " ...";
+  frame_ = frame;
+  started_ = std::chrono::steady_clock::now();
+  command_.clear();
+  for (const std::string& arg : args) command_ += (command_.empty() ? "" : " ") + arg;
+  result_.clear();
+  return status();
+}
+
+namespace {
+std::string minutes_seconds(double seconds) {
+  const int whole = static_cast<int>(seconds + 0.5);
+  return std::to_string(whole / 60) + ":" + (whole % 60 < 10 ? "0" : "") +
+         std::to_string(whole % 60);
+}
+}  // namespace
+
+std::string RenderLauncher::status() const {
+  if (!running()) return result_;
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  return "walk-render: frame " + std::to_string(frame_) + " \u2192 " + output_ + ", " +
+         minutes_seconds(seconds) + " so far (log " + log_ + ")";
 }
 
 std::optional<std::string> RenderLauncher::poll() {
   if (!running()) return std::nullopt;
-  const std::optional<int> status = child_->poll();
-  if (!status) return std::nullopt;
-  if (*status == 0) return "walk-render wrote " + output_;
-  // The renderer's own last line says why.
-  std::ifstream log(log_);
-  std::string line, last;
-  while (std::getline(log, line)) {
-    if (!line.empty()) last = line;
+  const std::optional<int> exit = child_->poll();
+  if (!exit) return std::nullopt;
+  const std::string took = minutes_seconds(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count());
+  // The renderer's own last line says why it failed (it prints nothing when it succeeds).
+  std::string last;
+  {
+    std::ifstream log(log_);
+    std::string line;
+    while (std::getline(log, line)) {
+      if (!line.empty()) last = line;
+    }
   }
-  return "walk-render failed: " + (last.empty() ? "see " + log_ : last);
+  // The log says what made it, once walk-render has closed it.
+  std::ofstream(log_, std::ios::app)
+      << "walk-preview ran: " << command_ << "\nexit status " << *exit << " after " << took << "\n";
+  result_ = *exit == 0
+                ? "walk-render wrote " + output_ + " (frame " + std::to_string(frame_) +
+                      ", 1280\u00d7720, " + took + ")"
+                : "walk-render failed after " + took + ": " + (last.empty() ? "see " + log_ : last);
+  return result_;
 }
 
 }  // namespace preview

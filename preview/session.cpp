@@ -16,13 +16,19 @@ Solved solve_both(const walk::WalkSpec& spec) {
   seed.ik = walk::IkMode::Seed;
   return {walk::solve_walk(exact), walk::solve_walk(seed)};
 }
+// Two steps and the margin of half a step either side: the camera follows a longer walk.
+double follow_width_of(const walk::Timeline& timeline) {
+  const SceneBox two = scene_box_of(timeline, 2);
+  return two.max.x() - two.min.x() + timeline.spec.params.s;
+}
 }  // namespace
 
-SceneBox scene_box_of(const walk::Timeline& timeline) {
+SceneBox scene_box_of(const walk::Timeline& timeline, int steps) {
   SceneBox box;
   box.min = walk::Vec3::Constant(1e300);
   box.max = walk::Vec3::Constant(-1e300);
   for (const walk::Frame& frame : timeline.frames) {
+    if (frame.step >= steps) continue;
     const auto shapes = walk::make_shapes(timeline.spec.figure, timeline.spec.params, frame);
     const auto [lo, hi] = walk::bounds(shapes);
     box.min = box.min.cwiseMin(lo);
@@ -37,6 +43,7 @@ Session::Session(const walk::WalkSpec& spec) : spec_(spec) {
   exact_ = std::move(solved.exact);
   seed_ = std::move(solved.seed);
   box_ = scene_box_of(exact_);
+  follow_width_ = follow_width_of(exact_);
 }
 
 const walk::Timeline& Session::timeline(walk::IkMode mode) const {
@@ -55,6 +62,7 @@ std::optional<std::string> Session::change(const std::function<void(walk::WalkSp
   }
   spec_ = next;
   box_ = scene_box_of(exact_);
+  follow_width_ = follow_width_of(exact_);
   return std::nullopt;
 }
 

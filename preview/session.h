@@ -28,6 +28,8 @@ class Session {
   const walk::Timeline& timeline() const { return timeline(spec_.ik); }
   const walk::Timeline& timeline(walk::IkMode mode) const;
   const SceneBox& scene_box() const { return box_; }
+  // The width (x) of the first two steps' box: how much of a longer walk the camera shows.
+  double follow_width() const { return follow_width_; }
 
   // Edits a copy of the spec and re-solves both modes; on walk::InputError nothing changes
   // and the reason is returned.
@@ -40,8 +42,10 @@ class Session {
   walk::WalkSpec spec_;
   walk::Timeline exact_, seed_;
   SceneBox box_;
+  double follow_width_ = 0;
 };
 
-SceneBox scene_box_of(const walk::Timeline& timeline);
+// The box of every frame of steps [0, steps) (all of them by default).
+SceneBox scene_box_of(const walk::Timeline& timeline, int steps = 1 << 30);
 
 }  // namespace preview

@@ -15,34 +15,20 @@
 #include "preview/gl/panels.h"
 #include "preview/gl/shapes_draw.h"
 #include "preview/gl/text.h"
+#include "preview/screen_layout.h"
 
 namespace preview {
-
-struct SceneView {
-  Viewport viewport;  // OpenGL's, origin bottom-left
-  PixelRect area;     // the same, origin top-left
-  walk::IkMode mode;
-};
-
-struct Layout {
-  PixelRect hud;        // width 0 when there is none (flat pictures)
-  PixelRect scene;      // the part of the window the 3-D views share
-  PixelRect narrative;  // the lesson's panel, under the views (height 0 without one)
-  std::vector<SceneView> views;
-};
-
-Layout layout_for(const ViewState& state, int width, int height);
-
-// The pixel position (origin top-left) of every joint of the current frame in the first
-// 3-D view, from the same layout and matrices the picture is drawn with.
-std::vector<std::pair<std::string, glm::dvec2>> joint_pixels(const ViewState& state, int width,
-                                                             int height);
 
 class FrameDrawer {
  public:
   FrameDrawer();  // needs a current GL context
 
   void draw(const ViewState& state, int width, int height) const;
+  // The layout draw() uses, measured with this drawer's font.
+  Layout layout(const ViewState& state, int width, int height) const;
+  // After a key: the lesson's scroll kept within its text, so PgUp after PgDn at the end
+  // moves at once.
+  void clamp_scroll(ViewState& state, int width, int height) const;
   const TextRenderer& text() const { return *text_; }
 
  private:

@@ -3,14 +3,13 @@
 #include <GL/gl.h>
 
 #include <algorithm>
-#include <sstream>
+#include <utility>
 
 #include "preview/keys.h"
 
 namespace preview {
 
 namespace {
-constexpr double kLineSpacing = 1.32;  // baseline to baseline, in font sizes
 
 double style_scale(LineStyle style) {
   switch (style) {
@@ -40,10 +39,6 @@ const Rgb& style_colour(LineStyle style) {
   return colours::kText;
 }
 }  // namespace
-
-double font_px(int window_height) {
-  return std::max(14.0, window_height / 29.0);
-}
 
 void draw_panel(const PixelRect& r, float opacity) {
   glEnable(GL_BLEND);
@@ -81,78 +76,83 @@ void draw_hud(const TextRenderer& text, const std::vector<HudLine>& lines, const
   }
 }
 
-std::vector<std::string> wrap_text(const TextRenderer& text, const std::string& words, double width,
-                                   double px) {
-  std::vector<std::string> lines;
-  std::istringstream stream(words);
-  std::string word, line;
-  while (stream >> word) {
-    const std::string candidate = line.empty() ? word : line + " " + word;
-    if (!line.empty() && text.width(candidate, px) > width) {
-      lines.push_back(line);
-      line = word;
-    } else {
-      line = candidate;
+void draw_text_panel(const TextRenderer& text, const TextPanel& panel) {
+  if (panel.rect.height <= 0 || panel.lines.empty()) return;
+  const PixelRect& r = panel.rect;
+  draw_panel(r, 0.85f);
+  double y = r.y + panel.margin;
+  for (const PanelLine& line : panel.lines) {
+    y += line.px * kLineSpacing;
+    text.draw(r.x + panel.margin, y - 0.3 * line.px, line.text, line.px, line.colour);
+  }
+  const ScrollWindow& scroll = panel.scroll;
+  if (!scroll.more_above() && !scroll.more_below()) return;
+  // The scroll bar: the track is all the text, the thumb the part shown.
+  const double px = panel.lines.front().px;
+  const double track_x = r.x + r.width - 0.45 * px, track_w = 0.25 * px;
+  const double track_y = r.y + panel.margin, track_h = r.height - 2 * panel.margin;
+  draw_panel({track_x, track_y, track_w, track_h}, 0.9f);
+  glColor4f(colours::kTextDim[0], colours::kTextDim[1], colours::kTextDim[2], 0.9f);
+  const double top = track_y + track_h * scroll.first / scroll.total;
+  const double height = std::max(0.5 * px, track_h * scroll.shown / scroll.total);
+  glBegin(GL_QUADS);
+  glVertex2d(track_x, top);
+  glVertex2d(track_x + track_w, top);
+  glVertex2d(track_x + track_w, top + height);
+  glVertex2d(track_x, top + height);
+  glEnd();
+  const double mark = 0.8 * px, mark_x = track_x - text.width("\u2191 PgUp", mark) - 0.3 * px;
+  if (scroll.more_above()) {
+    text.draw(mark_x, r.y + panel.margin + mark, "\u2191 PgUp", mark, colours::kHeading);
+  }
+  if (scroll.more_below()) {
+    text.draw(mark_x, r.y + r.height - panel.margin - 0.2 * mark, "\u2193 PgDn", mark,
+              colours::kHeading);
+  }
+}
+
+void draw_param_panel(const TextRenderer& text, const ViewState& state,
+                      const ParamPanelLayout& panel) {
+  if (panel.rect.width <= 0) return;
+  draw_panel(panel.rect, 0.85f);
+  const double px = panel.px;
+  text.draw(panel.rect.x + panel.margin, panel.first_row_y - 0.3 * px * kLineSpacing,
+            state.params.typing ? "Enter sets, Esc cancels" : "parameters (e closes)", px,
+            colours::kHeading);
+  const walk::Params& params = state.session.spec().params;
+  for (int row = 0; row < panel.rows.shown; ++row) {
+    const int index = panel.rows.first + row;
+    const double top = panel.first_row_y + row * panel.row_height;
+    const bool selected = index == state.params.selected;
+    if (selected) {
+      glColor4f(colours::kHeading[0], colours::kHeading[1], colours::kHeading[2], 0.18f);
+      glBegin(GL_QUADS);
+      glVertex2d(panel.rect.x, top);
+      glVertex2d(panel.rect.x + panel.rect.width, top);
+      glVertex2d(panel.rect.x + panel.rect.width, top + panel.row_height);
+      glVertex2d(panel.rect.x, top + panel.row_height);
+      glEnd();
+    }
+    const double baseline = top + panel.row_height - 0.35 * px;
+    text.draw(panel.rect.x + panel.margin, baseline, param_row(state.params, index, params), px,
+              selected ? colours::kHeading : colours::kText);
+    for (const auto& [x, sign] :
+         {std::pair{panel.minus_x, "\u2212"}, std::pair{panel.plus_x, "+"}}) {
+      draw_panel({x, top + 0.1 * px, panel.button_width, panel.row_height - 0.2 * px}, 0.95f);
+      text.draw(x + 0.5 * (panel.button_width - text.width(sign, px)), baseline, sign, px,
+                colours::kHeading);
     }
   }
-  if (!line.empty()) lines.push_back(line);
-  return lines;
-}
-
-namespace {
-struct BlockLine {
-  std::string text;
-  double px;
-  Rgb colour;
-};
-
-double block_height(const std::vector<BlockLine>& lines, double margin) {
-  double height = 2 * margin;
-  for (const BlockLine& line : lines) height += line.px * kLineSpacing;
-  return height;
-}
-
-// Lines on one panel whose top-left is (x, y).
-void draw_block(const TextRenderer& text, const std::vector<BlockLine>& lines, double x, double y,
-                double width, double margin) {
-  draw_panel({x, y, width, block_height(lines, margin)}, 0.85f);
-  for (const BlockLine& line : lines) {
-    y += line.px * kLineSpacing;
-    text.draw(x + margin, y + margin - 0.3 * line.px, line.text, line.px, line.colour);
+  // Rows above or below the window: say so, as the lesson panel does.
+  const double mark = 0.75 * px;
+  if (panel.rows.more_above()) {
+    text.draw(panel.minus_x, panel.first_row_y - 0.3 * px * kLineSpacing, "\u2191", mark,
+              colours::kTextDim);
   }
-}
-
-void add_wrapped(const TextRenderer& text, const std::string& words, double width, double px,
-                 const Rgb& colour, size_t max_lines, std::vector<BlockLine>& lines) {
-  std::vector<std::string> wrapped = wrap_text(text, words, width, px);
-  if (wrapped.size() > max_lines) {  // more would hide the figure
-    wrapped.resize(max_lines);
-    wrapped.back() += " \u2026";
+  if (panel.rows.more_below()) {
+    text.draw(panel.minus_x, panel.first_row_y + panel.rows.shown * panel.row_height + mark,
+              "\u2193 more", mark, colours::kTextDim);
   }
-  for (std::string& line : wrapped) lines.push_back({std::move(line), px, colour});
-}
-}  // namespace
-
-void draw_narrative(const TextRenderer& text, const std::string& title,
-                    const std::string& narrative, const std::string& equation,
-                    const PixelRect& area, double px) {
-  if (narrative.empty() && equation.empty()) return;
-  const double margin = 0.6 * px, width = area.width - 2 * margin;
-  std::vector<BlockLine> lines;
-  if (!title.empty()) lines.push_back({title, 0.8 * px, colours::kTextDim});
-  add_wrapped(text, narrative, width - 2 * margin, px, colours::kText, 5, lines);
-  if (!equation.empty()) lines.push_back({equation, px, colours::kHeading});
-  const double top = area.y + area.height - block_height(lines, margin) - margin;
-  draw_block(text, lines, area.x + margin, top, width, margin);
-}
-
-void draw_notice(const TextRenderer& text, const std::string& notice, const PixelRect& area,
-                 double px) {
-  if (notice.empty()) return;
-  const double margin = 0.5 * px, width = area.width - 2 * margin;
-  std::vector<BlockLine> lines;
-  add_wrapped(text, notice, width - 2 * margin, px, colours::kNotice, 4, lines);
-  draw_block(text, lines, area.x + margin, area.y + margin, width, margin);
 }
 
 void draw_help(const TextRenderer& text, int width, int height) {

@@ -1,6 +1,7 @@
-// The 2-D layer over the 3-D view: the head-up panel, the lesson's narrative, the notice
-// line, the help overlay and labels. Each is text on a translucent dark panel, sized from
-// the window's height so it reads from the back of a classroom.
+// The 2-D layer over the 3-D view: the head-up panel, the lesson's panel, the notice band,
+// the parameter panel, the help overlay and labels. Each is text on a translucent dark
+// panel, placed and wrapped by preview/screen_layout.h, sized from the window's height so
+// it reads from the back of a classroom.
 #pragma once
 
 #include <string>
@@ -8,30 +9,19 @@
 
 #include "preview/gl/text.h"
 #include "preview/hud_text.h"
+#include "preview/screen_layout.h"
 
 namespace preview {
 
-struct PixelRect {
-  double x, y, width, height;  // origin top-left
-};
-
-// The font size for a window of this height.
-double font_px(int window_height);
-
 void draw_panel(const PixelRect& rect, float opacity = 0.72f);
 void draw_hud(const TextRenderer& text, const std::vector<HudLine>& lines, const PixelRect& rect);
-void draw_narrative(const TextRenderer& text, const std::string& title,
-                    const std::string& narrative, const std::string& equation,
-                    const PixelRect& area, double px);
-void draw_notice(const TextRenderer& text, const std::string& notice, const PixelRect& area,
-                 double px);
+// Its lines, and a scroll bar with ↑ / ↓ marks when some are out of view.
+void draw_text_panel(const TextRenderer& text, const TextPanel& panel);
+void draw_param_panel(const TextRenderer& text, const ViewState& state,
+                      const ParamPanelLayout& panel);
 void draw_help(const TextRenderer& text, int width, int height);
 // A label centred on (x, y), with a dark backing so it reads over the ground.
 void draw_label(const TextRenderer& text, const std::string& label, double x, double y, double px,
                 const Rgb& colour);
-
-// Breaks `text` into lines no wider than `width`.
-std::vector<std::string> wrap_text(const TextRenderer& text, const std::string& words, double width,
-                                   double px);
 
 }  // namespace preview

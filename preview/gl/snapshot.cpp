@@ -24,6 +24,7 @@ std::string snapshot_stem(const ViewState& state) {
 void serve_requests(ViewState& state, const FrameDrawer& drawer, RenderLauncher& launcher,
                     Size size, int samples,
                     const std::function<void(const std::string&)>& on_saved) {
+  drawer.clamp_scroll(state, size.width, size.height);
   Requests& requests = state.requests;
   if (requests.screenshot) {
     requests.screenshot = false;
@@ -41,6 +42,7 @@ void serve_requests(ViewState& state, const FrameDrawer& drawer, RenderLauncher&
     try {
       const std::string path = next_screenshot_path("out", "render-" + snapshot_stem(state));
       state.notice = launcher.launch(state.session.spec(), state.player.frame(), path);
+      state.render_status = launcher.status();
     } catch (const std::exception& error) {
       state.notice = std::string("render failed: ") + error.what();
     }

@@ -48,15 +48,16 @@ int run(int argc, char** argv) {
   state.camera.mode = options.view;
   if (!options.walk.lesson.empty()) state.lesson = LessonPanel::load(options.walk.lesson);
   state.player.seek(start_frame(options, state.timeline()));
-  const std::vector<Action> keys =
-      options.keys.empty() ? std::vector<Action>{} : parse_key_list(options.keys);
-  const bool keys_draw = std::any_of(keys.begin(), keys.end(), [](Action a) {
-    return a == Action::Screenshot || a == Action::Render;
+  const std::vector<std::string> keys =
+      options.keys.empty() ? std::vector<std::string>{} : parse_key_list(options.keys);
+  const bool keys_draw = std::any_of(keys.begin(), keys.end(), [](const std::string& key) {
+    const auto action = action_for_key(key);
+    return action == Action::Screenshot || action == Action::Render;
   });
   const bool headless = !options.snapshot.empty() || options.bench_frames > 0 ||
                         options.print_status || options.print_joints;
   if (options.print_status && options.snapshot.empty() && options.bench_frames == 0 && !keys_draw) {
-    for (const Action action : keys) apply(state, action);  // no picture wanted: no display
+    for (const std::string& key : keys) press(state, key);  // no picture wanted: no display
     std::cout << status_json(state) << std::endl;
     return 0;
   }
@@ -77,11 +78,11 @@ int run(int argc, char** argv) {
   RenderLauncher launcher;
   const auto print_joints = [&](const std::string& path) {
     if (!options.print_joints) return;
-    std::cout << joints_json(path, joint_pixels(state, options.size.width, options.size.height))
-              << std::endl;
+    const Layout layout = drawer.layout(state, options.size.width, options.size.height);
+    std::cout << joints_json(path, joint_pixels(state, layout, options.size.height)) << std::endl;
   };
-  for (const Action action : keys) {
-    apply(state, action);
+  for (const std::string& key : keys) {
+    press(state, key);
     serve_requests(state, drawer, launcher, options.size, options.picture_samples, print_joints);
   }
   if (options.bench_frames > 0) std::cout << run_bench(state, options, drawer) << std::endl;

@@ -33,17 +33,16 @@ struct Window {
 
 Window* g_window = nullptr;
 
-void act(Window& w, Action action) {
-  apply(w.state, action);
+void act(Window& w, std::string_view key) {
+  press(w.state, key);
   serve_requests(w.state, w.drawer, w.launcher, {w.width, w.height}, w.options.picture_samples);
   if (w.state.requests.quit) glutLeaveMainLoop();
 }
 
 void on_key_name(const std::string& name) {
-  if (const auto action = action_for_key(name)) {
-    act(*g_window, *action);
-    glutPostRedisplay();
-  }
+  if (name.empty()) return;
+  act(*g_window, name);
+  glutPostRedisplay();
 }
 
 void on_display() {
@@ -69,11 +68,33 @@ void on_special(int key, int, int) {
 
 void on_mouse(int button, int button_state, int x, int y) {
   Window& w = *g_window;
+  const Layout layout = w.drawer.layout(w.state, w.width, w.height);
   if (button_state == GLUT_DOWN && (button == 3 || button == 4)) {  // the wheel
-    apply(w.state, button == 3 ? Action::ZoomIn : Action::ZoomOut);
+    const int direction = button == 3 ? +1 : -1;
+    if (layout.lesson.rect.contains(x, y)) {
+      scroll_lesson(w.state, -direction);
+      w.drawer.clamp_scroll(w.state, w.width, w.height);
+    } else if (const auto click = param_click(layout, x, y)) {
+      step_param(w.state, click->index, direction);
+    } else if (!layout.params.rect.contains(x, y)) {
+      apply(w.state, direction > 0 ? Action::ZoomIn : Action::ZoomOut);
+    }
     glutPostRedisplay();
   } else if (button == GLUT_LEFT_BUTTON) {
-    w.drag_x = button_state == GLUT_DOWN ? x : -1;
+    // A click in the parameter panel selects a row, steps it ([−] [+]) or types its value.
+    const auto click = param_click(layout, x, y);
+    if (button_state == GLUT_DOWN && click) {
+      if (click->direction != 0) {
+        step_param(w.state, click->index, click->direction);
+      } else {
+        w.state.params.select(click->index);
+        apply(w.state, Action::TypeParam);
+      }
+      glutPostRedisplay();
+      return;
+    }
+    const bool in_panel = layout.params.rect.contains(x, y) || layout.lesson.rect.contains(x, y);
+    w.drag_x = button_state == GLUT_DOWN && !in_panel ? x : -1;
     w.drag_y = y;
   }
 }
@@ -103,7 +124,18 @@ void on_tick(int) {
   w.state.player.tick(w.state.timeline(), seconds);
   if (const auto done = w.launcher.poll()) {
     w.state.notice = *done;
+    w.state.render_status = *done;
     redraw = true;
+  } else if (w.launcher.running()) {
+    // The render's clock, once a second, until it ends (a render takes a minute or more).
+    const std::string status = w.launcher.status();
+    if (status != w.state.render_status) {
+      w.state.render_status = status;
+      if (w.state.notice.rfind("walk-render", 0) == 0 || w.state.notice.empty()) {
+        w.state.notice = status;
+      }
+      redraw = true;
+    }
   }
   if (w.state.notice != w.shown_notice) {
     w.shown_notice = w.state.notice;
@@ -120,7 +152,7 @@ void on_tick(int) {
 }  // namespace
 
 void run_window(ViewState& state, const PreviewOptions& options,
-                const std::vector<Action>& replay) {
+                const std::vector<std::string>& replay) {
   Window window{state,
                 options,
                 FrameDrawer{},
@@ -129,7 +161,7 @@ void run_window(ViewState& state, const PreviewOptions& options,
                 options.size.width,
                 options.size.height};
   g_window = &window;
-  for (const Action action : replay) act(window, action);
+  for (const std::string& key : replay) act(window, key);
   if (state.requests.quit) return;  // glutMainLoop would forget a quit asked before it ran
   glutDisplayFunc(on_display);
   glutReshapeFunc(on_reshape);

@@ -230,8 +230,12 @@ std::string questions_section(const Lesson& lesson) {
   if (lesson.questions.empty()) return "";
   std::string out = "<h2>Questions</h2>\n<ol>\n";
   for (const LessonQuestion& q : lesson.questions) {
+    // Folded on screen; a browser prints a closed <details> closed, so the answer is also
+    // written once more for print only (handout.css shows one or the other).
+    const std::string answer = xml_escape(q.answer);
     out += "<li><p>" + xml_escape(q.question) + "</p><details><summary>Answer</summary><p>" +
-           xml_escape(q.answer) + "</p></details></li>\n";
+           answer + "</p></details><p class=\"print-answer\"><b>Answer.</b> " + answer +
+           "</p></li>\n";
   }
   return out + "</ol>\n";
 }

@@ -36,3 +36,16 @@ TEST_CASE("the HUD counts a state's frames 1 to n and never shows -0.000", "[hud
   CHECK(text.find("-0.000") == std::string::npos);
   CHECK(text.find("-0.0\u00b0") == std::string::npos);
 }
+
+TEST_CASE("the HUD counts steps from 0, as --at STATE:FRACTION:STEP does", "[hud]") {
+  walk::WalkSpec spec;
+  spec.steps = 2;
+  const walk::Timeline tl = walk::solve_walk(spec);
+  // --at lift:0.5:1 is the second step's lift; the HUD names it step 1, of steps 0–1.
+  const walk::Frame& frame = tl.at_state(walk::StateKind::Lift, 0.5, 1);
+  CHECK(frame.step == 1);
+  const std::string text = all_text(tl, frame);
+  INFO(text);
+  CHECK(text.find("step 1 of 0\u20131") != std::string::npos);
+  CHECK(text.find("step 2") == std::string::npos);
+}

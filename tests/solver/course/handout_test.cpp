@@ -82,6 +82,11 @@ TEST_CASE("a lesson's handout has its narrative, equations, examples, plot and q
     CHECK(has(html, "<code>rest.start.hip.y</code>"));  // the examples table
     CHECK(has(html, "class=\"pass\">passed"));
     CHECK(has(html, "Why can the paper model"));  // the questions
+    // Each answer is folded on screen and written out for print (a closed <details>
+    // prints closed: issue 13).
+    CHECK(has(html, "<p class=\"print-answer\"><b>Answer.</b> "));
+    CHECK(
+        has(html, "@media print { details { display: none; } .print-answer { display: block; } }"));
     CHECK(has(html, "walk-render is not installed"));
     CHECK(fs::exists(dir / "angles.svg"));
     CHECK(has(read_text(dir / "angles.svg"), "<svg"));

@@ -105,14 +105,59 @@ TEST_CASE("mathml: a fraction is written inline, as the lesson writes it", "[mat
              "<msub><mi>x</mi><mrow><mn>1</mn></mrow></msub><mo>)</mo><mo>/</mo><mi>N</mi>"));
 }
 
-TEST_CASE("mathml: a matrix is its brackets and commas", "[mathml]") {
+TEST_CASE("mathml: a list of rows is a bracketed matrix, not a nested list", "[mathml]") {
+  // Issue 13: J printed as [[2L, −L], [0, 0]], brackets and commas.
   CHECK(walk::equation_mathml("[[2L, 0], [0, L]]") ==
-        math("<mo>[</mo><mo>[</mo><mn>2</mn><mi>L</mi><mo>,</mo><mn>0</mn><mo>]</mo><mo>,</mo>"
-             "<mo>[</mo><mn>0</mn><mo>,</mo><mi>L</mi><mo>]</mo><mo>]</mo>"));
-  // A transposed vector: ᵀ scripts the closing parenthesis.
+        math("<mrow><mo>[</mo><mtable><mtr><mtd><mn>2</mn><mi>L</mi></mtd><mtd><mn>0</mn></mtd>"
+             "</mtr><mtr><mtd><mn>0</mn></mtd><mtd><mi>L</mi></mtd></mtr></mtable><mo>]</mo>"
+             "</mrow>"));
+  // Not a matrix: rows of different lengths, or an index, stay as written.
+  CHECK(walk::equation_mathml("[[a], [b, c]]").find("<mtable>") == std::string::npos);
+  CHECK(walk::equation_mathml("J[1][0]").find("<mtable>") == std::string::npos);
+}
+
+TEST_CASE("mathml: a script after a closing bracket scripts the whole group", "[mathml]") {
+  // Issue 13: "(δx, δy)ᵀ" had ᵀ on the ")" alone, so a tall "(" and a small ")" printed.
   CHECK(walk::equation_mathml("(δx, δy)ᵀ") ==
-        math("<mo>(</mo><mi>δ</mi><mi>x</mi><mo>,</mo><mi>δ</mi><mi>y</mi>"
-             "<msup><mo>)</mo><mrow><mi>T</mi></mrow></msup>"));
+        math("<msup><mrow><mo>(</mo><mi>δ</mi><mi>x</mi><mo>,</mo><mi>δ</mi><mi>y</mi>"
+             "<mo>)</mo></mrow><mrow><mi>T</mi></mrow></msup>"));
+  CHECK(walk::equation_mathml("a(b)² + c") ==
+        math("<mi>a</mi><msup><mrow><mo>(</mo><mi>b</mi><mo>)</mo></mrow><mrow><mn>2</mn></mrow>"
+             "</msup><mo>+</mo><mi>c</mi>"));
+  // Nested: the outer group is the base, the inner one stays inside it.
+  const std::string nested = walk::equation_mathml("((a)ᵀ b)ᵀ");
+  CHECK(nested.rfind("<math display=\"block\"><mrow><msup><mrow><mo>(</mo><msup><mrow><mo>(</mo>",
+                     0) == 0);
+}
+
+TEST_CASE("mathml: a long equation is broken into lines at commas, then at + and −", "[mathml]") {
+  // Eq. (9) ran past the printed page's right margin.
+  const std::string eq9 = walk::equation_mathml(
+      "x = 2L cos α + L sin(θ − (90° − α)) + L sin(θ − (90° − α) − ζ), "
+      "y = 2L sin α − L cos(θ − (90° − α)) − L cos(θ − (90° − α) − ζ)");
+  CHECK(eq9.find("<mtable class=\"lines\">") != std::string::npos);
+  size_t rows = 0;
+  for (size_t at = eq9.find("<mtr>"); at != std::string::npos; at = eq9.find("<mtr>", at + 1)) {
+    ++rows;
+  }
+  CHECK(rows == 4);  // x = … + …, then + …; y = … − …, then − …
+  // Never inside brackets: every line's brackets balance.
+  for (size_t at = eq9.find("<mtd>"); at != std::string::npos; at = eq9.find("<mtd>", at + 1)) {
+    const std::string line = eq9.substr(at, eq9.find("</mtd>", at) - at);
+    size_t open = 0, close = 0;
+    for (size_t k = line.find("<mo>(</mo>"); k != std::string::npos;
+         k = line.find("<mo>(</mo>", k + 1)) {
+      ++open;
+    }
+    for (size_t k = line.find("<mo>)</mo>"); k != std::string::npos;
+         k = line.find("<mo>)</mo>", k + 1)) {
+      ++close;
+    }
+    INFO(line);
+    CHECK(open == close);
+  }
+  // A short one stays one row.
+  CHECK(walk::equation_mathml("x = L sin θ + L sin(θ − ζ)").find("<mtable") == std::string::npos);
 }
 
 TEST_CASE("mathml: < > & and quotes are escaped", "[mathml]") {

@@ -1,0 +1,39 @@
+#include "preview/param_panel.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "solver/model/input_error.h"
+
+namespace preview {
+
+double nudge_step(const walk::ParamSpec& spec) {
+  if (spec.integer) return 5;  // N: the F5/F6 step
+  const std::string_view unit = spec.unit;
+  if (unit == "deg") return 5;
+  if (unit == "deg/s") return 10;
+  if (unit == "deg/s^2") return 50;
+  if (unit == "s") return 0.005;  // dt: 1/200 s, a tenth of the default 0.04 s
+  if (unit == "kg") return 1;
+  if (unit == "m/s^2") return 0.5;
+  return 0.01;  // metres: lengths of the figure, 1 cm
+}
+
+std::string param_row(const ParamEditor& editor, int index, const walk::Params& params) {
+  const walk::ParamSpec& spec = walk::param_specs()[static_cast<size_t>(index)];
+  const bool here = index == editor.selected;
+  const std::string value = here && editor.typing
+                                ? *editor.typing + "_"
+                                : walk::format_number(walk::written_value(spec, params), 4);
+  return fmt::format("{}{:<9}{:>8} {}", here ? "\u2192 " : "  ", spec.name, value, spec.unit);
+}
+
+bool is_value_character(std::string_view key) {
+  return key.size() == 1 && (std::isdigit(static_cast<unsigned char>(key[0])) ||
+                             std::strchr(".-+e", key[0]) != nullptr);
+}
+
+}  // namespace preview

@@ -1,0 +1,35 @@
+// The parameter panel: every parameter of walk::param_specs() (c1, c2 and the fall's
+// masses included), one row each, so any value a refusal names can be changed in class.
+// The keys and the mouse act on the same state: a selected row, moved by +/- one step or
+// typed as a value the solver's own parser checks.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "solver/model/params.h"
+
+namespace preview {
+
+struct ParamEditor {
+  bool open = false;
+  int selected = 0;                   // index into walk::param_specs()
+  std::optional<std::string> typing;  // the value being typed, until Enter or Esc
+
+  int count() const { return static_cast<int>(walk::param_specs().size()); }
+  const walk::ParamSpec& spec() const { return walk::param_specs()[static_cast<size_t>(selected)]; }
+  void select(int index) { selected = ((index % count()) + count()) % count(); }
+};
+
+// What +/- moves a parameter by, in its written unit: 5° for an angle, 5 frames for N,
+// about a twentieth of the default for lengths, masses and rates.
+double nudge_step(const walk::ParamSpec& spec);
+
+// The row's text, "c1      -30 deg/s"; while typing, the typed text and a cursor.
+std::string param_row(const ParamEditor& editor, int index, const walk::Params& params);
+
+// A key typed into a value: digits, '.', '-', '+', 'e'. Other keys end or edit the typing.
+bool is_value_character(std::string_view key);
+
+}  // namespace preview

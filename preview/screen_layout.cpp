@@ -1,0 +1,213 @@
+#include "preview/screen_layout.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "preview/player.h"
+#include "solver/model/pose.h"
+
+namespace preview {
+
+namespace {
+
+constexpr double kHudShare = 0.34;        // of the window's width
+constexpr double kNarrativeShare = 0.30;  // of the window's height, when a lesson is loaded
+constexpr int kParamColumns = 27;         // "→ body_mass    1000 deg/s^2" and its buttons
+
+const char* compare_title(walk::IkMode mode) {
+  return mode == walk::IkMode::Seed ? "seed: one J\u207a step a frame"
+                                    : "exact: solved every frame";
+}
+
+void add_lines(std::vector<PanelLine>& lines, const std::vector<std::string>& texts, double px,
+               const Rgb& colour) {
+  for (const std::string& text : texts) lines.push_back({text, px, colour});
+}
+
+// The lesson's lines for the current state: title, equation, narrative; all of them wrapped,
+// then the window of them the panel has room for.
+TextPanel lesson_panel(const ViewState& state, const PixelRect& area, double px,
+                       const SizedMeasure& measure) {
+  TextPanel panel;
+  const LessonPanel& lesson = *state.lesson;
+  const walk::StateKind kind = state.frame().state;
+  const std::string& narrative = lesson.narrative(kind);
+  const std::string& equation = lesson.equation(kind);
+  if (narrative.empty() && equation.empty()) return panel;
+  panel.margin = 0.6 * px;
+  const double outer = panel.margin;  // the panel stands off the area's edges by this
+  const double scrollbar = 0.5 * px;
+  const double text_width = area.width - 2 * outer - 2 * panel.margin - scrollbar;
+  const auto wrap = [&](const std::string& text, double size) {
+    return wrap_words(text, text_width, [&](std::string_view t) { return measure(t, size); });
+  };
+  std::vector<PanelLine> all;
+  add_lines(all, wrap(lesson.title(), 0.8 * px), 0.8 * px, colours::kTextDim);
+  add_lines(all, wrap(equation, px), px, colours::kHeading);
+  add_lines(all, wrap(narrative, px), px, colours::kText);
+  const double line = px * kLineSpacing;
+  const double room = area.height - 2 * outer - 2 * panel.margin;
+  const int fits = std::max(1, static_cast<int>(std::floor(room / line)));
+  const bool here = state.lesson_scroll.span == span_of(state.timeline(), state.player.frame());
+  panel.scroll =
+      scroll_window(static_cast<int>(all.size()), fits, here ? state.lesson_scroll.offset : 0);
+  panel.lines.assign(all.begin() + panel.scroll.first,
+                     all.begin() + panel.scroll.first + panel.scroll.shown);
+  const double height = panel.scroll.shown * line + 2 * panel.margin;
+  panel.rect = {area.x + outer, area.bottom() - outer - height, area.width - 2 * outer, height};
+  return panel;
+}
+
+ParamPanelLayout param_panel(const ViewState& state, double right, double top, double bottom,
+                             double px, const SizedMeasure& measure) {
+  ParamPanelLayout panel;
+  if (!state.params.open) return panel;
+  panel.px = 0.8 * px;
+  panel.margin = 0.5 * px;
+  panel.row_height = panel.px * kLineSpacing;
+  const double column = measure("M", panel.px);
+  panel.button_width = 2 * column;
+  const double width = kParamColumns * column + 2 * panel.button_width + 3 * panel.margin;
+  panel.rect = {right - width, top, width, std::max(0.0, bottom - top)};
+  // A heading row, then as many parameter rows as fit, around the selected one.
+  const int fits =
+      std::max(1, static_cast<int>((panel.rect.height - 2 * panel.margin) / panel.row_height) - 1);
+  const int count = state.params.count();
+  panel.rows = scroll_window(count, fits, state.params.selected - fits / 2);
+  panel.first_row_y = top + panel.margin + panel.row_height;
+  panel.plus_x = panel.rect.x + width - panel.margin - panel.button_width;
+  panel.minus_x = panel.plus_x - panel.margin / 2 - panel.button_width;
+  return panel;
+}
+
+}  // namespace
+
+double font_px(int window_height) {
+  return std::max(14.0, window_height / 29.0);
+}
+
+Layout layout_for(const ViewState& state, int width, int height, const SizedMeasure& measure) {
+  Layout layout;
+  const double px = font_px(height);
+  layout.px = px;
+  const double hud_width = state.flat ? 0.0 : std::round(kHudShare * width);
+  layout.hud = {0, 0, hud_width, double(height)};
+  layout.scene = {hud_width, 0, width - hud_width, double(height)};
+  const PixelRect& scene = layout.scene;
+  const int count = state.compare ? 2 : 1;
+
+  // The notice band: every line of the notice (at least one line is always kept free, so
+  // a short notice moves nothing), then the seed | exact titles. The views start under it.
+  double band = 0;
+  if (!state.flat) {
+    TextPanel& notice = layout.notice;
+    const double notice_px = 0.9 * px;
+    notice.margin = 0.5 * px;
+    const double text_width = scene.width - 4 * notice.margin;
+    std::vector<std::string> lines = wrap_words(
+        state.notice, text_width, [&](std::string_view t) { return measure(t, notice_px); });
+    add_lines(notice.lines, lines, notice_px, colours::kNotice);
+    notice.scroll =
+        scroll_window(static_cast<int>(lines.size()), static_cast<int>(lines.size()), 0);
+    const int rows = std::max<int>(1, static_cast<int>(lines.size()));
+    const double notice_height = rows * notice_px * kLineSpacing + 2 * notice.margin;
+    notice.rect = {scene.x + notice.margin, notice.margin, scene.width - 2 * notice.margin,
+                   lines.empty() ? 0.0 : notice_height};
+    band = notice.margin + notice_height;
+    layout.title_px = 0.75 * px;
+    layout.title_y = band;
+  }
+
+  // The lesson's panel gets the bottom of the scene, so it never hides the feet.
+  const int narrative_height =
+      state.lesson && !state.flat ? static_cast<int>(kNarrativeShare * height) : 0;
+  layout.lesson_area = {scene.x, double(height - narrative_height), scene.width,
+                        double(narrative_height)};
+  if (narrative_height > 0) layout.lesson = lesson_panel(state, layout.lesson_area, px, measure);
+
+  // The parameter panel stands right of the views, from the band down to the lesson.
+  layout.params =
+      param_panel(state, scene.x + scene.width, band, height - narrative_height, px, measure);
+  const double views_width = scene.width - layout.params.rect.width;
+
+  std::vector<std::vector<std::string>> titles(static_cast<size_t>(count));
+  size_t title_rows = 0;
+  if (state.compare && !state.flat) {
+    for (int i = 0; i < count; ++i) {
+      const walk::IkMode mode = i == 0 ? walk::IkMode::Seed : walk::IkMode::Exact;
+      const walk::Frame& f = state.session.timeline(mode).frames[state.player.frame()];
+      const std::string title =
+          std::string(compare_title(mode)) + fmt::format("   residual {:.1e} m", f.ik.residual);
+      const double room = views_width / count - 2 * px;
+      titles[i] =
+          wrap_words(title, room, [&](std::string_view t) { return measure(t, layout.title_px); });
+      title_rows = std::max(title_rows, titles[i].size());
+    }
+    band += double(title_rows) * layout.title_px * kLineSpacing + 0.5 * px;
+  }
+  const int top = static_cast<int>(std::ceil(band));
+  const int view_height = std::max(1, height - narrative_height - top);
+  for (int i = 0; i < count; ++i) {
+    const int x0 = static_cast<int>(hud_width + views_width * i / count);
+    const int x1 = static_cast<int>(hud_width + views_width * (i + 1) / count);
+    const walk::IkMode mode = !state.compare ? state.session.spec().ik
+                              : i == 0       ? walk::IkMode::Seed
+                                             : walk::IkMode::Exact;
+    layout.views.push_back({{x0, narrative_height, x1 - x0, view_height},
+                            {double(x0), double(top), double(x1 - x0), double(view_height)},
+                            mode,
+                            std::move(titles[static_cast<size_t>(i)])});
+  }
+  return layout;
+}
+
+SceneBox camera_box(const ViewState& state) {
+  const Session& session = state.session;
+  SceneBox box = session.scene_box();
+  const double follow = session.follow_width();
+  const double whole = box.max.x() - box.min.x();
+  if (whole <= follow) return box;
+  // Centred on the hips, but never past the walk's ends.
+  const double hip = walk::at(state.frame().joints, walk::Joint::Hip).x();
+  const double half = 0.5 * follow;
+  const double centre = std::clamp(hip, box.min.x() + half, box.max.x() - half);
+  box.min.x() = centre - half;
+  box.max.x() = centre + half;
+  return box;
+}
+
+std::vector<std::pair<std::string, glm::dvec2>> joint_pixels(const ViewState& state,
+                                                             const Layout& layout, int height) {
+  const SceneView& view = layout.views.front();
+  const ViewMatrices m = view_matrices(state.camera, camera_box(state),
+                                       double(view.viewport.width) / view.viewport.height);
+  const walk::Frame& frame = state.session.timeline(view.mode).frames[state.player.frame()];
+  std::vector<std::pair<std::string, glm::dvec2>> joints;
+  for (int j = 0; j < walk::kJointCount; ++j) {
+    const auto joint = static_cast<walk::Joint>(j);
+    joints.emplace_back(std::string(walk::joint_name(joint)),
+                        project_to_pixel(m, view.viewport, height, walk::at(frame.joints, joint)));
+  }
+  return joints;
+}
+
+int lesson_scroll_limit(const Layout& layout) {
+  return layout.lesson.scroll.last_offset();
+}
+
+std::optional<ParamClick> param_click(const Layout& layout, double x, double y) {
+  const ParamPanelLayout& panel = layout.params;
+  if (panel.rect.width <= 0 || !panel.rect.contains(x, y) || y < panel.first_row_y) {
+    return std::nullopt;
+  }
+  const int row = static_cast<int>((y - panel.first_row_y) / panel.row_height);
+  if (row >= panel.rows.shown) return std::nullopt;
+  const int index = panel.rows.first + row;
+  if (x >= panel.plus_x) return ParamClick{index, +1};
+  if (x >= panel.minus_x) return ParamClick{index, -1};
+  return ParamClick{index, 0};
+}
+
+}  // namespace preview

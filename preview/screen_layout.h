@@ -1,0 +1,100 @@
+// Where everything of the class view goes in a window of a given size: the head-up panel,
+// the notice band over the 3-D views (so a notice never covers the figure), the 3-D views,
+// the lesson panel under them and the parameter panel beside them, and the lines of text
+// each panel shows, wrapped whole and scrolled. Pure (text is measured by a function), so
+// tests check the layout without a display; preview/gl draws exactly this.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "preview/camera.h"
+#include "preview/controller.h"
+#include "preview/palette.h"
+#include "preview/text_wrap.h"
+
+namespace preview {
+
+struct PixelRect {
+  double x = 0, y = 0, width = 0, height = 0;  // origin top-left
+  bool contains(double px, double py) const {
+    return px >= x && px < x + width && py >= y && py < y + height;
+  }
+  double bottom() const { return y + height; }
+};
+
+// The font size for a window of this height: about 1/29 of it, 25 px at 720p.
+double font_px(int window_height);
+inline constexpr double kLineSpacing = 1.32;  // baseline to baseline, in font sizes
+
+struct PanelLine {
+  std::string text;
+  double px;
+  Rgb colour;
+};
+
+// Lines of text on one dark panel, already wrapped and scrolled.
+struct TextPanel {
+  PixelRect rect;  // height 0: nothing to draw
+  double margin = 0;
+  std::vector<PanelLine> lines;  // those shown
+  ScrollWindow scroll;           // over all of them (nothing hidden when !more_*)
+};
+
+struct SceneView {
+  Viewport viewport;  // OpenGL's, origin bottom-left
+  PixelRect area;     // the same, origin top-left
+  walk::IkMode mode;
+  std::vector<std::string> title;  // seed | exact: what this view is, in the notice band
+};
+
+struct ParamPanelLayout {
+  PixelRect rect;  // width 0 when the panel is closed
+  double px = 0, row_height = 0, margin = 0;
+  ScrollWindow rows;       // the parameters shown (indices into walk::param_specs())
+  double first_row_y = 0;  // top of the first shown row
+  double minus_x = 0, plus_x = 0, button_width = 0;  // the [−] [+] buttons of each row
+};
+
+struct Layout {
+  double px = 14;    // the body font size
+  PixelRect hud;     // width 0 when there is none (flat pictures)
+  PixelRect scene;   // the part of the window right of the HUD
+  TextPanel notice;  // the band at the top of the scene: the notice, then seed | exact titles
+  double title_px = 0, title_y = 0;
+  TextPanel lesson;  // the lesson's panel under the views (height 0 without one)
+  PixelRect lesson_area;
+  ParamPanelLayout params;
+  std::vector<SceneView> views;
+};
+
+// `measure(text, px)`: the drawn width of text at font size px.
+using SizedMeasure = std::function<double(std::string_view, double)>;
+Layout layout_for(const ViewState& state, int width, int height, const SizedMeasure& measure);
+
+// The box the camera frames at the current frame: the whole walk when it is short, else a
+// window of two steps' width that follows the hips (a 10-step walk would otherwise be drawn
+// at a fifth of the size, its labels on top of each other).
+SceneBox camera_box(const ViewState& state);
+
+// The pixel position (origin top-left) of every joint of the current frame in the first
+// 3-D view, from the same layout and matrices the picture is drawn with.
+std::vector<std::pair<std::string, glm::dvec2>> joint_pixels(const ViewState& state,
+                                                             const Layout& layout, int height);
+
+// The lesson panel's last scroll offset for this layout: PgDn beyond it does nothing.
+int lesson_scroll_limit(const Layout& layout);
+
+// What a click at (x, y) in the parameter panel does: select a row, and step it by −1 or +1
+// (its [−] [+] buttons) or start typing its value (the value).
+struct ParamClick {
+  int index;
+  int direction;  // −1, +1, or 0: the row itself
+};
+std::optional<ParamClick> param_click(const Layout& layout, double x, double y);
+
+}  // namespace preview

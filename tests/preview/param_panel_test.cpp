@@ -1,0 +1,84 @@
+// The parameter panel (issue 13): every parameter a refusal can name is changeable from the
+// class view, by keys and by the same calls the mouse makes.
+#include <catch2/catch.hpp>
+
+#include <set>
+#include <string>
+
+#include "preview/controller.h"
+#include "solver/cli/walk_options.h"
+
+using namespace preview;
+
+namespace {
+ViewState stick() {
+  walk::WalkOptions options;
+  options.figure = "stick";
+  return ViewState{Session(walk::make_walk_spec(options))};
+}
+double value_of(const ViewState& state, const char* name) {
+  return walk::written_value(*walk::find_param(name), state.session.spec().params);
+}
+void select(ViewState& state, const char* name) {
+  apply(state, Action::ToggleParams);
+  while (std::string(state.params.spec().name) != name) apply(state, Action::NextParam);
+}
+}  // namespace
+
+TEST_CASE("Tab visits every parameter of param_specs(), c1, c2 and the fall's included",
+          "[params]") {
+  ViewState state = stick();
+  apply(state, Action::ToggleParams);
+  std::set<std::string> seen;
+  for (size_t i = 0; i < walk::param_specs().size(); ++i) {
+    seen.insert(state.params.spec().name);
+    press(state, "tab");
+  }
+  CHECK(seen.size() == walk::param_specs().size());
+  for (const char* name : {"c1", "c2", "body_mass", "leg_mass", "gravity", "dt", "theta1"}) {
+    CHECK(seen.count(name) == 1);
+  }
+  CHECK(state.params.selected == 0);  // round again
+}
+
+TEST_CASE("with the panel open + and - step the selected parameter, and typing sets it",
+          "[params]") {
+  ViewState state = stick();
+  select(state, "c2");
+  const double c2 = value_of(state, "c2");
+  const double zoom = state.camera.zoom;
+  press(state, "-");
+  CHECK(value_of(state, "c2") == Approx(c2 - nudge_step(*walk::find_param("c2"))));
+  CHECK(state.camera.zoom == zoom);  // not a zoom while the panel is open
+  // Typed: Enter starts, digits (the figure keys 1-4 too) and '-' are the value, Enter sets.
+  select(state, "c1");
+  for (const char* key : {"enter", "-", "2", "0", "backspace", "5", "enter"}) press(state, key);
+  CHECK(value_of(state, "c1") == Approx(-25));
+  CHECK(state.session.spec().figure == walk::FigureKind::Stick);  // "4" did not switch figure
+  CHECK(state.notice == "c1 = -25 deg/s");
+}
+
+TEST_CASE("a typed value out of range is refused with the allowed range, and Esc cancels",
+          "[params]") {
+  ViewState state = stick();
+  select(state, "theta1");
+  const double theta1 = value_of(state, "theta1");
+  for (const char* key : {"enter", "9", "5", "enter"}) press(state, key);
+  CHECK(value_of(state, "theta1") == theta1);
+  CHECK(state.notice.rfind("refused: ", 0) == 0);
+  CHECK(state.notice.find("(0, 90)") != std::string::npos);
+  for (const char* key : {"enter", "3", "esc"}) press(state, key);
+  CHECK_FALSE(state.params.typing);
+  CHECK(value_of(state, "theta1") == theta1);
+  CHECK_FALSE(state.requests.quit);  // Esc ended the typing, not the program
+}
+
+TEST_CASE("N from the panel keeps N·dt, as F5/F6 do", "[params]") {
+  ViewState state = stick();
+  select(state, "N");
+  const auto& p = state.session.spec().params;
+  const double duration = p.N * p.dt;
+  press(state, "+");
+  CHECK(state.session.spec().params.N == 30);
+  CHECK(state.session.spec().params.N * state.session.spec().params.dt == Approx(duration));
+}

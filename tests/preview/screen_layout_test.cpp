@@ -1,0 +1,136 @@
+// Where the class view puts things (issue 13): the lesson's text whole and scrollable, a
+// notice that never covers the figure, panels inside narrow windows, a camera that follows
+// a long walk. The layout is measured as DejaVu Sans Mono draws: 0.602 of the size a glyph.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include "preview/screen_layout.h"
+#include "solver/cli/walk_options.h"
+#include "solver/io/utf8.h"
+#include "solver/model/pose.h"
+
+using namespace preview;
+
+namespace {
+
+const SizedMeasure kMono = [](std::string_view t, double px) {
+  return 0.602 * px * double(walk::code_point_count(t));
+};
+
+std::string lesson_path(const char* name) {
+  return (std::filesystem::path(WALK_SOURCE_DIR) / "lessons" / name).string();
+}
+
+ViewState lesson_state(const char* name) {
+  walk::WalkOptions options;
+  options.lesson = lesson_path(name);
+  ViewState state{Session(walk::make_walk_spec(options))};
+  state.lesson = LessonPanel::load(options.lesson);
+  return state;
+}
+
+void go_to_state(ViewState& state, walk::StateKind kind) {
+  while (state.frame().state != kind) apply(state, Action::NextState);
+}
+
+}  // namespace
+
+TEST_CASE("lesson 3's State 3 text is shown whole: PgDn reaches its last sentence", "[layout]") {
+  ViewState state = lesson_state("03-step.toml");
+  go_to_state(state, walk::StateKind::Step);
+  const Layout first = layout_for(state, 1280, 720, kMono);
+  REQUIRE(first.lesson.scroll.more_below());  // more text than room: it must scroll
+  for (const PanelLine& line : first.lesson.lines) {
+    CHECK(line.text.find("\u2026") == std::string::npos);
+  }
+  for (int i = 0; i < 40; ++i) apply(state, Action::LessonDown);
+  const Layout end = layout_for(state, 1280, 720, kMono);
+  CHECK_FALSE(end.lesson.scroll.more_below());
+  CHECK(end.lesson.scroll.more_above());
+  CHECK(end.lesson.lines.back().text.find("pitched forward by 90\u00b0 \u2212 \u03b1.") !=
+        std::string::npos);
+  // A new state starts at the top of its own text.
+  apply(state, Action::NextState);
+  CHECK(layout_for(state, 1280, 720, kMono).lesson.scroll.first == 0);
+}
+
+TEST_CASE("every lesson's panel stays inside the window, and every line inside the panel",
+          "[layout]") {
+  for (const char* name : {"03-step.toml", "05-singularity.toml", "07-phase2.toml"}) {
+    for (const auto& [width, height] : {std::pair{640, 480}, {800, 600}, {1280, 720}}) {
+      ViewState state = lesson_state(name);
+      for (int s = 0; s < 4; ++s) {
+        INFO(name << " at " << width << "x" << height << ", state " << s);
+        const Layout layout = layout_for(state, width, height, kMono);
+        const TextPanel& panel = layout.lesson;
+        if (panel.rect.height > 0) {
+          CHECK(panel.rect.x >= layout.scene.x);
+          CHECK(panel.rect.x + panel.rect.width <= width);
+          CHECK(panel.rect.bottom() <= height);
+          for (const PanelLine& line : panel.lines) {
+            CHECK(kMono(line.text, line.px) <= panel.rect.width - 2 * panel.margin);
+          }
+        }
+        apply(state, Action::NextState);
+      }
+    }
+  }
+}
+
+TEST_CASE("a long refusal is shown whole above the views and covers no part of the figure",
+          "[layout]") {
+  walk::WalkOptions options;
+  options.figure = "stick";
+  ViewState state{Session(walk::make_walk_spec(options))};
+  state.compare = true;
+  apply(state, Action::NextState);
+  for (int i = 0; i < 30; ++i) apply(state, Action::StepUp);  // far beyond the legs' reach
+  REQUIRE(state.notice.rfind("refused: ", 0) == 0);
+  for (const auto& [width, height] : {std::pair{640, 480}, {1280, 720}}) {
+    const Layout layout = layout_for(state, width, height, kMono);
+    std::string shown;
+    for (const PanelLine& line : layout.notice.lines) shown += line.text + " ";
+    INFO(state.notice);
+    CHECK(shown == state.notice + " ");  // every word of it, in order
+    for (const SceneView& view : layout.views) {
+      CHECK(view.area.y >= layout.notice.rect.bottom());  // the views start under the band
+    }
+    // Every joint of the figure, the head included, is inside its view.
+    for (const auto& [name, pixel] : joint_pixels(state, layout, height)) {
+      INFO(name);
+      CHECK(pixel.y > layout.notice.rect.bottom());
+      CHECK(pixel.y > layout.views.front().area.y);
+    }
+  }
+}
+
+TEST_CASE("with --steps 10 the camera follows the figure, which keeps its size", "[layout]") {
+  const auto figure_height = [](int steps, double fraction) {
+    walk::WalkOptions options;
+    options.figure = "stick";
+    options.steps = steps;
+    ViewState state{Session(walk::make_walk_spec(options))};
+    state.camera.mode = ViewMode::Side;
+    state.player.seek(static_cast<int>(fraction * double(state.timeline().frames.size() - 1)));
+    const Layout layout = layout_for(state, 1280, 720, kMono);
+    const auto joints = joint_pixels(state, layout, 720);
+    double top = 1e9, bottom = -1e9, left = 1e9, right = -1e9;
+    for (const auto& [name, pixel] : joints) {
+      top = std::min(top, pixel.y);
+      bottom = std::max(bottom, pixel.y);
+      left = std::min(left, pixel.x);
+      right = std::max(right, pixel.x);
+    }
+    const SceneView& view = layout.views.front();
+    CHECK(left >= view.area.x);
+    CHECK(right <= view.area.x + view.area.width);
+    return bottom - top;
+  };
+  const double two = figure_height(2, 0.0);
+  CHECK(figure_height(10, 0.0) > 0.9 * two);
+  CHECK(figure_height(10, 0.55) > 0.9 * two);
+  CHECK(figure_height(10, 1.0) > 0.9 * two);
+}
