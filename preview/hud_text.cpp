@@ -39,7 +39,9 @@ std::vector<HudLine> hud_lines(const walk::Timeline& timeline, const walk::Frame
   std::vector<HudLine> lines;
   lines.push_back({fmt::format("{} \u00b7 phase {}", figure.name, figure.phase), LineStyle::Title});
   // Steps count from 0, as --at STATE:FRACTION:STEP, the CSV and the status JSON count them.
-  lines.push_back({fmt::format("step {} of 0\u2013{} \u00b7 swing {}", frame.step, spec.steps - 1,
+  const std::string steps =
+      spec.steps == 1 ? std::string("(the only one)") : fmt::format("of 0\u2013{}", spec.steps - 1);
+  lines.push_back({fmt::format("step {} {} \u00b7 swing {}", frame.step, steps,
                                frame.swing == walk::Side::Right ? "right" : "left"),
                    LineStyle::Body});
   lines.push_back(

@@ -13,7 +13,7 @@ namespace preview {
 namespace {
 
 constexpr double kHudShare = 0.34;        // of the window's width
-constexpr double kNarrativeShare = 0.30;  // of the window's height, when a lesson is loaded
+constexpr double kNarrativeShare = 0.36;  // of the window's height, when a lesson is loaded
 constexpr int kParamColumns = 27;         // "→ body_mass    1000 deg/s^2" and its buttons
 
 const char* compare_title(walk::IkMode mode) {
@@ -26,8 +26,19 @@ void add_lines(std::vector<PanelLine>& lines, const std::vector<std::string>& te
   for (const std::string& text : texts) lines.push_back({text, px, colour});
 }
 
-// The lesson's lines for the current state: title, equation, narrative; all of them wrapped,
-// then the window of them the panel has room for.
+// What the scroll bar's words say: where the shown lines are, and the key for the rest.
+std::string scroll_status(const ScrollWindow& scroll) {
+  if (!scroll.more_above() && !scroll.more_below()) return "";
+  std::string status = fmt::format("lines {}\u2013{} of {}", scroll.first + 1,
+                                   scroll.first + scroll.shown, scroll.total);
+  if (scroll.more_above()) status += " \u00b7 PgUp \u2191";
+  if (scroll.more_below()) status += " \u00b7 PgDn \u2193";
+  return status;
+}
+
+// The lesson's lines for the current state: its title pinned at the top (with the scroll
+// status beside it), then the equation and the narrative, wrapped whole; the window of
+// them the panel has room for.
 TextPanel lesson_panel(const ViewState& state, const PixelRect& area, double px,
                        const SizedMeasure& measure) {
   TextPanel panel;
@@ -38,24 +49,45 @@ TextPanel lesson_panel(const ViewState& state, const PixelRect& area, double px,
   if (narrative.empty() && equation.empty()) return panel;
   panel.margin = 0.6 * px;
   const double outer = panel.margin;  // the panel stands off the area's edges by this
-  const double scrollbar = 0.5 * px;
+  const double scrollbar = 0.6 * px;
   const double text_width = area.width - 2 * outer - 2 * panel.margin - scrollbar;
-  const auto wrap = [&](const std::string& text, double size) {
-    return wrap_words(text, text_width, [&](std::string_view t) { return measure(t, size); });
+  const auto wrap = [&](const std::string& text, double size, double width) {
+    return wrap_words(text, width, [&](std::string_view t) { return measure(t, size); });
   };
+  const double title_px = 0.8 * px;
+  // The title wrapped whole; the scroll status goes right of its last line, or on a line of
+  // its own when that line has no room for it.
+  add_lines(panel.pinned, wrap(lesson.title(), title_px, text_width), title_px, colours::kTextDim);
   std::vector<PanelLine> all;
-  add_lines(all, wrap(lesson.title(), 0.8 * px), 0.8 * px, colours::kTextDim);
-  add_lines(all, wrap(equation, px), px, colours::kHeading);
-  add_lines(all, wrap(narrative, px), px, colours::kText);
+  add_lines(all, wrap(equation, px, text_width), px, colours::kHeading);
+  add_lines(all, wrap(narrative, px, text_width), px, colours::kText);
   const double line = px * kLineSpacing;
-  const double room = area.height - 2 * outer - 2 * panel.margin;
+  const double pinned_height = double(panel.pinned.size()) * title_px * kLineSpacing;
+  const double room = area.height - 2 * outer - 2 * panel.margin - pinned_height;
   const int fits = std::max(1, static_cast<int>(std::floor(room / line)));
   const bool here = state.lesson_scroll.span == span_of(state.timeline(), state.player.frame());
   panel.scroll =
       scroll_window(static_cast<int>(all.size()), fits, here ? state.lesson_scroll.offset : 0);
   panel.lines.assign(all.begin() + panel.scroll.first,
                      all.begin() + panel.scroll.first + panel.scroll.shown);
-  const double height = panel.scroll.shown * line + 2 * panel.margin;
+  panel.status = scroll_status(panel.scroll);
+  if (!panel.status.empty()) {
+    const double beside =
+        panel.pinned.empty() ? text_width : measure(panel.pinned.back().text, title_px);
+    if (beside + px + measure(panel.status, title_px) > text_width) {
+      // One more pinned line: fewer scrolled lines fit.
+      panel.pinned.push_back({"", title_px, colours::kTextDim});
+      const int fewer =
+          std::max(1, static_cast<int>(std::floor((room - title_px * kLineSpacing) / line)));
+      panel.scroll =
+          scroll_window(static_cast<int>(all.size()), fewer, here ? state.lesson_scroll.offset : 0);
+      panel.lines.assign(all.begin() + panel.scroll.first,
+                         all.begin() + panel.scroll.first + panel.scroll.shown);
+      panel.status = scroll_status(panel.scroll);
+    }
+  }
+  const double pinned_now = double(panel.pinned.size()) * title_px * kLineSpacing;
+  const double height = pinned_now + panel.scroll.shown * line + 2 * panel.margin;
   panel.rect = {area.x + outer, area.bottom() - outer - height, area.width - 2 * outer, height};
   return panel;
 }

@@ -41,8 +41,10 @@ struct PanelLine {
 struct TextPanel {
   PixelRect rect;  // height 0: nothing to draw
   double margin = 0;
-  std::vector<PanelLine> lines;  // those shown
-  ScrollWindow scroll;           // over all of them (nothing hidden when !more_*)
+  std::vector<PanelLine> pinned;  // first, never scrolled (the lesson's title)
+  std::vector<PanelLine> lines;   // those of the scrolled part shown
+  ScrollWindow scroll;            // over all of them (nothing hidden when !more_*)
+  std::string status;             // right of the first pinned line: "lines 1–6 of 17 · PgDn ↓"
 };
 
 struct SceneView {

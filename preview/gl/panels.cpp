@@ -77,20 +77,31 @@ void draw_hud(const TextRenderer& text, const std::vector<HudLine>& lines, const
 }
 
 void draw_text_panel(const TextRenderer& text, const TextPanel& panel) {
-  if (panel.rect.height <= 0 || panel.lines.empty()) return;
+  if (panel.rect.height <= 0 || (panel.lines.empty() && panel.pinned.empty())) return;
   const PixelRect& r = panel.rect;
   draw_panel(r, 0.85f);
   double y = r.y + panel.margin;
-  for (const PanelLine& line : panel.lines) {
-    y += line.px * kLineSpacing;
-    text.draw(r.x + panel.margin, y - 0.3 * line.px, line.text, line.px, line.colour);
+  for (const auto* lines : {&panel.pinned, &panel.lines}) {
+    for (const PanelLine& line : *lines) {
+      y += line.px * kLineSpacing;
+      text.draw(r.x + panel.margin, y - 0.3 * line.px, line.text, line.px, line.colour);
+    }
   }
   const ScrollWindow& scroll = panel.scroll;
   if (!scroll.more_above() && !scroll.more_below()) return;
-  // The scroll bar: the track is all the text, the thumb the part shown.
-  const double px = panel.lines.front().px;
-  const double track_x = r.x + r.width - 0.45 * px, track_w = 0.25 * px;
-  const double track_y = r.y + panel.margin, track_h = r.height - 2 * panel.margin;
+  double pinned = 0;
+  for (const PanelLine& line : panel.pinned) pinned += line.px * kLineSpacing;
+  if (!panel.status.empty() && !panel.pinned.empty()) {  // right of the last pinned line
+    const double size = panel.pinned.back().px;
+    text.draw(r.x + r.width - panel.margin - 0.8 * size - text.width(panel.status, size),
+              r.y + panel.margin + pinned - 0.3 * size, panel.status, size, colours::kHeading);
+  }
+  // The scroll bar beside the scrolled lines: the track is all the text, the thumb the part
+  // shown.
+  const double px = panel.lines.empty() ? panel.pinned.front().px : panel.lines.front().px;
+  const double track_x = r.x + r.width - 0.5 * px, track_w = 0.25 * px;
+  const double track_y = r.y + panel.margin + pinned + 0.2 * px;
+  const double track_h = r.y + r.height - panel.margin - track_y;
   draw_panel({track_x, track_y, track_w, track_h}, 0.9f);
   glColor4f(colours::kTextDim[0], colours::kTextDim[1], colours::kTextDim[2], 0.9f);
   const double top = track_y + track_h * scroll.first / scroll.total;
@@ -101,14 +112,6 @@ void draw_text_panel(const TextRenderer& text, const TextPanel& panel) {
   glVertex2d(track_x + track_w, top + height);
   glVertex2d(track_x, top + height);
   glEnd();
-  const double mark = 0.8 * px, mark_x = track_x - text.width("\u2191 PgUp", mark) - 0.3 * px;
-  if (scroll.more_above()) {
-    text.draw(mark_x, r.y + panel.margin + mark, "\u2191 PgUp", mark, colours::kHeading);
-  }
-  if (scroll.more_below()) {
-    text.draw(mark_x, r.y + r.height - panel.margin - 0.2 * mark, "\u2193 PgDn", mark,
-              colours::kHeading);
-  }
 }
 
 void draw_param_panel(const TextRenderer& text, const ViewState& state,
