@@ -2,6 +2,9 @@
 
 #include <GL/gl.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "preview/gl/ik_overlay.h"
@@ -90,11 +93,22 @@ void FrameDrawer::draw_screen_text(
     const std::vector<std::pair<SceneLabel, glm::dvec2>>& labels) const {
   pixel_space(width, height);
   const double px = font_px(height);
+  std::vector<PixelRect> placed;
   for (const auto& [label, at] : labels) {
-    // The target's label sits above its point, so the point itself stays visible.
+    // The target's label sits above its point, so the point itself stays visible; a label
+    // that would overlap one already placed moves up until it does not.
     const bool target = label.text == "target";
-    draw_label(*text_, label.text, at.x, target ? at.y - 1.2 * px : at.y, 0.8 * px,
-               target ? colours::kTarget : colours::kAlpha);
+    const double size = 0.8 * px;
+    const double w = text_->width(label.text, size) + 0.5 * size, h = 1.15 * size;
+    double y = target ? at.y - 1.2 * px : at.y;
+    const auto overlaps = [&](double cy) {
+      return std::any_of(placed.begin(), placed.end(), [&](const PixelRect& r) {
+        return std::abs(r.x + r.width / 2 - at.x) < 0.5 * (r.width + w) && std::abs(r.y - cy) < h;
+      });
+    };
+    for (int tries = 0; tries < 8 && overlaps(y); ++tries) y -= h;
+    placed.push_back({at.x - w / 2, y, w, h});
+    draw_label(*text_, label.text, at.x, y, size, target ? colours::kTarget : colours::kAlpha);
   }
   const walk::Frame& frame = state.frame();
   std::vector<HudLine> lines = hud_lines(state.timeline(), frame);
