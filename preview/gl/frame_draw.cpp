@@ -9,6 +9,7 @@
 
 #include "preview/gl/ik_overlay.h"
 #include "preview/palette.h"
+#include "solver/io/utf8.h"
 #include "solver/model/pose.h"
 
 namespace preview {
@@ -116,7 +117,12 @@ void FrameDrawer::draw_screen_text(
                                  state.player.playing() ? "playing" : "paused",
                                  state.player.speed(), state.player.looping() ? "on" : "off"),
                    LineStyle::Dim});
-  if (!state.render_status.empty()) lines.push_back({state.render_status, LineStyle::Dim});
+  // The last render, wrapped to the HUD's columns (a dim line holds about 39 of them).
+  for (std::string& line : wrap_words(state.render_status, 39, [](std::string_view t) {
+         return double(walk::code_point_count(t));
+       })) {
+    lines.push_back({std::move(line), LineStyle::Dim});
+  }
   draw_hud(*text_, lines, layout.hud);
   draw_text_panel(*text_, layout.notice);
   for (const SceneView& view : layout.views) {
