@@ -239,6 +239,7 @@ size_t columns_of(const std::vector<Item>& items, size_t begin, size_t end) {
 // Where the lines start: after each top-level comma, then, for a line still too long,
 // before a top-level + or − (not the first item of the line), as many as needed.
 std::vector<size_t> line_starts(const std::vector<Item>& items) {
+  if (columns_of(items, 0, items.size()) <= kLineColumns) return {0};  // fits: one line
   std::vector<size_t> starts = {0};
   for (size_t i = 0; i + 1 < items.size(); ++i) {
     if (items[i].op == ',' && items[i].depth == 0) starts.push_back(i + 1);
