@@ -102,9 +102,10 @@ void FrameDrawer::draw_screen_text(
     const double size = 0.8 * px;
     const double w = text_->width(label.text, size) + 0.5 * size, h = 1.15 * size;
     double y = target ? at.y - 1.2 * px : at.y;
+    const double x = at.x;  // a lambda may not capture a structured binding (clang)
     const auto overlaps = [&](double cy) {
       return std::any_of(placed.begin(), placed.end(), [&](const PixelRect& r) {
-        return std::abs(r.x + r.width / 2 - at.x) < 0.5 * (r.width + w) && std::abs(r.y - cy) < h;
+        return std::abs(r.x + r.width / 2 - x) < 0.5 * (r.width + w) && std::abs(r.y - cy) < h;
       });
     };
     for (int tries = 0; tries < 8 && overlaps(y); ++tries) y -= h;
