@@ -38,7 +38,10 @@ std::vector<HudLine> hud_lines(const walk::Timeline& timeline, const walk::Frame
   const walk::IkReport& ik = frame.ik;
   std::vector<HudLine> lines;
   lines.push_back({fmt::format("{} \u00b7 phase {}", figure.name, figure.phase), LineStyle::Title});
-  lines.push_back({fmt::format("step {} of {} \u00b7 swing {}", frame.step + 1, spec.steps,
+  // Steps count from 0, as --at STATE:FRACTION:STEP, the CSV and the status JSON count them.
+  const std::string steps =
+      spec.steps == 1 ? std::string("(the only one)") : fmt::format("of 0\u2013{}", spec.steps - 1);
+  lines.push_back({fmt::format("step {} {} \u00b7 swing {}", frame.step, steps,
                                frame.swing == walk::Side::Right ? "right" : "left"),
                    LineStyle::Body});
   lines.push_back(
