@@ -222,6 +222,20 @@ void apply(ViewState& state, Action action) {
     case Action::ToggleCompare:
       state.compare = !state.compare;
       break;
+    case Action::ToggleGait: {
+      // The natural gait needs exact IK and two steps at least (a first and a closing one).
+      const bool natural = state.session.spec().gait == walk::Gait::Natural;
+      change_walk(
+          state,
+          [natural](walk::WalkSpec& s) {
+            s.gait = natural ? walk::Gait::Seed : walk::Gait::Natural;
+            s.ik = walk::IkMode::Exact;
+            if (!natural) s.steps = std::max(s.steps, 2);
+          },
+          natural ? "gait seed: the paper's four states"
+                  : "gait natural: a person's walk (b: beside the seed's)");
+      break;
+    }
     case Action::ViewOrbit:
       state.camera.mode = ViewMode::Orbit;
       break;

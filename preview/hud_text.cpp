@@ -37,16 +37,21 @@ std::vector<HudLine> hud_lines(const walk::Timeline& timeline, const walk::Frame
   const walk::FigureTraits& figure = walk::traits(spec.figure);
   const walk::IkReport& ik = frame.ik;
   std::vector<HudLine> lines;
-  lines.push_back({fmt::format("{} \u00b7 phase {}", figure.name, figure.phase), LineStyle::Title});
+  const bool natural = spec.gait == walk::Gait::Natural;
+  lines.push_back({natural ? fmt::format("{} \u00b7 natural gait", figure.name)
+                           : fmt::format("{} \u00b7 phase {}", figure.name, figure.phase),
+                   LineStyle::Title});
   // Steps count from 0, as --at STATE:FRACTION:STEP, the CSV and the status JSON count them.
   const std::string steps =
       spec.steps == 1 ? std::string("(the only one)") : fmt::format("of 0\u2013{}", spec.steps - 1);
   lines.push_back({fmt::format("step {} {} \u00b7 swing {}", frame.step, steps,
                                frame.swing == walk::Side::Right ? "right" : "left"),
                    LineStyle::Body});
-  lines.push_back(
-      {fmt::format("{} {}", walk::seed_state_number(frame.state), walk::state_name(frame.state)),
-       LineStyle::Heading});
+  // The seed's states by their number ("3 step"); the natural gait's phases by name.
+  const int number = walk::seed_state_number(frame.state);
+  lines.push_back({number > 0 ? fmt::format("{} {}", number, walk::state_name(frame.state))
+                              : walk::state_label(frame.state),
+                   LineStyle::Heading});
   lines.push_back({walk::state_equations(frame.state), LineStyle::Dim});
   if (frame.equation && *frame.equation) {
     lines.push_back({std::string("target from ") + frame.equation, LineStyle::Dim});
@@ -81,10 +86,17 @@ std::vector<HudLine> hud_lines(const walk::Timeline& timeline, const walk::Frame
     lines.push_back({fmt::format("residual {:.1e} m", ik.residual), LineStyle::Body});
   }
   lines.push_back({ik_line(timeline, frame), LineStyle::Dim});
-  lines.push_back(
-      {fmt::format("\u03b8\u2081 {:.0f}\u00b0  s {:.2f} m  N {}  {}", degrees(spec.params.theta1),
-                   spec.params.s, spec.params.N, walk::fall_model_name(spec.fall)),
-       LineStyle::Dim});
+  if (natural) {
+    lines.push_back(
+        {fmt::format("Fr {:.2f}  duty {:.2f}  knee {:.0f}\u00b0  g: gait", spec.params.froude,
+                     spec.params.duty, degrees(spec.params.knee_swing)),
+         LineStyle::Dim});
+  } else {
+    lines.push_back(
+        {fmt::format("\u03b8\u2081 {:.0f}\u00b0  s {:.2f} m  N {}  {}", degrees(spec.params.theta1),
+                     spec.params.s, spec.params.N, walk::fall_model_name(spec.fall)),
+         LineStyle::Dim});
+  }
   return lines;
 }
 

@@ -26,6 +26,7 @@ enum class Action {
   FigureStick,
   ToggleIkMode,
   ToggleCompare,
+  ToggleGait,
   ViewOrbit,
   ViewSide,
   ViewFront,

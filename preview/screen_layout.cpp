@@ -16,7 +16,12 @@ constexpr double kHudShare = 0.34;        // of the window's width
 constexpr double kNarrativeShare = 0.36;  // of the window's height, when a lesson is loaded
 constexpr int kParamColumns = 27;         // "→ body_mass    1000 deg/s^2" and its buttons
 
-const char* compare_title(walk::IkMode mode) {
+// The side-by-side views' titles: seed | exact IK of the seed's walk, or (a natural walk)
+// the seed's walk | the natural one (session.h).
+const char* compare_title(walk::IkMode mode, walk::Gait gait) {
+  if (gait == walk::Gait::Natural) {
+    return mode == walk::IkMode::Seed ? "the seed's walk" : "natural: a person's walk";
+  }
   return mode == walk::IkMode::Seed ? "seed: one J\u207a step a frame"
                                     : "exact: solved every frame";
 }
@@ -169,9 +174,9 @@ Layout layout_for(const ViewState& state, int width, int height, const SizedMeas
   if (state.compare && !state.flat) {
     for (int i = 0; i < count; ++i) {
       const walk::IkMode mode = i == 0 ? walk::IkMode::Seed : walk::IkMode::Exact;
-      const walk::Frame& f = state.session.timeline(mode).frames[state.player.frame()];
-      const std::string title =
-          std::string(compare_title(mode)) + fmt::format("   residual {:.1e} m", f.ik.residual);
+      const walk::Frame& f = state.session.frame_at(mode, state.player.frame());
+      const std::string title = std::string(compare_title(mode, state.session.spec().gait)) +
+                                fmt::format("   residual {:.1e} m", f.ik.residual);
       const double room = views_width / count - 2 * px;
       titles[i] =
           wrap_words(title, room, [&](std::string_view t) { return measure(t, layout.title_px); });
@@ -215,7 +220,7 @@ std::vector<std::pair<std::string, glm::dvec2>> joint_pixels(const ViewState& st
   const SceneView& view = layout.views.front();
   const ViewMatrices m = view_matrices(state.camera, camera_box(state),
                                        double(view.viewport.width) / view.viewport.height);
-  const walk::Frame& frame = state.session.timeline(view.mode).frames[state.player.frame()];
+  const walk::Frame& frame = state.session.frame_at(view.mode, state.player.frame());
   std::vector<std::pair<std::string, glm::dvec2>> joints;
   for (int j = 0; j < walk::kJointCount; ++j) {
     const auto joint = static_cast<walk::Joint>(j);

@@ -3,6 +3,8 @@
 // leaves the last good walk in place and returns the reason for the screen.
 #pragma once
 
+#include <algorithm>
+
 #include <array>
 #include <functional>
 #include <optional>
@@ -27,6 +29,12 @@ class Session {
   const walk::WalkSpec& spec() const { return spec_; }
   const walk::Timeline& timeline() const { return timeline(spec_.ik); }
   const walk::Timeline& timeline(walk::IkMode mode) const;
+  // Frame `index` of timeline(mode), or its last: a natural walk and the seed's walk shown
+  // beside it have different lengths (the same index is the same time, dt being shared).
+  const walk::Frame& frame_at(walk::IkMode mode, size_t index) const {
+    const auto& frames = timeline(mode).frames;
+    return frames[std::min(index, frames.size() - 1)];
+  }
   const SceneBox& scene_box() const { return box_; }
   // The width (x) of the first two steps' box: how much of a longer walk the camera shows.
   double follow_width() const { return follow_width_; }

@@ -66,7 +66,7 @@ FrameDrawer::FrameDrawer() : text_(make_text_renderer()) {}
 void FrameDrawer::draw_scene(const ViewState& state, const SceneView& view, int height,
                              std::vector<std::pair<SceneLabel, glm::dvec2>>& labels) const {
   const walk::Timeline& timeline = state.session.timeline(view.mode);
-  const walk::Frame& frame = timeline.frames[state.player.frame()];
+  const walk::Frame& frame = state.session.frame_at(view.mode, state.player.frame());
   const ViewMatrices m = view_matrices(state.camera, camera_box(state), aspect_of(view.viewport));
   glViewport(view.viewport.x, view.viewport.y, view.viewport.width, view.viewport.height);
   glClear(GL_DEPTH_BUFFER_BIT);
