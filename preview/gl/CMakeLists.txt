@@ -22,7 +22,7 @@ add_executable(walk-preview
   png_writer.cpp
 )
 walk_layer(walk-preview preview/gl)
-target_link_libraries(walk-preview PRIVATE walk_preview_logic GLUT::GLUT OpenGL::GL OpenGL::GLU
+target_link_libraries(walk-preview PRIVATE walk_preview_logic walk_image_file GLUT::GLUT OpenGL::GL OpenGL::GLU
   OpenImageIO::OpenImageIO X11::X11)
 if(Freetype_FOUND)
   target_link_libraries(walk-preview PRIVATE Freetype::Freetype)

@@ -1,5 +1,6 @@
-// Saves a picture as PNG through OpenImageIO into a walk::AtomicFile, read back before it
-// replaces anything: a failure (a full disk included) never leaves a half-written file, a
+// Saves a picture as PNG through the one image writer walk-render uses too
+// (solver/io/image_file.h): every write checked, read back before it replaces anything, so a
+// failure (a full disk: "no space left writing ...") never leaves a half-written file; a
 // symlink stays a link and a device a device.
 #pragma once
 

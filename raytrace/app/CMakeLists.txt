@@ -22,7 +22,7 @@ add_library(walk_render_app STATIC
 )
 walk_layer(walk_render_app raytrace/app)
 target_link_libraries(walk_render_app PUBLIC walk_raytrace walk_cli
-                      PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+                      PRIVATE walk_image_file OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
 
 add_executable(walk-render walk_render.cpp)
 target_link_libraries(walk-render PRIVATE walk_render_app)

@@ -1,16 +1,14 @@
 #include "raytrace/app/image_io.h"
 
-#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <array>
-#include <cerrno>
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 
 #include "solver/io/atomic_file.h"
+#include "solver/io/image_file.h"
 #include "solver/model/input_error.h"
 
 namespace walk::rt {
@@ -30,80 +28,12 @@ void apply_metadata(OIIO::ImageSpec& spec, const Metadata& metadata) {
   for (const auto& [key, value] : metadata) spec.attribute(key, value);
 }
 
-// Why the image OIIO wrote at `path` is not the one asked for, or "" when it is. OIIO's
-// PNG writer reports no failed write (a full disk gives a short file and success), so the
-// file is read back, pixels and all, before it may replace anything.
-std::string read_back_error(const std::string& path, const OIIO::ImageSpec& spec,
-                            OIIO::TypeDesc type, const void* pixels) {
-  std::error_code ec;
-  if (fs::file_size(path, ec) == 0 || ec) return "the image writer wrote nothing";
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) return "the written file does not read back: " + OIIO::geterror();
-  const OIIO::ImageSpec& got = in->spec();
-  if (got.width != spec.width || got.height != spec.height || got.nchannels != spec.nchannels) {
-    return "the written file reads back as a different image";
-  }
-  // OpenEXR stores channels by name, so they may come back in another order.
-  std::vector<int> where(size_t(spec.nchannels));
-  for (int c = 0; c < spec.nchannels; ++c) {
-    where[size_t(c)] = spec.channelnames.empty() ? c : got.channelindex(spec.channelnames[c]);
-    if (where[size_t(c)] < 0) return "the written file lacks channel " + spec.channelnames[c];
-  }
-  const size_t value = type.size(), channels = size_t(spec.nchannels);
-  const size_t count = size_t(spec.width) * spec.height;
-  std::vector<unsigned char> back(count * channels * value);
-  const bool read = in->read_image(0, 0, 0, spec.nchannels, type, back.data());
-  std::string error = read ? "" : "the written file does not read back: " + in->geterror();
-  in->close();
-  const auto* wrote = static_cast<const unsigned char*>(pixels);
-  for (size_t i = 0; read && error.empty() && i < count; ++i) {
-    for (size_t c = 0; c < channels; ++c) {
-      if (std::memcmp(&wrote[(i * channels + c) * value],
-                      &back[(i * channels + size_t(where[c])) * value], value) != 0) {
-        error = "the written file reads back with other pixels";
-        break;
-      }
-    }
-  }
-  return error;
-}
-
-// Writes through OIIO into an AtomicFile and checks it; the caller puts it in place.
-// Appends `bytes` to `file`; a full disk is said as such (AtomicFile reports its errno).
-void write_bytes(AtomicFile& file, std::string_view bytes) {
-  try {
-    file.write(bytes);
-  } catch (const InputError& e) {
-    if (std::string(e.what()).find(std::strerror(ENOSPC)) == std::string::npos) throw;
-    throw InputError("no space left writing " + file.target() + " (" +
-                     std::to_string(bytes.size()) + " bytes)");
-  }
-}
-
-// Encodes through OIIO into memory, writes the bytes into an AtomicFile (every write
-// checked: OIIO's own PNG writer reports no failed write, so a full disk gave a short file
-// and success), and reads the file back; the caller puts it in place.
+// Encoded and checked by the one image writer (solver/io/image_file.h), in the format the
+// user's name says: the temporary of a link to a device has no extension.
 std::unique_ptr<AtomicFile> write_checked(const std::string& path, const OIIO::ImageSpec& spec,
                                           OIIO::TypeDesc type, const void* pixels) {
-  auto made = std::make_unique<AtomicFile>(path);
-  AtomicFile& file = *made;
-  // By the name the user gave: the temporary of a link to a device has no extension.
-  auto out = OIIO::ImageOutput::create(format_of(path) == ImageFormat::Png ? "png" : "exr");
-  OIIO::Filesystem::IOVecOutput memory;
-  bool ok = out && out->supports("ioproxy") && out->set_ioproxy(&memory) &&
-            out->open(file.path(), spec) && out->write_image(type, pixels);
-  std::string error = out ? out->geterror() : OIIO::geterror();
-  if (out) ok = out->close() && ok;
-  if (ok) {
-    const std::vector<unsigned char>& bytes = memory.buffer();
-    write_bytes(file, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
-    error = read_back_error(file.path(), spec, type, pixels);
-  }
-  if (!ok || !error.empty()) {
-    if (error.empty()) error = out ? out->geterror() : "the image writer failed";
-    throw InputError("cannot write " + path + ": " + error);
-  }
-  return made;
+  const char* format = format_of(path) == ImageFormat::Png ? "png" : "exr";
+  return write_checked_image(path, format, spec, type, pixels);
 }
 
 std::unique_ptr<AtomicFile> srgb8_file(const std::string& path, int width, int height,
@@ -163,7 +93,7 @@ void OutputBatch::add_srgb8(const std::string& path, int width, int height,
 
 void OutputBatch::add_text(const std::string& path, std::string_view text) {
   auto file = std::make_unique<AtomicFile>(path);
-  write_bytes(*file, text);
+  write_or_say_disk_full(*file, text);
   files_.push_back(std::move(file));
 }
 

@@ -4,6 +4,7 @@ add_library(walk_cli STATIC
   walk_options.cpp
   option_checks.cpp
   output_set.cpp
+  solve_options.cpp
   lesson_command.cpp
 )
 walk_layer(walk_cli solver/cli)

@@ -35,3 +35,11 @@ if(RSVG_FOUND AND CAIRO_FOUND)
   target_link_libraries(walk_plot_png PUBLIC walk_io PRIVATE ${CMAKE_DL_LIBS})
   add_dependencies(walk_plot_png walk_svg_png)
 endif()
+
+# Image files (image_file.h): walk-render's and walk-preview's, encoded by OpenImageIO and
+# checked on the way to disk. A library of its own so walk-solve does not need OIIO.
+find_package(OpenImageIO QUIET)
+if(OpenImageIO_FOUND)
+  add_library(walk_image_file STATIC image_file.cpp)
+  target_link_libraries(walk_image_file PUBLIC walk_io OpenImageIO::OpenImageIO)
+endif()

@@ -1,9 +1,8 @@
 #include "tests/fuzz/readers.h"
 
-#include <CLI/CLI.hpp>
 #include <fstream>
 
-#include "solver/cli/lesson_command.h"
+#include "solver/cli/solve_options.h"
 #include "solver/cli/walk_options.h"
 #include "solver/course/lesson.h"
 #include "solver/model/input_error.h"
@@ -72,22 +71,13 @@ bool feed_scene([[maybe_unused]] std::string_view text) {
 }
 
 bool feed_solve_args(std::string_view text) {
-  // walk-solve's own options (--format, -o, --plot, --report) are parsed inside its main();
-  // these are the shared ones and the lesson command's, parsed the way it parses them.
   std::vector<std::string> arguments = split_arguments(text);
   std::vector<char*> argv = argv_of("walk-solve", arguments);
   return accepted([&] {
-    CLI::App app{"walk-solve"};
-    WalkOptions walk;
-    add_walk_options(app, walk);
-    LessonCommand lesson;
-    add_lesson_options(app, lesson);
-    try {
-      app.parse(static_cast<int>(argv.size()) - 1, argv.data());
-    } catch (const CLI::ParseError&) {
-      throw InputError("bad command line");  // walk-solve prints it and exits with 2
-    }
-    solve_without_lesson(walk);
+    // With --plot FILE.png allowed, as a build with librsvg/cairo has it.
+    const auto options =
+        parse_solve_options(static_cast<int>(argv.size()) - 1, argv.data(), PlotTypes{true});
+    if (options) solve_without_lesson(options->walk);
   });
 }
 

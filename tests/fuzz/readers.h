@@ -22,7 +22,7 @@ bool feed_scene(std::string_view text);
 // parses it as its program does, then turns the walk options into a walk (make_walk_spec),
 // but with --lesson dropped: the lesson loader is fuzzed on its own, and a fuzzed path
 // could name a device that never ends.
-bool feed_solve_args(std::string_view text);    // the walk options walk-solve shares
+bool feed_solve_args(std::string_view text);    // walk-solve's parse_solve_options
 bool feed_render_args(std::string_view text);   // walk-render's parse_options
 bool feed_preview_args(std::string_view text);  // walk-preview's parse_options
 

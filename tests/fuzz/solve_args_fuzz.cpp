@@ -1,4 +1,4 @@
-// libFuzzer harness: the walk options walk-solve parses (and the lesson command's), one argument a
+// libFuzzer harness: walk-solve's whole command line (parse_solve_options), one argument a
 // line. Seeds: typical command lines (scripts/fuzz.sh).
 #include <cstddef>
 #include <cstdint>

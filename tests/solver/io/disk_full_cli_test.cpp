@@ -174,12 +174,9 @@ TEST_CASE("walk-preview --snapshot onto a full disk: one line, the old PNG kept"
   INFO(run.err);
   CHECK(run.err.find("snap.png") != std::string::npos);
   CHECK(run.err.find('\n') == run.err.size() - 1);
-  // OpenImageIO's PNG writer does not report ENOSPC; the snapshot's read-back check catches
-  // the cut file ("does not read back") instead of naming the full disk. Not yet the words
-  // the other outputs use: png_writer.cpp would have to write through AtomicFile::write.
-  if (run.err.find("No space left") == std::string::npos) {
-    WARN("walk-preview's full-disk message does not say so: " << run.err);
-  }
+  // The image writer walk-render uses too (solver/io/image_file.h) names the full disk; it
+  // said "does not read back" of the cut file when OIIO wrote it.
+  CHECK(run.err.rfind("walk-preview: no space left writing " + old.string() + " (", 0) == 0);
   CHECK(disk.names() == before);
   CHECK(read_all(old) == "old snap.png");
 }

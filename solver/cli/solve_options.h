@@ -1,0 +1,46 @@
+// walk-solve's command line: the shared walk options (walk_options.h), the lesson command's
+// (lesson_command.h) and walk-solve's own: --format, -o, --plot, --report. Parsed here, not
+// in main(), so that the fuzzer (tests/fuzz/solve_args_fuzz.cpp) reaches every check.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "solver/cli/lesson_command.h"
+#include "solver/cli/walk_options.h"
+#include "solver/model/input_error.h"
+
+namespace walk {
+
+struct SolveOptions {
+  WalkOptions walk;
+  LessonCommand lesson;        // its lesson is walk.lesson (one --lesson for both)
+  std::string format = "csv";  // csv, json or bvh
+  bool format_given = false;
+  std::string output;  // -o; empty: standard output
+  std::string plot;    // --plot; empty: none
+  bool report = false;
+};
+
+// What --plot may write: SVG always, PNG only when walk-solve links walk_plot_png.
+struct PlotTypes {
+  bool png = false;
+};
+
+// A command line CLI11 refused. what() is the whole line walk-solve prints after
+// "walk-solve: " (the value escaped, with a pointer to --help); an InputError, so exit 2.
+class UsageError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+// Parses walk-solve's arguments. Returns nothing when --help was asked for (its text is
+// printed on standard output). Throws UsageError for what CLI11 refuses, InputError for what
+// the checks refuse (a range, an empty value), each naming the option.
+std::optional<SolveOptions> parse_solve_options(int argc, char** argv, PlotTypes plot_types);
+
+// Whether the timeline itself is written: with --lesson, --report or --plot alone, standard
+// output gets their report instead, and the timeline only when -o or --format asks for it.
+bool writes_timeline(const SolveOptions& options);
+
+}  // namespace walk
