@@ -71,13 +71,13 @@ const toml::table& as_table(const std::string& path, const toml::node& node,
   return *table;
 }
 
-// A [walk] or [examples.inputs] table: figure, ik, fall, steps and parameters. Parameters
+// A [walk] or [examples.inputs] table: figure, gait, ik, fall, steps and parameters. Parameters
 // may sit in a [params] sub-table ([walk.params]) or, for inputs, directly in the table.
 WalkOverrides read_overrides(const std::string& path, const toml::table& table,
                              const std::string& context, bool params_inline) {
   WalkOverrides o;
   o.where = where(path, table);
-  std::vector<std::string> allowed = {"figure", "ik", "fall", "steps"};
+  std::vector<std::string> allowed = {"figure", "gait", "ik", "fall", "steps"};
   if (params_inline) {
     const auto names = param_names();
     allowed.insert(allowed.end(), names.begin(), names.end());
@@ -86,6 +86,7 @@ WalkOverrides read_overrides(const std::string& path, const toml::table& table,
   }
   check_keys(path, table, context, allowed);
   o.figure = get_string(path, table, table, "figure", context, false);
+  o.gait = get_string(path, table, table, "gait", context, false);
   o.ik = get_string(path, table, table, "ik", context, false);
   o.fall = get_string(path, table, table, "fall", context, false);
   // Checked as the 64-bit integer TOML gives, before it becomes an int (4294967297 would
@@ -110,7 +111,7 @@ WalkOverrides read_overrides(const std::string& path, const toml::table& table,
   if (params_inline) {
     for (const auto& [key, node] : table) {
       const std::string name(key.str());
-      if (name != "figure" && name != "ik" && name != "fall" && name != "steps") {
+      if (name != "figure" && name != "gait" && name != "ik" && name != "fall" && name != "steps") {
         read_param(name, node, context);
       }
     }
@@ -132,11 +133,13 @@ void read_states(const std::string& path, const toml::table& root, Lesson& lesso
   const toml::node* node = root.get("states");
   if (!node) return;
   const toml::table& states = as_table(path, *node, "states");
-  check_keys(path, states, "states.", {"rest", "lift", "step", "pullup"});
-  for (const char* name : {"rest", "lift", "step", "pullup"}) {
+  // The seed's four states and the natural gait's two phases (double, single).
+  const std::vector<std::string> state_names = names(kStateNames);
+  check_keys(path, states, "states.", state_names);
+  for (const std::string& name : state_names) {
     const toml::node* state_node = states.get(name);
     if (!state_node) continue;
-    const std::string context = std::string("states.") + name + ".";
+    const std::string context = "states." + name + ".";
     const toml::table& t = as_table(path, *state_node, context);
     check_keys(path, t, context, {"narrative", "equation"});
     LessonState state{parse_state(name), get_string(path, t, t, "narrative", context, true),
@@ -232,6 +235,7 @@ std::string WalkOverrides::describe() const {
   std::string text;
   auto add = [&text](const std::string& item) { text += (text.empty() ? "" : ", ") + item; };
   if (!figure.empty()) add("figure = " + figure);
+  if (!gait.empty()) add("gait = " + gait);
   if (!ik.empty()) add("ik = " + ik);
   if (!fall.empty()) add("fall = " + fall);
   if (steps) add("steps = " + std::to_string(steps));
@@ -254,6 +258,7 @@ WalkSpec apply_overrides(const WalkSpec& base, const WalkOverrides& base_params,
       set_param(spec.params, name, value, base_params.where);
     }
   }
+  if (!o.gait.empty()) spec.gait = parse_gait(o.gait);
   if (!o.ik.empty()) spec.ik = parse_ik_mode(o.ik);
   if (!o.fall.empty()) spec.fall = parse_fall_model(o.fall);
   if (o.steps) spec.steps = o.steps;

@@ -12,14 +12,14 @@
 namespace walk {
 
 // What a lesson or an example changes of a walk, in the written units of the file:
-// the figure, the modes, the number of steps, and parameters (NAME = value).
+// the figure, the gait, the modes, the number of steps, and parameters (NAME = value).
 struct WalkOverrides {
-  std::string figure, ik, fall;  // empty: unchanged
-  int steps = 0;                 // 0: unchanged
+  std::string figure, gait, ik, fall;  // empty: unchanged
+  int steps = 0;                       // 0: unchanged
   std::vector<std::pair<std::string, double>> params;
   std::string where;  // "FILE:LINE" of the table, for messages
 
-  // "theta1 = 40, ik = seed" — for the handout and the check report.
+  // "gait = natural, theta1 = 40, ik = seed" — for the handout and the check report.
   std::string describe() const;
 };
 

@@ -15,8 +15,9 @@ namespace {
 // Two walks are the same walk when every setting and parameter is; examples share the
 // lesson's walk, so a lesson solves only a handful of timelines.
 std::string walk_key(const WalkSpec& spec) {
-  std::string key = std::string(figure_name(spec.figure)) + "|" + ik_mode_name(spec.ik) + "|" +
-                    fall_model_name(spec.fall) + "|" + std::to_string(spec.steps);
+  std::string key = std::string(figure_name(spec.figure)) + "|" + gait_name(spec.gait) + "|" +
+                    ik_mode_name(spec.ik) + "|" + fall_model_name(spec.fall) + "|" +
+                    std::to_string(spec.steps);
   for (const ParamSpec& p : param_specs()) {
     key += '|';  // (appending a char, not "|" + …, also keeps GCC 12's -Wrestrict quiet)
     key += full_number(p.get(spec.params));

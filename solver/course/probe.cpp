@@ -8,6 +8,8 @@
 #include "solver/model/fall.h"
 #include "solver/model/ik.h"
 #include "solver/model/input_error.h"
+#include "solver/model/natural_gait.h"
+#include "solver/model/natural_timing.h"
 #include "solver/model/pseudo_inverse.h"
 #include "solver/model/state2_lift.h"
 #include "solver/model/state3_step.h"
@@ -107,14 +109,15 @@ std::vector<ProbeSegment> parse_path(const std::string& probe, const std::string
 }
 
 const std::vector<std::string>& timeline_heads() {
-  static const std::vector<std::string> heads = {"rest", "lift", "step", "pullup", "walk"};
+  static const std::vector<std::string> heads = {"rest",   "lift",   "step", "pullup",
+                                                 "double", "single", "walk"};
   return heads;
 }
 const std::vector<std::string>& equation_heads() {
   static const std::vector<std::string> heads = {
-      "lift_start",   "lift_end",   "lift_foot",  "step_end",  "step_hip", "step_foot",
-      "pullup_start", "pullup_end", "pullup_hip", "jacobian",  "pinv",     "damped",
-      "svd",          "pinv_step",  "ik_step",    "knee_back", "fall",     "pendulum"};
+      "lift_start", "lift_end",   "lift_foot", "step_end", "step_hip", "step_foot", "pullup_start",
+      "pullup_end", "pullup_hip", "jacobian",  "pinv",     "damped",   "svd",       "pinv_step",
+      "ik_step",    "knee_back",  "fall",      "pendulum", "natural"};
   return heads;
 }
 
@@ -127,6 +130,8 @@ ProbeTerm parse_term(const std::string& probe, std::string text) {
     for (const ProbeArg& arg : with.args) {
       if (arg.name == "figure") {
         term.with.figure = arg.value;
+      } else if (arg.name == "gait") {
+        term.with.gait = arg.value;
       } else if (arg.name == "ik") {
         term.with.ik = arg.value;
       } else if (arg.name == "fall") {
@@ -262,6 +267,9 @@ std::vector<std::string> joint_names() {
   return names;
 }
 
+static_assert(static_cast<int>(Contact::Swing) == 0 && static_cast<int>(Contact::Toe) == 3,
+              "lessons/README.md numbers the contacts 0 swing, 1 heel, 2 flat, 3 toe");
+
 using FrameScalar = double (*)(const Frame&);
 const std::map<std::string, FrameScalar>& frame_scalars() {
   static const std::map<std::string, FrameScalar> scalars = {
@@ -282,6 +290,12 @@ const std::map<std::string, FrameScalar>& frame_scalars() {
       {"frame_in_state", [](const Frame& f) { return static_cast<double>(f.frame_in_state); }},
       {"planted_r", [](const Frame& f) { return f.planted_right ? 1.0 : 0.0; }},
       {"planted_l", [](const Frame& f) { return f.planted_left ? 1.0 : 0.0; }},
+      // The natural gait's feet: the pitch (toe up > 0) and the contact, numbered as
+      // Contact is: 0 swing, 1 heel, 2 flat, 3 toe.
+      {"foot_pitch_r_deg", [](const Frame& f) { return degrees(f.pose.right.foot); }},
+      {"foot_pitch_l_deg", [](const Frame& f) { return degrees(f.pose.left.foot); }},
+      {"contact_r", [](const Frame& f) { return static_cast<double>(f.contact_right); }},
+      {"contact_l", [](const Frame& f) { return static_cast<double>(f.contact_left); }},
   };
   return scalars;
 }
@@ -322,6 +336,38 @@ double frame_quantity(Reader r, const Frame& f) {
   return axis == "x" ? p.x() : axis == "y" ? p.y() : p.z();
 }
 
+// The frame of one of the walk's events, from `where` (heel_strike(k), toe_off(k) or
+// hip_past(x)): the first frame at or after it, so the event itself happened between the
+// frame before and this one. A heel strike is a foot that swung landing on its heel (the
+// natural gait's; the closing step's flat landing is none); a toe-off is a planted foot
+// leaving the ground (the seed's lift-offs count too); k counts from 0 in the walk's order.
+int event_frame(const std::string& probe, const Timeline& tl, const ProbeSegment& where) {
+  Args args(probe, where);
+  const double value = args.positional();
+  const auto& frames = tl.frames;
+  if (where.name == "hip_past") {
+    for (const Frame& f : frames) {
+      if (at(f.joints, Joint::Hip).x() >= value) return f.index;
+    }
+    fail(probe, "the hip never reaches x = " + format_number(value) + " m (it ends at x = " +
+                    format_number(at(frames.back().joints, Joint::Hip).x()) + " m)");
+  }
+  const bool strike = where.name == "heel_strike";
+  const int k = whole_number_in(probe, value, where.name + "(k)", 0, kMaxFrames);
+  int seen = 0;
+  for (size_t i = 1; i < frames.size(); ++i) {
+    for (const auto contact : {&Frame::contact_right, &Frame::contact_left}) {
+      const Contact before = frames[i - 1].*contact, now = frames[i].*contact;
+      const bool event = strike ? before == Contact::Swing && now == Contact::Heel
+                                : before != Contact::Swing && now == Contact::Swing;
+      if (event && seen++ == k) return static_cast<int>(i);
+    }
+  }
+  fail(probe, where.name + "(" + std::to_string(k) + ") is out of range; the walk has " +
+                  std::to_string(seen) + (strike ? " heel strikes" : " toe-offs") +
+                  (seen ? ", 0 to " + std::to_string(seen - 1) : std::string()));
+}
+
 double timeline_probe(Reader r, const std::vector<ProbeSegment>& path, const Timeline& tl) {
   const ProbeSegment& head = r.next("a state", timeline_heads());
   int first = 0, last = static_cast<int>(tl.frames.size()) - 1;
@@ -348,9 +394,14 @@ double timeline_probe(Reader r, const std::vector<ProbeSegment>& path, const Tim
   const int own = last - first + 1;
   if (span && span->state != StateKind::Rest && first > 0) --first;
   const ProbeSegment& where = r.next(
-      "a frame or span quantity",
-      {"start", "end", "frame", "at", "min", "max", "frames", "drift", "max_drift", "first"});
+      "a frame or span quantity", {"start", "end", "frame", "at", "min", "max", "frames", "drift",
+                                   "max_drift", "first", "heel_strike", "toe_off", "hip_past"});
   const int count = last - first + 1;
+  if (where.name == "heel_strike" || where.name == "toe_off" || where.name == "hip_past") {
+    if (span)
+      fail(r.probe(), where.name + "(...) is the walk's: write walk." + where.name + "(...)");
+    return frame_quantity(r, tl.frames[static_cast<size_t>(event_frame(r.probe(), tl, where))]);
+  }
   if (where.name == "frames" || where.name == "drift" || where.name == "max_drift" ||
       where.name == "first") {
     r.end();
@@ -519,6 +570,25 @@ double pendulum_probe(Reader& r, const WalkSpec& spec) {
   return worst;
 }
 
+// The natural gait's clock (eqs. N1–N3) for the walk's leg: l = standing_hip_height.
+double natural_probe(Reader& r, const WalkSpec& spec) {
+  const Params& p = spec.params;
+  const std::string name =
+      r.next("a natural-gait quantity",
+             {"leg", "froude", "speed", "stride", "step", "step_time", "cadence", "duty"})
+          .name;
+  r.end();
+  const NaturalTiming t = natural_timing(p, standing_hip_height(p));
+  if (name == "leg") return t.leg;
+  if (name == "froude") return t.froude;
+  if (name == "speed") return t.speed;
+  if (name == "stride") return t.stride;
+  if (name == "step") return t.step;
+  if (name == "step_time") return t.step_time;
+  if (name == "cadence") return 60 / t.step_time;  // steps a minute
+  return t.duty;
+}
+
 double equation_probe(Reader r, const WalkSpec& spec) {
   const Params& p = spec.params;
   const ProbeSegment& head = r.next("an equation", equation_heads());
@@ -531,6 +601,10 @@ double equation_probe(Reader r, const WalkSpec& spec) {
   }
   if (name == "fall") return fall_probe(r, spec);
   if (name == "pendulum") return pendulum_probe(r, spec);
+  if (name == "natural") {
+    args.done({});  // natural.speed takes no arguments: the walk's parameters set it
+    return natural_probe(r, spec);
+  }
   const double L = args.number_or("L", p.L);
   const double s = args.number_or("s", p.s);
   if (name == "lift_start") v = lift_start();                                            // eq. (1)

@@ -35,7 +35,9 @@ class LessonLoads : public Catch::ITestInvoker {
       const walk::Lesson lesson = walk::load_lesson(path_);
       CHECK_FALSE(lesson.title.empty());
       CHECK_FALSE(lesson.examples.empty());
-      CHECK(lesson.states.size() == 4);  // a narrative for every state
+      // A narrative for every state of the lesson's gait: the seed's rest, lift, step and
+      // pull-up, or the natural gait's rest, double and single support.
+      CHECK(lesson.states.size() == (lesson.walk.gait == walk::Gait::Seed ? 4u : 3u));
       CHECK_FALSE(lesson.questions.empty());
     } catch (const walk::InputError& e) {
       FAIL(e.what());
@@ -101,13 +103,14 @@ const bool registered = [] {
 
 }  // namespace
 
-TEST_CASE("the course covers every equation, both fall models, both IK modes, every figure",
-          "[lessons]") {
+TEST_CASE(
+    "the course covers every equation, both fall models, both IK modes, every figure, both gaits",
+    "[lessons]") {
   std::set<int> equations;
-  std::set<std::string> falls, modes, figures;
+  std::set<std::string> falls, modes, figures, gaits;
   size_t examples = 0;
   const auto files = walk::testing::lesson_files();
-  CHECK(files.size() >= 8);
+  CHECK(files.size() >= 9);
   for (const fs::path& file : files) {
     const walk::Lesson lesson = walk::load_lesson(file.string());
     for (const walk::LessonExample& e : lesson.examples) {
@@ -115,6 +118,7 @@ TEST_CASE("the course covers every equation, both fall models, both IK modes, ev
       equations.insert(e.equations.begin(), e.equations.end());
       const walk::WalkSpec spec = lesson.example_walk(e);
       figures.insert(std::string(walk::figure_name(spec.figure)));
+      gaits.insert(walk::gait_name(spec.gait));
       // The fall and the IK mode only matter to probes that read a solved walk (or the
       // pendulum's own quantities).
       const walk::Probe probe = walk::parse_probe(e.probe);
@@ -132,4 +136,5 @@ TEST_CASE("the course covers every equation, both fall models, both IK modes, ev
   CHECK(falls == std::set<std::string>{"pendulum", "quadratic"});
   CHECK(modes == std::set<std::string>{"exact", "seed"});
   CHECK(figures == std::set<std::string>{"monster", "monster2", "snowman", "stick"});
+  CHECK(gaits == std::set<std::string>{"natural", "seed"});
 }
