@@ -111,7 +111,9 @@ TEST_CASE("the natural gait's phases are probe heads: double and single support"
   CHECK(probe("double[1].first", spec) == probe("walk.heel_strike(0).index", spec));
   CHECK(probe("single[1].first", spec) == probe("walk.toe_off(1).index", spec));
   CHECK(probe("double[1].min.planted_l", spec) == 1);
-  CHECK(probe("single[1].max.planted_l", spec) == 0);
+  // (min and max also read the state's i = 0 frame, the last of the double support.)
+  CHECK(probe("single[1].frame(1).planted_l", spec) == 0);
+  CHECK(probe("single[1].end.planted_l", spec) == 0);
   // In single support the stance foot is flat (2) or on its toe (3), never on its heel.
   CHECK(probe("single[1].frame(1).contact_r", spec) >= 2);
   CHECK(probe("single[1].end.contact_r", spec) >= 2);
