@@ -81,7 +81,6 @@ std::string render_key_frame(const Timeline& timeline, StateKind state, const fs
   const int frame = key_frame(timeline, state);
   if (frame < 0) return "";
   const WalkSpec& spec = timeline.spec;
-  // The same walk as the timeline's, setting by setting.
   // The same walk as the timeline's, setting by setting (no shell: no quoting needed).
   std::vector<std::string> argv = {render,
                                    "still",
@@ -93,7 +92,9 @@ std::string render_key_frame(const Timeline& timeline, StateKind state, const fs
                                    "--ik",
                                    ik_mode_name(spec.ik),
                                    "--fall",
-                                   fall_model_name(spec.fall)};
+                                   fall_model_name(spec.fall),
+                                   "--gait",
+                                   gait_name(spec.gait)};
   for (const ParamSpec& p : param_specs()) {
     argv.push_back("--set");
     argv.push_back(std::string(p.name) + "=" + full_number(written_value(p, spec.params)));
@@ -118,11 +119,12 @@ std::string render_key_frame(const Timeline& timeline, StateKind state, const fs
 
 std::string walk_line(const Lesson& lesson, const Timeline& timeline) {
   const WalkSpec& spec = timeline.spec;
-  std::string text = "Figure <b>" + std::string(figure_name(spec.figure)) + "</b> (phase " +
-                     std::to_string(traits(spec.figure).phase) + "), " +
-                     std::to_string(spec.steps) + (spec.steps == 1 ? " step" : " steps") +
-                     ", IK <b>" + ik_mode_name(spec.ik) + "</b>, fall <b>" +
-                     fall_model_name(spec.fall) + "</b>";
+  std::string text =
+      "Figure <b>" + std::string(figure_name(spec.figure)) + "</b> (phase " +
+      std::to_string(traits(spec.figure).phase) + "), " + std::to_string(spec.steps) +
+      (spec.steps == 1 ? " step" : " steps") + ", IK <b>" + ik_mode_name(spec.ik) + "</b>, " +
+      (spec.gait == Gait::Natural ? std::string("the <b>natural</b> gait (docs/natural.md)")
+                                  : "fall <b>" + std::string(fall_model_name(spec.fall)) + "</b>");
   WalkOverrides params_only = lesson.walk_overrides;
   params_only.figure = params_only.ik = params_only.fall = "";
   params_only.steps = 0;
@@ -142,8 +144,11 @@ std::string states_section(const Lesson& lesson, const Timeline& timeline, const
                            const std::string& render, std::string& note) {
   std::string out = "<h2>The states</h2>\n";
   for (const LessonState& s : lesson.states) {
-    out += "<div class=\"state\"><div class=\"text\"><h3>State " +
-           std::to_string(seed_state_number(s.state)) + ": " + state_name(s.state) + " <small>(" +
+    // "State 2: lift", or the natural gait's "double support".
+    const std::string heading = seed_state_number(s.state) > 0
+                                    ? state_label(s.state) + ": " + state_name(s.state)
+                                    : state_label(s.state);
+    out += "<div class=\"state\"><div class=\"text\"><h3>" + heading + " <small>(" +
            xml_escape(equations_of(s.state)) + ")</small></h3>\n" + paragraphs(s.narrative);
     if (!s.equation.empty()) out += equation_mathml(s.equation) + "\n";
     out += "</div>";

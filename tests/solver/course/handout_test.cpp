@@ -134,7 +134,8 @@ TEST_CASE("every lesson's handout is the whole template filled and its tags bala
       CHECK(has(html, "<style>\n" + css + "</style>\n"));
       CHECK(has(html, "<h1>" + lesson.title + "</h1>"));
       CHECK(has(html, "--lesson " + lesson.path + " --handout"));
-      CHECK(has(html, "<img src=\"lift.png\"") == !walk_render.empty());
+      // Every lesson, seed or natural, has a rest: its key frame is drawn when walk-render is.
+      CHECK(has(html, "<img src=\"rest.png\"") == !walk_render.empty());
       // The plot is walk-solve --plot's, at the handout's size.
       CHECK(read_text(dir / "angles.svg") == walk::to_svg(walk::plot_scene(timeline, 1100, 520)));
     }
