@@ -1,7 +1,6 @@
 #include "raytrace/app/image_io.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstdint>
@@ -10,7 +9,9 @@
 #include <fstream>
 #include <iterator>
 
+#include "raytrace/app/image_codec_module.h"
 #include "solver/io/atomic_file.h"
+#include "solver/io/loadable_module.h"
 #include "solver/model/input_error.h"
 
 namespace walk::rt {
@@ -25,50 +26,114 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-void apply_metadata(OIIO::ImageSpec& spec, const Metadata& metadata) {
-  spec.attribute("Software", "walk-render");
-  for (const auto& [key, value] : metadata) spec.attribute(key, value);
+// The module, loaded for each image (a second load finds it already mapped).
+LoadableModule codec() {
+  return LoadableModule(kImageCodecModule, "read or write images",
+                        "build walk-render with libopenimageio-dev");
 }
 
-// Why the image OIIO wrote at `path` is not the one asked for, or "" when it is. OIIO's
-// PNG writer reports no failed write (a full disk gives a short file and success), so the
+// What an image file is made of, as the module's C interface takes it.
+struct Layout {
+  std::string format;
+  int width = 0, height = 0;
+  bool is_float = false;
+  std::vector<std::string> channel_names;  // empty: the writer's defaults
+  int z_channel = -1;
+  std::string compression;
+  Metadata metadata;
+
+  int channels() const { return channel_names.empty() ? 3 : int(channel_names.size()); }
+  size_t value_size() const { return is_float ? sizeof(float) : sizeof(uint8_t); }
+};
+
+// A file's header and pixels as the module reads them.
+struct Decoded {
+  int width = 0, height = 0, channels = 0;
+  std::vector<std::string> channel_names;
+  Metadata metadata;
+  std::vector<unsigned char> pixels;
+  int status = kWalkImageUnopenable;
+  std::string error;
+};
+
+// Reads `path` through the module: its header and string attributes, and, unless
+// `pixels` is false, `channels` channels (-1: all) as floats or bytes.
+Decoded decode(const std::string& path, bool pixels, int channels, bool is_float) {
+  struct Context {
+    Decoded* decoded;
+    bool pixels;
+    int channels;
+    size_t value_size;
+  };
+  Decoded decoded;
+  Context context{&decoded, pixels, channels, is_float ? sizeof(float) : sizeof(uint8_t)};
+  WalkImageReader reader{};
+  reader.context = &context;
+  reader.header = [](void* c, int width, int height, int count, const char* const* names) -> void* {
+    auto* ctx = static_cast<Context*>(c);
+    Decoded& d = *ctx->decoded;
+    d.width = width;
+    d.height = height;
+    d.channels = count;
+    d.channel_names.assign(names, names + count);
+    if (!ctx->pixels) return nullptr;
+    const int read = ctx->channels < 0 ? count : ctx->channels;
+    d.pixels.resize(size_t(width) * height * size_t(read) * ctx->value_size);
+    return d.pixels.data();
+  };
+  reader.attribute = [](void* c, const char* key, const char* value) {
+    static_cast<Context*>(c)->decoded->metadata[key] = value;
+  };
+  const LoadableModule module = codec();
+  std::array<char, 512> error{};
+  decoded.status = module.entry<WalkImageRead>(kImageReadEntryPoint)(
+      path.c_str(), channels, is_float ? 1 : 0, &reader, error.data(), error.size());
+  decoded.error = error.data();
+  return decoded;
+}
+
+// Why the image written at `path` is not the one asked for, or "" when it is. OIIO's PNG
+// writer reports no failed write (a full disk gives a short file and success), so the
 // file is read back, pixels and all, before it may replace anything.
-std::string read_back_error(const std::string& path, const OIIO::ImageSpec& spec,
-                            OIIO::TypeDesc type, const void* pixels) {
+std::string read_back_error(const std::string& path, const Layout& layout, const void* pixels) {
   std::error_code ec;
   if (fs::file_size(path, ec) == 0 || ec) return "the image writer wrote nothing";
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) return "the written file does not read back: " + OIIO::geterror();
-  const OIIO::ImageSpec& got = in->spec();
-  if (got.width != spec.width || got.height != spec.height || got.nchannels != spec.nchannels) {
+  const Decoded got = decode(path, true, -1, layout.is_float);
+  if (got.status == kWalkImageUnopenable)
+    return "the written file does not read back: " + got.error;
+  const int channels = layout.channels();
+  if (got.width != layout.width || got.height != layout.height || got.channels != channels) {
     return "the written file reads back as a different image";
   }
+  if (got.status != kWalkImageRead) return "the written file does not read back: " + got.error;
   // OpenEXR stores channels by name, so they may come back in another order.
-  std::vector<int> where(size_t(spec.nchannels));
-  for (int c = 0; c < spec.nchannels; ++c) {
-    where[size_t(c)] = spec.channelnames.empty() ? c : got.channelindex(spec.channelnames[c]);
-    if (where[size_t(c)] < 0) return "the written file lacks channel " + spec.channelnames[c];
+  const auto count_channels = static_cast<size_t>(channels);
+  std::vector<size_t> where(count_channels);
+  for (int c = 0; c < channels; ++c) {
+    if (layout.channel_names.empty()) {
+      where[size_t(c)] = size_t(c);
+      continue;
+    }
+    const auto found = std::find(got.channel_names.begin(), got.channel_names.end(),
+                                 layout.channel_names[size_t(c)]);
+    if (found == got.channel_names.end()) {
+      return "the written file lacks channel " + layout.channel_names[size_t(c)];
+    }
+    where[size_t(c)] = size_t(found - got.channel_names.begin());
   }
-  const size_t value = type.size(), channels = size_t(spec.nchannels);
-  const size_t count = size_t(spec.width) * spec.height;
-  std::vector<unsigned char> back(count * channels * value);
-  const bool read = in->read_image(0, 0, 0, spec.nchannels, type, back.data());
-  std::string error = read ? "" : "the written file does not read back: " + in->geterror();
-  in->close();
+  const size_t value = layout.value_size(), count = size_t(layout.width) * layout.height;
   const auto* wrote = static_cast<const unsigned char*>(pixels);
-  for (size_t i = 0; read && error.empty() && i < count; ++i) {
-    for (size_t c = 0; c < channels; ++c) {
-      if (std::memcmp(&wrote[(i * channels + c) * value],
-                      &back[(i * channels + size_t(where[c])) * value], value) != 0) {
-        error = "the written file reads back with other pixels";
-        break;
+  for (size_t i = 0; i < count; ++i) {
+    for (size_t c = 0; c < count_channels; ++c) {
+      if (std::memcmp(&wrote[(i * count_channels + c) * value],
+                      &got.pixels[(i * count_channels + where[c]) * value], value) != 0) {
+        return "the written file reads back with other pixels";
       }
     }
   }
-  return error;
+  return "";
 }
 
-// Writes through OIIO into an AtomicFile and checks it; the caller puts it in place.
 // Appends `bytes` to `file`; a full disk is said as such (AtomicFile reports its errno).
 void write_bytes(AtomicFile& file, std::string_view bytes) {
   try {
@@ -80,37 +145,56 @@ void write_bytes(AtomicFile& file, std::string_view bytes) {
   }
 }
 
-// Encodes through OIIO into memory, writes the bytes into an AtomicFile (every write
+// Encodes through the module into memory, writes the bytes into an AtomicFile (every write
 // checked: OIIO's own PNG writer reports no failed write, so a full disk gave a short file
 // and success), and reads the file back; the caller puts it in place.
-std::unique_ptr<AtomicFile> write_checked(const std::string& path, const OIIO::ImageSpec& spec,
-                                          OIIO::TypeDesc type, const void* pixels) {
+std::unique_ptr<AtomicFile> write_checked(const std::string& path, const Layout& layout,
+                                          const void* pixels) {
   auto made = std::make_unique<AtomicFile>(path);
   AtomicFile& file = *made;
-  // By the name the user gave: the temporary of a link to a device has no extension.
-  auto out = OIIO::ImageOutput::create(format_of(path) == ImageFormat::Png ? "png" : "exr");
-  OIIO::Filesystem::IOVecOutput memory;
-  bool ok = out && out->supports("ioproxy") && out->set_ioproxy(&memory) &&
-            out->open(file.path(), spec) && out->write_image(type, pixels);
-  std::string error = out ? out->geterror() : OIIO::geterror();
-  if (out) ok = out->close() && ok;
-  if (ok) {
-    const std::vector<unsigned char>& bytes = memory.buffer();
-    write_bytes(file, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
-    error = read_back_error(file.path(), spec, type, pixels);
+  std::vector<const char*> names, attributes;
+  for (const std::string& name : layout.channel_names) names.push_back(name.c_str());
+  for (const auto& [key, value] : layout.metadata) {
+    attributes.push_back(key.c_str());
+    attributes.push_back(value.c_str());
   }
-  if (!ok || !error.empty()) {
-    if (error.empty()) error = out ? out->geterror() : "the image writer failed";
-    throw InputError("cannot write " + path + ": " + error);
+  const WalkImageLayout c_layout{
+      layout.format.c_str(),   layout.width,
+      layout.height,           layout.channels(),
+      layout.is_float ? 1 : 0, names.empty() ? nullptr : names.data(),
+      layout.z_channel,        layout.compression.empty() ? nullptr : layout.compression.c_str(),
+      attributes.data(),       int(layout.metadata.size())};
+  std::string bytes;
+  std::array<char, 512> error{};
+  const LoadableModule module = codec();
+  const int status = module.entry<WalkImageEncode>(kImageEncodeEntryPoint)(
+      &c_layout, pixels, file.path().c_str(),
+      [](void* sink, const unsigned char* data, size_t size) {
+        static_cast<std::string*>(sink)->append(reinterpret_cast<const char*>(data), size);
+      },
+      &bytes, error.data(), error.size());
+  std::string reason = error.data();
+  if (status == 0) {
+    write_bytes(file, bytes);
+    reason = read_back_error(file.path(), layout, pixels);
   }
+  if (status != 0 || !reason.empty()) throw InputError("cannot write " + path + ": " + reason);
   return made;
+}
+
+// By the name the user gave: the temporary of a link to a device has no extension.
+std::string writer_for(const std::string& path) {
+  return format_of(path) == ImageFormat::Png ? "png" : "exr";
 }
 
 std::unique_ptr<AtomicFile> srgb8_file(const std::string& path, int width, int height,
                                        const std::vector<uint8_t>& rgb, const Metadata& metadata) {
-  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-  apply_metadata(spec, metadata);
-  return write_checked(path, spec, OIIO::TypeDesc::UINT8, rgb.data());
+  Layout layout;
+  layout.format = writer_for(path);
+  layout.width = width;
+  layout.height = height;
+  layout.metadata = metadata;
+  return write_checked(path, layout, rgb.data());
 }
 
 std::unique_ptr<AtomicFile> image_file(const std::string& path, const Image& image,
@@ -120,12 +204,16 @@ std::unique_ptr<AtomicFile> image_file(const std::string& path, const Image& ima
   }
   // EXR: colour, then the auxiliary layers under their conventional names.
   constexpr int kChannels = 10;
-  OIIO::ImageSpec spec(image.width, image.height, kChannels, OIIO::TypeDesc::FLOAT);
-  spec.channelnames = {"R",        "G",        "B",        "albedo.R", "albedo.G",
-                       "albedo.B", "normal.X", "normal.Y", "normal.Z", "Z"};
-  spec.z_channel = 9;
-  spec.attribute("compression", "zip");
-  apply_metadata(spec, metadata);
+  Layout layout;
+  layout.format = writer_for(path);
+  layout.width = image.width;
+  layout.height = image.height;
+  layout.is_float = true;
+  layout.channel_names = {"R",        "G",        "B",        "albedo.R", "albedo.G",
+                          "albedo.B", "normal.X", "normal.Y", "normal.Z", "Z"};
+  layout.z_channel = 9;
+  layout.compression = "zip";
+  layout.metadata = metadata;
   std::vector<float> pixels(size_t(image.width) * image.height * kChannels);
   for (size_t i = 0; i < image.color.size(); ++i) {
     float* p = &pixels[i * kChannels];
@@ -136,7 +224,7 @@ std::unique_ptr<AtomicFile> image_file(const std::string& path, const Image& ima
     }
     p[9] = image.depth[i];
   }
-  return write_checked(path, spec, OIIO::TypeDesc::FLOAT, pixels.data());
+  return write_checked(path, layout, pixels.data());
 }
 
 }  // namespace
@@ -188,17 +276,9 @@ void write_image(const std::string& path, const Image& image, const ToneSettings
 }
 
 std::optional<Metadata> read_metadata(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) {
-    OIIO::geterror();  // clear it
-    return std::nullopt;
-  }
-  Metadata metadata;
-  for (const OIIO::ParamValue& p : in->spec().extra_attribs) {
-    if (p.type() == OIIO::TypeDesc::STRING) metadata[p.name().string()] = p.get_string();
-  }
-  in->close();
-  return metadata;
+  Decoded decoded = decode(path, false, -1, false);
+  if (decoded.status != kWalkImageRead) return std::nullopt;
+  return std::move(decoded.metadata);
 }
 
 namespace {
@@ -244,34 +324,17 @@ bool png_chunks_intact(const std::string& path) {
 
 bool reads_whole(const std::string& path) {
   if (format_of(path) == ImageFormat::Png && !png_chunks_intact(path)) return false;
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) {
-    OIIO::geterror();
-    return false;
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  std::vector<float> pixels(size_t(spec.width) * spec.height * size_t(spec.nchannels));
-  const bool ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
-  in->geterror();  // a short file is an answer here, not an error to report
-  in->close();
-  return ok;
+  // A short file is an answer here, not an error to report.
+  return decode(path, true, -1, true).status == kWalkImageRead;
 }
 
 std::optional<std::vector<uint8_t>> read_srgb8(const std::string& path, int* width, int* height) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) {
-    OIIO::geterror();
-    return std::nullopt;
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  *width = spec.width;
-  *height = spec.height;
-  std::vector<uint8_t> rgb(size_t(spec.width) * spec.height * 3);
   // Channels 0–2 whatever the file has (an alpha channel is dropped).
-  const bool ok = in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, rgb.data());
-  in->close();
-  if (!ok) return std::nullopt;
-  return rgb;
+  Decoded decoded = decode(path, true, 3, false);
+  if (decoded.status != kWalkImageRead) return std::nullopt;
+  *width = decoded.width;
+  *height = decoded.height;
+  return std::vector<uint8_t>(decoded.pixels.begin(), decoded.pixels.end());
 }
 
 }  // namespace walk::rt

@@ -11,9 +11,11 @@ add_library(walk_io STATIC
   number_text.cpp
   utf8.cpp
   json_layout.cpp
+  loadable_module.cpp
 )
 walk_layer(walk_io solver/io)
-target_link_libraries(walk_io PUBLIC walk_model fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(walk_io PUBLIC walk_model fmt::fmt nlohmann_json::nlohmann_json
+                      PRIVATE ${CMAKE_DL_LIBS})
 
 # PNG plots: the plot's SVG rendered by librsvg into cairo's PNG (plot_png.h), so the two
 # files are one drawing. librsvg brings glib and pango, ~60 ms of start-up, so it lives in
@@ -32,6 +34,6 @@ if(RSVG_FOUND AND CAIRO_FOUND)
   set_target_properties(walk_svg_png PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
   add_library(walk_plot_png STATIC plot_png.cpp)
-  target_link_libraries(walk_plot_png PUBLIC walk_io PRIVATE ${CMAKE_DL_LIBS})
+  target_link_libraries(walk_plot_png PUBLIC walk_io)
   add_dependencies(walk_plot_png walk_svg_png)
 endif()
