@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "raytrace/motion.h"
+
 namespace walk::rt {
 
 namespace {
@@ -21,7 +23,8 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
       height_(static_cast<float>(height)),
       aperture_(desc.aperture_radius),
       focus_(desc.focus_distance > 0.0f ? desc.focus_distance
-                                        : glm::length(desc.target - desc.eye)) {
+                                        : glm::length(desc.target - desc.eye)),
+      travel_(desc.travel) {
   right_ = glm::normalize(glm::cross(forward_, desc.up));
   up_ = glm::cross(right_, forward_);
   spread_ = 2.0f * tan_half_v_ / height_;
@@ -43,7 +46,17 @@ Ray Camera::generate(const Vec2f& film, const Vec2f& lens, float time) const {
     origin = eye_ + disk.x * right_ + disk.y * up_;
     direction = glm::normalize(focus_point - origin);
   }
+  // A translation moves the whole camera, lens and focal plane with it.
+  if (!travel_.empty()) origin += travel_at(time);
   return {origin, direction, std::numeric_limits<float>::infinity(), time, spread_};
+}
+
+Vec3f Camera::travel_at(float time) const {
+  if (travel_.empty()) return Vec3f(0.0f);
+  if (travel_.size() == 1) return travel_.front();
+  // Interpolated as the poses are (motion.h), so the camera keeps pace with the figure.
+  const auto [i, f] = shutter_bracket(travel_.size(), time);
+  return glm::mix(travel_[size_t(i)], travel_[size_t(i) + 1], f);
 }
 
 CameraDesc frame_box(const std::array<Vec3f, 2>& box, const ViewAngles& view, float aspect,

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "raytrace/scene.h"
 #include "raytrace/scene_desc.h"
@@ -16,6 +17,8 @@ class Camera {
   // A ray through film position `film` (pixels, continuous, y down) and lens sample `lens`.
   Ray generate(const Vec2f& film, const Vec2f& lens, float time) const;
   bool has_lens() const { return aperture_ > 0.0f; }  // a pinhole ignores its lens sample
+  // CameraDesc::travel at `time` in [0, 1], piecewise linear between its steps.
+  Vec3f travel_at(float time) const;
 
  private:
   Vec3f eye_, forward_, right_, up_;
@@ -25,6 +28,7 @@ class Camera {
   float spread_;  // one pixel's angular width
   // The unnormalised direction through film point (x, y) is corner_ + x·per_x_ + y·per_y_.
   Vec3f corner_, per_x_, per_y_;
+  std::vector<Vec3f> travel_;
 };
 
 // Where to look from: azimuth about the vertical from +z (the walker's right side)

@@ -8,8 +8,7 @@ void Integrator::trace(bool camera, RayStats& stats, PathWorkspace& w) const {
   for (const PathState& p : w.paths) rays.push_back(p.ray);
   w.hits.resize(rays.size());
   (camera ? stats.camera : stats.bounce) += rays.size();
-  if (stats.intersect_log)
-    stats.intersect_log->insert(stats.intersect_log->end(), rays.begin(), rays.end());
+  if (stats.intersect_log) stats.intersect_log->add(rays);
   scene_.intersect(rays, w.hits);
 }
 
@@ -95,9 +94,7 @@ void Integrator::add_unoccluded(RayStats& stats, std::span<Color> radiance,
   const std::vector<ShadowTest>& tests = w.tests;
   const std::vector<Ray>& shadow_rays = w.shadow_rays;
   stats.shadow += shadow_rays.size();
-  if (stats.occluded_log) {
-    stats.occluded_log->insert(stats.occluded_log->end(), shadow_rays.begin(), shadow_rays.end());
-  }
+  if (stats.occluded_log) stats.occluded_log->add(shadow_rays);
   std::vector<uint8_t>& blocked = w.blocked;
   blocked.resize(shadow_rays.size());
   scene_.occluded(shadow_rays, blocked);

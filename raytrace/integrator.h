@@ -33,14 +33,30 @@ struct IntegratorSettings {
 struct FirstHit {
   Color albedo{0.0f};
   Vec3f normal{0.0f};
-  float depth = 0.0f;  // distance along the ray; 0 where the ray escaped
+  float depth = 0.0f;  // distance along the ray; 0 where the ray escaped (a hit is > 0)
+};
+
+// Rays as the tracer hands them to Embree: every ray, in order, and the size of each group
+// (one call of Scene::intersect or occluded), so the benchmark can replay the same packets.
+struct RayLog {
+  std::vector<Ray> rays;
+  std::vector<uint32_t> groups;
+
+  void add(std::span<const Ray> group) {
+    rays.insert(rays.end(), group.begin(), group.end());
+    groups.push_back(static_cast<uint32_t>(group.size()));
+  }
+  void append(const RayLog& other) {
+    rays.insert(rays.end(), other.rays.begin(), other.rays.end());
+    groups.insert(groups.end(), other.groups.begin(), other.groups.end());
+  }
 };
 
 // Rays traced, by kind; optionally every ray itself, for the raw-Embree benchmark.
 struct RayStats {
   uint64_t camera = 0, bounce = 0, shadow = 0;
-  std::vector<Ray>* intersect_log = nullptr;
-  std::vector<Ray>* occluded_log = nullptr;
+  RayLog* intersect_log = nullptr;
+  RayLog* occluded_log = nullptr;
   uint64_t total() const { return camera + bounce + shadow; }
 };
 

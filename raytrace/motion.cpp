@@ -21,14 +21,6 @@ Vec3f direction(const CapsuleDesc& c) {
   return len > 0.0f ? d / len : Vec3f(0.0f, 1.0f, 0.0f);
 }
 
-// The step between two time indices bracketing `time`, and the fraction within it.
-std::pair<int, float> bracket(size_t steps, float time) {
-  if (steps == 1) return {0, 0.0f};
-  const float x = std::clamp(time, 0.0f, 1.0f) * static_cast<float>(steps - 1);
-  const int i = std::min(static_cast<int>(x), static_cast<int>(steps) - 2);
-  return {i, x - static_cast<float>(i)};
-}
-
 }  // namespace
 
 CapsulePrototype capsule_prototype(const std::vector<PoseDesc>& poses, int capsule) {
@@ -53,9 +45,16 @@ std::vector<Placement> capsule_placements(const std::vector<PoseDesc>& poses, in
   return placements;
 }
 
+std::pair<int, float> shutter_bracket(size_t steps, float time) {
+  if (steps <= 1) return {0, 0.0f};
+  const float x = std::clamp(time, 0.0f, 1.0f) * static_cast<float>(steps - 1);
+  const int i = std::min(static_cast<int>(x), static_cast<int>(steps) - 2);
+  return {i, x - static_cast<float>(i)};
+}
+
 PoseDesc pose_at(const std::vector<PoseDesc>& poses, float time) {
   if (poses.empty()) throw std::logic_error("pose_at: no poses");
-  const auto [i, f] = bracket(poses.size(), time);
+  const auto [i, f] = shutter_bracket(poses.size(), time);
   if (poses.size() == 1) return poses.front();
   PoseDesc out = poses[i];
   for (size_t s = 0; s < out.spheres.size(); ++s) {

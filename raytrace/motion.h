@@ -8,6 +8,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/quaternion.hpp>
+#include <utility>
 #include <vector>
 
 #include "raytrace/scene_desc.h"
@@ -31,6 +32,10 @@ CapsulePrototype capsule_prototype(const std::vector<PoseDesc>& poses, int capsu
 // The capsule's placement at every time step; consecutive quaternions lie in the same
 // hemisphere so slerp takes the short way.
 std::vector<Placement> capsule_placements(const std::vector<PoseDesc>& poses, int capsule);
+
+// Of `steps` time steps evenly spaced over the shutter, the one starting the interval that
+// holds `time` ∈ [0, 1], and the fraction of the way to the next (0 for a single step).
+std::pair<int, float> shutter_bracket(size_t steps, float time);
 
 // The pose at shutter time t ∈ [0, 1], interpolated exactly as the instances are.
 PoseDesc pose_at(const std::vector<PoseDesc>& poses, float time);

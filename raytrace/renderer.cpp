@@ -6,6 +6,7 @@
 #include <tbb/task_arena.h>
 
 #include <chrono>
+#include <limits>
 #include <mutex>
 
 #include "raytrace/filter.h"
@@ -20,8 +21,8 @@ struct PixelSums {
   glm::dvec3 color{0.0};
   double lum = 0.0, lum_squared = 0.0;
   glm::dvec3 albedo{0.0}, normal{0.0};
-  double depth = 0.0;
-  int samples = 0;
+  double depth = 0.0;  // summed over the samples whose camera ray hit something
+  int samples = 0, depth_samples = 0;
   bool converged = false;
 };
 
@@ -149,7 +150,10 @@ class TileRenderer {
       p.lum_squared += lum * lum;
       p.albedo += glm::dvec3(firsts[i].albedo);
       p.normal += glm::dvec3(firsts[i].normal);
-      p.depth += firsts[i].depth;
+      if (firsts[i].depth > 0.0f) {
+        p.depth += firsts[i].depth;
+        ++p.depth_samples;
+      }
       ++p.samples;
     }
   }
@@ -173,7 +177,10 @@ Image resolve(const std::vector<PixelSums>& pixels, int width, int height) {
     image.albedo[i] = Color(p.albedo * inv);
     const glm::dvec3 n = p.normal * inv;
     image.normal[i] = glm::length(n) > 0.0 ? Vec3f(glm::normalize(n)) : Vec3f(0.0f);
-    image.depth[i] = static_cast<float>(p.depth * inv);
+    // The mean distance of the samples that hit; +infinity where none did (the sky): an
+    // empty pixel is behind everything, as depth compositing of OpenEXR's Z expects.
+    image.depth[i] = p.depth_samples > 0 ? static_cast<float>(p.depth / p.depth_samples)
+                                         : std::numeric_limits<float>::infinity();
   }
   return image;
 }
@@ -220,7 +227,7 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
                 return;
               }
               RayStats stats;
-              std::vector<Ray> hits, shadows;
+              RayLog hits, shadows;
               if (settings.record_rays) {
                 stats.intersect_log = &hits;
                 stats.occluded_log = &shadows;
@@ -230,9 +237,8 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
               result.rays.camera += stats.camera;
               result.rays.bounce += stats.bounce;
               result.rays.shadow += stats.shadow;
-              result.intersect_rays.insert(result.intersect_rays.end(), hits.begin(), hits.end());
-              result.occluded_rays.insert(result.occluded_rays.end(), shadows.begin(),
-                                          shadows.end());
+              result.intersect_rays.append(hits);
+              result.occluded_rays.append(shadows);
               const double in_pass =
                   static_cast<double>(++tiles_done) / static_cast<double>(tiles.size());
               if (progress) {

@@ -33,7 +33,7 @@ struct RenderResult {
   double seconds = 0.0;
   bool partial = false;  // cancelled before the last pass finished
   RayStats rays;         // counts (logs below when recorded)
-  std::vector<Ray> intersect_rays, occluded_rays;
+  RayLog intersect_rays, occluded_rays;
   uint64_t camera_samples = 0;
 };
 

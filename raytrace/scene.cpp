@@ -395,6 +395,7 @@ void Scene::intersect_packets(std::span<const Ray> rays,
       packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
     }
     trace_packet(valid, scene_, &context, packet);
+    if (hits.empty()) continue;  // bare traversal (the benchmark's baseline)
     for (int k = 0; k < lanes; ++k) {
       RTCRayHit rh;
       rh.ray.tfar = packet.ray.tfar[k];
@@ -420,6 +421,7 @@ void Scene::occluded_packets(std::span<const Ray> rays, std::span<uint8_t> block
       set_lane(packet, k, rays[base + (k < lanes ? k : 0)]);
     }
     occlude_packet(valid, scene_, &context, packet);
+    if (blocked.empty()) continue;
     for (int k = 0; k < lanes; ++k) blocked[base + k] = packet.tfar[k] < 0.0f;
   }
 }

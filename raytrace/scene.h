@@ -59,7 +59,8 @@ class Scene {
   // The same for many rays at once, in Embree's SIMD packets (16 lanes where the CPU has
   // AVX-512, else 8). One bounce's rays of neighbouring paths traverse the same nodes:
   // replaying the bench's recorded rays grouped by bounce, packets of 8 were 1.5x and of
-  // 16 1.7x faster per ray than one ray at a time.
+  // 16 1.7x faster per ray than one ray at a time. Empty `hits` or `blocked`: Embree's
+  // packet calls alone, nothing made of what they find (the benchmark's packet baseline).
   void intersect(std::span<const Ray> rays, std::span<std::optional<SurfaceHit>> hits) const;
   void occluded(std::span<const Ray> rays, std::span<uint8_t> blocked) const;
   int packet_width() const { return packet_width_; }

@@ -62,6 +62,10 @@ struct CameraDesc {
   float vfov_degrees = 30.0f;
   float aperture_radius = 0.0f;  // m; 0 is a pinhole
   float focus_distance = 0.0f;   // m; 0 focuses on the target
+  // The camera's translation (eye and target together) at time steps evenly spaced over
+  // the shutter, like SceneDesc::poses, so a camera tracking a moving figure moves while
+  // the shutter is open; empty: the camera stands still.
+  std::vector<Vec3f> travel;
 };
 
 struct SceneDesc {
@@ -74,7 +78,8 @@ struct SceneDesc {
   std::vector<RectLight> rect_lights;
   CameraDesc camera;
 
-  bool blurred() const { return poses.size() > 1; }
+  // Something moves while the shutter is open: each camera sample draws its time.
+  bool blurred() const { return poses.size() > 1 || camera.travel.size() > 1; }
 };
 
 }  // namespace walk::rt

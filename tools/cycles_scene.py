@@ -349,6 +349,11 @@ def build_rect_lights(lights):
 
 def build_camera(cam, image):
     eye, target = w2b(cam["eye"]), w2b(cam["target"])
+    if cam.get("travel"):
+        # A tracking camera moves over the shutter; like the figure (the first time step
+        # only), it is placed where it is when the shutter opens.
+        shift = w2b(cam["travel"][0])
+        eye, target = eye + shift, target + shift
     up = w2b(cam.get("up", [0, 1, 0]))
     fwd = (target - eye).normalized()
     right = fwd.cross(up).normalized()

@@ -10,6 +10,7 @@
 #include <limits>
 #include <numeric>
 #include <optional>
+#include <span>
 
 #include "raytrace/app/drivers.h"
 #include "raytrace/app/image_io.h"
@@ -26,9 +27,13 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// The recorded rays are replayed this many times each round: the recording keeps one
+// sample per pixel (an eighth of the timed render's rays), not all of them.
+constexpr int kReplays = 8;
+
 // Re-traces recorded rays with bare rtcIntersect1 / rtcOccluded1: no shading, no sampling.
-double raw_embree_seconds(const Scene& scene, const std::vector<Ray>& hits,
-                          const std::vector<Ray>& shadows, tbb::task_arena& arena) {
+double raw_single_seconds(const Scene& scene, const RayLog& hits, const RayLog& shadows,
+                          tbb::task_arena& arena) {
   const RTCScene handle = scene.handle();
   auto to_rtc = [](const Ray& r) {
     RTCRay q;
@@ -39,27 +44,59 @@ double raw_embree_seconds(const Scene& scene, const std::vector<Ray>& hits,
   };
   const auto start = Clock::now();
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, hits.size(), 4096),
+    for (int replay = 0; replay < kReplays; ++replay) {
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, hits.rays.size(), 4096),
+                        [&](const tbb::blocked_range<size_t>& range) {
+                          RTCIntersectContext context;
+                          rtcInitIntersectContext(&context);
+                          for (size_t i = range.begin(); i != range.end(); ++i) {
+                            RTCRayHit rh;
+                            rh.ray = to_rtc(hits.rays[i]);
+                            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+                            rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+                            rtcIntersect1(handle, &context, &rh);
+                          }
+                        });
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, shadows.rays.size(), 4096),
+                        [&](const tbb::blocked_range<size_t>& range) {
+                          RTCIntersectContext context;
+                          rtcInitIntersectContext(&context);
+                          for (size_t i = range.begin(); i != range.end(); ++i) {
+                            RTCRay r = to_rtc(shadows.rays[i]);
+                            rtcOccluded1(handle, &context, &r);
+                          }
+                        });
+    }
+  });
+  return seconds_since(start);
+}
+
+// Re-traces the recorded rays in the tracer's own groups and packets (Scene::intersect and
+// occluded with nothing to fill: rtcIntersect8/16, rtcOccluded8/16, coherent flag), so the
+// only difference left from the tracer is what it does between the packets.
+double raw_packet_seconds(const Scene& scene, const RayLog& hits, const RayLog& shadows,
+                          tbb::task_arena& arena) {
+  auto replay = [&](const RayLog& log, bool shadow) {
+    std::vector<size_t> starts(log.groups.size() + 1, 0);
+    for (size_t g = 0; g < log.groups.size(); ++g) starts[g + 1] = starts[g] + log.groups[g];
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, log.groups.size(), 16),
                       [&](const tbb::blocked_range<size_t>& range) {
-                        RTCIntersectContext context;
-                        rtcInitIntersectContext(&context);
-                        for (size_t i = range.begin(); i != range.end(); ++i) {
-                          RTCRayHit rh;
-                          rh.ray = to_rtc(hits[i]);
-                          rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-                          rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-                          rtcIntersect1(handle, &context, &rh);
+                        for (size_t g = range.begin(); g != range.end(); ++g) {
+                          const std::span<const Ray> group(&log.rays[starts[g]], log.groups[g]);
+                          if (shadow) {
+                            scene.occluded(group, {});
+                          } else {
+                            scene.intersect(group, {});
+                          }
                         }
                       });
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, shadows.size(), 4096),
-                      [&](const tbb::blocked_range<size_t>& range) {
-                        RTCIntersectContext context;
-                        rtcInitIntersectContext(&context);
-                        for (size_t i = range.begin(); i != range.end(); ++i) {
-                          RTCRay r = to_rtc(shadows[i]);
-                          rtcOccluded1(handle, &context, &r);
-                        }
-                      });
+  };
+  const auto start = Clock::now();
+  arena.execute([&] {
+    for (int r = 0; r < kReplays; ++r) {
+      replay(hits, false);
+      replay(shadows, true);
+    }
   });
   return seconds_since(start);
 }
@@ -145,34 +182,49 @@ int run_bench(const RenderOptions& given) {
               options.walk.figure.c_str(), where.c_str(), width, height, threads,
               scene.packet_width());
 
-  // The same rays twice: once timed as the path tracer runs them, once recorded and
-  // re-traced bare. Both are timed kRounds times, alternately, and the fastest of each
-  // kept: other load on the machine only ever slows a round down.
+  // The same kind of rays three ways: timed as the path tracer runs them, and recorded and
+  // re-traced bare, one at a time and in the tracer's packets. Each is timed kRounds times,
+  // in turn, and the fastest kept: other load on the machine only ever slows a round down.
+  // The recording keeps one sample per pixel (the timed render's first eighth: ~130 MB of
+  // rays at 1280x720, not ~1 GB), replayed kReplays times.
   constexpr int kRounds = 5;
   RenderSettings recording = s;
   recording.record_rays = true;
+  recording.spp = 1;
   const RenderResult recorded = render(scene, lights, camera, recording);
   RenderResult timed;
-  double raw = std::numeric_limits<double>::infinity();
+  double raw_single = std::numeric_limits<double>::infinity();
+  double raw_packets = std::numeric_limits<double>::infinity();
   for (int round = 0; round < kRounds; ++round) {
     RenderResult r = render(scene, lights, camera, s);
     if (round == 0 || r.seconds < timed.seconds) timed = std::move(r);
-    raw = std::min(
-        raw, raw_embree_seconds(scene, recorded.intersect_rays, recorded.occluded_rays, arena));
+    raw_single = std::min(raw_single, raw_single_seconds(scene, recorded.intersect_rays,
+                                                         recorded.occluded_rays, arena));
+    raw_packets = std::min(raw_packets, raw_packet_seconds(scene, recorded.intersect_rays,
+                                                           recorded.occluded_rays, arena));
   }
   const double rays = static_cast<double>(timed.rays.total());
   const double tracer_rate = rays / timed.seconds;
-  const double raw_rate =
-      static_cast<double>(recorded.intersect_rays.size() + recorded.occluded_rays.size()) / raw;
+  const double replayed =
+      static_cast<double>(kReplays) *
+      static_cast<double>(recorded.intersect_rays.rays.size() + recorded.occluded_rays.rays.size());
+  const double single_rate = replayed / raw_single;
+  const double packet_rate = replayed / raw_packets;
   std::printf(
       "  path tracer     %8.2f Mrays/s  (%llu camera, %llu bounce, %llu shadow rays in %.2f s)\n",
       tracer_rate * 1e-6, static_cast<unsigned long long>(timed.rays.camera),
       static_cast<unsigned long long>(timed.rays.bounce),
       static_cast<unsigned long long>(timed.rays.shadow), timed.seconds);
   std::printf(
-      "  raw Embree      %8.2f Mrays/s  (rtcIntersect1 + rtcOccluded1, same rays, %.2f s)\n",
-      raw_rate * 1e-6, raw);
-  std::printf("  ratio           %8.2f          (goal >= 0.6)\n", tracer_rate / raw_rate);
+      "  raw Embree 1    %8.2f Mrays/s  (rtcIntersect1 + rtcOccluded1, same rays, %.2f s)\n",
+      single_rate * 1e-6, raw_single);
+  std::printf(
+      "  raw Embree %-2d   %8.2f Mrays/s  (rtcIntersect%d + rtcOccluded%d, the tracer's packets, "
+      "%.2f s)\n",
+      scene.packet_width(), packet_rate * 1e-6, scene.packet_width(), scene.packet_width(),
+      raw_packets);
+  std::printf("  ratio to single %8.2f          (goal >= 0.8)\n", tracer_rate / single_rate);
+  std::printf("  ratio to packets%8.2f          (goal >= 0.7)\n", tracer_rate / packet_rate);
   std::printf("  camera samples  %8.2f M/s\n",
               static_cast<double>(timed.camera_samples) / timed.seconds * 1e-6);
 

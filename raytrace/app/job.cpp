@@ -73,6 +73,19 @@ std::vector<PoseDesc> JobContext::shutter_poses(int frame) const {
           pose_at({middle, pose(frame + 1)}, 0.5f * s)};
 }
 
+std::vector<Vec3f> JobContext::shutter_travel(int frame) const {
+  const float s = options.shutter;
+  if (s <= 0.0f) return {};
+  auto centre_x = [&](int i) {
+    const std::array<Vec3f, 2> box = tracking_box(std::clamp(i, 0, walk.frame_count() - 1));
+    return 0.5f * (box[0].x + box[1].x);
+  };
+  const float middle = centre_x(frame);
+  const float open = glm::mix(centre_x(frame - 1), middle, 1.0f - 0.5f * s);
+  const float close = glm::mix(middle, centre_x(frame + 1), 0.5f * s);
+  return {Vec3f(open - middle, 0.0f, 0.0f), Vec3f(0.0f), Vec3f(close - middle, 0.0f, 0.0f)};
+}
+
 std::array<Vec3f, 2> JobContext::tracking_box(int frame) const {
   const std::array<Vec3f, 2> here = box_of(walk.shapes[frame]);
   const float centre_x = 0.5f * (here[0].x + here[1].x);

@@ -51,6 +51,10 @@ struct JobContext {
   std::vector<PoseDesc> shutter_poses(int frame) const;
   // The whole walk's box, slid along x to follow this frame's figure.
   std::array<Vec3f, 2> tracking_box(int frame) const;
+  // How the tracking camera moves over the shutter around `frame`, at the time steps of
+  // shutter_poses (none when the shutter is closed): the box's slide, interpolated as the
+  // poses are, so the figure stays sharp and the ground blurs past, as a tracking shot.
+  std::vector<Vec3f> shutter_travel(int frame) const;
   // A numbered frame's files in `folder`, one per format.
   std::vector<std::string> outputs(const std::string& folder, int number) const;
   // -o (or `fallback`) for a one-image driver; into the folder when -o is one.

@@ -24,8 +24,14 @@ constexpr const char* kDrivers = R"(Drivers:
              -o FILE.png (default out/strip.png) and FILE_contact.png.
   still --scene FILE.json renders a scene written by --dump-scene (its camera, lights and
              image size; --size, --spp, --seed, -o ... still apply) instead of a walk.
-  --bench    traces the default still and prints rays/s beside raw Embree on the same
-             rays, camera samples/s, and the time to reach 1% relative RMSE.
+  --bench    traces the default still (--size, default 320x180, 8 spp) and prints rays/s
+             beside raw Embree on the same kind of rays, one at a time (rtcIntersect1) and
+             in the tracer's packets (rtcIntersect8/16); camera samples/s; and the time to
+             reach 1% relative RMSE. It records the rays of 1 spp only (~130 MB at
+             1280x720) and replays them 8 times.
+Bias, on by default (both remove fireflies, both darken what they touch a little):
+  --clamp 20 caps each camera sample's radiance at 20, and --regularize 0.3 makes glossy
+  lobes after the first bounce at least GGX alpha 0.3 rough. --unbiased turns both off.
 Scale past one machine: --frames A-B and --shard i/n (0 <= i < n) split a job into
 independent pieces; --resume skips frames already written complete. Ctrl-C writes the
 image so far, marked partial in its metadata, and keeps every finished frame.)";
@@ -137,6 +143,9 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
                              "alpha), 0 = off (against caustic fireflies)"),
               0, 1)
       ->capture_default_str();
+  bool unbiased = false;
+  app.add_flag("--unbiased", unbiased,
+               "an unbiased estimator: --clamp 0 --regularize 0 (both on by default)");
   check_name(app.add_option("--sampler", sampler,
                             "sobol: Owen-scrambled Sobol'; independent: plain Monte Carlo"),
              names(kSamplerNames), "sampler")
@@ -214,6 +223,16 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
     o.driver = parse_enum(kDriverNames, driver, "driver");
   }
   o.size_given = size->count() > 0;
+  if (unbiased) {
+    for (const char* name : {"--clamp", "--regularize"}) {
+      if (app.get_option(name)->count() > 0) {
+        throw InputError(std::string("--unbiased cannot be combined with ") + name +
+                         " (it sets --clamp 0 --regularize 0)");
+      }
+    }
+    o.integrator.clamp = 0.0f;
+    o.integrator.regularize_alpha = 0.0f;
+  }
   if (!frames.empty()) o.frames = parse_frames(frames);
   if (!shard.empty()) o.shard = parse_shard(shard);
   o.look.sky = parse_enum(kSkyNames, sky, "sky");
@@ -235,12 +254,13 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
     // clang-format on
     for (const char* name : fixed_by_file) {
       if (app.get_option(name)->count() > 0) {
-        throw InputError(
-            "--scene " + o.scene + ": " + name +
-            " cannot be combined with it (the file fixes the walk, pose, camera "
-            "and lights); allowed with --scene: -o, --format, --size, --spp, --time, "
-            "--seed, --threads, --noise, --min-spp, --max-depth, --clamp, --regularize, --sampler, "
-            "--exposure, --dump-scene, --resume, -q");
+        throw InputError("--scene " + o.scene + ": " + name +
+                         " cannot be combined with it (the file fixes the walk, pose, camera "
+                         "and lights); allowed with --scene: -o, --format, --size, --spp, --time, "
+                         "--seed, --threads, --noise, --min-spp, --max-depth, --clamp, "
+                         "--regularize, --unbiased, "
+                         "--sampler, "
+                         "--exposure, --dump-scene, --resume, -q");
       }
     }
   }

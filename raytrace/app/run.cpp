@@ -65,11 +65,14 @@ class Run {
   std::vector<ImageJob> make_jobs() const;
   std::vector<ImageJob> select(std::vector<ImageJob> jobs) const;
   RenderSettings settings(int width, int height) const;
-  Metadata metadata(int number, const RenderResult& result) const;
+  Metadata metadata(int number, const RenderResult& result,
+                    const std::string& fingerprint = "") const;
+  Metadata metadata_of_run(int number, const RenderResult& result) const;
+  std::string fingerprint(const SceneDesc& desc) const;
   bool render_job(const ImageJob& job, int position, ProgressBar& bar, const std::string& dump);
   bool render_contact_sheet(const std::string& path, int position, ProgressBar& bar);
   void prepare_folder(const std::string& folder) const;
-  void remove_stale_temporaries(const std::string& folder) const;
+  void remove_stale_temporaries(const std::string& folder, const std::set<int>& own) const;
   void check_memory(const std::vector<ImageJob>& jobs) const;
   bool complete(const ImageJob& job) const;
 
@@ -119,11 +122,13 @@ void check_writable(const char* option, const std::string& path) {
   }
 }
 
-// A frame's temporary, as AtomicFile names it: ".frame_0042.tmp-" + 12 letters or digits +
-// ".png" or ".exr".
-bool is_frame_temporary(const std::string& name) {
-  static const std::regex pattern(R"(\.frame_[0-9]{4,}\.tmp-[A-Za-z0-9]{12}\.(png|exr))");
-  return std::regex_match(name, pattern);
+// The frame number of a frame's temporary, as AtomicFile names it: ".frame_0042.tmp-" +
+// 12 letters or digits + ".png" or ".exr"; nothing for any other name.
+std::optional<int> frame_of_temporary(const std::string& name) {
+  static const std::regex pattern(R"(\.frame_([0-9]{4,9})\.tmp-[A-Za-z0-9]{12}\.(png|exr))");
+  std::smatch m;
+  if (!std::regex_match(name, m, pattern)) return std::nullopt;
+  return std::stoi(m[1].str());
 }
 
 // How old a frame's temporary must be to count as left behind by a killed run: a shard
@@ -191,18 +196,22 @@ void Run::check_memory(const std::vector<ImageJob>& jobs) const {
 }
 
 // SIGKILL while a frame is written leaves its temporary; the next run into the folder
-// removes those that are old enough not to be another shard's write in progress.
-void Run::remove_stale_temporaries(const std::string& folder) const {
+// removes those that are old enough not to be another shard's write in progress, and a
+// --resume run those of its `own` frames whatever their age (no other run writes them).
+void Run::remove_stale_temporaries(const std::string& folder, const std::set<int>& own) const {
   std::error_code ec;
   const auto now = fs::file_time_type::clock::now();
   int removed = 0;
   for (const fs::directory_entry& entry :
        fs::directory_iterator(folder.empty() ? "." : folder, ec)) {
-    if (!entry.is_regular_file(ec) || !is_frame_temporary(entry.path().filename().string())) {
-      continue;
-    }
+    if (!entry.is_regular_file(ec)) continue;
+    const std::optional<int> frame = frame_of_temporary(entry.path().filename().string());
+    if (!frame) continue;
     const auto written = entry.last_write_time(ec);
-    if (!ec && now - written > kStaleTemporaryAge && fs::remove(entry.path(), ec)) ++removed;
+    const bool ours = options_.resume && own.count(*frame) > 0;
+    if (!ec && (ours || now - written > kStaleTemporaryAge) && fs::remove(entry.path(), ec)) {
+      ++removed;
+    }
   }
   if (removed > 0 && !options_.quiet) {
     std::fprintf(stderr, "walk-render: removed %d stale temporar%s in %s\n", removed,
@@ -246,7 +255,35 @@ std::vector<ImageJob> Run::select(std::vector<ImageJob> jobs) const {
   return mine;
 }
 
-Metadata Run::metadata(int number, const RenderResult& result) const {
+Metadata Run::metadata(int number, const RenderResult& result,
+                       const std::string& fingerprint) const {
+  Metadata m = metadata_of_run(number, result);
+  if (!fingerprint.empty()) m["walk:fingerprint"] = fingerprint;
+  return m;
+}
+
+// What decides a frame's pixels: its scene (as --dump-scene writes it), its size, and every
+// setting of the renderer and the tone map, hashed (FNV-1a, 64 bits). --resume keeps a
+// frame only when its file records the same: the command line alone would not do (-o,
+// --frames, --shard and --resume change without changing a frame, and the walk's defaults
+// can change under the same command).
+std::string Run::fingerprint(const SceneDesc& desc) const {
+  const RenderSettings s = settings(ctx_.width, ctx_.height);
+  std::ostringstream text;
+  text << scene_to_json(desc, ctx_.width, ctx_.height) << "\nspp " << s.spp << " time "
+       << s.time_budget << " seed " << s.seed << " noise " << s.noise_target << " min_spp "
+       << s.min_spp << " depth " << s.integrator.max_depth << " roulette "
+       << s.integrator.roulette_depth << " strategy " << static_cast<int>(s.integrator.strategy)
+       << " clamp " << s.integrator.clamp << " regularize " << s.integrator.regularize_alpha
+       << " sampler " << static_cast<int>(s.sequence) << " exposure " << options_.exposure;
+  uint64_t hash = 0xcbf29ce484222325ull;
+  for (const char c : text.str()) hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return hex;
+}
+
+Metadata Run::metadata_of_run(int number, const RenderResult& result) const {
   if (file_) {
     return {{"walk:driver", driver_name(options_.driver)},
             {"walk:scene", options_.scene},
@@ -280,9 +317,14 @@ Metadata Run::metadata(int number, const RenderResult& result) const {
 }
 
 bool Run::complete(const ImageJob& job) const {
+  std::string expected;  // built once, only if a file is there to compare
   for (const std::string& path : job.paths) {
     const std::optional<Metadata> m = read_metadata(path);
     if (!m || m->count("walk:partial") == 0 || m->at("walk:partial") != "0") return false;
+    // Made by another command or scene (the snowman's frame 3 in the monster's folder).
+    if (expected.empty()) expected = fingerprint(job.scene());
+    const auto made = m->find("walk:fingerprint");
+    if (made == m->end() || made->second != expected) return false;
     // The header and metadata come first in the file: a truncated frame still has them.
     if (!reads_whole(path)) return false;
   }
@@ -307,7 +349,7 @@ bool Run::render_job(const ImageJob& job, int position, ProgressBar& bar, const 
   const RenderResult result =
       render_scene(device_, desc, settings(ctx_.width, ctx_.height), interrupt_.flag(),
                    [&](double fraction) { bar.update(position, fraction, label); });
-  const Metadata md = metadata(job.number, result);
+  const Metadata md = metadata(job.number, result, fingerprint(desc));
   OutputBatch outputs;
   std::vector<std::string> written;
   for (const std::string& path : job.paths) {
@@ -375,15 +417,15 @@ int Run::execute() {
   // Every output is checked before the work starts (a missing folder for --video was found
   // only after the last frame).
   std::set<std::string> folders;
+  std::set<int> own;  // this run's frame numbers
   for (const ImageJob& job : jobs) {
+    own.insert(job.number);
     for (const std::string& path : job.paths) {
       const std::string folder = fs::path(path).parent_path().string();
-      if (folders.insert(folder).second) {
-        prepare_folder(folder);
-        remove_stale_temporaries(folder);
-      }
+      if (folders.insert(folder).second) prepare_folder(folder);
     }
   }
+  for (const std::string& folder : folders) remove_stale_temporaries(folder, own);
   if (!jobs.empty()) {
     for (const std::string& path : jobs.front().paths) check_writable("-o", path);
   }

@@ -101,15 +101,20 @@ std::string scene_to_json(const SceneDesc& s, int width, int height) {
                            {"edge_v", vec(r.edge_v)},
                            {"radiance", vec(r.radiance)}});
   }
+  ordered_json camera = {{"eye", vec(c.eye)},
+                         {"target", vec(c.target)},
+                         {"up", vec(c.up)},
+                         {"vfov_degrees", number(c.vfov_degrees)},
+                         {"aperture_radius", number(c.aperture_radius)},
+                         {"focus_distance", number(c.focus_distance)}};
+  if (!c.travel.empty()) {
+    ordered_json travel = ordered_json::array();
+    for (const Vec3f& t : c.travel) travel.push_back(vec(t));
+    camera["travel"] = std::move(travel);
+  }
   const ordered_json scene = {{"schema", kSchema},
                               {"image", {{"width", width}, {"height", height}}},
-                              {"camera",
-                               {{"eye", vec(c.eye)},
-                                {"target", vec(c.target)},
-                                {"up", vec(c.up)},
-                                {"vfov_degrees", number(c.vfov_degrees)},
-                                {"aperture_radius", number(c.aperture_radius)},
-                                {"focus_distance", number(c.focus_distance)}}},
+                              {"camera", std::move(camera)},
                               {"materials", std::move(materials)},
                               {"time_steps", std::move(time_steps)},
                               {"ground",
@@ -454,6 +459,14 @@ class Reader {
     s.materials = materials(root["materials"], "materials");
     const int n = static_cast<int>(s.materials.size());
     s.poses = time_steps(root["time_steps"], "time_steps", n);
+    if (const json* travel = find(root["camera"], "travel")) {
+      // One translation per time step, like the poses.
+      const int steps = static_cast<int>(s.poses.size());
+      array(*travel, "camera.travel", steps, steps, "[x, y, z] translations, one per time step");
+      for (size_t i = 0; i < travel->size(); ++i) {
+        s.camera.travel.push_back(vec3((*travel)[i], indexed("camera.travel", i), kCoordinate));
+      }
+    }
     s.ground.enabled = false;  // no "ground": no ground
     if (const json* g = find(root, "ground")) s.ground = ground(*g, "ground", n);
     s.sky = sky(root["sky"], "sky");
@@ -608,7 +621,7 @@ class Reader {
 
   CameraDesc camera(const json& v, const std::string& path) const {
     object(v, path, "the camera", {"eye", "target"},
-           {"up", "vfov_degrees", "aperture_radius", "focus_distance"});
+           {"up", "vfov_degrees", "aperture_radius", "focus_distance", "travel"});
     CameraDesc c;
     c.eye = vec3(v["eye"], join(path, "eye"), kCoordinate);
     c.target = vec3(v["target"], join(path, "target"), kCoordinate);

@@ -13,8 +13,10 @@ std::vector<ImageJob> sequence_jobs(const JobContext& ctx) {
   for (int f = 0; f < ctx.walk.frame_count(); ++f) {
     jobs.push_back({f,
                     [&ctx, f, distance] {
-                      return ctx.scene_with(ctx.shutter_poses(f), ctx.tracking_box(f),
-                                            ctx.options.view, distance);
+                      SceneDesc desc = ctx.scene_with(ctx.shutter_poses(f), ctx.tracking_box(f),
+                                                      ctx.options.view, distance);
+                      desc.camera.travel = ctx.shutter_travel(f);
+                      return desc;
                     },
                     ctx.outputs(folder, f)});
   }

@@ -160,18 +160,27 @@ TEST_CASE("Ctrl-C on a still keeps the complete image and writes the partial one
 
 TEST_CASE("a run into a folder removes stale frame temporaries of killed runs, and only those") {
   const fs::path folder = fresh_folder("stale");
-  const std::string args = "sequence --frames 0-1 --resume -o " + folder.string() + kTiny;
+  const std::string args = "sequence --frames 0-1 -o " + folder.string() + kTiny;
   REQUIRE(run(args).status == 0);
   const fs::path stale = folder / ".frame_0001.tmp-a1B2c3D4e5F6.exr";
-  const fs::path fresh = folder / ".frame_0000.tmp-Z9y8X7w6V5u4.png";  // a shard writing now?
-  const fs::path other = folder / ".notes.tmp-a1B2c3D4e5F6.txt";       // not ours
-  for (const fs::path& p : {stale, fresh, other}) std::ofstream(p) << "half a frame";
+  const fs::path own = folder / ".frame_0000.tmp-Z9y8X7w6V5u4.png";     // a shard writing now?
+  const fs::path theirs = folder / ".frame_0005.tmp-Q9y8X7w6V5u4.png";  // another shard's frame
+  const fs::path other = folder / ".notes.tmp-a1B2c3D4e5F6.txt";        // not ours
+  for (const fs::path& p : {stale, own, theirs, other}) std::ofstream(p) << "half a frame";
   const auto hour_ago = fs::file_time_type::clock::now() - std::chrono::hours(1);
   fs::last_write_time(stale, hour_ago);
   fs::last_write_time(other, hour_ago);
+  // Without --resume only what is old enough not to be a write in progress goes.
   REQUIRE(run(args).status == 0);
   CHECK_FALSE(fs::exists(stale));
-  CHECK(fs::exists(fresh));
+  CHECK(fs::exists(own));
+  CHECK(fs::exists(theirs));
+  CHECK(fs::exists(other));
+  // --resume takes over its own frames: their temporaries go whatever their age (a SIGKILL
+  // a minute ago left them); another frame's, and what is not a frame's, stay.
+  REQUIRE(run(args + " --resume").status == 0);
+  CHECK_FALSE(fs::exists(own));
+  CHECK(fs::exists(theirs));
   CHECK(fs::exists(other));
 }
 

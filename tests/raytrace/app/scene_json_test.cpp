@@ -89,6 +89,7 @@ SceneDesc everything() {
   d.camera = looking_at({0.5f, 1.0f, 4.0f}, {0.3f, 0.5f, 0.0f});
   d.camera.aperture_radius = 0.02f;
   d.camera.focus_distance = 3.9f;
+  d.camera.travel = {{-0.02f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}, {0.03f, 0.001f, 0.0f}};
   return d;
 }
 
@@ -164,6 +165,10 @@ TEST_CASE("scene JSON: every float reads back bit for bit, one material or primi
   const SceneFile file = scene_from_json(text, "bits.json");
   auto same = [](const Vec3f& a, const Vec3f& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
   CHECK(same(file.scene.camera.eye, desc.camera.eye));
+  REQUIRE(file.scene.camera.travel.size() == desc.camera.travel.size());
+  for (size_t i = 0; i < desc.camera.travel.size(); ++i) {
+    CHECK(same(file.scene.camera.travel[i], desc.camera.travel[i]));
+  }
   REQUIRE(file.scene.materials.size() == desc.materials.size());
   for (size_t i = 0; i < desc.materials.size(); ++i) {
     CHECK(same(file.scene.materials[i].color, desc.materials[i].color));

@@ -1,0 +1,36 @@
+// The film's depth layer: the mean distance of the camera samples that hit something, and
+// +infinity where none did (OpenEXR's Z of an empty pixel: behind everything).
+#include <catch2/catch.hpp>
+
+#include <limits>
+
+#include "tests/support/test_scenes.h"
+
+using namespace walk::rt;
+using namespace walk::rt::test;
+
+TEST_CASE("renderer: depth is the distance to the first hit, +infinity for the sky") {
+  SceneDesc desc;
+  PoseDesc pose;
+  pose.spheres.push_back({{0.0f, 0.0f, 0.0f}, 0.5f, 0, 0});
+  desc.poses = {pose};
+  desc.materials = {diffuse(Color(0.5f))};
+  desc.ground.enabled = false;
+  desc.sky = uniform_sky(1.0f);
+  desc.camera = looking_at({0.0f, 0.0f, 3.0f}, {0.0f, 0.0f, 0.0f}, 20.0f);
+  const EmbreeDevice device;
+  const RenderResult result = render_scene(device, desc, tiny(8));
+  const Image& image = result.image;
+  // The pixel beside the centre looks at the sphere's near pole, 3 − 0.5 away; its samples
+  // lie about a pixel (0.015 rad) off the axis, where the sphere is 7.5 θ² ≈ 0.002 further.
+  const float centre = image.depth[size_t(12) * 24 + 12];
+  CHECK(centre == Approx(2.5f).margin(0.003f));
+  // The corner is 13.9° off the axis, the sphere's edge 9.6°: only sky.
+  CHECK(image.depth[0] == std::numeric_limits<float>::infinity());
+  CHECK(image.depth[size_t(24) * 24 - 1] == std::numeric_limits<float>::infinity());
+  // No pixel is 0 or NaN: a hit is finite and positive, a miss is +infinity.
+  for (const float d : image.depth) {
+    CHECK(d > 0.0f);
+    CHECK_FALSE(std::isnan(d));
+  }
+}
