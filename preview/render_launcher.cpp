@@ -28,7 +28,9 @@ std::vector<std::string> RenderLauncher::arguments(const walk::WalkSpec& spec, i
                                    "--ik",
                                    walk::ik_mode_name(spec.ik),
                                    "--fall",
-                                   walk::fall_model_name(spec.fall)};
+                                   walk::fall_model_name(spec.fall),
+                                   "--gait",
+                                   walk::gait_name(spec.gait)};
   // Each parameter changed from the figure's defaults, so the still shows this walk.
   const walk::Params defaults = walk::default_params(spec.figure);
   for (const walk::ParamSpec& param : walk::param_specs()) {
