@@ -43,11 +43,6 @@ std::string metres(double value) {
   return format_number(value, 4) + " m";
 }
 
-Vec2 rotated(const Vec2& v, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
-
 // A foot's time on the ground: its flat ankle at x = `at`, from the hip's x = `from`
 // (landing; −∞ for the first stance) to `until` (toe-off; +∞ for the last). A stance that
 // began with a heel strike (or the first stance of the left foot, which the right leaves
@@ -100,13 +95,14 @@ std::vector<Stance>& stances_of(Plan& plan, Side side) {
 // from kHeelStrikePitch at landing down to flat.
 Vec2 heel_rocker_ankle(const Plan& plan, const Stance& st, double pitch) {
   const FootShape& f = plan.foot;
-  return Vec2(st.at - f.heel, 0.0) + rotated({f.heel, f.ankle_height}, pitch);
+  // The ankle is the heel less the ankle-to-heel arm of pose.h's foot (heel_point).
+  return Vec2(st.at - f.heel, 0.0) - heel_point(f, Vec2::Zero(), pitch);
 }
 
 // eq. (N6), the toe rocker: the toe on the ground ahead of the flat ankle, heel up.
 Vec2 toe_rocker_ankle(const Plan& plan, const Stance& st, double pitch) {
   const FootShape& f = plan.foot;
-  return Vec2(st.at + f.toe, 0.0) + rotated({-f.toe, f.ankle_height}, pitch);
+  return Vec2(st.at + f.toe, 0.0) - toe_point(f, Vec2::Zero(), pitch);
 }
 
 [[noreturn]] void refuse_reach(const Plan& plan, double x, const char* what) {
