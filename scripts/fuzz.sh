@@ -66,7 +66,6 @@ write_seeds() {
 grep -ohE '"--[a-z][a-z0-9-]*' solver/cli/*.cpp raytrace/app/options.cpp preview/options.cpp |
   sort -u | sed 's/$/"/' >"$work/options.dict"
 
-summary=()
 for harness in "${harnesses[@]}"; do
   dir=$work/$harness
   mkdir -p "$dir/corpus" "$dir/tmp" && rm -f "$dir"/run*.log
@@ -96,8 +95,12 @@ for harness in "${harnesses[@]}"; do
   line=$(printf '%-13s %4d s %10d inputs %3d crashes %3d hangs  (%d runs; new since last time: %d)' \
     "$harness" "$seconds" "$inputs" "$crashes" "$hangs" "$runs" $((crashes + hangs - before)))
   echo "$line"
-  summary+=("$line")
+  # Each harness keeps its own line, so runs of different harnesses side by side do not
+  # overwrite each other's; summary.txt is remade from all of them.
+  echo "$line" >"$dir/summary.txt"
 done
 echo
 echo "fuzz.sh: ${seconds} s a harness; artifacts and logs in build-fuzz/fuzz/<harness>/"
-printf '%s\n' "${summary[@]}" | tee "$work/summary.txt"
+echo "fuzz.sh: the last run of every harness (this run's: ${harnesses[*]}):"
+cat "$work"/*/summary.txt | tee "$work/summary.txt.tmp.$$"
+mv "$work/summary.txt.tmp.$$" "$work/summary.txt"

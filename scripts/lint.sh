@@ -6,10 +6,24 @@
 # (its compile_commands.json). Prints each finding as file:line: message; exits non-zero
 # on any. The build's GCC flags are clang-tidy's too; GCC-only warning options (-Wno-restrict)
 # are unknown to clang, and with WALK_WERROR=ON that would be an error, so it is silenced.
+#
+# clang-tidy takes ~12 s a unit (Eigen), so a unit whose inputs are exactly those of a clean
+# run is not tidied again: scripts/tidy-keys.sh hashes everything its verdict depends on
+# (clang-tidy's version, .clang-tidy, the compile command, every included file's contents),
+# and .ci/tidy-clean lists the keys of the last clean run. `lint.sh BUILD --record` tidies
+# what changed and, when all is clean, rewrites that list (commit it with the change);
+# `lint.sh BUILD --all` tidies every unit whatever the list says.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
+mode=${2:-}
+case "$mode" in "" | --record | --all) ;; *)
+  echo "lint: unknown option '$mode' (allowed: --record, --all)" >&2
+  exit 2
+  ;;
+esac
 status=0
+tidy_args="-p $build --quiet --extra-arg=-Wno-unknown-warning-option"
 
 mapfile -t sources < <(git ls-files '*.h' '*.cpp')
 if ! clang-format --dry-run --Werror "${sources[@]}" 2>/tmp/walk-format.$$; then
@@ -19,10 +33,20 @@ if ! clang-format --dry-run --Werror "${sources[@]}" 2>/tmp/walk-format.$$; then
 fi
 rm -f /tmp/walk-format.$$
 
-mapfile -t units < <(git ls-files 'solver/*.cpp' 'raytrace/*.cpp' 'preview/*.cpp')
+keys=$(TIDY_ARGS="$tidy_args" bash scripts/tidy-keys.sh "$build")
+units=()
+vouched=0
+while read -r key unit; do
+  if [ "$mode" != --all ] && [ -f .ci/tidy-clean ] && grep -qxF "$key $unit" .ci/tidy-clean; then
+    vouched=$((vouched + 1))
+  else
+    units+=("$unit")
+  fi
+done <<<"$keys"
 jobs=$(nproc)
-if ! printf '%s\n' "${units[@]}" |
-  xargs -P "$jobs" -n 4 clang-tidy -p "$build" --quiet --extra-arg=-Wno-unknown-warning-option 2>/dev/null |
+# shellcheck disable=SC2086  # tidy_args is a list of words
+if [ ${#units[@]} -gt 0 ] && ! printf '%s\n' "${units[@]}" |
+  xargs -P "$jobs" -n 4 clang-tidy $tidy_args 2>/dev/null |
   grep -E '(warning|error):' | sort -u > /tmp/walk-tidy.$$; then
   :  # grep found nothing: clean
 fi
@@ -32,5 +56,12 @@ if [ -s /tmp/walk-tidy.$$ ]; then
   status=1
 fi
 rm -f /tmp/walk-tidy.$$
-[ $status -eq 0 ] && echo "lint: clang-format and clang-tidy clean (${#sources[@]} files formatted, ${#units[@]} units tidied)"
+if [ $status -eq 0 ]; then
+  echo "lint: clang-format and clang-tidy clean (${#sources[@]} files formatted, ${#units[@]} units tidied, $vouched unchanged since a clean run in .ci/tidy-clean)"
+  if [ "$mode" = --record ]; then
+    grep -v '^unbuilt ' <<<"$keys" | sort -k2 > .ci/tidy-clean.tmp.$$
+    mv .ci/tidy-clean.tmp.$$ .ci/tidy-clean
+    echo "lint: recorded $(wc -l < .ci/tidy-clean) clean units in .ci/tidy-clean"
+  fi
+fi
 exit $status

@@ -18,6 +18,7 @@
 #include "raytrace/app/image_io.h"
 #include "solver/io/process.h"
 #include "solver/model/input_error.h"
+#include "tests/support/signal_wait.h"
 
 namespace fs = std::filesystem;
 using walk::rt::read_metadata;
@@ -143,7 +144,10 @@ TEST_CASE("Ctrl-C on a still keeps the complete image and writes the partial one
           "--noise", "0", "--steps", "1", "-q", "-o", out.c_str(), static_cast<char*>(nullptr));
     _exit(99);
   }
-  sleep(3);
+  // Interrupt once its Ctrl-C handler is in place, and a second later, so a pass or more
+  // is done whatever the machine's load.
+  REQUIRE(walk::test::wait_until_catching(pid, SIGINT, std::chrono::seconds(120)));
+  sleep(1);
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);

@@ -14,6 +14,7 @@
 #include "raytrace/app/options.h"
 #include "solver/cli/option_checks.h"
 #include "solver/model/input_error.h"
+#include "tests/support/signal_wait.h"
 
 namespace fs = std::filesystem;
 using walk::rt::read_metadata;
@@ -150,7 +151,10 @@ TEST_CASE("Ctrl-C writes the image so far, marked partial, and exits 130") {
           "--noise", "0", "--steps", "1", "-q", "-o", out.c_str(), static_cast<char*>(nullptr));
     _exit(99);
   }
-  sleep(3);
+  // Interrupt once its Ctrl-C handler is in place, and a second later, so a pass or more
+  // is done whatever the machine's load.
+  REQUIRE(walk::test::wait_until_catching(pid, SIGINT, std::chrono::seconds(120)));
+  sleep(1);
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
