@@ -18,6 +18,7 @@ add_library(walk_raytrace STATIC
   camera.cpp
   integrator.cpp
   filter.cpp
+  adaptive.cpp
   renderer.cpp
   tonemap.cpp
 )

@@ -9,6 +9,7 @@
 #include <limits>
 #include <mutex>
 
+#include "raytrace/adaptive.h"
 #include "raytrace/filter.h"
 
 namespace walk::rt {
@@ -19,11 +20,20 @@ constexpr int kTileSize = 16;
 
 struct PixelSums {
   glm::dvec3 color{0.0};
-  double lum = 0.0, lum_squared = 0.0;
   glm::dvec3 albedo{0.0}, normal{0.0};
   double depth = 0.0;  // summed over the samples whose camera ray hit something
   int samples = 0, depth_samples = 0;
-  bool converged = false;
+};
+
+// What adaptive sampling keeps beside the sums: each pixel's half-buffers, and whether it
+// has stopped (decided between passes, from whole passes only, so for any tiling).
+struct AdaptiveState {
+  std::vector<HalfBuffers> halves;
+  std::vector<unsigned char> converged;
+  std::vector<double> errors, window;  // scratch for update_converged
+
+  explicit AdaptiveState(size_t pixels)
+      : halves(pixels), converged(pixels, 0), errors(pixels), window(pixels) {}
 };
 
 struct Tile {
@@ -40,19 +50,14 @@ std::vector<Tile> make_tiles(int width, int height) {
   return tiles;
 }
 
-bool is_converged(const PixelSums& p, const RenderSettings& s) {
-  if (s.noise_target <= 0.0f || p.samples < s.min_spp) return false;
-  const double n = p.samples;
-  const double mean = p.lum / n;
-  const double variance = std::max(0.0, (p.lum_squared - n * mean * mean) / (n - 1.0));
-  // Relative to the pixel, but with a floor so near-black pixels are not chased forever.
-  return std::sqrt(variance / n) < s.noise_target * std::max(mean, 0.05);
-}
-
 // The passes' sample counts: 1, 1, 2, 4, … so early passes show the whole image soon
-// and later passes amortise their scheduling.
-int next_pass_size(int done, int cap) {
-  return std::min(std::max(1, done), cap - done);
+// and later passes amortise their scheduling. Adaptive sampling decides between passes,
+// so from its minimum on its passes grow by a quarter (an even number, so the halves stay
+// equal): a pixel that converges at 40 samples stops near 40, not at the next power of 2.
+int next_pass_size(int done, int cap, bool adaptive, int min_spp) {
+  int pass = std::max(1, done);
+  if (adaptive && done >= min_spp) pass = std::max(2, (done / 4 + 1) & ~1);
+  return std::min(pass, cap - done);
 }
 
 // One camera sample: sample `index` of pixel (x, y).
@@ -75,12 +80,14 @@ struct TileWorkspace {
 class TileRenderer {
  public:
   TileRenderer(const Scene& scene, const Lights& lights, const Camera& camera,
-               const RenderSettings& settings, std::vector<PixelSums>& pixels)
+               const RenderSettings& settings, std::vector<PixelSums>& pixels,
+               AdaptiveState& adaptive)
       : integrator_(scene, lights, settings.integrator),
         camera_(camera),
         blurred_(scene.desc().blurred()),
         settings_(settings),
-        pixels_(pixels) {}
+        pixels_(pixels),
+        adaptive_(adaptive) {}
 
   void render(const Tile& tile, int first_sample, int end_sample, RayStats& stats,
               TileWorkspace& w) const {
@@ -90,18 +97,12 @@ class TileRenderer {
     slots.clear();
     for (int y = tile.y0; y < tile.y1; ++y) {
       for (int x = tile.x0; x < tile.x1; ++x) {
-        if (pixels_[size_t(y) * settings_.width + x].converged) continue;
+        if (adaptive_.converged[size_t(y) * settings_.width + x]) continue;
         for (int s = first_sample; s < end_sample; ++s) slots.push_back({x, y, s});
       }
     }
     for (size_t b = 0; b < slots.size(); b += kBatch) {
       add_samples(std::span(slots).subspan(b, std::min(kBatch, slots.size() - b)), stats, w);
-    }
-    for (int y = tile.y0; y < tile.y1; ++y) {
-      for (int x = tile.x0; x < tile.x1; ++x) {
-        PixelSums& p = pixels_[size_t(y) * settings_.width + x];
-        if (!p.converged) p.converged = is_converged(p, settings_);
-      }
     }
   }
 
@@ -141,13 +142,12 @@ class TileRenderer {
     firsts.assign(slots.size(), FirstHit{});
     integrator_.radiance(rays, samplers, colors, firsts, stats, w.paths);
     for (size_t i = 0; i < slots.size(); ++i) {
-      PixelSums& p = pixels_[size_t(slots[i].y) * settings_.width + slots[i].x];
+      const size_t pixel = size_t(slots[i].y) * settings_.width + slots[i].x;
+      PixelSums& p = pixels_[pixel];
       Color c = colors[i];
       if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b)) c = Color(0.0f);
-      const double lum = luminance(c);
       p.color += glm::dvec3(c);
-      p.lum += lum;
-      p.lum_squared += lum * lum;
+      adaptive_.halves[pixel].add(slots[i].index, luminance(c));
       p.albedo += glm::dvec3(firsts[i].albedo);
       p.normal += glm::dvec3(firsts[i].normal);
       if (firsts[i].depth > 0.0f) {
@@ -163,6 +163,7 @@ class TileRenderer {
   bool blurred_;  // the scene moves over the shutter: each sample draws its time
   const RenderSettings& settings_;
   std::vector<PixelSums>& pixels_;
+  AdaptiveState& adaptive_;
   GaussianFilter filter_;
 };
 
@@ -195,8 +196,13 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
 
   std::vector<PixelSums> pixels(size_t(settings.width) * settings.height);
+  AdaptiveState adaptive(pixels.size());
+  const bool adaptive_on = settings.noise_target > 0.0f;
+  StoppingRule rule;
+  rule.target = settings.noise_target;
+  rule.min_samples = settings.min_spp;
   const std::vector<Tile> tiles = make_tiles(settings.width, settings.height);
-  const TileRenderer tile_renderer(scene, lights, camera, settings, pixels);
+  const TileRenderer tile_renderer(scene, lights, camera, settings, pixels, adaptive);
   RenderResult result;
   std::mutex merge;
   std::atomic<size_t> tiles_done{0};
@@ -207,7 +213,7 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
 
   int done = 0;
   while (done < settings.spp) {
-    int pass = next_pass_size(done, settings.spp);
+    int pass = next_pass_size(done, settings.spp, adaptive_on, settings.min_spp);
     if (settings.time_budget > 0.0 && done > 0) {
       // Fit the next pass in what is left of the budget, at the rate measured so far.
       const double per_sample = elapsed() / done;
@@ -255,6 +261,11 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
       break;
     }
     done += pass;
+    if (adaptive_on && update_converged(adaptive.halves, settings.width, settings.height, rule,
+                                        adaptive.errors, adaptive.window,
+                                        adaptive.converged) == pixels.size()) {
+      break;  // every pixel has stopped
+    }
   }
   result.spp = done;
   result.image = resolve(pixels, settings.width, settings.height);

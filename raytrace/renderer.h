@@ -1,6 +1,6 @@
 // The render loop: passes of samples over 16×16 tiles in parallel (TBB), each pixel
 // accumulating its own samples; a fixed sample count or a time budget; adaptive sampling
-// that retires pixels whose noise is below a target; cancellation between tiles.
+// that retires pixels whose noise is below a target (adaptive.h); cancellation between tiles.
 #pragma once
 
 #include <atomic>
@@ -20,8 +20,10 @@ struct RenderSettings {
   double time_budget = 0.0;  // s; > 0: keep adding passes while the budget lasts
   uint32_t seed = 1;
   int threads = 0;            // 0: every core
-  float noise_target = 0.0f;  // > 0: a pixel stops once its relative standard error is below
-  int min_spp = 16;           // adaptive sampling never stops a pixel before this
+  // > 0: a pixel stops once the RMS relative standard error of the 3×3 window around it,
+  // estimated from its even and odd samples' difference (adaptive.h), is below this.
+  float noise_target = 0.0f;
+  int min_spp = 16;  // adaptive sampling never stops a pixel before this
   IntegratorSettings integrator;
   SampleSequence sequence = SampleSequence::Sobol;
   bool record_rays = false;  // keep every ray (the benchmark re-traces them)

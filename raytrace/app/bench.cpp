@@ -255,26 +255,48 @@ int run_bench(const RenderOptions& given) {
     return std::sqrt(std::max(0.0, measured * measured - noise * noise));
   };
   const double pixels_scale = (1280.0 * 720.0) / (width * height);
-  std::optional<double> linear_time, display_time;
+  const double pixel_count = static_cast<double>(width) * height;
   const int max_spp = half.spp / 2;
-  std::printf("    spp     time   rel. RMSE linear (worst 1%% of pixels' share)   display\n");
-  for (int k = 4; k <= 2 * static_cast<int>(std::log2(max_spp)); ++k) {
-    // 4, 6, 8, 12, 16, 24, … : powers of two and the midpoints between them.
-    const int spp = (k % 2 == 0) ? 1 << (k / 2) : 3 << (k / 2 - 1);
+
+  // A render's error against the reference, and what it cost.
+  struct Point {
+    int spp;
+    double seconds, samples, linear, display;
+  };
+  auto measure = [&](const RenderSettings& settings) {
+    const RenderResult r = render(scene, lights, camera, settings);
+    return std::make_pair(
+        Point{settings.spp, r.seconds, static_cast<double>(r.camera_samples) / pixel_count,
+              without_noise(relative_rmse(r.image, reference), linear_noise),
+              without_noise(relative_rmse(displayed(r.image, ev), reference_display),
+                            display_noise)},
+        r.image);
+  };
+
+  // The --noise 0 ladder: every pixel takes every sample.
+  std::vector<Point> ladder;
+  auto ladder_spp = [](int k) { return (k % 2 == 0) ? 1 << (k / 2) : 3 << (k / 2 - 1); };
+  int next_k = 4;  // 4, 6, 8, 12, 16, 24, … : powers of two and the midpoints between them
+  auto extend_ladder = [&] {
+    if (ladder_spp(next_k) > max_spp) return false;
     RenderSettings trial = s;
-    trial.spp = spp;
-    const RenderResult r = render(scene, lights, camera, trial);
-    const double linear = without_noise(relative_rmse(r.image, reference), linear_noise);
-    const double display =
-        without_noise(relative_rmse(displayed(r.image, ev), reference_display), display_noise);
-    std::printf("  %5d  %7.2f s   %.4f (%2.0f%%)                              %.4f\n", spp,
-                r.seconds, linear, 100.0 * worst_share(r.image, reference, 0.01), display);
-    if (!display_time && display < 0.01) display_time = r.seconds;
-    if (!linear_time && linear < 0.01) {
-      linear_time = r.seconds;
-      if (!options.output.empty()) write_error_map(options.output, r.image, reference);
+    trial.spp = ladder_spp(next_k++);
+    auto [point, image] = measure(trial);
+    ladder.push_back(point);
+    std::printf("  %5d  %7.2f s   %.4f (%2.0f%%)                              %.4f\n", point.spp,
+                point.seconds, point.linear, 100.0 * worst_share(image, reference, 0.01),
+                point.display);
+    if (!options.output.empty() && point.linear < 0.01 &&
+        (ladder.size() == 1 || ladder[ladder.size() - 2].linear >= 0.01)) {
+      write_error_map(options.output, image, reference);
     }
-    if (linear_time && display_time) break;
+    return true;
+  };
+  std::optional<double> linear_time, display_time;
+  std::printf("    spp     time   rel. RMSE linear (worst 1%% of pixels' share)   display\n");
+  while ((!linear_time || !display_time) && extend_ladder()) {
+    if (!display_time && ladder.back().display < 0.01) display_time = ladder.back().seconds;
+    if (!linear_time && ladder.back().linear < 0.01) linear_time = ladder.back().seconds;
   }
   auto report = [&](const char* what, const std::optional<double>& t) {
     if (t) {
@@ -287,6 +309,69 @@ int run_bench(const RenderOptions& given) {
   };
   report("linear", linear_time);
   report("display", display_time);
+
+  // What --noise 0 costs to reach a linear error: interpolated in log-log between the
+  // ladder's points around it (error ~ cost^-slope between them), the ladder climbed
+  // further if it has not got that low yet. Empty beyond the ladder's last rung.
+  auto at_error = [&](double error, double Point::*cost) -> std::optional<double> {
+    while (ladder.back().linear > error && extend_ladder()) {
+    }
+    for (size_t i = 0; i < ladder.size(); ++i) {
+      if (ladder[i].linear > error) continue;
+      if (i == 0) return ladder[0].*cost;
+      const Point& lo = ladder[i - 1];
+      const Point& hi = ladder[i];
+      const double f = std::log(lo.linear / error) / std::log(lo.linear / hi.linear);
+      return std::exp(std::log(lo.*cost) + f * (std::log(hi.*cost) - std::log(lo.*cost)));
+    }
+    return std::nullopt;
+  };
+
+  // Adaptive sampling (adaptive.h) at the given --noise and --min-spp, capped at the
+  // common sample counts, against --noise 0 at the same linear error from the ladder:
+  // its time and its camera samples (which the machine's load does not change).
+  RenderSettings adaptive = s;
+  adaptive.noise_target = options.noise_target > 0.0f ? options.noise_target : 0.01f;
+  std::printf(
+      "  adaptive --noise %g --min-spp %d against --noise 0 at equal linear error:\n"
+      "    cap  mean spp   time   linear   display   --noise 0 at that error: spp     time   "
+      "time saved   samples saved\n",
+      adaptive.noise_target, options.min_spp);
+  for (const int cap : {16, 32, 64, 128, 256}) {
+    if (cap > max_spp) break;
+    adaptive.spp = cap;
+    adaptive.min_spp = std::min(options.min_spp, cap);
+    const Point p = measure(adaptive).first;
+    const std::optional<double> seconds = at_error(p.linear, &Point::seconds);
+    const std::optional<double> samples = at_error(p.linear, &Point::samples);
+    std::printf("  %5d  %7.1f  %6.2f s  %.4f   %.4f  ", cap, p.samples, p.seconds, p.linear,
+                p.display);
+    if (seconds && samples) {
+      std::printf("                 %7.1f  %6.2f s   %5.1f%% (x%.2f)  %5.1f%% (x%.2f)\n", *samples,
+                  *seconds, 100.0 * (1.0 - p.seconds / *seconds), *seconds / p.seconds,
+                  100.0 * (1.0 - p.samples / *samples), *samples / p.samples);
+    } else {
+      std::printf("                 below the ladder's %d spp\n", ladder.back().spp);
+    }
+  }
+
+  // Time to 1% linear with adaptive sampling: the cap at the ladder's top, the target
+  // tightened by √2 until the error is below 1%. Its ratio is to --noise 0 in this run
+  // (the old sampler: its variance test stopped no pixel at these counts).
+  adaptive.spp = max_spp;
+  adaptive.min_spp = std::min(options.min_spp, max_spp);
+  for (double target = 0.04; target > 0.002; target /= std::sqrt(2.0)) {
+    adaptive.noise_target = static_cast<float>(target);
+    const Point p = measure(adaptive).first;
+    if (p.linear >= 0.01) continue;
+    std::printf(
+        "  time to 1%% RMSE, linear, adaptive (--noise %.4f, cap %d, mean %.1f spp): %.2f s = "
+        "%.1f s scaled to 1280x720 (goal < 8 s)",
+        target, max_spp, p.samples, p.seconds, p.seconds * pixels_scale);
+    if (linear_time) std::printf(", x%.2f sooner than --noise 0", *linear_time / p.seconds);
+    std::printf("\n");
+    break;
+  }
   return 0;
 }
 
