@@ -1,23 +1,24 @@
 #include "raytrace/adaptive.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
 
 namespace walk::rt {
 
-double squared_standard_error(const HalfBuffers& h) {
-  // Unknown until each half has a sample: infinite, so no window around it can stop.
-  if (h.even == 0 || h.odd == 0) return std::numeric_limits<double>::infinity();
-  const double difference = h.even_sum / h.even - h.odd_sum / h.odd;
-  // σ² ≈ (A − B)² / (1/n_A + 1/n_B), over n.
-  const double inverse_counts = 1.0 / h.even + 1.0 / h.odd;
-  return difference * difference / inverse_counts / h.samples();
+double relative_squared_error(const HalfBuffers& h, double image_mean, double floor) {
+  // The error as the display sees it: sRGB encodes about the square root of the radiance,
+  // so an error dL at a pixel of luminance L shows as about dL/√L; dividing by √M more
+  // makes it relative, and exactly the relative error at the image's mean brightness.
+  const double scale_squared = std::max(h.mean(), floor * image_mean) * image_mean;
+  return scale_squared > 0.0 ? h.squared_standard_error() / scale_squared : 0.0;
 }
 
-double relative_squared_error(const HalfBuffers& h, double floor) {
-  const double scale = std::max(h.mean(), floor);
-  return squared_standard_error(h) / (scale * scale);
+double image_mean_luminance(std::span<const HalfBuffers> pixels) {
+  double sum = 0.0;
+  for (const HalfBuffers& h : pixels) sum += h.mean();
+  return pixels.empty() ? 0.0 : sum / static_cast<double>(pixels.size());
 }
 
 void window_mean(std::span<const double> values, int width, int height, int radius,
@@ -29,7 +30,8 @@ void window_mean(std::span<const double> values, int width, int height, int radi
     const double* row = values.data() + size_t(y) * width;
     for (int x = 0; x < width; ++x) {
       double sum = 0.0;
-      for (int i = std::max(0, x - radius); i <= std::min(width - 1, x + radius); ++i) sum += row[i];
+      for (int i = std::max(0, x - radius); i <= std::min(width - 1, x + radius); ++i)
+        sum += row[i];
       rows[size_t(y) * width + x] = sum;
     }
   }
@@ -45,10 +47,11 @@ void window_mean(std::span<const double> values, int width, int height, int radi
 }
 
 size_t update_converged(std::span<const HalfBuffers> pixels, int width, int height,
-                      const StoppingRule& rule, std::span<double> relative_errors,
-                      std::span<double> window, std::span<unsigned char> converged) {
+                        const StoppingRule& rule, std::span<double> relative_errors,
+                        std::span<double> window, std::span<unsigned char> converged) {
+  const double image_mean = image_mean_luminance(pixels);
   for (size_t i = 0; i < pixels.size(); ++i) {
-    relative_errors[i] = relative_squared_error(pixels[i], rule.floor);
+    relative_errors[i] = relative_squared_error(pixels[i], image_mean, rule.floor);
   }
   window_mean(relative_errors, width, height, rule.radius, window);
   const double target_squared = rule.target * rule.target;

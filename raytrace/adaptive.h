@@ -1,50 +1,75 @@
-// Adaptive sampling's error estimate and stopping rule, from two half-buffers: each pixel
-// keeps its even-numbered and its odd-numbered samples' luminance apart, and the
-// difference of the two means measures the error of their average (Dammertz et al. 2010,
-// "A Hierarchical Automatic Stopping Condition for Monte Carlo Global Illumination";
-// Cycles and RenderMan use the same idea). Unlike the samples' variance, it sees what the
-// Sobol' points already cancelled: a sky or a lit patch of ground whose points stratify
-// well has two halves that agree after a dozen samples, where its variance still says 1/√n.
+// Adaptive sampling's error estimate and stopping rule, from two half-buffers: the
+// difference of two half-sized estimates of a pixel measures the error of their average
+// (Dammertz et al. 2010, "A Hierarchical Automatic Stopping Condition for Monte Carlo
+// Global Illumination"; Cycles and RenderMan use the same idea). Unlike the samples'
+// variance, it sees what the Sobol' points cancel: a sky or a lit patch of ground whose
+// points stratify well has halves that agree after a dozen samples, where the variance
+// still says σ/√n.
 //
-// One pixel's difference is a single draw of the error, so the rule is taken over a
-// small window: a pixel stops when the mean squared relative error of the window around
-// it is below the target, so a pixel whose halves agree by chance is not trusted alone.
+// The halves must each be as good as the sampler makes n/2 samples: the first and the
+// second half of a pixel's first 2^m samples are each a (0, m−1, 2)-net in every 2-D draw
+// (sampler.h; the even and the odd samples are not: each is a random half of the net, so
+// their difference is plain Monte Carlo noise, several times the real error). So a pixel
+// keeps the sum of its first 2^m samples and of those since, and at each doubling of its
+// count compares the two; between doublings the estimate is carried forward as 1/n.
+//
+// One pixel's difference is a single draw of its error, so the rule is taken over a small
+// window: a pixel stops when the mean squared relative error of the window around it is
+// below the target, and a pixel whose halves agree by chance is not trusted alone.
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <span>
 
 namespace walk::rt {
 
-// A pixel's luminance sums, its samples split by the parity of their index.
-struct HalfBuffers {
-  double even_sum = 0.0, odd_sum = 0.0;
-  int even = 0, odd = 0;
-
-  void add(int sample_index, double value) {
-    if (sample_index % 2 == 0) {
-      even_sum += value;
-      ++even;
-    } else {
-      odd_sum += value;
-      ++odd;
+// A pixel's luminance sums for the half-buffer estimate. Samples must arrive in index
+// order (the renderer adds them so).
+class HalfBuffers {
+ public:
+  void add(double value) {
+    recent_ += value;
+    if (++samples_ == 1 || samples_ == 2 * prefix_count_) {
+      if (samples_ > 1) {
+        const double a = prefix_ / prefix_count_, b = recent_ / prefix_count_;
+        difference_squared_ = (a - b) * (a - b);
+        estimated_at_ = samples_;
+      }
+      prefix_ += recent_;
+      recent_ = 0.0;
+      prefix_count_ = samples_;
     }
   }
-  int samples() const { return even + odd; }
-  // The pixel's estimate, each half weighted by its count.
-  double mean() const { return samples() > 0 ? (even_sum + odd_sum) / samples() : 0.0; }
+  int samples() const { return samples_; }
+  double mean() const { return samples_ > 0 ? (prefix_ + recent_) / samples_ : 0.0; }
+  // The squared standard error of the pixel's mean. At the doubling from 2^(m−1) to 2^m
+  // samples the halves A and B are two estimates of n/2 samples each, so E[(A − B)²] =
+  // 2 σ²/(n/2) and the mean of all n has the squared error σ²/n = E[(A − B)²]/4 (for
+  // Monte Carlo; Sobol' points do better, so it is an upper bound). After it, it is taken
+  // to fall as 1/n until the next doubling measures it again. +infinity before 2 samples.
+  double squared_standard_error() const {
+    if (estimated_at_ == 0) return std::numeric_limits<double>::infinity();
+    return 0.25 * difference_squared_ * estimated_at_ / samples_;
+  }
+
+ private:
+  double prefix_ = 0.0;  // the first prefix_count_ samples (a power of 2)
+  double recent_ = 0.0;  // the samples since
+  int prefix_count_ = 0, samples_ = 0;
+  double difference_squared_ = 0.0;  // (A − B)² at the last doubling
+  int estimated_at_ = 0;             // the sample count at that doubling
 };
 
-// The squared standard error of the pixel's mean. The halves A and B are independent
-// means of n_A and n_B samples of variance σ², so E[(A − B)²] = σ² (1/n_A + 1/n_B), and
-// the mean of all n = n_A + n_B samples has the squared error σ²/n. (With Sobol' points
-// the halves are more alike than independent draws, and so is the estimate, correctly.)
-// +infinity until each half has a sample.
-double squared_standard_error(const HalfBuffers& h);
+// The squared error relative to √(L·M), L the pixel's luminance (at least floor·M) and M
+// the image's mean: the relative error at the image's mean brightness, weighted for the
+// eye elsewhere (sRGB encodes about √L, so an error dL shows as about dL/√L). Brighter
+// pixels may keep more absolute noise, darker ones less, down to the floor, so near-black
+// pixels are not chased forever. 0 for a black image.
+double relative_squared_error(const HalfBuffers& h, double image_mean, double floor);
 
-// The same relative to the pixel's luminance, or to `floor` where the pixel is darker,
-// so near-black pixels (shadow, night sky) are not chased forever.
-double relative_squared_error(const HalfBuffers& h, double floor);
+// The mean of the pixels' luminance.
+double image_mean_luminance(std::span<const HalfBuffers> pixels);
 
 // out[p] = the mean of values[q] over the (2·radius + 1)² window around p, clipped to
 // the image (a corner pixel averages its in-image neighbours only).
@@ -54,9 +79,9 @@ void window_mean(std::span<const double> values, int width, int height, int radi
 // The stopping rule's constants, the defaults documented in docs/render.md.
 struct StoppingRule {
   double target = 0.01;  // the window's RMS relative standard error to stop at
-  int min_samples = 16;  // never before this many samples
+  int min_samples = 8;   // never before this many samples
   int radius = 1;        // a 3×3 window
-  double floor = 0.05;   // luminance below which the error counts as if it were this bright
+  double floor = 0.05;   // × the image's mean luminance: darker pixels count as this bright
 };
 
 // Marks converged[p] = 1 for every pixel whose window's RMS relative error is below the
@@ -64,7 +89,7 @@ struct StoppingRule {
 // `relative_errors` is scratch space (the pixels' own errors), `window` the windowed ones.
 // Returns how many pixels have converged.
 size_t update_converged(std::span<const HalfBuffers> pixels, int width, int height,
-                      const StoppingRule& rule, std::span<double> relative_errors,
-                      std::span<double> window, std::span<unsigned char> converged);
+                        const StoppingRule& rule, std::span<double> relative_errors,
+                        std::span<double> window, std::span<unsigned char> converged);
 
 }  // namespace walk::rt

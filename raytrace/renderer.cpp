@@ -52,12 +52,10 @@ std::vector<Tile> make_tiles(int width, int height) {
 
 // The passes' sample counts: 1, 1, 2, 4, … so early passes show the whole image soon
 // and later passes amortise their scheduling. Adaptive sampling decides between passes,
-// so from its minimum on its passes grow by a quarter (an even number, so the halves stay
-// equal): a pixel that converges at 40 samples stops near 40, not at the next power of 2.
-int next_pass_size(int done, int cap, bool adaptive, int min_spp) {
-  int pass = std::max(1, done);
-  if (adaptive && done >= min_spp) pass = std::max(2, (done / 4 + 1) & ~1);
-  return std::min(pass, cap - done);
+// so at 16, 32, 64… samples: where the Sobol' points are whole nets (a pixel stopped at
+// 40 would be no better than at 32) and its half-buffers have just been compared.
+int next_pass_size(int done, int cap) {
+  return std::min(std::max(1, done), cap - done);
 }
 
 // One camera sample: sample `index` of pixel (x, y).
@@ -147,7 +145,7 @@ class TileRenderer {
       Color c = colors[i];
       if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b)) c = Color(0.0f);
       p.color += glm::dvec3(c);
-      adaptive_.halves[pixel].add(slots[i].index, luminance(c));
+      adaptive_.halves[pixel].add(luminance(c));
       p.albedo += glm::dvec3(firsts[i].albedo);
       p.normal += glm::dvec3(firsts[i].normal);
       if (firsts[i].depth > 0.0f) {
@@ -198,7 +196,7 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
   std::vector<PixelSums> pixels(size_t(settings.width) * settings.height);
   AdaptiveState adaptive(pixels.size());
   const bool adaptive_on = settings.noise_target > 0.0f;
-  StoppingRule rule;
+  StoppingRule rule;  // its window and floor as adaptive.h has them
   rule.target = settings.noise_target;
   rule.min_samples = settings.min_spp;
   const std::vector<Tile> tiles = make_tiles(settings.width, settings.height);
@@ -213,7 +211,7 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
 
   int done = 0;
   while (done < settings.spp) {
-    int pass = next_pass_size(done, settings.spp, adaptive_on, settings.min_spp);
+    int pass = next_pass_size(done, settings.spp);
     if (settings.time_budget > 0.0 && done > 0) {
       // Fit the next pass in what is left of the budget, at the rate measured so far.
       const double per_sample = elapsed() / done;
@@ -261,9 +259,9 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
       break;
     }
     done += pass;
-    if (adaptive_on && update_converged(adaptive.halves, settings.width, settings.height, rule,
-                                        adaptive.errors, adaptive.window,
-                                        adaptive.converged) == pixels.size()) {
+    if (adaptive_on &&
+        update_converged(adaptive.halves, settings.width, settings.height, rule, adaptive.errors,
+                         adaptive.window, adaptive.converged) == pixels.size()) {
       break;  // every pixel has stopped
     }
   }

@@ -19,11 +19,12 @@ struct RenderSettings {
   int spp = 64;              // samples per pixel (a cap when adaptive or time-budgeted)
   double time_budget = 0.0;  // s; > 0: keep adding passes while the budget lasts
   uint32_t seed = 1;
-  int threads = 0;            // 0: every core
+  int threads = 0;  // 0: every core
   // > 0: a pixel stops once the RMS relative standard error of the 3×3 window around it,
-  // estimated from its even and odd samples' difference (adaptive.h), is below this.
+  // estimated from its half-buffers and weighted as the display sees it (adaptive.h), is
+  // below this; checked at 2^k samples.
   float noise_target = 0.0f;
-  int min_spp = 16;  // adaptive sampling never stops a pixel before this
+  int min_spp = 8;  // adaptive sampling never stops a pixel before this
   IntegratorSettings integrator;
   SampleSequence sequence = SampleSequence::Sobol;
   bool record_rays = false;  // keep every ray (the benchmark re-traces them)

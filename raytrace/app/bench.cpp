@@ -1,5 +1,6 @@
 #include "raytrace/app/bench.h"
 
+#include <sys/resource.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -25,6 +26,16 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The process's CPU time (every thread, user and system).
+double cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  auto seconds = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
 // The recorded rays are replayed this many times each round: the recording keeps one
@@ -259,17 +270,21 @@ int run_bench(const RenderOptions& given) {
   const int max_spp = half.spp / 2;
 
   // A render's error against the reference, and what it cost.
+  // CPU seconds beside wall seconds: on a shared machine the wall clock also counts the
+  // time other programs held the cores, the CPU clock much less of it.
   struct Point {
     int spp;
-    double seconds, samples, linear, display;
+    double seconds, cpu_seconds, samples, linear, display;
   };
   auto measure = [&](const RenderSettings& settings) {
+    const double cpu_start = cpu_seconds();
     const RenderResult r = render(scene, lights, camera, settings);
     return std::make_pair(
-        Point{settings.spp, r.seconds, static_cast<double>(r.camera_samples) / pixel_count,
-              without_noise(relative_rmse(r.image, reference), linear_noise),
-              without_noise(relative_rmse(displayed(r.image, ev), reference_display),
-                            display_noise)},
+        Point{
+            settings.spp, r.seconds, cpu_seconds() - cpu_start,
+            static_cast<double>(r.camera_samples) / pixel_count,
+            without_noise(relative_rmse(r.image, reference), linear_noise),
+            without_noise(relative_rmse(displayed(r.image, ev), reference_display), display_noise)},
         r.image);
   };
 
@@ -316,11 +331,17 @@ int run_bench(const RenderOptions& given) {
   auto at_error = [&](double error, double Point::*cost) -> std::optional<double> {
     while (ladder.back().linear > error && extend_ladder()) {
     }
-    for (size_t i = 0; i < ladder.size(); ++i) {
-      if (ladder[i].linear > error) continue;
-      if (i == 0) return ladder[0].*cost;
-      const Point& lo = ladder[i - 1];
-      const Point& hi = ladder[i];
+    // Between powers of two only: Sobol' points are worse at the midpoints than between
+    // (not whole nets), and --noise 0 should be given its best case.
+    std::vector<Point> rungs;
+    for (const Point& p : ladder) {
+      if ((p.spp & (p.spp - 1)) == 0) rungs.push_back(p);
+    }
+    for (size_t i = 0; i < rungs.size(); ++i) {
+      if (rungs[i].linear > error) continue;
+      if (i == 0) return rungs[0].*cost;
+      const Point& lo = rungs[i - 1];
+      const Point& hi = rungs[i];
       const double f = std::log(lo.linear / error) / std::log(lo.linear / hi.linear);
       return std::exp(std::log(lo.*cost) + f * (std::log(hi.*cost) - std::log(lo.*cost)));
     }
@@ -328,14 +349,16 @@ int run_bench(const RenderOptions& given) {
   };
 
   // Adaptive sampling (adaptive.h) at the given --noise and --min-spp, capped at the
-  // common sample counts, against --noise 0 at the same linear error from the ladder:
-  // its time and its camera samples (which the machine's load does not change).
+  // common sample counts, against --noise 0 at the same linear error from the ladder: its
+  // wall time, CPU time and camera samples (which the machine's load does not change; but
+  // a sample of sky costs less than a sample of the figure, so they flatter it).
   RenderSettings adaptive = s;
   adaptive.noise_target = options.noise_target > 0.0f ? options.noise_target : 0.01f;
   std::printf(
-      "  adaptive --noise %g --min-spp %d against --noise 0 at equal linear error:\n"
-      "    cap  mean spp   time   linear   display   --noise 0 at that error: spp     time   "
-      "time saved   samples saved\n",
+      "  adaptive --noise %g --min-spp %d against --noise 0 at equal linear error (saved: "
+      "1 - adaptive/--noise 0):\n"
+      "    cap mean spp   linear  display  |  --noise 0:  spp  |  wall s  saved | CPU s  saved "
+      "| samples saved\n",
       adaptive.noise_target, options.min_spp);
   for (const int cap : {16, 32, 64, 128, 256}) {
     if (cap > max_spp) break;
@@ -343,15 +366,15 @@ int run_bench(const RenderOptions& given) {
     adaptive.min_spp = std::min(options.min_spp, cap);
     const Point p = measure(adaptive).first;
     const std::optional<double> seconds = at_error(p.linear, &Point::seconds);
+    const std::optional<double> cpu = at_error(p.linear, &Point::cpu_seconds);
     const std::optional<double> samples = at_error(p.linear, &Point::samples);
-    std::printf("  %5d  %7.1f  %6.2f s  %.4f   %.4f  ", cap, p.samples, p.seconds, p.linear,
-                p.display);
-    if (seconds && samples) {
-      std::printf("                 %7.1f  %6.2f s   %5.1f%% (x%.2f)  %5.1f%% (x%.2f)\n", *samples,
-                  *seconds, 100.0 * (1.0 - p.seconds / *seconds), *seconds / p.seconds,
-                  100.0 * (1.0 - p.samples / *samples), *samples / p.samples);
+    std::printf("  %5d %7.1f   %.4f   %.4f  |", cap, p.samples, p.linear, p.display);
+    if (seconds && cpu && samples) {
+      std::printf("       %7.1f  | %6.2f  %4.0f%% | %5.2f  %4.0f%% |  %4.0f%%\n", *samples,
+                  p.seconds, 100.0 * (1.0 - p.seconds / *seconds), p.cpu_seconds,
+                  100.0 * (1.0 - p.cpu_seconds / *cpu), 100.0 * (1.0 - p.samples / *samples));
     } else {
-      std::printf("                 below the ladder's %d spp\n", ladder.back().spp);
+      std::printf("  below the ladder's %d spp\n", ladder.back().spp);
     }
   }
 
@@ -360,16 +383,23 @@ int run_bench(const RenderOptions& given) {
   // (the old sampler: its variance test stopped no pixel at these counts).
   adaptive.spp = max_spp;
   adaptive.min_spp = std::min(options.min_spp, max_spp);
+  // --noise 0's time to exactly 1%, interpolated between its powers of two.
+  const std::optional<double> wall_to_1 = at_error(0.01, &Point::seconds);
+  const std::optional<double> cpu_to_1 = at_error(0.01, &Point::cpu_seconds);
   for (double target = 0.04; target > 0.002; target /= std::sqrt(2.0)) {
     adaptive.noise_target = static_cast<float>(target);
     const Point p = measure(adaptive).first;
     if (p.linear >= 0.01) continue;
     std::printf(
-        "  time to 1%% RMSE, linear, adaptive (--noise %.4f, cap %d, mean %.1f spp): %.2f s = "
-        "%.1f s scaled to 1280x720 (goal < 8 s)",
-        target, max_spp, p.samples, p.seconds, p.seconds * pixels_scale);
-    if (linear_time) std::printf(", x%.2f sooner than --noise 0", *linear_time / p.seconds);
-    std::printf("\n");
+        "  time to 1%% RMSE, linear, adaptive (--noise %.4f, cap %d, mean %.1f spp, linear "
+        "%.4f): %.2f s = %.1f s scaled to 1280x720 (goal < 8 s)\n",
+        target, max_spp, p.samples, p.linear, p.seconds, p.seconds * pixels_scale);
+    if (wall_to_1 && cpu_to_1) {
+      std::printf(
+          "    x%.2f sooner than --noise 0 (%.2f s) by the wall clock, x%.2f by CPU time (%.2f "
+          "s against %.2f s)\n",
+          *wall_to_1 / p.seconds, *wall_to_1, *cpu_to_1 / p.cpu_seconds, p.cpu_seconds, *cpu_to_1);
+    }
     break;
   }
   return 0;

@@ -69,7 +69,7 @@ struct RenderOptions {
   bool resume = false;
   bool quiet = false;
   float noise_target = 0.01f;
-  int min_spp = 16;
+  int min_spp = 8;
   IntegratorSettings integrator = beauty_integrator();
   SampleSequence sequence = SampleSequence::Sobol;  // --sampler
   LookSettings look;
