@@ -272,9 +272,11 @@ int run_bench(const RenderOptions& given) {
   // A render's error against the reference, and what it cost.
   // CPU seconds beside wall seconds: on a shared machine the wall clock also counts the
   // time other programs held the cores, the CPU clock much less of it.
+  // And the rays traced: the work done, which no other load changes and which, unlike the
+  // camera samples, counts a sample of the figure (bounces, shadow rays) above one of sky.
   struct Point {
     int spp;
-    double seconds, cpu_seconds, samples, linear, display;
+    double seconds, cpu_seconds, samples, rays, linear, display;
   };
   auto measure = [&](const RenderSettings& settings) {
     const double cpu_start = cpu_seconds();
@@ -328,54 +330,62 @@ int run_bench(const RenderOptions& given) {
   // What --noise 0 costs to reach a linear error: interpolated in log-log between the
   // ladder's points around it (error ~ cost^-slope between them), the ladder climbed
   // further if it has not got that low yet. Empty beyond the ladder's last rung.
-  auto at_error = [&](double error, double Point::*cost) -> std::optional<double> {
-    while (ladder.back().linear > error && extend_ladder()) {
-    }
+  auto at_error = [&](double error, double Point::*cost,
+                      double Point::*metric = &Point::linear) -> std::optional<double> {
     // Between powers of two only: Sobol' points are worse at the midpoints than between
     // (not whole nets), and --noise 0 should be given its best case.
-    std::vector<Point> rungs;
-    for (const Point& p : ladder) {
-      if ((p.spp & (p.spp - 1)) == 0) rungs.push_back(p);
+    auto rungs = [&] {
+      std::vector<Point> r;
+      for (const Point& p : ladder) {
+        if ((p.spp & (p.spp - 1)) == 0) r.push_back(p);
+      }
+      return r;
+    };
+    while (rungs().back().*metric > error && extend_ladder()) {
     }
-    for (size_t i = 0; i < rungs.size(); ++i) {
-      if (rungs[i].linear > error) continue;
-      if (i == 0) return rungs[0].*cost;
-      const Point& lo = rungs[i - 1];
-      const Point& hi = rungs[i];
-      const double f = std::log(lo.linear / error) / std::log(lo.linear / hi.linear);
+    const std::vector<Point> r = rungs();
+    for (size_t i = 0; i < r.size(); ++i) {
+      if (r[i].*metric > error) continue;
+      if (i == 0) return r[0].*cost;
+      const Point& lo = r[i - 1];
+      const Point& hi = r[i];
+      const double f = std::log(lo.*metric / error) / std::log(lo.*metric / hi.*metric);
       return std::exp(std::log(lo.*cost) + f * (std::log(hi.*cost) - std::log(lo.*cost)));
     }
     return std::nullopt;
   };
 
   // Adaptive sampling (adaptive.h) at the given --noise and --min-spp, capped at the
-  // common sample counts, against --noise 0 at the same linear error from the ladder: its
-  // wall time, CPU time and camera samples (which the machine's load does not change; but
-  // a sample of sky costs less than a sample of the figure, so they flatter it).
+  // common sample counts, against --noise 0 at the same error from the ladder, linear and
+  // displayed: what it saves in rays traced, in CPU time and in wall time (the last two
+  // as the machine's load allows), and in camera samples (which flatter it: a sample of
+  // sky costs less than one of the figure).
   RenderSettings adaptive = s;
   adaptive.noise_target = options.noise_target > 0.0f ? options.noise_target : 0.01f;
   std::printf(
-      "  adaptive --noise %g --min-spp %d against --noise 0 at equal linear error (saved: "
-      "1 - adaptive/--noise 0):\n"
-      "    cap mean spp   linear  display  |  --noise 0:  spp  |  wall s  saved | CPU s  saved "
-      "| samples saved\n",
+      "  adaptive --noise %g --min-spp %d against --noise 0 at equal error (saved = 1 - "
+      "adaptive/--noise 0):\n"
+      "    cap  mean spp  linear  display | at equal linear error saved: rays    CPU   wall "
+      "samples | at equal display error: rays    CPU\n",
       adaptive.noise_target, options.min_spp);
+  auto saved = [](double adaptive_cost, const std::optional<double>& plain_cost) {
+    return plain_cost ? 100.0 * (1.0 - adaptive_cost / *plain_cost) : std::nan("");
+  };
   for (const int cap : {16, 32, 64, 128, 256}) {
     if (cap > max_spp) break;
     adaptive.spp = cap;
     adaptive.min_spp = std::min(options.min_spp, cap);
     const Point p = measure(adaptive).first;
-    const std::optional<double> seconds = at_error(p.linear, &Point::seconds);
-    const std::optional<double> cpu = at_error(p.linear, &Point::cpu_seconds);
-    const std::optional<double> samples = at_error(p.linear, &Point::samples);
-    std::printf("  %5d %7.1f   %.4f   %.4f  |", cap, p.samples, p.linear, p.display);
-    if (seconds && cpu && samples) {
-      std::printf("       %7.1f  | %6.2f  %4.0f%% | %5.2f  %4.0f%% |  %4.0f%%\n", *samples,
-                  p.seconds, 100.0 * (1.0 - p.seconds / *seconds), p.cpu_seconds,
-                  100.0 * (1.0 - p.cpu_seconds / *cpu), 100.0 * (1.0 - p.samples / *samples));
-    } else {
-      std::printf("  below the ladder's %d spp\n", ladder.back().spp);
-    }
+    std::printf(
+        "  %5d  %7.1f   %.4f  %.4f  |                           %4.0f%%  %4.0f%%  %4.0f%%   "
+        "%4.0f%%  "
+        "|                        %4.0f%%  %4.0f%%\n",
+        cap, p.samples, p.linear, p.display, saved(p.rays, at_error(p.linear, &Point::rays)),
+        saved(p.cpu_seconds, at_error(p.linear, &Point::cpu_seconds)),
+        saved(p.seconds, at_error(p.linear, &Point::seconds)),
+        saved(p.samples, at_error(p.linear, &Point::samples)),
+        saved(p.rays, at_error(p.display, &Point::rays, &Point::display)),
+        saved(p.cpu_seconds, at_error(p.display, &Point::cpu_seconds, &Point::display)));
   }
 
   // Time to 1% linear with adaptive sampling: the cap at the ladder's top, the target
@@ -386,6 +396,7 @@ int run_bench(const RenderOptions& given) {
   // --noise 0's time to exactly 1%, interpolated between its powers of two.
   const std::optional<double> wall_to_1 = at_error(0.01, &Point::seconds);
   const std::optional<double> cpu_to_1 = at_error(0.01, &Point::cpu_seconds);
+  const std::optional<double> rays_to_1 = at_error(0.01, &Point::rays);
   for (double target = 0.04; target > 0.002; target /= std::sqrt(2.0)) {
     adaptive.noise_target = static_cast<float>(target);
     const Point p = measure(adaptive).first;

@@ -154,3 +154,64 @@ TEST_CASE("points made in a batch equal the sampler's own next_2d, for both sequ
     CHECK(same == 1000);
   }
 }
+
+namespace {
+
+// How many of the 2^k elementary boxes of area 2^-k (all shapes) hold one of the points
+// of samples [first, first + 2^k) of a pixel's `dimension`-th 2-D draw, fewest over shapes.
+int fewest_boxes_filled(int first, int k, int dimension, uint64_t pixel) {
+  std::vector<Vec2f> p;
+  for (int i = first; i < first + (1 << k); ++i) {
+    Sampler s(3, pixel, static_cast<uint32_t>(i));
+    for (int d = 0; d < dimension; ++d) s.next_2d();
+    p.push_back(s.next_2d());
+  }
+  int fewest = 1 << k;
+  for (int a = 0; a <= k; ++a) {
+    std::set<int> boxes;
+    for (const Vec2f& q : p) {
+      boxes.insert(static_cast<int>(q.y * float(1 << (k - a))) * (1 << a) +
+                   static_cast<int>(q.x * float(1 << a)));
+    }
+    fewest = std::min(fewest, static_cast<int>(boxes.size()));
+  }
+  return fewest;
+}
+
+}  // namespace
+
+// Adaptive sampling's half-buffers (adaptive.h) compare the first and the second half of a
+// pixel's first 2^k samples, which must each be as stratified as 2^(k-1) samples can be:
+// Sobol' points [j·2^m, (j+1)·2^m) are a (0, m, 2)-net, and the shuffle (a nested
+// scramble of the index) maps aligned blocks of indices onto aligned blocks.
+TEST_CASE("the first and the second half of 2^k samples are each a (0, k-1, 2)-net") {
+  for (int k : {4, 6, 8}) {
+    const int half = 1 << (k - 1);
+    for (uint64_t pixel : {0ull, 99ull, 7654321ull}) {
+      for (int dimension : {0, 2, 7}) {
+        INFO("k " << k << " pixel " << pixel << " dimension " << dimension);
+        CHECK(fewest_boxes_filled(0, k - 1, dimension, pixel) == half);
+        CHECK(fewest_boxes_filled(half, k - 1, dimension, pixel) == half);
+      }
+    }
+  }
+}
+
+TEST_CASE("the even samples are not a net: the half-buffers must not split by parity") {
+  // 2^(k-1) even-numbered samples of the 2^k: a random half of the net, so some box of
+  // area 2^-(k-1) gets two points and another none (for nearly every pixel; here most).
+  int not_nets = 0;
+  for (uint64_t pixel = 0; pixel < 20; ++pixel) {
+    std::vector<Vec2f> p;
+    for (int i = 0; i < 64; i += 2) {
+      Sampler s(3, pixel, static_cast<uint32_t>(i));
+      p.push_back(s.next_2d());
+    }
+    std::set<int> boxes;  // 32 boxes of 1/8 × 1/4
+    for (const Vec2f& q : p) {
+      boxes.insert(static_cast<int>(q.y * 4.0f) * 8 + static_cast<int>(q.x * 8.0f));
+    }
+    not_nets += boxes.size() < 32;
+  }
+  CHECK(not_nets >= 15);
+}
