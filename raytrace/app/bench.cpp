@@ -285,6 +285,7 @@ int run_bench(const RenderOptions& given) {
         Point{
             settings.spp, r.seconds, cpu_seconds() - cpu_start,
             static_cast<double>(r.camera_samples) / pixel_count,
+            static_cast<double>(r.rays.total()),
             without_noise(relative_rmse(r.image, reference), linear_noise),
             without_noise(relative_rmse(displayed(r.image, ev), reference_display), display_noise)},
         r.image);
@@ -405,11 +406,12 @@ int run_bench(const RenderOptions& given) {
         "  time to 1%% RMSE, linear, adaptive (--noise %.4f, cap %d, mean %.1f spp, linear "
         "%.4f): %.2f s = %.1f s scaled to 1280x720 (goal < 8 s)\n",
         target, max_spp, p.samples, p.linear, p.seconds, p.seconds * pixels_scale);
-    if (wall_to_1 && cpu_to_1) {
+    if (wall_to_1 && cpu_to_1 && rays_to_1) {
       std::printf(
           "    x%.2f sooner than --noise 0 (%.2f s) by the wall clock, x%.2f by CPU time (%.2f "
-          "s against %.2f s)\n",
-          *wall_to_1 / p.seconds, *wall_to_1, *cpu_to_1 / p.cpu_seconds, p.cpu_seconds, *cpu_to_1);
+          "s against %.2f s), x%.2f fewer rays\n",
+          *wall_to_1 / p.seconds, *wall_to_1, *cpu_to_1 / p.cpu_seconds, p.cpu_seconds, *cpu_to_1,
+          *rays_to_1 / p.rays);
     }
     break;
   }
