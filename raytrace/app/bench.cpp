@@ -390,28 +390,40 @@ int run_bench(const RenderOptions& given) {
   }
 
   // Time to 1% linear with adaptive sampling: the cap at the ladder's top, the target
-  // tightened by √2 until the error is below 1%. Its ratio is to --noise 0 in this run
-  // (the old sampler: its variance test stopped no pixel at these counts).
+  // tightened by √2 from 0.04 until the error is below 1%, the cost at exactly 1%
+  // interpolated in log-log between the last two targets, as --noise 0's is between its
+  // powers of two. The ratio is to --noise 0 in this run (the old sampler: its variance
+  // test stopped no pixel at these counts).
   adaptive.spp = max_spp;
   adaptive.min_spp = std::min(options.min_spp, max_spp);
-  // --noise 0's time to exactly 1%, interpolated between its powers of two.
-  const std::optional<double> wall_to_1 = at_error(0.01, &Point::seconds);
-  const std::optional<double> cpu_to_1 = at_error(0.01, &Point::cpu_seconds);
-  const std::optional<double> rays_to_1 = at_error(0.01, &Point::rays);
+  std::optional<Point> above;
   for (double target = 0.04; target > 0.002; target /= std::sqrt(2.0)) {
     adaptive.noise_target = static_cast<float>(target);
     const Point p = measure(adaptive).first;
-    if (p.linear >= 0.01) continue;
+    if (p.linear >= 0.01) {
+      above = p;
+      continue;
+    }
+    auto at_1 = [&](double Point::*cost) {
+      if (!above) return p.*cost;
+      const double f = std::log(above->linear / 0.01) / std::log(above->linear / p.linear);
+      return std::exp(std::log(above->*cost) + f * (std::log(p.*cost) - std::log(above->*cost)));
+    };
+    const double wall = at_1(&Point::seconds), cpu = at_1(&Point::cpu_seconds),
+                 rays = at_1(&Point::rays);
     std::printf(
-        "  time to 1%% RMSE, linear, adaptive (--noise %.4f, cap %d, mean %.1f spp, linear "
-        "%.4f): %.2f s = %.1f s scaled to 1280x720 (goal < 8 s)\n",
-        target, max_spp, p.samples, p.linear, p.seconds, p.seconds * pixels_scale);
-    if (wall_to_1 && cpu_to_1 && rays_to_1) {
+        "  time to 1%% RMSE, linear, adaptive (--noise %.4f, cap %d: %.1f mean spp, %.4f): %.2f s "
+        "= %.1f s scaled to 1280x720 (goal < 8 s)\n",
+        target, max_spp, p.samples, p.linear, wall, wall * pixels_scale);
+    const std::optional<double> plain_wall = at_error(0.01, &Point::seconds);
+    const std::optional<double> plain_cpu = at_error(0.01, &Point::cpu_seconds);
+    const std::optional<double> plain_rays = at_error(0.01, &Point::rays);
+    if (plain_wall && plain_cpu && plain_rays) {
       std::printf(
-          "    x%.2f sooner than --noise 0 (%.2f s) by the wall clock, x%.2f by CPU time (%.2f "
-          "s against %.2f s), x%.2f fewer rays\n",
-          *wall_to_1 / p.seconds, *wall_to_1, *cpu_to_1 / p.cpu_seconds, p.cpu_seconds, *cpu_to_1,
-          *rays_to_1 / p.rays);
+          "    against --noise 0 at 1%%: x%.2f sooner by the wall clock (%.2f s), x%.2f by CPU "
+          "time (%.2f s against %.2f s), x%.2f fewer rays (%.3g against %.3g)\n",
+          *plain_wall / wall, *plain_wall, *plain_cpu / cpu, cpu, *plain_cpu, *plain_rays / rays,
+          rays, *plain_rays);
     }
     break;
   }
