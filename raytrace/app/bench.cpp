@@ -407,10 +407,11 @@ int run_bench(const RenderOptions& given) {
     auto at_1 = [&](double Point::*cost) {
       if (!above) return p.*cost;
       const double f = std::log(above->linear / 0.01) / std::log(above->linear / p.linear);
-      return std::exp(std::log(above->*cost) + f * (std::log(p.*cost) - std::log(above->*cost)));
+      return std::exp(std::log((*above).*cost) +
+                      f * (std::log(p.*cost) - std::log((*above).*cost)));
     };
     const double wall = at_1(&Point::seconds), cpu = at_1(&Point::cpu_seconds),
-                 rays = at_1(&Point::rays);
+                 ray_count = at_1(&Point::rays);
     std::printf(
         "  time to 1%% RMSE, linear, adaptive (--noise %.4f, cap %d: %.1f mean spp, %.4f): %.2f s "
         "= %.1f s scaled to 1280x720 (goal < 8 s)\n",
@@ -422,8 +423,8 @@ int run_bench(const RenderOptions& given) {
       std::printf(
           "    against --noise 0 at 1%%: x%.2f sooner by the wall clock (%.2f s), x%.2f by CPU "
           "time (%.2f s against %.2f s), x%.2f fewer rays (%.3g against %.3g)\n",
-          *plain_wall / wall, *plain_wall, *plain_cpu / cpu, cpu, *plain_cpu, *plain_rays / rays,
-          rays, *plain_rays);
+          *plain_wall / wall, *plain_wall, *plain_cpu / cpu, cpu, *plain_cpu,
+          *plain_rays / ray_count, ray_count, *plain_rays);
     }
     break;
   }
