@@ -34,3 +34,30 @@ TEST_CASE("renderer: depth is the distance to the first hit, +infinity for the s
     CHECK_FALSE(std::isnan(d));
   }
 }
+
+TEST_CASE("renderer: adaptive sampling stops the sky at --min-spp and samples the sphere on") {
+  // A diffuse sphere under a uniform sky of 1: a sky pixel sees exactly 1 in every sample,
+  // so its halves agree and it stops at min_spp; the sphere's pixels gather the sky over
+  // a hemisphere, noisy at any count, and with a tiny target they run to the cap.
+  SceneDesc desc;
+  PoseDesc pose;
+  pose.spheres.push_back({{0.0f, 0.0f, 0.0f}, 0.5f, 0, 0});
+  desc.poses = {pose};
+  desc.materials = {diffuse(Color(0.5f))};
+  desc.ground.enabled = false;
+  desc.sky = uniform_sky(1.0f);
+  desc.camera = looking_at({0.0f, 0.0f, 3.0f}, {0.0f, 0.0f, 0.0f}, 20.0f);
+  const EmbreeDevice device;
+  RenderSettings settings = tiny(64);
+  settings.noise_target = 1e-4f;
+  settings.min_spp = 8;
+  const RenderResult adaptive = render_scene(device, desc, settings);
+  const Image& image = adaptive.image;
+  CHECK(image.samples[0] == 8);  // the corner: sky only (see the depth test above)
+  CHECK(image.color[0].g == 1.0f);
+  CHECK(image.samples[size_t(12) * 24 + 12] == 64);  // the sphere's middle
+  CHECK(adaptive.spp == 64);
+  // Fewer samples in all than --noise 0, which takes 64 everywhere.
+  CHECK(adaptive.camera_samples < uint64_t(64) * 24 * 24);
+  CHECK(adaptive.camera_samples > uint64_t(8) * 24 * 24);
+}
