@@ -28,9 +28,9 @@ constexpr const char* kDrivers = R"(Drivers:
              beside raw Embree on the same kind of rays, one at a time (rtcIntersect1) and
              in the tracer's packets (rtcIntersect8/16); camera samples/s; and the time to
              reach 1% relative RMSE, with and without adaptive sampling (--noise; the
-             time and samples it saves at equal error). It records the rays of 1 spp
+             rays, time and samples it saves at equal error). It records the rays of 1 spp
              only (~130 MB at 1280x720) and replays them 8 times.
-Adaptive sampling (--noise 0.01, --min-spp 8): at 8, 16, 32... samples each pixel compares
+Adaptive sampling (--noise 0.01, --min-spp 8): at 8, 16, 32... samples, each pixel compares
   the first and second half of its samples; their difference estimates its error, taken
   relative to sqrt(pixel x image mean) luminance (the relative error at the image's mean
   brightness, as sRGB shows it elsewhere) and averaged over the 3x3 pixels around it.
@@ -131,11 +131,12 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
   app.add_option("--shard", shard, "i/n: only every n-th frame from the i-th (0 <= i < n)");
   app.add_flag("--resume", o.resume, "skip frames whose output is already complete");
   app.add_flag("-q,--quiet", o.quiet, "no progress bar");
-  check_range(app.add_option("--noise", o.noise_target,
-                             "adaptive sampling: stop a pixel at 16, 32, 64... samples once the "
-                             "3x3 window around it has this relative error (from its two "
-                             "half-buffers, weighted as sRGB shows it), 0 = off"),
-              0, 1)
+  check_range(
+      app.add_option("--noise", o.noise_target,
+                     "adaptive sampling: stop a pixel (at --min-spp or a doubling of it) once the "
+                     "3x3 window around it has this relative error (from its two "
+                     "half-buffers, weighted as sRGB shows it), 0 = off"),
+      0, 1)
       ->capture_default_str();
   check_range(app.add_option("--min-spp", o.min_spp, "adaptive sampling's minimum samples"), 1,
               kMaxSpp)
