@@ -132,10 +132,11 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
   app.add_flag("--resume", o.resume, "skip frames whose output is already complete");
   app.add_flag("-q,--quiet", o.quiet, "no progress bar");
   check_range(
-      app.add_option("--noise", o.noise_target,
-                     "adaptive sampling: stop a pixel (at --min-spp or a doubling of it) once the "
-                     "3x3 window around it has this relative error (from its two "
-                     "half-buffers, weighted as sRGB shows it), 0 = off"),
+      app.add_option(
+          "--noise", o.noise_target,
+          "adaptive sampling: from --min-spp on, at 8, 16, 32... samples stop a pixel once the "
+          "3x3 window around it has this relative error (from its two "
+          "half-buffers, weighted as sRGB shows it), 0 = off"),
       0, 1)
       ->capture_default_str();
   check_range(app.add_option("--min-spp", o.min_spp, "adaptive sampling's minimum samples"), 1,
