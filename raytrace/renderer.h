@@ -14,6 +14,10 @@
 
 namespace walk::rt {
 
+// Bumped whenever a change makes the same scene and settings render other pixels (2: the
+// adaptive sampler's half-buffer rule), so frames rendered before are not kept by --resume.
+inline constexpr int kRendererRevision = 2;
+
 struct RenderSettings {
   int width = 640, height = 360;
   int spp = 64;              // samples per pixel (a cap when adaptive or time-budgeted)

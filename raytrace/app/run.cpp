@@ -263,8 +263,9 @@ Metadata Run::metadata(int number, const RenderResult& result,
 }
 
 // What decides a frame's pixels: its scene (as --dump-scene writes it), its size, and every
-// setting of the renderer and the tone map, hashed (FNV-1a, 64 bits). --resume keeps a
-// frame only when its file records the same: the command line alone would not do (-o,
+// setting of the renderer and the tone map, and the renderer's revision, hashed (FNV-1a, 64 bits).
+// --resume keeps a frame only when its file records the same: the command line alone would not do
+// (-o,
 // --frames, --shard and --resume change without changing a frame, and the walk's defaults
 // can change under the same command).
 std::string Run::fingerprint(const SceneDesc& desc) const {
@@ -275,7 +276,8 @@ std::string Run::fingerprint(const SceneDesc& desc) const {
        << s.min_spp << " depth " << s.integrator.max_depth << " roulette "
        << s.integrator.roulette_depth << " strategy " << static_cast<int>(s.integrator.strategy)
        << " clamp " << s.integrator.clamp << " regularize " << s.integrator.regularize_alpha
-       << " sampler " << static_cast<int>(s.sequence) << " exposure " << options_.exposure;
+       << " sampler " << static_cast<int>(s.sequence) << " exposure " << options_.exposure
+       << " revision " << kRendererRevision;
   uint64_t hash = 0xcbf29ce484222325ull;
   for (const char c : text.str()) hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
   char hex[17];
