@@ -19,6 +19,11 @@ PreviewOptions parse_options(int argc, char** argv) {
   walk::check_not_empty(app.add_option("--snapshot", options.snapshot,
                                        "draw one frame off-screen to this PNG and exit"));
   walk::add_frame_options(app, options.frame, at);
+  walk::check_not_empty(
+      app.add_option(
+          "--video", options.video,
+          "draw every frame off-screen into FILE.mp4 (H.264) or FILE.gif (ffmpeg) and exit"))
+      ->excludes("--snapshot");
   walk::add_size_option(app, options.size.width, options.size.height, kSideLimits,
                         "the snapshot's or the window's size in pixels");
   app.add_option("--keys", options.keys, "keys replayed first, e.g. \"space,right,n\"");
@@ -66,6 +71,20 @@ PreviewOptions parse_options(int argc, char** argv) {
     const std::string& path = options.snapshot;
     if (path.size() < 4 || path.compare(path.size() - 4, 4, ".png") != 0) {
       throw walk::InputError("--snapshot " + walk::quoted_text(path) + " must name a .png file");
+    }
+  }
+  if (!options.video.empty()) {
+    const std::string& path = options.video;
+    const bool gif = path.ends_with(".gif");
+    if (!gif && !path.ends_with(".mp4")) {
+      throw walk::InputError("--video " + walk::quoted_text(path) +
+                             " must name a .mp4 or .gif file");
+    }
+    // yuv420p halves the colour planes' sides; a padded video would not be the size asked.
+    if (!gif && (options.size.width % 2 != 0 || options.size.height % 2 != 0)) {
+      throw walk::InputError("--size " + std::to_string(options.size.width) + "x" +
+                             std::to_string(options.size.height) +
+                             " is odd; an H.264 --video needs even sides (or write a .gif)");
     }
   }
   return options;

@@ -18,6 +18,7 @@ struct Size {
 struct PreviewOptions {
   walk::WalkOptions walk;
   std::string snapshot;      // write this PNG and exit
+  std::string video;         // --video FILE.mp4|FILE.gif: every frame, then exit
   std::optional<int> frame;  // --frame K
   std::string at;            // --at STATE:FRACTION[:STEP]; empty: not given
   Size size;

@@ -11,6 +11,7 @@ add_executable(walk-preview
   window.cpp
   gl_context.cpp
   snapshot.cpp
+  video.cpp
   bench.cpp
   display_check.cpp
   shapes_draw.cpp

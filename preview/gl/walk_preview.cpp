@@ -3,9 +3,11 @@
 //   walk-preview [--figure NAME] [--lesson F] [--steps K] [--ik M] [--fall F] [--set N=V]...
 //                [--snapshot FILE.png [--frame K | --at STATE:FRACTION[:STEP]] [--size WxH]]
 //                [--keys K1,K2,...] [--print-status] [--print-joints] [--bench-fps N]
+//                [--video FILE.mp4|FILE.gif [--size WxH]]
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "preview/controller.h"
 #include "preview/gl/bench.h"
@@ -13,6 +15,7 @@
 #include "preview/gl/frame_draw.h"
 #include "preview/gl/gl_context.h"
 #include "preview/gl/snapshot.h"
+#include "preview/gl/video.h"
 #include "preview/gl/window.h"
 #include "preview/options.h"
 #include "preview/render_launcher.h"
@@ -54,8 +57,11 @@ int run(int argc, char** argv) {
     const auto action = action_for_key(key);
     return action == Action::Screenshot || action == Action::Render;
   });
+  // --video: ffmpeg and the target checked (and its temporary made) before any display.
+  std::optional<VideoOutput> video;
+  if (!options.video.empty()) video.emplace(options.video);
   const bool headless = !options.snapshot.empty() || options.bench_frames > 0 ||
-                        options.print_status || options.print_joints;
+                        options.print_status || options.print_joints || video;
   if (options.print_status && options.snapshot.empty() && options.bench_frames == 0 && !keys_draw) {
     for (const std::string& key : keys) press(state, key);  // no picture wanted: no display
     std::cout << status_json(state) << std::endl;
@@ -86,6 +92,7 @@ int run(int argc, char** argv) {
     serve_requests(state, drawer, launcher, options.size, options.picture_samples, print_joints);
   }
   if (options.bench_frames > 0) std::cout << run_bench(state, options, drawer) << std::endl;
+  if (video) return video->write(drawer, state, options.size, options.picture_samples);
   if (!options.snapshot.empty()) {
     write_snapshot(drawer, state, options.size, options.picture_samples, options.snapshot);
     print_joints(options.snapshot);

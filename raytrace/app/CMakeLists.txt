@@ -11,8 +11,6 @@ add_library(walk_render_app STATIC
   scene_json.cpp
   image_io.cpp
   options.cpp
-  progress.cpp
-  interrupt.cpp
   video.cpp
   job.cpp
   still.cpp

@@ -13,12 +13,12 @@
 #include <sstream>
 
 #include "raytrace/app/image_io.h"
-#include "raytrace/app/interrupt.h"
-#include "raytrace/app/progress.h"
 #include "raytrace/app/scene_json.h"
 #include "raytrace/app/video.h"
 #include "raytrace/renderer.h"
 #include "solver/io/atomic_file.h"
+#include "solver/io/interrupt.h"
+#include "solver/io/progress.h"
 #include "solver/model/input_error.h"
 
 namespace walk::rt {

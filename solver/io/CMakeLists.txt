@@ -14,6 +14,8 @@ add_library(walk_io STATIC
   utf8.cpp
   json_layout.cpp
   loadable_module.cpp
+  progress.cpp
+  interrupt.cpp
 )
 walk_layer(walk_io solver/io)
 target_link_libraries(walk_io PUBLIC walk_model fmt::fmt nlohmann_json::nlohmann_json

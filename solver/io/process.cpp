@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -38,19 +39,36 @@ class FileActions {
 
 }  // namespace
 
-ChildProcess ChildProcess::start(const std::vector<std::string>& argv,
-                                 const ProcessOutput& output) {
+ChildProcess ChildProcess::start(const std::vector<std::string>& argv, const ProcessOutput& output,
+                                 ProcessInput input) {
   if (argv.empty() || argv.front().empty())
     throw InputError("cannot start a program without a name");
   const std::string& program = argv.front();
   FileActions actions;
-  posix_spawn_file_actions_addopen(actions.get(), STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  // Both ends close-on-exec: the child gets the read end as fd 0 (dup2 clears the flag),
+  // and no other child we start inherits the write end (which would hide its EOF).
+  std::array<int, 2> pipe_ends{-1, -1};
+  if (input == ProcessInput::Pipe) {
+    if (::pipe2(pipe_ends.data(), O_CLOEXEC) != 0) {
+      throw InputError("cannot start " + program +
+                       ": cannot make its input pipe: " + std::strerror(errno));
+    }
+    posix_spawn_file_actions_adddup2(actions.get(), pipe_ends[0], STDIN_FILENO);
+  } else {
+    posix_spawn_file_actions_addopen(actions.get(), STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  }
+  const auto close_pipe = [&] {
+    for (int& end : pipe_ends) {
+      if (end >= 0) ::close(std::exchange(end, -1));
+    }
+  };
   // The log is opened here, not in the child, so its failure is told apart from the
   // program's; the child gets it as fds 1 and 2 (dup2 clears close-on-exec).
   int log = -1;
   if (!output.log.empty()) {
     log = ::open(output.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOCTTY, 0644);
     if (log < 0) {
+      close_pipe();
       throw InputError("cannot start " + program + ": cannot open its log '" + output.log +
                        "': " + std::strerror(errno));
     }
@@ -65,17 +83,33 @@ ChildProcess ChildProcess::start(const std::vector<std::string>& argv,
   const int error =
       posix_spawnp(&pid, program.c_str(), actions.get(), nullptr, args.data(), environ);
   if (log >= 0) ::close(log);
-  if (error != 0) throw InputError("cannot start " + program + ": " + std::strerror(error));
-  return ChildProcess(pid);
+  if (pipe_ends[0] >= 0) ::close(std::exchange(pipe_ends[0], -1));
+  if (error != 0) {
+    close_pipe();
+    throw InputError("cannot start " + program + ": " + std::strerror(error));
+  }
+  return ChildProcess(pid, pipe_ends[1]);
 }
 
 ChildProcess::ChildProcess(ChildProcess&& other) noexcept
-    : pid_(std::exchange(other.pid_, 0)), status_(other.status_) {}
+    : pid_(std::exchange(other.pid_, 0)),
+      input_(std::exchange(other.input_, -1)),
+      status_(other.status_) {}
 
 ChildProcess& ChildProcess::operator=(ChildProcess&& other) noexcept {
+  close_input();
   pid_ = std::exchange(other.pid_, 0);
+  input_ = std::exchange(other.input_, -1);
   status_ = other.status_;
   return *this;
+}
+
+ChildProcess::~ChildProcess() {
+  close_input();
+}
+
+void ChildProcess::close_input() {
+  if (input_ >= 0) ::close(std::exchange(input_, -1));
 }
 
 std::optional<int> ChildProcess::poll() {
@@ -92,6 +126,7 @@ std::optional<int> ChildProcess::poll() {
 }
 
 int ChildProcess::wait() {
+  close_input();
   if (pid_ <= 0) return status_;
   int status = 0;
   pid_t done;

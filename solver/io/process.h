@@ -10,12 +10,14 @@
 namespace walk {
 
 // What a child's stdout and stderr go to: inherited from us (""), or the file `log`
-// (created or truncated; "/dev/null" throws them away). Its stdin is always /dev/null:
-// none of the programs run here reads input, and ffmpeg would otherwise read keys from
-// the terminal.
+// (created or truncated; "/dev/null" throws them away).
 struct ProcessOutput {
   std::string log;
 };
+
+// What a child's stdin is: /dev/null (ffmpeg would otherwise read keys from the terminal),
+// or a pipe the caller writes into (walk-preview's frames to ffmpeg) through input().
+enum class ProcessInput { Null, Pipe };
 
 // A started program. argv[0] is looked up on PATH when it has no '/'; the arguments are
 // passed as they are (no shell: spaces and quotes need no escaping).
@@ -23,14 +25,21 @@ class ChildProcess {
  public:
   // Throws InputError naming the program when it cannot be started (not found, not
   // executable, the log cannot be opened).
-  static ChildProcess start(const std::vector<std::string>& argv, const ProcessOutput& output = {});
+  static ChildProcess start(const std::vector<std::string>& argv, const ProcessOutput& output = {},
+                            ProcessInput input = ProcessInput::Null);
 
   ChildProcess(ChildProcess&& other) noexcept;
   ChildProcess& operator=(ChildProcess&& other) noexcept;
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
   // Neither kills nor waits: a render the class view started may outlive the window.
-  ~ChildProcess() = default;
+  // Closes the input pipe, if any, so a child reading it sees its end.
+  ~ChildProcess();
+
+  // The write end of the child's stdin with ProcessInput::Pipe (close-on-exec), else -1.
+  int input() const { return input_; }
+  // Closes it: the child reads end-of-file. wait() does it first, so it cannot hang.
+  void close_input();
 
   // Its exit status once it has finished (without blocking), else nothing. A program
   // killed by signal N reports 128 + N, as the shell does.
@@ -40,8 +49,9 @@ class ChildProcess {
   bool running() const { return pid_ > 0; }
 
  private:
-  explicit ChildProcess(int pid) : pid_(pid) {}
+  ChildProcess(int pid, int input) : pid_(pid), input_(input) {}
   int pid_ = 0;  // 0 once it has been waited for
+  int input_ = -1;
   int status_ = 0;
 };
 

@@ -1,8 +1,8 @@
-#include "raytrace/app/interrupt.h"
+#include "solver/io/interrupt.h"
 
 #include <csignal>
 
-namespace walk::rt {
+namespace walk {
 
 namespace {
 // A signal handler can reach nothing but a static; this one flag is the only one.
@@ -31,4 +31,4 @@ const std::atomic<bool>* InterruptWatch::flag() const {
   return &interrupt_requested;
 }
 
-}  // namespace walk::rt
+}  // namespace walk

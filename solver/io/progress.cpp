@@ -1,4 +1,4 @@
-#include "raytrace/app/progress.h"
+#include "solver/io/progress.h"
 
 #include <unistd.h>
 
@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 
-namespace walk::rt {
+namespace walk {
 
 ProgressBar::ProgressBar(int images, bool quiet)
     : images_(std::max(images, 1)),
@@ -48,4 +48,4 @@ void ProgressBar::finish() {
   drawn_ = false;
 }
 
-}  // namespace walk::rt
+}  // namespace walk

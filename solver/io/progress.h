@@ -6,7 +6,7 @@
 #include <mutex>
 #include <string>
 
-namespace walk::rt {
+namespace walk {
 
 class ProgressBar {
  public:
@@ -24,4 +24,4 @@ class ProgressBar {
   bool drawn_ = false;
 };
 
-}  // namespace walk::rt
+}  // namespace walk

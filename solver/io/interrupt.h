@@ -1,11 +1,12 @@
 // Ctrl-C as a request, not a kill: while an InterruptWatch lives, SIGINT sets a flag the
-// render loop polls between tiles, so the driver can write what it has (marked partial)
-// and keep every finished frame. A second Ctrl-C kills as usual.
+// program polls between pieces of work (walk-render between tiles, so a driver can write
+// what it has, marked partial, and keep every finished frame; walk-preview's --video
+// between frames, so it can remove its unfinished file). A second Ctrl-C kills as usual.
 #pragma once
 
 #include <atomic>
 
-namespace walk::rt {
+namespace walk {
 
 class InterruptWatch {
  public:
@@ -18,4 +19,4 @@ class InterruptWatch {
   bool interrupted() const { return flag()->load(); }
 };
 
-}  // namespace walk::rt
+}  // namespace walk

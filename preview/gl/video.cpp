@@ -1,0 +1,187 @@
+#include "preview/gl/video.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+
+#include "preview/gl/offscreen.h"
+#include "solver/io/interrupt.h"
+#include "solver/io/process.h"
+#include "solver/io/progress.h"
+#include "solver/model/input_error.h"
+
+namespace preview {
+
+namespace fs = std::filesystem;
+
+std::string video_frame_rate(double dt) {
+  const long micros = std::max(1L, std::lround(dt * 1e6));
+  return "1000000/" + std::to_string(micros);
+}
+
+std::vector<std::string> ffmpeg_video_args(Size size, const std::string& frame_rate,
+                                           const std::string& path, bool gif) {
+  // -y: the temporary exists already (AtomicFile made it, empty and exclusively).
+  std::vector<std::string> args = {"ffmpeg",
+                                   "-hide_banner",
+                                   "-loglevel",
+                                   "error",
+                                   "-y",
+                                   "-f",
+                                   "rawvideo",
+                                   "-pix_fmt",
+                                   "rgb24",
+                                   "-video_size",
+                                   std::to_string(size.width) + "x" + std::to_string(size.height),
+                                   "-framerate",
+                                   frame_rate,
+                                   "-i",
+                                   "pipe:0"};
+  if (gif) {
+    // One palette for the whole film (the figure's colours stay put from frame to frame);
+    // ffmpeg holds the frames until it is made.
+    args.insert(args.end(),
+                {"-vf", "split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse"});
+  } else {
+    args.insert(args.end(), {"-c:v", "libx264", "-preset", "veryfast", "-crf", "18", "-pix_fmt",
+                             "yuv420p", "-movflags", "+faststart"});
+  }
+  args.push_back(path);
+  return args;
+}
+
+namespace {
+
+bool ends_with(const std::string& text, const std::string& tail) {
+  return text.size() >= tail.size() &&
+         text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// A log file for ffmpeg in TMPDIR (never on the disk the video fills), removed after.
+class FfmpegLog {
+ public:
+  FfmpegLog() {
+    std::error_code ec;
+    fs::path folder = fs::temp_directory_path(ec);
+    if (ec) folder = "/tmp";
+    std::string name = (folder / "walk-preview-ffmpeg-XXXXXX").string();
+    const int fd = ::mkstemp(name.data());
+    if (fd >= 0) ::close(fd), path_ = name;
+  }
+  ~FfmpegLog() {
+    std::error_code ec;
+    if (!path_.empty()) fs::remove(path_, ec);
+  }
+  FfmpegLog(const FfmpegLog&) = delete;
+  FfmpegLog& operator=(const FfmpegLog&) = delete;
+
+  const std::string& path() const { return path_; }
+  // Its last line, shortened: the reason for a message of one line.
+  std::string last_line() const {
+    std::ifstream in(path_);
+    std::string line, last;
+    while (std::getline(in, line)) {
+      if (!line.empty()) last = line;
+    }
+    return last.size() > 200 ? last.substr(0, 200) + "..." : last;
+  }
+
+ private:
+  std::string path_;
+};
+
+// A write into a pipe whose reader died must fail with EPIPE, not kill us before the
+// temporary is removed.
+class IgnoredSigpipe {
+ public:
+  IgnoredSigpipe() {
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    sigemptyset(&ignore.sa_mask);
+    sigaction(SIGPIPE, &ignore, &previous_);
+  }
+  ~IgnoredSigpipe() { sigaction(SIGPIPE, &previous_, nullptr); }
+  IgnoredSigpipe(const IgnoredSigpipe&) = delete;
+  IgnoredSigpipe& operator=(const IgnoredSigpipe&) = delete;
+
+ private:
+  struct sigaction previous_ {};
+};
+
+// Writes all of `bytes`; false when the reader is gone or Ctrl-C came (EINTR).
+bool write_all(int fd, const std::vector<std::uint8_t>& bytes,
+               const walk::InterruptWatch& interrupt) {
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0) {
+      if (errno == EINTR && !interrupt.interrupted()) continue;
+      return false;
+    }
+    done += static_cast<size_t>(n);
+  }
+  return true;
+}
+
+// ffmpeg is looked for first: without it, not even the temporary is made.
+const std::string& with_ffmpeg(const std::string& path) {
+  if (!walk::program_exists("ffmpeg")) {
+    throw walk::InputError(
+        "--video needs ffmpeg, which is not on PATH (Debian package: ffmpeg; "
+        "scripts/install-deps.sh installs it)");
+  }
+  return path;
+}
+
+}  // namespace
+
+VideoOutput::VideoOutput(const std::string& path)
+    : file_(with_ffmpeg(path)), gif_(ends_with(path, ".gif")) {}
+
+int VideoOutput::write(const FrameDrawer& drawer, ViewState& state, Size size, int samples) {
+  const walk::Timeline& timeline = state.timeline();
+  const int frames = static_cast<int>(timeline.frames.size());
+  const OffscreenTarget target(size.width, size.height, samples);
+  const FfmpegLog log;
+  const IgnoredSigpipe sigpipe;
+  walk::ChildProcess ffmpeg = walk::ChildProcess::start(
+      ffmpeg_video_args(size, video_frame_rate(timeline.spec.params.dt), file_.path(), gif_),
+      {log.path()}, walk::ProcessInput::Pipe);
+  walk::ProgressBar bar(frames, false);
+  bool piped = true;
+  for (int i = 0; i < frames && piped && !interrupt_.interrupted(); ++i) {
+    state.player.seek(i);
+    drawer.clamp_scroll(state, size.width, size.height);
+    target.bind();
+    drawer.draw(state, size.width, size.height);
+    piped = write_all(ffmpeg.input(), target.read_rgb(), interrupt_);
+    bar.update(i, 1.0, "frame");
+  }
+  bar.finish();
+  const int status = ffmpeg.wait();
+  if (interrupt_.interrupted()) {
+    std::cerr << "walk-preview: interrupted; no video written\n";
+    return 130;  // the temporary goes with file_
+  }
+  if (status != 0 || !piped) {
+    const std::string why = log.last_line();
+    if (why.find(std::strerror(ENOSPC)) != std::string::npos) {
+      throw walk::InputError("no space left writing " + walk::quoted_text(file_.target()));
+    }
+    throw walk::InputError("--video " + walk::quoted_text(file_.target()) +
+                           ": ffmpeg failed (exit status " + std::to_string(status) +
+                           (why.empty() ? "" : ": " + why) + ")");
+  }
+  file_.commit();
+  return 0;
+}
+
+}  // namespace preview
