@@ -107,5 +107,40 @@ TEST_CASE("a started program is polled without blocking, then reports its status
   fs::remove_all(dir);
 }
 
+TEST_CASE("a child with an input pipe reads what we write, then end-of-file at wait()") {
+  const fs::path dir = scratch("pipe");
+  const fs::path log = dir / "log";
+  // wc -c counts what arrives, and ends only at end-of-file: wait() must close the pipe.
+  ChildProcess child = ChildProcess::start({"wc", "-c"}, {log.string()}, ProcessInput::Pipe);
+  REQUIRE(child.input() >= 0);
+  const std::string bytes(100000, 'x');  // more than a pipe's buffer: wc must be reading
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(child.input(), bytes.data() + done, bytes.size() - done);
+    REQUIRE(n > 0);
+    done += static_cast<size_t>(n);
+  }
+  CHECK(child.wait() == 0);
+  CHECK(child.input() == -1);
+  CHECK(std::stoi(read_file(log)) == 100000);
+  // Without a pipe there is no input to write.
+  ChildProcess plain = ChildProcess::start({"/bin/true"});
+  CHECK(plain.input() == -1);
+  CHECK(plain.wait() == 0);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("the input pipe is not inherited by the next child, so end-of-file still comes") {
+  const fs::path dir = scratch("pipe-cloexec");
+  ChildProcess reader = ChildProcess::start({"cat"}, {"/dev/null"}, ProcessInput::Pipe);
+  // A second child started while the pipe is open: if it held the write end, cat would
+  // never see end-of-file and wait() would hang (the sleep outlives the test's wait).
+  ChildProcess sleeper = ChildProcess::start({"sleep", "5"});
+  const auto start = std::chrono::steady_clock::now();
+  CHECK(reader.wait() == 0);
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(4));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace walk

@@ -1,0 +1,190 @@
+// walk-preview --video as a program: the film ffprobe finds in the file has exactly one
+// frame per timeline frame (counted independently, as walk-solve's CSV rows), the walk's
+// 1/dt frame rate, the size asked; bad input is one line and exit 2 before anything is
+// drawn, and no run that fails or is interrupted leaves a file.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kProgram = std::string(WALK_BINARY_DIR) + "/walk-preview";
+
+struct Run {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("walk-video-test-" + std::to_string(getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+Run run_in(const fs::path& dir, const std::string& command) {
+  const std::string full = "cd '" + dir.string() + "' && " + command + " >stdout.txt 2>stderr.txt";
+  const int raw = std::system(full.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_text(dir / "stdout.txt"),
+          read_text(dir / "stderr.txt")};
+}
+
+// A shell script run under its own Xvfb server.
+Run under_xvfb(const fs::path& dir, const std::string& script_text) {
+  std::ofstream(dir / "script.sh") << script_text;
+  const std::string server = std::to_string(5200 + getpid() % 4000);
+  return run_in(dir, "timeout 300 xvfb-run -a -n " + server +
+                         " -s '-screen 0 1280x1024x24 -noreset' sh ./script.sh");
+}
+
+// The files a run left in `dir`, apart from the test's own.
+std::vector<std::string> outputs(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name != "stdout.txt" && name != "stderr.txt" && name != "script.sh" && name != "probe.txt")
+      names.push_back(name);
+  }
+  return names;
+}
+
+// The timeline's frame count, from walk-solve's CSV (one row a frame after the header):
+// another program than the one under test.
+int timeline_frames(const fs::path& dir, const std::string& walk) {
+  const Run run = run_in(dir, std::string(WALK_SOLVE) + " " + walk + " -o frames.csv");
+  REQUIRE(run.status == 0);
+  std::ifstream in(dir / "frames.csv");
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) rows += line.empty() ? 0 : 1;
+  fs::remove(dir / "frames.csv");
+  return rows - 1;
+}
+
+// ffprobe's view of the first video stream: "codec,width,height,pix_fmt,rate,frames".
+std::string probe(const fs::path& dir, const std::string& file) {
+  const Run run = run_in(dir,
+                         "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                         "stream=codec_name,width,height,pix_fmt,r_frame_rate,nb_read_frames "
+                         "-of csv=p=0 '" +
+                             file + "'");
+  REQUIRE(run.status == 0);
+  std::string line = run.out;
+  while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+  return line;
+}
+
+bool have_tools() {
+  return std::system(
+             "command -v ffmpeg >/dev/null && command -v ffprobe >/dev/null && "
+             "command -v xvfb-run >/dev/null") == 0;
+}
+
+}  // namespace
+
+TEST_CASE("--video writes an H.264 mp4 and a GIF with one frame per timeline frame at 1/dt") {
+  if (!have_tools()) {
+    WARN("skipped: ffmpeg, ffprobe or xvfb-run is not installed");
+    return;
+  }
+  const fs::path dir = scratch("films");
+  const std::string walk = "--figure stick --steps 1";
+  const int frames = timeline_frames(dir, walk);
+  // A stick step: rest (1) + lift, step, pull-up (N = 25 each, the pull-up longer while the
+  // trailing leg comes in) and the closing rest: more than 1 + 3·25.
+  CHECK(frames > 76);
+  // N = 10, dt = 0.05 s (the same 0.5 s a state): 20 frames a second, which a GIF holds
+  // exactly (5 cs a frame); an odd size, which a GIF allows.
+  const std::string gif_walk = walk + " --set N=10 --set dt=0.05";
+  const int gif_frames = timeline_frames(dir, gif_walk);
+  CHECK(gif_frames > 31);
+  const Run run =
+      under_xvfb(dir, kProgram + " " + walk + " --video walk.mp4 --size 320x240\n" + kProgram +
+                          " " + gif_walk + " --video walk.gif --size 321x181\n");
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  // dt = 0.02 s: 50 frames a second.
+  CHECK(probe(dir, "walk.mp4") == "h264,320,240,yuv420p,50/1," + std::to_string(frames));
+  CHECK(probe(dir, "walk.gif") == "gif,321,181,bgra,20/1," + std::to_string(gif_frames));
+  // Only the two films: no temporaries left beside them.
+  std::vector<std::string> left = outputs(dir);
+  std::sort(left.begin(), left.end());
+  CHECK(left == std::vector<std::string>{"walk.gif", "walk.mp4"});
+  fs::remove_all(dir);
+}
+
+TEST_CASE("--video refuses bad input in one line with exit 2 before anything is drawn") {
+  const fs::path dir = scratch("refused");
+  // No display is needed to be told: every check comes first.
+  const auto refused = [&](const std::string& args, const std::string& env = "") {
+    return run_in(dir, "env -u DISPLAY -u WAYLAND_DISPLAY timeout 60 env " + env + " " + kProgram +
+                           " " + args);
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--video missing/walk.mp4", "the folder 'missing' does not exist"},
+      {"--video walk.avi", "must name a .mp4 or .gif file"},
+      {"--video walk.mp4 --size 641x360", "an H.264 --video needs even sides"},
+      {"--video walk.mp4 --snapshot a.png", "--snapshot"},
+      {"--video ''", "--video"},
+  };
+  for (const auto& [args, says] : cases) {
+    const Run run = refused(args);
+    INFO(args << " -> " << run.err);
+    CHECK(run.status == 2);
+    CHECK(run.err.find(says) != std::string::npos);
+    CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
+    CHECK(outputs(dir).empty());
+  }
+  // Without ffmpeg on PATH: the package to install, and no temporary made.
+  const Run no_ffmpeg = refused("--video walk.mp4", "PATH=/nonexistent");
+  CHECK(no_ffmpeg.status == 2);
+  CHECK(no_ffmpeg.err.find("Debian package: ffmpeg") != std::string::npos);
+  CHECK(outputs(dir).empty());
+  // A good target but no display: the temporary made for the check goes again.
+  const Run no_display = refused("--video walk.mp4");
+  CHECK(no_display.status == 2);
+  CHECK(no_display.err.find("no display") != std::string::npos);
+  CHECK(outputs(dir).empty());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Ctrl-C during --video exits 130 and leaves neither the video nor its temporary") {
+  if (!have_tools()) {
+    WARN("skipped: ffmpeg, ffprobe or xvfb-run is not installed");
+    return;
+  }
+  const fs::path dir = scratch("interrupted");
+  // A long walk, interrupted once drawing has begun (the temporary exists from the check
+  // on, with Ctrl-C already caught); the script prints the program's exit status.
+  const Run run = under_xvfb(
+      dir, kProgram +
+               " --figure stick --steps 200 --video walk.mp4 --size 64x64 &\n"
+               "pid=$!\n"
+               "i=0; while [ -z \"$(ls -A . | grep '^\\.walk')\" ] && [ $i -lt 600 ]; do "
+               "sleep 0.1; i=$((i+1)); done\n"
+               "sleep 1\n"
+               "kill -INT $pid\n"
+               "wait $pid; echo \"status $?\"\n");
+  INFO(run.err);
+  CHECK(run.out == "status 130\n");
+  CHECK(run.err.find("interrupted; no video written") != std::string::npos);
+  CHECK(outputs(dir).empty());
+  fs::remove_all(dir);
+}
