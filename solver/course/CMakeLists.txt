@@ -8,6 +8,7 @@ add_library(walk_course STATIC
   mathml.cpp
   page_template.cpp
   handout.cpp
+  handout_figures.cpp
 )
 walk_layer(walk_course solver/course)
 target_link_libraries(walk_course PUBLIC walk_io PRIVATE tomlplusplus::tomlplusplus)

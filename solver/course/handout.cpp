@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
+#include <memory>
 
+#include "solver/course/handout_figures.h"
 #include "solver/course/handout_template.h"
 #include "solver/course/mathml.h"
 #include "solver/course/page_template.h"
@@ -35,24 +37,10 @@ std::string paragraphs(const std::string& text) {
   return out;
 }
 
-// The frame that shows a state best: the lift's top, the step mid-stride, the pull-up
-// under way.
+// The key frame of `state` in the first step (span_key_frame), or -1 when there is none.
 int key_frame(const Timeline& timeline, StateKind state) {
   for (const StateSpan& span : timeline.spans) {
-    if (span.state != state || span.step != 0) continue;
-    const int count = span.last - span.first;
-    switch (state) {
-      case StateKind::Rest:
-        return span.first;
-      case StateKind::Lift:
-        return span.last;
-      case StateKind::Step:
-      case StateKind::Double:
-      case StateKind::Single:
-        return span.first + count / 2;
-      case StateKind::Pullup:
-        return span.first + static_cast<int>(0.4 * count);
-    }
+    if (span.state == state && span.step == 0) return span_key_frame(span);
   }
   return -1;
 }
@@ -247,6 +235,73 @@ std::string questions_section(const Lesson& lesson) {
   return out + "</ol>\n";
 }
 
+// The pictures drawn from the walk (handout_figures.h), each an SVG beside the page.
+struct Picture {
+  std::string file, svg;
+};
+
+std::vector<Picture> pictures(const Lesson& lesson, const Timeline& timeline) {
+  std::vector<Picture> out = {{"figure.svg", figure_diagram_svg(timeline, diagram_frame(timeline))},
+                              {"plate.svg", key_frame_plate_svg(timeline)}};
+  if (promises_fall_comparison(lesson)) {
+    const std::string svg = fall_comparison_svg(lesson.walk);
+    if (!svg.empty()) out.push_back({"fall.svg", svg});
+  }
+  if (promises_drift_plot(lesson)) {
+    const std::string svg =
+        drift_plot_svg(drift_against_n(lesson.walk, {5, 10, 25, 50, 100, 200, 400}));
+    if (!svg.empty()) out.push_back({"drift.svg", svg});
+  }
+  return out;
+}
+
+bool has_picture(const std::vector<Picture>& pictures, const std::string& file) {
+  return std::any_of(pictures.begin(), pictures.end(),
+                     [&](const Picture& p) { return p.file == file; });
+}
+
+std::string figure_section(const Timeline& timeline) {
+  const Frame& frame = timeline.frames[static_cast<size_t>(diagram_frame(timeline))];
+  return "<h2>The figure</h2>\n<figure><img class=\"diagram\" src=\"figure.svg\" alt=\"the " +
+         std::string(figure_name(timeline.spec.figure)) +
+         " labelled: hinges, L, theta, zeta and alpha\"><figcaption>After the seed's Fig. 1: the " +
+         std::string(figure_name(timeline.spec.figure)) + " of this lesson in the " +
+         state_name(frame.state) + " state, drawn from the solver's pose (frame " +
+         std::to_string(frame.index) +
+         "). θ is the thigh's angle from the body's down axis, ζ the knee's bend from the "
+         "thigh's line, α the stance leg's angle with the ground; thigh and shin are each L "
+         "long.</figcaption></figure>\n";
+}
+
+std::string plate_section(const Timeline& timeline) {
+  return "<h2>Key frames</h2>\n<figure><img class=\"plate\" src=\"plate.svg\" alt=\"one "
+         "numbered side view per state of the walk\"><figcaption>One side view per state the "
+         "walk goes through, in order (" +
+         std::to_string(timeline.spans.size()) +
+         " panels), at one scale: the lift at its top, the step mid-stride, the pull-up under "
+         "way. The ground is marked every 0.1 m from the walk's start; t is the time since the "
+         "walk began.</figcaption></figure>\n";
+}
+
+std::string comparisons_section(const std::vector<Picture>& pictures) {
+  std::string out;
+  if (has_picture(pictures, "fall.svg")) {
+    out +=
+        "<figure><img class=\"plot\" src=\"fall.svg\" alt=\"alpha against t, quadratic and "
+        "pendulum\"><figcaption>The two falls with this lesson's parameters: eq. (8)'s "
+        "quadratic and the inverted pendulum (docs/fall.md) that starts from the same α and "
+        "α′.</figcaption></figure>\n";
+  }
+  if (has_picture(pictures, "drift.svg")) {
+    out +=
+        "<figure><img class=\"plot\" src=\"drift.svg\" alt=\"seed-mode drift against "
+        "N\"><figcaption>Seed mode's drift in each state for N = 5 … 400 frames a state, "
+        "solved with this lesson's walk (dt = N₀·dt₀/N); on log–log axes a 1/N law is a line "
+        "of slope −1.</figcaption></figure>\n";
+  }
+  return out.empty() ? "" : "<h2>Comparisons</h2>\n" + out;
+}
+
 std::string write_handout_files(const Lesson& lesson, const LessonReport& report,
                                 const Timeline& timeline, const fs::path& dir,
                                 const std::string& walk_render) {
@@ -254,6 +309,12 @@ std::string write_handout_files(const Lesson& lesson, const LessonReport& report
   // disk fails a write, and then neither file is touched (the renames need no space).
   AtomicFile plot((dir / "angles.svg").string());
   plot.write(to_svg(plot_scene(timeline, 1100, 520)));
+  const std::vector<Picture> drawn = pictures(lesson, timeline);
+  std::vector<std::unique_ptr<AtomicFile>> picture_files;
+  for (const Picture& picture : drawn) {
+    picture_files.push_back(std::make_unique<AtomicFile>((dir / picture.file).string()));
+    picture_files.back()->write(picture.svg);
+  }
 
   std::string note;
   const std::string states = states_section(lesson, timeline, dir, walk_render, note);
@@ -264,6 +325,9 @@ std::string write_handout_files(const Lesson& lesson, const LessonReport& report
        {"style", std::string(kHandoutCss)},
        {"walk", walk_line(lesson, timeline)},
        {"summary", paragraphs(lesson.summary)},
+       {"figure", figure_section(timeline)},
+       {"plate", plate_section(timeline)},
+       {"comparisons", comparisons_section(drawn)},
        {"note", note.empty() ? "" : "<p class=\"note\">" + xml_escape(note) + "</p>\n"},
        {"states", states},
        {"equations", equations_section(lesson)},
@@ -274,6 +338,7 @@ std::string write_handout_files(const Lesson& lesson, const LessonReport& report
   AtomicFile index(path);
   index.write(page);
   plot.commit();
+  for (const auto& file : picture_files) file->commit();
   index.commit();
   return path;
 }
