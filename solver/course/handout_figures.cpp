@@ -343,7 +343,7 @@ std::string key_frame_plate_svg(const Timeline& timeline, int columns) {
   columns = std::clamp(columns, 1, std::max(count, 1));
   const int rows = (count + columns - 1) / columns;
   const Extent extent = figure_extent(timeline, frames);
-  const double panel_w = 200, panel_h = 250, gap = 10, label_h = 40, margin = 20;
+  const double panel_w = 200, panel_h = 260, gap = 10, label_h = 50, margin = 20;
   // Every panel at one scale: the tallest pose fits, and the widest reach either side.
   const double reach = std::max({extent.behind, extent.ahead, 0.5 * p.L});
   const double scale = std::min((panel_h - label_h - 30) / extent.top, (panel_w / 2 - 8) / reach);
@@ -377,19 +377,18 @@ std::string key_frame_plate_svg(const Timeline& timeline, int columns) {
     }
     draw_figure(svg, view, figure, make_shapes(figure, p, frame), 1.0);
     svg.raw("</g>\n");
-    // The number, the state and the time.
-    svg.text({x0 + 8, y0 + 22}, std::to_string(k + 1), 18, "start", kInk,
+    // The number and the state, and under them the time (and the step in a longer walk).
+    svg.text({x0 + 8, y0 + 22}, std::to_string(k + 1), 19, "start", kInk,
              " font-weight=\"bold\" class=\"number\"");
     const std::string state =
         seed_state_number(frame.state) > 0
             ? fmt::format("{} (State {})", state_name(frame.state), seed_state_number(frame.state))
             : state_label(frame.state);
-    svg.text({x0 + 32, y0 + 21}, state, 13, "start", kInk, " class=\"state\"");
-    if (timeline.spec.steps > 1) {
-      svg.text({x0 + 32, y0 + 37}, fmt::format("step {}", frame.step), 11, "start", "#555555");
-    }
-    svg.text({x0 + panel_w - 8, y0 + 21}, fmt::format("t = {:.2f} s", frame.time), 12, "end",
-             "#444444", " class=\"time\"");
+    svg.text({x0 + 34, y0 + 21}, state, 15, "start", kInk, " class=\"state\"");
+    const std::string when = timeline.spec.steps > 1
+                                 ? fmt::format("t = {:.2f} s · step {}", frame.time, frame.step)
+                                 : fmt::format("t = {:.2f} s", frame.time);
+    svg.text({x0 + 34, y0 + 39}, when, 13, "start", "#444444", " class=\"time\"");
     svg.raw("</g>\n");
   }
   return svg.str();
