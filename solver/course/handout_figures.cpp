@@ -458,7 +458,7 @@ std::string plot_svg(const std::string& title, const Axis& x_axis, const Axis& y
   Svg svg(width, height);
   svg.text({width / 2, 28}, title, 17, "middle", kInk, " font-weight=\"bold\"");
   for (const double t : axis_ticks(x_axis, 8)) {
-    const double x = page({t, y_axis.log ? y_axis.lo : y_axis.lo}).x();
+    const double x = page({t, y_axis.lo}).x();
     svg.line({x, top}, {x, top + plot_h}, "#e4e4e4", 1);
     svg.text({x, top + plot_h + 18}, tick_text(t), 13, "middle");
   }
