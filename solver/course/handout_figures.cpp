@@ -370,8 +370,8 @@ std::string key_frame_plate_svg(const Timeline& timeline, int columns) {
       const bool metre = std::abs(x - std::round(x)) < 1e-6;
       const Vec2 at = view(Vec2(x, 0.0));
       svg.line(at, at + Vec2(0, metre ? 10 : 5), "#777777", metre ? 1.5 : 1);
-      if (metre) {
-        const long metres = std::lround(x);  // never "-0 m"
+      if (metre && at.x() < x0 + panel_w - 24) {  // a label the panel's edge would cut: none
+        const long metres = std::lround(x);       // never "-0 m"
         svg.text(at + Vec2(3, 18), fmt::format("{} m", metres), 10, "start", "#777777");
       }
     }
