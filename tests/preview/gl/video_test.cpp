@@ -99,7 +99,9 @@ bool have_tools() {
 
 }  // namespace
 
-TEST_CASE("--video writes an H.264 mp4 and a GIF with one frame per timeline frame at 1/dt") {
+TEST_CASE(
+    "walk-preview --video writes an H.264 mp4 and a GIF with one frame per timeline frame at "
+    "1/dt") {
   if (!have_tools()) {
     WARN("skipped: ffmpeg, ffprobe or xvfb-run is not installed");
     return;
@@ -130,7 +132,8 @@ TEST_CASE("--video writes an H.264 mp4 and a GIF with one frame per timeline fra
   fs::remove_all(dir);
 }
 
-TEST_CASE("--video refuses bad input in one line with exit 2 before anything is drawn") {
+TEST_CASE(
+    "walk-preview --video refuses bad input in one line with exit 2 before anything is drawn") {
   const fs::path dir = scratch("refused");
   // No display is needed to be told: every check comes first.
   const auto refused = [&](const std::string& args, const std::string& env = "") {
