@@ -44,13 +44,12 @@ std::vector<std::string> natural_columns(FigureKind figure) {
   return columns;
 }
 
-// The ankle's bend, dorsiflexion positive: the foot's pitch plus the shank's forward tilt
-// (the shin points along θ − pitch − ζ from down, so it tilts forward by ζ + pitch − θ).
+}  // namespace
+
+// The shin points along θ − pitch − ζ from down, so it tilts forward by ζ + pitch − θ.
 double ankle_angle(const LegAngles& leg, double pitch) {
   return leg.foot + (leg.zeta + pitch - leg.theta);
 }
-
-}  // namespace
 
 std::vector<std::string> csv_columns(FigureKind figure, Gait gait) {
   std::vector<std::string> columns = {

@@ -13,6 +13,9 @@ namespace walk {
 // The CSV header's columns: DESIGN's fixed ones first, then the extras (always the same
 // set for a figure; arm and head columns only for figures that have them).
 std::vector<std::string> csv_columns(FigureKind figure, Gait gait = Gait::Seed);
+// The ankle's bend (rad), dorsiflexion positive: the foot's pitch plus the shank's forward
+// tilt; the natural CSV's ankle_*_deg and the plot's ankle curves.
+double ankle_angle(const LegAngles& leg, double pitch);
 std::string to_csv(const Timeline& timeline);
 // The timeline as a JSON document: the walk, its parameters, the state spans and every
 // frame with its joints and IK diagnostics, every number at full_number's precision.

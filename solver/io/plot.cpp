@@ -1,5 +1,6 @@
 #include "solver/io/plot.h"
 
+#include "solver/io/export.h"
 #include "solver/io/utf8.h"
 #include "solver/io/xml.h"
 #include "solver/model/enum_names.h"
@@ -32,26 +33,15 @@ std::vector<double> nice_ticks(double lo, double hi, int count) {
   return ticks;
 }
 
-namespace {
-
-// The figure's curves: what to plot, how it looks in the legend.
-struct Curve {
-  const char* label;
-  Rgb colour;
-  double width;
-  std::vector<double> dash;
-  std::function<double(const Frame&)> degrees_at;
-};
-
 // Each limb in its colour of the one palette (solver/model/palette.h: right warm, left
 // cool): hips solid, knees dashed, arms dotted; α, no limb, dark grey dash-dot.
-std::vector<Curve> curves_for(FigureKind figure) {
+std::vector<AngleCurve> angle_curves(FigureKind figure, Gait gait) {
   const FigureTraits& t = traits(figure);
   auto colour = [figure](Material m) { return material_colour(figure, m).hex(); };
   const Rgb right = colour(Material::LegRight), left = colour(Material::LegLeft);
   const Rgb arm_right = colour(Material::ArmRight), arm_left = colour(Material::ArmLeft);
   const std::vector<double> dashed = {9, 5}, dotted = {2.5, 4}, dash_dot = {10, 4, 2.5, 4};
-  std::vector<Curve> c = {
+  std::vector<AngleCurve> c = {
       {"θ right hip", right, 2.4, {}, [](const Frame& f) { return degrees(f.pose.right.theta); }},
       {"ζ right knee", right, 2.0, dashed,
        [](const Frame& f) { return degrees(f.pose.right.zeta); }},
@@ -62,7 +52,8 @@ std::vector<Curve> curves_for(FigureKind figure) {
     c.push_back({"ζ left knee", left, 2.0, dashed,
                  [](const Frame& f) { return degrees(f.pose.left.zeta); }});
   }
-  if (t.arms) {
+  // A natural walk's CSV has the arms of every figure (a figure without arms swings none).
+  if (t.arms || gait == Gait::Natural) {
     c.push_back({"arm swing right", arm_right, 2.0, dotted,
                  [](const Frame& f) { return degrees(f.pose.arm_right.swing); }});
     c.push_back({"arm swing left", arm_left, 2.0, dotted,
@@ -70,15 +61,20 @@ std::vector<Curve> curves_for(FigureKind figure) {
   }
   c.push_back({"α stance leg to ground", 0x333333, 1.8, dash_dot,
                [](const Frame& f) { return degrees(f.alpha); }});
+  if (gait == Gait::Natural) {
+    const std::vector<double> long_dash = {14, 5};
+    c.push_back({"ankle right", right, 1.6, long_dash,
+                 [](const Frame& f) { return degrees(ankle_angle(f.pose.right, f.pose.pitch)); }});
+    c.push_back({"ankle left", left, 1.6, long_dash,
+                 [](const Frame& f) { return degrees(ankle_angle(f.pose.left, f.pose.pitch)); }});
+    c.push_back({"trunk pitch", 0x777777, 1.6, dotted,
+                 [](const Frame& f) { return degrees(f.pose.pitch); }});
+  }
   return c;
 }
 
 // Light fills for the states' spans and a darker ink for their labels.
-struct StateLook {
-  Rgb fill, ink;
-  const char* label;
-};
-StateLook look(StateKind state) {
+StateLook state_look(StateKind state) {
   switch (state) {
     case StateKind::Rest:
       return {0x9a9a9a, 0x666666, "rest"};
@@ -95,6 +91,8 @@ StateLook look(StateKind state) {
   }
   return {0xffffff, 0x000000, ""};
 }
+
+namespace {
 
 // Adult walking's peaks (issue 12's ranges; centres as Perry & Burnfield, Gait Analysis,
 // 2nd ed., 2010, ch. 9 knee, ch. 10 hip): where in the cycle (share after heel strike) and
@@ -145,14 +143,14 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
   if (tl.frames.empty()) return scene;
   const Params& p = tl.spec.params;
   const FigureKind figure = tl.spec.figure;
-  const std::vector<Curve> curves = curves_for(figure);
+  const std::vector<AngleCurve> curves = angle_curves(figure, tl.spec.gait);
 
   // The plot area, leaving room for the title above, the legend to the right.
   const double left = 78, right = width - 250.0, top = 104, bottom = height - 62.0;
   const double t0 = tl.frames.front().time, t1 = std::max(tl.frames.back().time, t0 + p.dt);
   double lo = 0.0, hi = 0.0;
   for (const Frame& f : tl.frames) {
-    for (const Curve& c : curves) {
+    for (const AngleCurve& c : curves) {
       lo = std::min(lo, c.degrees_at(f));
       hi = std::max(hi, c.degrees_at(f));
     }
@@ -190,7 +188,7 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
 
   // The states' spans: shaded bands for States 2–4, a grey line for each rest (one frame).
   for (const StateSpan& span : tl.spans) {
-    const StateLook l = look(span.state);
+    const StateLook l = state_look(span.state);
     const double ta = tl.frames[static_cast<size_t>(span.first)].time;
     const double tb = tl.frames[static_cast<size_t>(span.last)].time;
     if (span.state == StateKind::Rest) {
@@ -254,7 +252,7 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
   scene.lines.push_back({{{left, top}, {left, bottom}, {right, bottom}}, axis, 1.4, {}});
 
   // The curves.
-  for (const Curve& c : curves) {
+  for (const AngleCurve& c : curves) {
     PlotLine line{{}, c.colour, c.width, c.dash};
     line.points.reserve(tl.frames.size());
     for (const Frame& f : tl.frames) line.points.emplace_back(X(f.time), Y(c.degrees_at(f)));
@@ -282,7 +280,7 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
   scene.rects.push_back({lx - 12, top - 4, lw, 24 * rows + 12, 0xf6f6f6});
   scene.texts.push_back({{lx, ly + 10}, "curves (degrees)", 13, 0x222222, TextAnchor::Start, true});
   ly += 24;
-  for (const Curve& c : curves) {
+  for (const AngleCurve& c : curves) {
     scene.lines.push_back({{{lx, ly + 6}, {lx + 34, ly + 6}}, c.colour, c.width, c.dash});
     scene.texts.push_back({{lx + 44, ly + 10}, c.label, 13});
     ly += 24;
@@ -300,7 +298,7 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
               : std::vector<StateKind>{StateKind::Lift, StateKind::Step, StateKind::Pullup,
                                        StateKind::Rest};
   for (StateKind kind : kinds) {
-    const StateLook l = look(kind);
+    const StateLook l = state_look(kind);
     if (kind == StateKind::Rest) {
       scene.lines.push_back({{{lx + 17, ly - 2}, {lx + 17, ly + 14}}, l.fill, 1.2, {3, 3}});
     } else {

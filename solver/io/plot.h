@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,25 @@ struct PlotScene {
 };
 
 PlotScene plot_scene(const Timeline& timeline, int width = 1400, int height = 660);
+
+// The plot's curves, as its legend names and draws them: θ and ζ of both legs, the arms, α,
+// and for a natural walk the ankles and the trunk (the angles of its CSV). The class view's
+// live plot draws these same curves.
+struct AngleCurve {
+  const char* label;
+  Rgb colour;
+  double width;
+  std::vector<double> dash;  // as PlotLine's
+  std::function<double(const Frame&)> degrees_at;
+};
+std::vector<AngleCurve> angle_curves(FigureKind figure, Gait gait);
+
+// How a state's span is shaded behind the curves, and the ink of its label.
+struct StateLook {
+  Rgb fill, ink;
+  const char* label;
+};
+StateLook state_look(StateKind state);
 std::string to_svg(const PlotScene& scene);
 
 // Tick positions for an axis over [lo, hi]: 1, 2 or 5 × 10ᵏ apart, about `count` of them.
