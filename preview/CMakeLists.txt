@@ -19,6 +19,10 @@ add_library(walk_preview_logic STATIC
   text_wrap.cpp
   param_panel.cpp
   screen_layout.cpp
+  screen_drawing.cpp
+  angle_plot.cpp
+  side_marks.cpp
+  onion.cpp
 )
 walk_layer(walk_preview_logic preview)
 target_link_libraries(walk_preview_logic PUBLIC walk_cli glm::glm fmt::fmt)

@@ -24,7 +24,8 @@ void Camera::zoom_by(double factor) {
   zoom = std::clamp(zoom * factor, 0.2, 8.0);
 }
 
-ViewMatrices view_matrices(const Camera& camera, const SceneBox& box, double aspect) {
+ViewMatrices view_matrices(const Camera& camera, const SceneBox& box, double aspect,
+                           double ground_room) {
   const walk::Vec3 c = box.center();
   const glm::dvec3 center(c.x(), c.y(), c.z());
   const walk::Vec3 half = 0.5 * (box.max - box.min);
@@ -44,10 +45,15 @@ ViewMatrices view_matrices(const Camera& camera, const SceneBox& box, double asp
   // walker's left, seen from the front) to the right in the front view.
   const bool side = camera.mode == ViewMode::Side;
   const double across = side ? half.x() : half.z();
-  const double half_height = std::max(half.y(), across / aspect) * kMargin / camera.zoom;
+  const double room = side ? std::clamp(ground_room, 0.0, 0.5) : 0.0;
+  const double half_height =
+      std::max(half.y() / (1 - room), across / aspect) * kMargin / camera.zoom;
   const double depth = box.radius() * 4 + 1;
   const glm::dvec3 direction = side ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0);
-  m.view = glm::lookAt(center + depth * direction, center, up);
+  // Looking at a point `room` half-heights under the box's centre keeps room·height free
+  // under the box.
+  const glm::dvec3 look_at = center - glm::dvec3(0, room * half_height, 0);
+  m.view = glm::lookAt(look_at + depth * direction, look_at, up);
   m.projection = glm::ortho(-half_height * aspect, half_height * aspect, -half_height, half_height,
                             0.01, 2 * depth);
   return m;

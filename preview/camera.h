@@ -19,12 +19,12 @@ inline constexpr walk::EnumTable<ViewMode, 3> kViewNames{{
 const char* view_name(ViewMode mode);
 
 struct Camera {
-  ViewMode mode = ViewMode::Orbit;
+  ViewMode mode = ViewMode::Side;  // the class's view: orthographic, the seed's figures
   double yaw = 0.45;    // orbit: about y, from the +z (right-side) direction toward +x, rad
   double pitch = 0.22;  // orbit: above the horizon, rad
   double zoom = 1.0;    // > 1 is closer
 
-  void reset() { *this = Camera{}; }
+  void reset() { *this = Camera{mode}; }  // the view stays; the orbit and zoom go back
   void orbit(double dyaw, double dpitch);
   void zoom_by(double factor);
 };
@@ -39,7 +39,10 @@ struct ViewMatrices {
 };
 
 // The matrices that show `box` in a viewport of this aspect (width / height).
-ViewMatrices view_matrices(const Camera& camera, const SceneBox& box, double aspect);
+// In the side view `ground_room` of the viewport's height is kept free under the box, for
+// the ruler and the footprints.
+ViewMatrices view_matrices(const Camera& camera, const SceneBox& box, double aspect,
+                           double ground_room = 0);
 
 // A world point in window pixels with the origin at the top-left (as PNGs are stored).
 glm::dvec2 project_to_pixel(const ViewMatrices& matrices, const Viewport& viewport,

@@ -236,6 +236,13 @@ void apply(ViewState& state, Action action) {
                   : "gait natural: a person's walk (b: beside the seed's)");
       break;
     }
+    case Action::TogglePlot:
+      state.plot = !state.plot;
+      break;
+    case Action::ToggleOnion:
+      state.onion.on = !state.onion.on;
+      state.notice = state.onion.on ? "onion skin: " + onion_name(state.onion) : "onion skin off";
+      break;
     case Action::ViewOrbit:
       state.camera.mode = ViewMode::Orbit;
       break;

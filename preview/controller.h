@@ -8,6 +8,7 @@
 #include "preview/camera.h"
 #include "preview/keys.h"
 #include "preview/lesson_panel.h"
+#include "preview/onion.h"
 #include "preview/param_panel.h"
 #include "preview/player.h"
 #include "preview/session.h"
@@ -35,6 +36,8 @@ struct ViewState {
   bool help = false;
   bool compare = false;  // seed | exact side by side
   bool flat = false;     // unlit material colours, no ground, no text: for tests
+  bool plot = false;     // the joint-angle plot under the views
+  OnionSkin onion;       // ghost poses of the current step
   std::optional<LessonPanel> lesson;
   LessonScroll lesson_scroll;
   ParamEditor params;

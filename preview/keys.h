@@ -27,6 +27,8 @@ enum class Action {
   ToggleIkMode,
   ToggleCompare,
   ToggleGait,
+  TogglePlot,
+  ToggleOnion,
   ViewOrbit,
   ViewSide,
   ViewFront,

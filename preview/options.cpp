@@ -29,6 +29,10 @@ PreviewOptions parse_options(int argc, char** argv) {
   app.add_flag("--flat", options.flat, "unlit material colours, no ground or text (for tests)");
   walk::check_name(app.add_option("--view", view, "the camera"), walk::names(kViewNames), "view")
       ->capture_default_str();
+  app.add_flag("--plot", options.plot, "show the joint-angle plot with its playhead (key a)");
+  std::optional<std::string> onion;
+  walk::check_not_empty(app.add_option(
+      "--onion", onion, "ghost poses: 'states' (each state's end in this step) or every K frames"));
   // Not given is off; a given 0 would open a window that never closes.
   walk::check_range(app.add_option("--bench-fps", options.bench_frames,
                                    "draw N frames in a window, print the rate"),
@@ -58,6 +62,7 @@ PreviewOptions parse_options(int argc, char** argv) {
                            " (see walk-preview --help)");
   }
   if (at) options.at = *at;
+  if (onion) options.onion = parse_onion(*onion);
   options.view = walk::parse_enum(kViewNames, view, "view");
   if (samples_option->count() > 0) {
     options.picture_samples = options.window_samples = samples;

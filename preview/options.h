@@ -7,6 +7,7 @@
 #include <string>
 
 #include "preview/camera.h"
+#include "preview/onion.h"
 #include "solver/cli/walk_options.h"
 
 namespace preview {
@@ -26,7 +27,9 @@ struct PreviewOptions {
   bool print_joints = false;
   bool flat = false;
   int bench_frames = 0;  // --bench-fps N: draw N frames, print the rate
-  ViewMode view = ViewMode::Orbit;
+  ViewMode view = ViewMode::Side;
+  bool plot = false;  // --plot: the joint-angle plot shown from the start (key a)
+  OnionSkin onion;    // --onion states|K (key k)
   // Multisampling. Pictures written to files get 4 by default; the window draws straight
   // into its back buffer (1): a multisampled framebuffer costs llvmpipe two thirds of its
   // frame rate (docs/preview.md).

@@ -15,6 +15,10 @@ namespace {
 constexpr double kHudShare = 0.34;        // of the window's width
 constexpr double kNarrativeShare = 0.36;  // of the window's height, when a lesson is loaded
 constexpr int kParamColumns = 27;         // "→ body_mass    1000 deg/s^2" and its buttons
+constexpr double kPlotShare = 0.34;       // of the window's height, when the plot is shown
+// The side view's ground marks under the ground line, in marks_px font sizes: two lanes of
+// footprints, the ruler's ticks and its numbers (side_marks.cpp), and a little air.
+constexpr double kGroundMarks = 4.6;
 
 // The side-by-side views' titles: seed | exact IK of the seed's walk, or (a natural walk)
 // the seed's walk | the natural one (session.h).
@@ -164,10 +168,22 @@ Layout layout_for(const ViewState& state, int width, int height, const SizedMeas
                         double(narrative_height)};
   if (narrative_height > 0) layout.lesson = lesson_panel(state, layout.lesson_area, px, measure);
 
+  // The angle plot sits under the views, above the lesson: it never covers the figure,
+  // the views shrink instead (and the camera frames the walk in what is left).
+  const int plot_height = state.plot && !state.flat ? static_cast<int>(kPlotShare * height) : 0;
+  const int under = narrative_height + plot_height;
+
   // The parameter panel stands right of the views, from the band down to the lesson.
-  layout.params =
-      param_panel(state, scene.x + scene.width, band, height - narrative_height, px, measure);
+  layout.params = param_panel(state, scene.x + scene.width, band, height - under, px, measure);
   const double views_width = scene.width - layout.params.rect.width;
+  if (plot_height > 0) {
+    const double margin = 0.3 * px;
+    layout.plot_rect = {scene.x + margin, double(height - under) + margin, views_width - 2 * margin,
+                        double(plot_height) - 2 * margin};
+    const PixelRect& r = layout.plot_rect;
+    layout.plot = angle_plot(state.timeline(), state.player.frame(), r.x, r.y, r.width, r.height,
+                             marks_px(px), measure);
+  }
 
   std::vector<std::vector<std::string>> titles(static_cast<size_t>(count));
   size_t title_rows = 0;
@@ -185,17 +201,20 @@ Layout layout_for(const ViewState& state, int width, int height, const SizedMeas
     band += double(title_rows) * layout.title_px * kLineSpacing + 0.5 * px;
   }
   const int top = static_cast<int>(std::ceil(band));
-  const int view_height = std::max(1, height - narrative_height - top);
+  const int view_height = std::max(1, height - under - top);
+  const bool marks = state.camera.mode == ViewMode::Side && !state.flat;
+  const double ground_room = marks ? kGroundMarks * marks_px(px) / view_height : 0.0;
   for (int i = 0; i < count; ++i) {
     const int x0 = static_cast<int>(hud_width + views_width * i / count);
     const int x1 = static_cast<int>(hud_width + views_width * (i + 1) / count);
     const walk::IkMode mode = !state.compare ? state.session.spec().ik
                               : i == 0       ? walk::IkMode::Seed
                                              : walk::IkMode::Exact;
-    layout.views.push_back({{x0, narrative_height, x1 - x0, view_height},
+    layout.views.push_back({{x0, under, x1 - x0, view_height},
                             {double(x0), double(top), double(x1 - x0), double(view_height)},
                             mode,
-                            std::move(titles[static_cast<size_t>(i)])});
+                            std::move(titles[static_cast<size_t>(i)]),
+                            ground_room});
   }
   return layout;
 }
@@ -215,12 +234,22 @@ SceneBox camera_box(const ViewState& state) {
   return box;
 }
 
+ViewMatrices matrices_of(const ViewState& state, const SceneView& view) {
+  return view_matrices(state.camera, camera_box(state),
+                       double(view.viewport.width) / view.viewport.height, view.ground_room);
+}
+
 std::vector<std::pair<std::string, glm::dvec2>> joint_pixels(const ViewState& state,
                                                              const Layout& layout, int height) {
+  return joint_pixels_at(state, layout, height, state.player.frame());
+}
+
+std::vector<std::pair<std::string, glm::dvec2>> joint_pixels_at(const ViewState& state,
+                                                                const Layout& layout, int height,
+                                                                size_t index) {
   const SceneView& view = layout.views.front();
-  const ViewMatrices m = view_matrices(state.camera, camera_box(state),
-                                       double(view.viewport.width) / view.viewport.height);
-  const walk::Frame& frame = state.session.frame_at(view.mode, state.player.frame());
+  const ViewMatrices m = matrices_of(state, view);
+  const walk::Frame& frame = state.session.frame_at(view.mode, index);
   std::vector<std::pair<std::string, glm::dvec2>> joints;
   for (int j = 0; j < walk::kJointCount; ++j) {
     const auto joint = static_cast<walk::Joint>(j);

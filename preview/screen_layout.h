@@ -12,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include "preview/angle_plot.h"
 #include "preview/camera.h"
 #include "preview/controller.h"
 #include "preview/palette.h"
@@ -52,6 +53,7 @@ struct SceneView {
   PixelRect area;     // the same, origin top-left
   walk::IkMode mode;
   std::vector<std::string> title;  // seed | exact: what this view is, in the notice band
+  double ground_room = 0;          // the side view's share of the height kept for its ground marks
 };
 
 struct ParamPanelLayout {
@@ -71,8 +73,16 @@ struct Layout {
   TextPanel lesson;  // the lesson's panel under the views (height 0 without one)
   PixelRect lesson_area;
   ParamPanelLayout params;
+  PixelRect plot_rect;  // the joint-angle plot under the views (height 0 when off)
+  AnglePlot plot;
   std::vector<SceneView> views;
 };
+
+// The font size of the side view's ground marks and of the angle plot, for a body font px
+// (15 px at 720p, as the HUD's smallest lines).
+inline double marks_px(double px) {
+  return 0.62 * px;
+}
 
 // `measure(text, px)`: the drawn width of text at font size px.
 using SizedMeasure = std::function<double(std::string_view, double)>;
@@ -83,10 +93,17 @@ Layout layout_for(const ViewState& state, int width, int height, const SizedMeas
 // at a fifth of the size, its labels on top of each other).
 SceneBox camera_box(const ViewState& state);
 
+// The matrices a view is drawn with (the camera following the walk, the ground's room).
+ViewMatrices matrices_of(const ViewState& state, const SceneView& view);
+
 // The pixel position (origin top-left) of every joint of the current frame in the first
 // 3-D view, from the same layout and matrices the picture is drawn with.
 std::vector<std::pair<std::string, glm::dvec2>> joint_pixels(const ViewState& state,
                                                              const Layout& layout, int height);
+// The same for frame `index` of the view's walk (an onion ghost's pose).
+std::vector<std::pair<std::string, glm::dvec2>> joint_pixels_at(const ViewState& state,
+                                                                const Layout& layout, int height,
+                                                                size_t index);
 
 // The lesson panel's last scroll offset for this layout: PgDn beyond it does nothing.
 int lesson_scroll_limit(const Layout& layout);

@@ -50,6 +50,8 @@ std::string status_json(const ViewState& state) {
                    {"view", view_name(state.camera.mode)},
                    {"compare", state.compare},
                    {"help", state.help},
+                   {"plot", state.plot},
+                   {"onion", state.onion.on ? onion_name(state.onion) : "off"},
                    {"notice", state.notice}});
 }
 

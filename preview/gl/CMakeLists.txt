@@ -20,6 +20,7 @@ add_executable(walk-preview
   frame_draw.cpp
   offscreen.cpp
   png_writer.cpp
+  drawing_gl.cpp
 )
 walk_layer(walk-preview preview/gl)
 target_link_libraries(walk-preview PRIVATE walk_preview_logic walk_image_file GLUT::GLUT OpenGL::GL OpenGL::GLU

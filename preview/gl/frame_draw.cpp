@@ -7,8 +7,11 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "preview/gl/drawing_gl.h"
 #include "preview/gl/ik_overlay.h"
+#include "preview/onion.h"
 #include "preview/palette.h"
+#include "preview/side_marks.h"
 #include "solver/io/utf8.h"
 #include "solver/model/pose.h"
 
@@ -55,9 +58,8 @@ void pixel_space(int width, int height) {
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
 }
 
-double aspect_of(const Viewport& v) {
-  return double(v.width) / v.height;
-}
+// How pale an onion-skin ghost is (and so how translucent: 1 − this opaque).
+constexpr float kGhostPaleness = 0.55f;
 
 }  // namespace
 
@@ -67,7 +69,7 @@ void FrameDrawer::draw_scene(const ViewState& state, const SceneView& view, int 
                              std::vector<std::pair<SceneLabel, glm::dvec2>>& labels) const {
   const walk::Timeline& timeline = state.session.timeline(view.mode);
   const walk::Frame& frame = state.session.frame_at(view.mode, state.player.frame());
-  const ViewMatrices m = view_matrices(state.camera, camera_box(state), aspect_of(view.viewport));
+  const ViewMatrices m = matrices_of(state, view);
   glViewport(view.viewport.x, view.viewport.y, view.viewport.width, view.viewport.height);
   glClear(GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
@@ -80,6 +82,16 @@ void FrameDrawer::draw_scene(const ViewState& state, const SceneView& view, int 
     // The drawn ground, as walk-render has it: one foot radius below y = 0, so the foot
     // spheres (centred on the model's y = 0) stand on it instead of sinking in half.
     draw_ground(state.session.scene_box(), shapes.ground.height);
+    // Onion skin: the step's other poses, pale and translucent; the depth buffer is
+    // cleared after them so the current pose is always drawn whole, in front.
+    const std::vector<int> ghosts = onion_frames(timeline, state.player.frame(), state.onion);
+    for (const int index : ghosts) {
+      const walk::Frame& ghost = timeline.frames[static_cast<size_t>(index)];
+      meshes_.draw(timeline.spec.figure,
+                   walk::make_shapes(timeline.spec.figure, timeline.spec.params, ghost), true,
+                   kGhostPaleness);
+    }
+    if (!ghosts.empty()) glClear(GL_DEPTH_BUFFER_BIT);
   }
   meshes_.draw(timeline.spec.figure, shapes, !state.flat);
   if (state.flat) return;
@@ -94,6 +106,24 @@ void FrameDrawer::draw_screen_text(
     const std::vector<std::pair<SceneLabel, glm::dvec2>>& labels) const {
   pixel_space(width, height);
   const double px = font_px(height);
+  const auto measure = [this](std::string_view utf8, double size) {
+    return text_->width(utf8, size);
+  };
+  // The side view's ground: footprints, contacts and the ruler, under the figure.
+  if (state.camera.mode == ViewMode::Side) {
+    for (const SceneView& view : layout.views) {
+      const walk::Timeline& timeline = state.session.timeline(view.mode);
+      const size_t index =
+          std::min(static_cast<size_t>(state.player.frame()), timeline.frames.size() - 1);
+      const double ground =
+          walk::make_shapes(timeline.spec.figure, timeline.spec.params, timeline.frames[index])
+              .ground.height;
+      draw_screen_drawing(*text_, side_marks(timeline, index, matrices_of(state, view),
+                                             view.viewport, height, ground, marks_px(px), measure)
+                                      .drawing);
+    }
+  }
+  if (layout.plot_rect.height > 0) draw_screen_drawing(*text_, layout.plot.drawing);
   std::vector<PixelRect> placed;
   for (const auto& [label, at] : labels) {
     // The target's label sits above its point, so the point itself stays visible; a label

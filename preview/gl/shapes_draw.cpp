@@ -16,6 +16,12 @@ constexpr int kSlices = 20, kStacks = 12;  // smooth at classroom size, cheap fo
 void set_colour(const Rgb& c) {
   glColor3f(c[0], c[1], c[2]);
 }
+
+// A ghost's colour: toward white by `ghost`, and `1 − ghost` opaque.
+void set_ghost_colour(const Rgb& c, float ghost) {
+  const auto pale = [ghost](float v) { return v + (1.0f - v) * ghost; };
+  glColor4f(pale(c[0]), pale(c[1]), pale(c[2]), 1.0f - ghost);
+}
 }  // namespace
 
 ShapeMeshes::ShapeMeshes() {
@@ -63,7 +69,19 @@ void ShapeMeshes::capsule(const walk::Vec3& a, const walk::Vec3& b, double radiu
   glPopMatrix();
 }
 
-void ShapeMeshes::draw(walk::FigureKind figure, const walk::Shapes& shapes, bool lit) const {
+void ShapeMeshes::draw(walk::FigureKind figure, const walk::Shapes& shapes, bool lit,
+                       float ghost) const {
+  const auto colour = [&](walk::Material m) {
+    if (ghost > 0) {
+      set_ghost_colour(material_colour(figure, m), ghost);
+    } else {
+      set_colour(material_colour(figure, m));
+    }
+  };
+  if (ghost > 0) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  }
   if (lit) {
     glEnable(GL_LIGHTING);
     glEnable(GL_COLOR_MATERIAL);
@@ -74,13 +92,14 @@ void ShapeMeshes::draw(walk::FigureKind figure, const walk::Shapes& shapes, bool
     glEnable(GL_NORMALIZE);  // the cylinders are scaled unevenly
   }
   for (const walk::Capsule& c : shapes.capsules) {
-    set_colour(material_colour(figure, c.material));
+    colour(c.material);
     capsule(c.a, c.b, c.radius);
   }
   for (const walk::Sphere& s : shapes.spheres) {
-    set_colour(material_colour(figure, s.material));
+    colour(s.material);
     sphere(s.center, s.radius);
   }
+  if (ghost > 0) glDisable(GL_BLEND);
   glDisable(GL_LIGHTING);
   glDisable(GL_COLOR_MATERIAL);
 }

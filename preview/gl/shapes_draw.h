@@ -15,7 +15,9 @@ class ShapeMeshes {
   ShapeMeshes(const ShapeMeshes&) = delete;
   ShapeMeshes& operator=(const ShapeMeshes&) = delete;
 
-  void draw(walk::FigureKind figure, const walk::Shapes& shapes, bool lit) const;
+  // `ghost` > 0: an onion-skin pose, its colours that much paler and drawn translucent.
+  void draw(walk::FigureKind figure, const walk::Shapes& shapes, bool lit,
+            float ghost = 0.0f) const;
 
  private:
   void sphere(const walk::Vec3& center, double radius) const;

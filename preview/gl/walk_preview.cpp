@@ -46,6 +46,8 @@ int run(int argc, char** argv) {
   ViewState state{Session(walk::make_walk_spec(options.walk))};
   state.flat = options.flat;
   state.camera.mode = options.view;
+  state.plot = options.plot;
+  state.onion = options.onion;
   if (!options.walk.lesson.empty()) state.lesson = LessonPanel::load(options.walk.lesson);
   state.player.seek(start_frame(options, state.timeline()));
   const std::vector<std::string> keys =

@@ -1,0 +1,153 @@
+#include "preview/angle_plot.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "solver/io/plot.h"
+
+namespace preview {
+
+namespace {
+
+// A light panel, as the handouts' plot: the palette's curves read on it as they do there.
+constexpr Rgb kPaper{0.97f, 0.97f, 0.96f};
+constexpr Rgb kInk{0.13f, 0.13f, 0.13f};
+constexpr Rgb kAxis{0.27f, 0.27f, 0.27f};
+constexpr Rgb kGrid{0.85f, 0.85f, 0.85f};
+constexpr Rgb kZero{0.60f, 0.60f, 0.60f};
+constexpr Rgb kPlayhead{0.85f, 0.10f, 0.10f};
+
+std::string degrees_text(double v) {
+  return fmt::format("{:g}\u00b0", v == 0 ? 0.0 : v);
+}
+
+}  // namespace
+
+AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double ry, double rw,
+                     double rh, double px,
+                     const std::function<double(std::string_view, double)>& measure) {
+  AnglePlot plot;
+  ScreenDrawing& d = plot.drawing;
+  if (tl.frames.empty() || rw <= 0 || rh <= 0) return plot;
+  frame = std::min(frame, tl.frames.size() - 1);
+  const std::vector<walk::AngleCurve> curves = walk::angle_curves(tl.spec.figure, tl.spec.gait);
+  plot.curves = static_cast<int>(curves.size());
+  d.rects.push_back({rx, ry, rw, rh, kPaper, 0.96f});
+
+  const double margin = 0.5 * px, row = 1.25 * px, swatch = 2.2 * px;
+  // The range of every curve over the whole walk, widened to whole ticks.
+  double lo = 0, hi = 0;
+  for (const walk::Frame& f : tl.frames) {
+    for (const walk::AngleCurve& c : curves) {
+      lo = std::min(lo, c.degrees_at(f));
+      hi = std::max(hi, c.degrees_at(f));
+    }
+  }
+  const double top = ry + margin + 2.0 * px;          // under the title line
+  const double bottom = ry + rh - margin - 1.4 * px;  // over the time ticks' labels
+  const int count = std::clamp(static_cast<int>((bottom - top) / (1.6 * px)), 2, 8);
+  std::vector<double> yticks = walk::nice_ticks(lo, hi, count);
+  const double ystep = yticks.size() > 1 ? yticks[1] - yticks[0] : 10.0;
+  lo = std::floor(lo / ystep) * ystep;
+  hi = std::max(std::ceil(hi / ystep) * ystep, lo + ystep);
+  yticks = walk::nice_ticks(lo, hi, count);
+
+  // The legend right of the axes, in as many columns as its rows need.
+  const int per_column = std::max(1, static_cast<int>((rh - 2 * margin) / row));
+  const int columns = (plot.curves + per_column - 1) / per_column;
+  double label_width = 0;
+  for (const walk::AngleCurve& c : curves)
+    label_width = std::max(label_width, measure(c.label, px));
+  const double column_width = swatch + 0.5 * px + label_width + margin;
+  const double legend_x = rx + rw - margin - columns * column_width;
+
+  double tick_label = 0;
+  for (double v : yticks) tick_label = std::max(tick_label, measure(degrees_text(v), px));
+  const double left = rx + margin + tick_label + 0.6 * px;
+  const double right = std::max(left + 1, legend_x - margin);
+  plot.area_left = left;
+  plot.area_right = right;
+  plot.area_top = top;
+  plot.area_bottom = bottom;
+  const double dt = tl.spec.params.dt;
+  const double t0 = tl.frames.front().time, t1 = std::max(tl.frames.back().time, t0 + dt);
+  const auto X = [&](double t) { return left + (t - t0) / (t1 - t0) * (right - left); };
+  const auto Y = [&](double v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
+
+  d.texts.push_back({{rx + margin, ry + margin + 0.9 * px},
+                     "joint angles (\u00b0) against time (s), the states behind them",
+                     0.9 * px,
+                     kInk});
+  // The states' bands, half a frame either side so neighbours meet; a rest is a dashed line.
+  for (const walk::StateSpan& span : tl.spans) {
+    const walk::StateLook look = walk::state_look(span.state);
+    const double ta = tl.frames[static_cast<size_t>(span.first)].time;
+    const double tb = tl.frames[static_cast<size_t>(span.last)].time;
+    if (span.state == walk::StateKind::Rest) {
+      d.lines.push_back(
+          {{{X(ta), top}, {X(ta), bottom}}, rgb_of_hex(look.fill), 1.2, stipple_of({3, 3})});
+      continue;
+    }
+    const double x0 = std::max(left, X(ta - 0.5 * dt)), x1 = std::min(right, X(tb + 0.5 * dt));
+    d.rects.push_back({x0, top, x1 - x0, bottom - top, rgb_of_hex(look.fill)});
+    if (x1 - x0 >= measure(look.label, 0.8 * px) + 0.4 * px) {
+      d.texts.push_back({{0.5 * (x0 + x1), top + 0.95 * px},
+                         look.label,
+                         0.8 * px,
+                         rgb_of_hex(look.ink),
+                         Anchor::Middle});
+    }
+  }
+  // Grid and axes, degrees on the left.
+  for (double v : yticks) {
+    const bool zero = std::abs(v) < 1e-9;
+    d.lines.push_back({{{left, Y(v)}, {right, Y(v)}}, zero ? kZero : kGrid, zero ? 1.3 : 1.0});
+    d.lines.push_back({{{left - 0.3 * px, Y(v)}, {left, Y(v)}}, kAxis, 1.2});
+    d.texts.push_back(
+        {{left - 0.4 * px, Y(v) + 0.35 * px}, degrees_text(v), px, kAxis, Anchor::End});
+  }
+  d.lines.push_back({{{left, top}, {left, bottom}, {right, bottom}}, kAxis, 1.4});
+  // Seconds along the bottom, as many as fit without touching.
+  const double widest_time = measure("00.0 s", px) + px;
+  const int time_count = std::max(1, static_cast<int>((right - left) / widest_time));
+  for (double t : walk::nice_ticks(t0, t1, time_count)) {
+    d.lines.push_back({{{X(t), bottom}, {X(t), bottom + 0.3 * px}}, kAxis, 1.2});
+    // The first label starts at the axis instead of reaching under the degrees.
+    const std::string text = fmt::format("{:g} s", t);
+    const bool at_axis = X(t) - 0.5 * measure(text, px) < left;
+    d.texts.push_back({{at_axis ? left : X(t), bottom + 1.2 * px},
+                       text,
+                       px,
+                       kAxis,
+                       at_axis ? Anchor::Start : Anchor::Middle});
+  }
+  // The curves, then the playhead over them with each curve's value marked on it.
+  const walk::Frame& now = tl.frames[frame];
+  plot.playhead_x = X(now.time);
+  for (const walk::AngleCurve& c : curves) {
+    ScreenLine line{{}, rgb_of_hex(c.colour), c.width, stipple_of(c.dash)};
+    line.points.reserve(tl.frames.size());
+    for (const walk::Frame& f : tl.frames) line.points.emplace_back(X(f.time), Y(c.degrees_at(f)));
+    d.lines.push_back(std::move(line));
+  }
+  d.lines.push_back({{{plot.playhead_x, top}, {plot.playhead_x, bottom}}, kPlayhead, 2.0});
+  for (const walk::AngleCurve& c : curves) {
+    const double y = Y(c.degrees_at(now)), r = 0.2 * px;
+    d.lines.push_back(
+        {{{plot.playhead_x - r, y}, {plot.playhead_x + r, y}}, rgb_of_hex(c.colour), 2 * r});
+  }
+  // The legend: each curve's stroke and name.
+  for (int i = 0; i < plot.curves; ++i) {
+    const walk::AngleCurve& c = curves[static_cast<size_t>(i)];
+    const double x = legend_x + (i / per_column) * column_width;
+    const double y = ry + margin + (i % per_column) * row + 0.5 * row;
+    d.lines.push_back(
+        {{{x, y}, {x + swatch, y}}, rgb_of_hex(c.colour), c.width, stipple_of(c.dash)});
+    d.texts.push_back({{x + swatch + 0.5 * px, y + 0.35 * px}, c.label, px, kInk});
+  }
+  return plot;
+}
+
+}  // namespace preview

@@ -1,0 +1,30 @@
+// The live joint-angle plot beside the figure (key a): the curves of walk-solve --plot
+// (solver/io/plot.h's angle_curves, on its states' bands, state_look), with degrees on the
+// y axis, seconds on the x axis, a legend, and a playhead at the current frame that moves
+// as the teacher steps. Pure: laid out in pixels as a ScreenDrawing.
+#pragma once
+
+#include <functional>
+#include <string_view>
+
+#include "preview/screen_drawing.h"
+#include "preview/text_wrap.h"
+#include "solver/model/timeline.h"
+
+namespace preview {
+
+struct PixelRect;
+
+struct AnglePlot {
+  ScreenDrawing drawing;
+  double area_left = 0, area_right = 0, area_top = 0, area_bottom = 0;  // the plot's axes
+  double playhead_x = 0;  // the current frame's time on the x axis
+  int curves = 0;         // how many curves (and legend rows) it draws
+};
+
+// `rect`: the panel; `px`: its font size; `measure(text, px)` the drawn width of text.
+AnglePlot angle_plot(const walk::Timeline& timeline, size_t frame, double rect_x, double rect_y,
+                     double rect_width, double rect_height, double px,
+                     const std::function<double(std::string_view, double)>& measure);
+
+}  // namespace preview
