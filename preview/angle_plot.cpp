@@ -76,10 +76,10 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
   const auto X = [&](double t) { return left + (t - t0) / (t1 - t0) * (right - left); };
   const auto Y = [&](double v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
 
-  d.texts.push_back({{rx + margin, ry + margin + 0.9 * px},
-                     "joint angles (\u00b0) against time (s), the states behind them",
-                     0.9 * px,
-                     kInk});
+  // The title, shortened where the legend leaves it less room.
+  std::string title = "joint angles (\u00b0) against time (s), the states behind them";
+  if (measure(title, 0.9 * px) > legend_x - rx - 2 * margin) title = "joint angles (\u00b0)";
+  d.texts.push_back({{rx + margin, ry + margin + 0.9 * px}, title, 0.9 * px, kInk});
   // The states' bands, half a frame either side so neighbours meet; a rest is a dashed line.
   for (const walk::StateSpan& span : tl.spans) {
     const walk::StateLook look = walk::state_look(span.state);
