@@ -398,3 +398,111 @@ TEST_CASE(
     CHECK_FALSE(fs::exists(dir / "shot.png"));
   }
 }
+
+namespace {
+
+// The column of the picture's lower part with the most playhead red (#d91a1a) in it.
+int playhead_column(const Image& image) {
+  int best = -1, most = 0;
+  for (int x = 0; x < image.width; ++x) {
+    int red = 0;
+    for (int y = image.height * 2 / 3; y < image.height; ++y) {
+      const auto c = image.at(x, y);
+      red += c[0] > 170 && c[1] < 70 && c[2] < 70;
+    }
+    if (red > most) {
+      most = red;
+      best = x;
+    }
+  }
+  return most > 40 ? best : -1;
+}
+
+bool near_colour(const std::array<int, 3>& c, const std::array<int, 3>& want, int tolerance) {
+  return std::abs(c[0] - want[0]) <= tolerance && std::abs(c[1] - want[1]) <= tolerance &&
+         std::abs(c[2] - want[2]) <= tolerance;
+}
+
+}  // namespace
+
+TEST_CASE("the angle plot's playhead moves with the frame, in proportion to time") {
+  const fs::path dir = scratch("plot");
+  const Run run = under_xvfb(dir, {"--figure stick --plot --frame 10 --snapshot f10.png",
+                                   "--figure stick --keys a --frame 30 --snapshot f30.png",
+                                   "--figure stick --plot --frame 40 --snapshot f40.png",
+                                   "--figure stick --frame 40 --snapshot none.png"});
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const int x10 = playhead_column(load(dir / "f10.png"));
+  const int x30 = playhead_column(load(dir / "f30.png"));
+  const int x40 = playhead_column(load(dir / "f40.png"));
+  REQUIRE(x10 > 0);
+  CHECK(x30 > x10);
+  CHECK(x40 > x30);
+  // time = frame · dt: 30 frames after frame 10 is 1.5 times 20 frames (±2 px of rounding).
+  CHECK(double(x40 - x10) == Approx(1.5 * (x30 - x10)).margin(2.0));
+  CHECK(playhead_column(load(dir / "none.png")) == -1);  // no plot, no playhead
+}
+
+TEST_CASE("the side view marks each planted foot's print and this frame's contact") {
+  const fs::path dir = scratch("footprints");
+  const Run run =
+      under_xvfb(dir, {"--figure stick --at lift:0.5 --print-joints --snapshot lift.png",
+                       "--figure stick --at lift:0.5 --view orbit --snapshot orbit.png"});
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const auto joints = joints_of(lines_of(run.out).at(0));
+  const Image lift = load(dir / "lift.png"), orbit = load(dir / "orbit.png");
+  // The planted left foot (blue, #0072b2) stands at x = 0, where the right foot (vermillion,
+  // #d55e00) stood before it lifted: both prints are under it, in their lanes.
+  const auto [fx, fy] = joints.at("foot_l");
+  const auto find_under = [&](const Image& image, int x, const std::array<int, 3>& colour) {
+    for (int y = int(fy); y < std::min(image.height, int(fy) + 80); ++y) {
+      if (near_colour(image.at(x, y), colour, 40)) return y;
+    }
+    return -1;
+  };
+  const int left_print = find_under(lift, int(fx), {0, 114, 178});
+  const int right_print = find_under(lift, int(fx), {213, 94, 0});
+  CHECK(left_print > int(fy));
+  CHECK(right_print > int(fy));
+  CHECK(right_print < left_print);  // the right foot's lane is the upper one
+  // 60 px behind the heel there is no print; the orbit view draws none at all.
+  CHECK(find_under(lift, int(fx) - 60, {0, 114, 178}) == -1);
+  CHECK(find_under(orbit, int(fx), {0, 114, 178}) < 0);
+  // The contact: a yellow patch (#ffe61a) on the ground line under the planted foot.
+  bool contact = false;
+  for (int y = int(fy); y < int(fy) + 40; ++y)
+    contact |= near_colour(lift.at(int(fx), y), {255, 230, 26}, 40);
+  CHECK(contact);
+}
+
+TEST_CASE("onion ghosts are drawn where the step's earlier states' poses project") {
+  const fs::path dir = scratch("onion");
+  const Run run =
+      under_xvfb(dir, {"--figure stick --at lift:1 --print-joints --snapshot ghost.png",
+                       "--figure stick --at step:0.8 --print-joints --snapshot plain.png",
+                       "--figure stick --at step:0.8 --onion states --snapshot onion.png",
+                       "--figure stick --at step:0.8 --keys k --snapshot key.png"});
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const std::vector<std::string> lines = lines_of(run.out);
+  REQUIRE(lines.size() == 2);
+  const auto ghost = joints_of(lines[0]), now = joints_of(lines[1]);
+  const Image plain = load(dir / "plain.png"), onion = load(dir / "onion.png");
+  // The end of the lift's swing knee, far from every joint of the current pose: the ghost
+  // is there in the onion picture only.
+  const auto [gx, gy] = ghost.at("knee_r");
+  double nearest = 1e9;
+  for (const auto& [name, p] : now) nearest = std::min(nearest, std::hypot(p[0] - gx, p[1] - gy));
+  REQUIRE(nearest > 25);
+  CHECK(difference(onion.at(int(gx), int(gy)), plain.at(int(gx), int(gy))) > 30);
+  // The current pose is drawn whole in front of its ghosts: its joints look the same.
+  for (const char* name : {"hip", "knee_r", "foot_r", "head"}) {
+    INFO(name);
+    const auto [x, y] = now.at(name);
+    CHECK(difference(onion.at(int(x), int(y)), plain.at(int(x), int(y))) < 12);
+  }
+  // k turns on the same skin (its notice aside).
+  CHECK(difference(load(dir / "key.png").at(int(gx), int(gy)), onion.at(int(gx), int(gy))) < 6);
+}
