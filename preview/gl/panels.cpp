@@ -164,10 +164,18 @@ void draw_help(const TextRenderer& text, int width, int height) {
     if (!binding.label.empty()) rows.push_back(&binding);
   }
   const int per_column = static_cast<int>(rows.size() + 1) / 2;
+  // Each column as wide as its longest help text (in widths of "M" at 1 px), the font as
+  // large as the window's height and width allow: no text runs into the next column.
+  double help_columns = 26;
+  for (const KeyBinding* row : rows) {
+    help_columns = std::max(help_columns, text.width(row->help, 1) / text.width("M", 1) + 1);
+  }
+  const double columns_px = (2 * (10 + help_columns) + 2) * text.width("M", 1);
   const double px =
-      std::min(font_px(height) * 0.92, 0.8 * height / ((per_column + 2) * kLineSpacing));
-  const double label_width = 8 * text.width("M", px);
-  const double column_width = label_width + 26 * text.width("M", px);
+      std::min({font_px(height) * 0.92, 0.8 * height / ((per_column + 2) * kLineSpacing),
+                0.96 * width / columns_px});
+  const double label_width = 10 * text.width("M", px);  // "PgUp PgDn" and a space
+  const double column_width = label_width + help_columns * text.width("M", px);
   const PixelRect panel{(width - 2 * column_width - 2 * px) / 2,
                         (height - (per_column + 2) * px * kLineSpacing) / 2,
                         2 * column_width + 2 * px, (per_column + 2) * px * kLineSpacing};
