@@ -19,8 +19,10 @@ constexpr Rgb kGrid{0.85f, 0.85f, 0.85f};
 constexpr Rgb kZero{0.60f, 0.60f, 0.60f};
 constexpr Rgb kPlayhead{0.85f, 0.10f, 0.10f};
 
+// With a minus sign, not a hyphen, as the HUD and the ruler write negative numbers.
 std::string degrees_text(double v) {
-  return fmt::format("{:g}\u00b0", v == 0 ? 0.0 : v);
+  const std::string number = fmt::format("{:g}\u00b0", std::abs(v));
+  return v < 0 ? "\u2212" + number : number;
 }
 
 }  // namespace
