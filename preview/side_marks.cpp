@@ -157,17 +157,23 @@ SideMarks side_marks(const walk::Timeline& tl, size_t frame, const ViewMatrices&
     return material_colour(tl.spec.figure, side == walk::Side::Right ? walk::Material::LegRight
                                                                      : walk::Material::LegLeft);
   };
+  // Marks are cut at the view's sides: a long walk's camera shows only part of the ground.
+  const auto clipped = [&](double x0, double x1, double least) {
+    x1 = std::max(x1, x0 + least);
+    return std::pair{std::max(x0, view_left), std::min(x1, view_right)};
+  };
   for (const Footprint& print : footprints(tl, foot_radius)) {
-    const double x0 = X(print.x_from), x1 = X(print.x_to);
+    const auto [x0, x1] = clipped(X(print.x_from), X(print.x_to), 2.0);
+    if (x1 <= x0) continue;
     const bool made = print.first <= now.index;
-    d.rects.push_back({x0, lane_top(print.side), std::max(2.0, x1 - x0), lane,
-                       leg_colour(print.side), made ? 1.0f : 0.3f});
+    d.rects.push_back(
+        {x0, lane_top(print.side), x1 - x0, lane, leg_colour(print.side), made ? 1.0f : 0.3f});
   }
   // This frame's contacts: a bright patch on the ground line where each foot touches.
   marks.contacts = contact_marks(tl, now, foot_radius);
   for (const ContactMark& mark : marks.contacts) {
-    const double x0 = X(mark.x_from), x1 = X(mark.x_to);
-    d.rects.push_back({x0, g - 0.14 * px, std::max(3.0, x1 - x0), 0.28 * px, kContact});
+    const auto [x0, x1] = clipped(X(mark.x_from), X(mark.x_to), 3.0);
+    if (x1 > x0) d.rects.push_back({x0, g - 0.14 * px, x1 - x0, 0.28 * px, kContact});
   }
   // The ruler under the lanes: its line, tenths, numbered ticks and their numbers.
   const double ruler_y = g + 2 * (lane + lane_gap) + 0.2 * px;
@@ -187,6 +193,7 @@ SideMarks side_marks(const walk::Timeline& tl, size_t frame, const ViewMatrices&
     d.lines.push_back({{{X(x), ruler_y}, {X(x), ruler_y + 0.5 * px}}, kRulerInk, 2.0});
     const std::string text = ruler_label(x);
     const double w = measure(text, px);
+    if (X(x) - w / 2 < view_left || X(x) + w / 2 > view_right) continue;  // half out of view
     d.texts.push_back({{X(x), number_baseline}, text, px, kRulerInk, Anchor::Middle});
     marks.number_boxes.push_back({X(x) - w / 2, number_baseline - 0.8 * px, w, px, kRulerInk});
   }
@@ -207,7 +214,10 @@ SideMarks side_marks(const walk::Timeline& tl, size_t frame, const ViewMatrices&
     }
   }
   for (const auto& [x, text] : words) {
-    d.texts.push_back({{x, contact_baseline}, text, px, kContact, Anchor::Middle});
+    const double half = 0.5 * measure(text, px);
+    const double inside =
+        std::clamp(x, view_left + half, std::max(view_left + half, view_right - half));
+    d.texts.push_back({{inside, contact_baseline}, text, px, kContact, Anchor::Middle});
   }
   return marks;
 }

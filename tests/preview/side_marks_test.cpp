@@ -60,6 +60,7 @@ TEST_CASE("the ruler numbers every 0.5 m or 1 m and its numbers never overlap", 
       for (const int steps : {2, 10}) {
         INFO(walk::figure_name(figure) << " " << w << "x" << h << " steps " << steps);
         ViewState state = state_of(figure, steps);
+        state.player.seek(state.timeline().at_state(walk::StateKind::Lift, 0.5, steps / 2).index);
         const SideMarks marks = marks_of(state, w, h);
         CHECK((marks.ticks.label_step == 0.5 || marks.ticks.label_step == 1.0));
         REQUIRE(marks.number_boxes.size() >= 2);
@@ -81,6 +82,15 @@ TEST_CASE("the ruler numbers every 0.5 m or 1 m and its numbers never overlap", 
         for (const ScreenText& t : marks.drawing.texts) {
           CHECK(t.at.y <= area.bottom());
           CHECK(t.at.y > marks.ground_y);
+        }
+        // … and inside its sides, though a long walk's camera shows part of the ground.
+        for (const ScreenRect& r : marks.drawing.rects) {
+          CHECK(r.x >= area.x);
+          CHECK(r.x + r.width <= area.x + area.width + 1e-9);
+        }
+        for (const ScreenRect& b : marks.number_boxes) {
+          CHECK(b.x >= area.x);
+          CHECK(b.x + b.width <= area.x + area.width + 1e-9);
         }
       }
     }
