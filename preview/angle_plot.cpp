@@ -27,6 +27,20 @@ std::string degrees_text(double v) {
 
 }  // namespace
 
+std::pair<double, double> time_window(const walk::Timeline& tl, double now) {
+  const double start = tl.frames.front().time;
+  const double end = std::max(tl.frames.back().time, start + tl.spec.params.dt);
+  // Two steps' time, as the camera frames two steps' width of a long walk.
+  double two_steps = 0;
+  for (const walk::StateSpan& span : tl.spans) {
+    if (span.step < 2) two_steps = std::max(two_steps, tl.frames[size_t(span.last)].time - start);
+  }
+  if (two_steps <= 0 || end - start <= 1.25 * two_steps) return {start, end};
+  const double half = 0.5 * two_steps;
+  const double centre = std::clamp(now, start + half, end - half);
+  return {centre - half, centre + half};
+}
+
 AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double ry, double rw,
                      double rh, double px,
                      const std::function<double(std::string_view, double)>& measure) {
@@ -74,8 +88,10 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
   plot.area_top = top;
   plot.area_bottom = bottom;
   const double dt = tl.spec.params.dt;
-  const double t0 = tl.frames.front().time, t1 = std::max(tl.frames.back().time, t0 + dt);
+  const walk::Frame& now = tl.frames[frame];
+  const auto [t0, t1] = time_window(tl, now.time);
   const auto X = [&](double t) { return left + (t - t0) / (t1 - t0) * (right - left); };
+  const auto shown = [&](double t) { return t >= t0 - 1e-9 && t <= t1 + 1e-9; };
   const auto Y = [&](double v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
 
   // The title, shortened where the legend leaves it less room.
@@ -88,11 +104,13 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
     const double ta = tl.frames[static_cast<size_t>(span.first)].time;
     const double tb = tl.frames[static_cast<size_t>(span.last)].time;
     if (span.state == walk::StateKind::Rest) {
+      if (!shown(ta)) continue;
       d.lines.push_back(
           {{{X(ta), top}, {X(ta), bottom}}, rgb_of_hex(look.fill), 1.2, stipple_of({3, 3})});
       continue;
     }
     const double x0 = std::max(left, X(ta - 0.5 * dt)), x1 = std::min(right, X(tb + 0.5 * dt));
+    if (x1 <= x0) continue;
     d.rects.push_back({x0, top, x1 - x0, bottom - top, rgb_of_hex(look.fill)});
     if (x1 - x0 >= measure(look.label, 0.8 * px) + 0.4 * px) {
       d.texts.push_back({{0.5 * (x0 + x1), top + 0.95 * px},
@@ -126,12 +144,13 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
                        at_axis ? Anchor::Start : Anchor::Middle});
   }
   // The curves, then the playhead over them with each curve's value marked on it.
-  const walk::Frame& now = tl.frames[frame];
   plot.playhead_x = X(now.time);
   for (const walk::AngleCurve& c : curves) {
     ScreenLine line{{}, rgb_of_hex(c.colour), c.width, stipple_of(c.dash)};
     line.points.reserve(tl.frames.size());
-    for (const walk::Frame& f : tl.frames) line.points.emplace_back(X(f.time), Y(c.degrees_at(f)));
+    for (const walk::Frame& f : tl.frames) {
+      if (shown(f.time)) line.points.emplace_back(X(f.time), Y(c.degrees_at(f)));
+    }
     d.lines.push_back(std::move(line));
   }
   d.lines.push_back({{{plot.playhead_x, top}, {plot.playhead_x, bottom}}, kPlayhead, 2.0});

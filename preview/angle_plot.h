@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <string_view>
+#include <utility>
 
 #include "preview/screen_drawing.h"
 #include "preview/text_wrap.h"
@@ -21,6 +22,10 @@ struct AnglePlot {
   double playhead_x = 0;  // the current frame's time on the x axis
   int curves = 0;         // how many curves (and legend rows) it draws
 };
+
+// The times the plot shows: the whole walk, or for a walk longer than two steps and a
+// quarter two steps' time around `now` (clamped at the walk's ends), as the camera follows.
+std::pair<double, double> time_window(const walk::Timeline& timeline, double now);
 
 // `rect`: the panel; `px`: its font size; `measure(text, px)` the drawn width of text.
 AnglePlot angle_plot(const walk::Timeline& timeline, size_t frame, double rect_x, double rect_y,

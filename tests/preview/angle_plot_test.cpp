@@ -51,6 +51,36 @@ TEST_CASE("the playhead is at the current frame's time, linear between the axes"
   CHECK(at(10).playhead_x < at(11).playhead_x);
 }
 
+TEST_CASE("a long walk's plot shows two steps' time around the playhead", "[plot]") {
+  walk::WalkSpec spec;
+  spec.figure = walk::FigureKind::Stick;
+  spec.params = walk::default_params(spec.figure);
+  spec.steps = 10;
+  const walk::Timeline tl = walk::solve_walk(spec);
+  // A seed step is 1 + 3N frames (rest, lift, step, pull-up): two steps are frames 0 …
+  // 2(1 + 3N) − 1, so they last (2(1 + 3N) − 1)·dt from the first frame to the last.
+  const double dt = spec.params.dt, two = (2 * (1 + 3 * spec.params.N) - 1) * dt;
+  const double middle = tl.frames[tl.frames.size() / 2].time;
+  const auto [a, b] = time_window(tl, middle);
+  CHECK(b - a == Approx(two));
+  CHECK(0.5 * (a + b) == Approx(middle));
+  const auto [s0, s1] = time_window(tl, 0);  // clamped at the start
+  CHECK(s0 == 0);
+  CHECK(s1 == Approx(two));
+  const AnglePlot plot = angle_plot(tl, tl.frames.size() / 2, 0, 0, 1000, 300, 15, kMono);
+  CHECK(plot.playhead_x == Approx(0.5 * (plot.area_left + plot.area_right)));
+  for (const ScreenLine& l : plot.drawing.lines) {
+    for (const glm::dvec2& p : l.points) {
+      CHECK(p.x >= plot.area_left - 0.3 * 15 - 1e-9);  // the degree ticks reach 0.3 px out
+      CHECK(p.x <= 1000);
+    }
+  }
+  // A 2-step walk is shown whole.
+  const walk::Timeline short_walk = walk_of(walk::FigureKind::Stick);
+  CHECK(time_window(short_walk, 1.0).first == 0);
+  CHECK(time_window(short_walk, 1.0).second == Approx(short_walk.frames.back().time));
+}
+
 TEST_CASE("the plot draws --plot's curves: the CSV's angles, and a natural walk's ankles",
           "[plot]") {
   for (const auto gait : {walk::Gait::Seed, walk::Gait::Natural}) {
