@@ -82,13 +82,14 @@ void FrameDrawer::draw_scene(const ViewState& state, const SceneView& view, int 
     // The drawn ground, as walk-render has it: one foot radius below y = 0, so the foot
     // spheres (centred on the model's y = 0) stand on it instead of sinking in half.
     draw_ground(state.session.scene_box(), shapes.ground.height);
-    // Onion skin: the step's other poses, pale and translucent; the depth buffer is
-    // cleared after them so the current pose is always drawn whole, in front.
+    // Onion skin: the step's other poses, pale, unlit (flat silhouettes in the limbs'
+    // colours, and cheaper) and translucent; the depth buffer is cleared after them so
+    // the current pose is always drawn whole, in front.
     const std::vector<int> ghosts = onion_frames(timeline, state.player.frame(), state.onion);
     for (const int index : ghosts) {
       const walk::Frame& ghost = timeline.frames[static_cast<size_t>(index)];
       meshes_.draw(timeline.spec.figure,
-                   walk::make_shapes(timeline.spec.figure, timeline.spec.params, ghost), true,
+                   walk::make_shapes(timeline.spec.figure, timeline.spec.params, ghost), false,
                    kGhostPaleness);
     }
     if (!ghosts.empty()) glClear(GL_DEPTH_BUFFER_BIT);

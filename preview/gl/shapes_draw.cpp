@@ -27,32 +27,38 @@ void set_ghost_colour(const Rgb& c, float ghost) {
 ShapeMeshes::ShapeMeshes() {
   GLUquadric* quadric = gluNewQuadric();
   gluQuadricNormals(quadric, GLU_SMOOTH);
-  sphere_list_ = glGenLists(2);
+  sphere_list_ = glGenLists(4);
   cylinder_list_ = sphere_list_ + 1;
-  glNewList(sphere_list_, GL_COMPILE);
-  gluSphere(quadric, 1.0, kSlices, kStacks);
-  glEndList();
-  glNewList(cylinder_list_, GL_COMPILE);
-  gluCylinder(quadric, 1.0, 1.0, 1.0, kSlices, 1);  // along +z, length 1, open ends
-  glEndList();
+  // The onion skin's ghosts, pale and flat, need a quarter of the triangles (four ghosts of
+  // full meshes took llvmpipe from 44 to 14 fps).
+  for (const int coarse : {0, 2}) {
+    const int slices = coarse ? kSlices / 2 : kSlices, stacks = coarse ? kStacks / 2 : kStacks;
+    glNewList(sphere_list_ + coarse, GL_COMPILE);
+    gluSphere(quadric, 1.0, slices, stacks);
+    glEndList();
+    glNewList(cylinder_list_ + coarse, GL_COMPILE);
+    gluCylinder(quadric, 1.0, 1.0, 1.0, slices, 1);  // along +z, length 1, open ends
+    glEndList();
+  }
   gluDeleteQuadric(quadric);
 }
 
 ShapeMeshes::~ShapeMeshes() {
-  glDeleteLists(sphere_list_, 2);
+  glDeleteLists(sphere_list_, 4);
 }
 
-void ShapeMeshes::sphere(const walk::Vec3& center, double radius) const {
+void ShapeMeshes::sphere(const walk::Vec3& center, double radius, bool coarse) const {
   glPushMatrix();
   glTranslated(center.x(), center.y(), center.z());
   glScaled(radius, radius, radius);
-  glCallList(sphere_list_);
+  glCallList(sphere_list_ + (coarse ? 2 : 0));
   glPopMatrix();
 }
 
-void ShapeMeshes::capsule(const walk::Vec3& a, const walk::Vec3& b, double radius) const {
-  sphere(a, radius);
-  sphere(b, radius);
+void ShapeMeshes::capsule(const walk::Vec3& a, const walk::Vec3& b, double radius,
+                          bool coarse) const {
+  sphere(a, radius, coarse);
+  sphere(b, radius, coarse);
   const walk::Vec3 d = b - a;
   const double length = d.norm();
   if (length < 1e-9) return;
@@ -65,7 +71,7 @@ void ShapeMeshes::capsule(const walk::Vec3& a, const walk::Vec3& b, double radiu
   glTranslated(a.x(), a.y(), a.z());
   glRotated(angle, axis.x(), axis.y(), axis.z());
   glScaled(radius, radius, length);
-  glCallList(cylinder_list_);
+  glCallList(cylinder_list_ + (coarse ? 2 : 0));
   glPopMatrix();
 }
 
@@ -93,11 +99,11 @@ void ShapeMeshes::draw(walk::FigureKind figure, const walk::Shapes& shapes, bool
   }
   for (const walk::Capsule& c : shapes.capsules) {
     colour(c.material);
-    capsule(c.a, c.b, c.radius);
+    capsule(c.a, c.b, c.radius, ghost > 0);
   }
   for (const walk::Sphere& s : shapes.spheres) {
     colour(s.material);
-    sphere(s.center, s.radius);
+    sphere(s.center, s.radius, ghost > 0);
   }
   if (ghost > 0) glDisable(GL_BLEND);
   glDisable(GL_LIGHTING);

@@ -15,13 +15,14 @@ class ShapeMeshes {
   ShapeMeshes(const ShapeMeshes&) = delete;
   ShapeMeshes& operator=(const ShapeMeshes&) = delete;
 
-  // `ghost` > 0: an onion-skin pose, its colours that much paler and drawn translucent.
+  // `ghost` > 0: an onion-skin pose, its colours that much paler and drawn translucent,
+  // with coarser meshes.
   void draw(walk::FigureKind figure, const walk::Shapes& shapes, bool lit,
             float ghost = 0.0f) const;
 
  private:
-  void sphere(const walk::Vec3& center, double radius) const;
-  void capsule(const walk::Vec3& a, const walk::Vec3& b, double radius) const;
+  void sphere(const walk::Vec3& center, double radius, bool coarse) const;
+  void capsule(const walk::Vec3& a, const walk::Vec3& b, double radius, bool coarse) const;
   unsigned sphere_list_ = 0, cylinder_list_ = 0;
 };
 
