@@ -89,7 +89,9 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
   plot.area_bottom = bottom;
   const double dt = tl.spec.params.dt;
   const walk::Frame& now = tl.frames[frame];
-  const auto [t0, t1] = time_window(tl, now.time);
+  // Not a structured binding: clang's lambdas cannot capture one.
+  const std::pair<double, double> window = time_window(tl, now.time);
+  const double t0 = window.first, t1 = window.second;
   const auto X = [&](double t) { return left + (t - t0) / (t1 - t0) * (right - left); };
   const auto shown = [&](double t) { return t >= t0 - 1e-9 && t <= t1 + 1e-9; };
   const auto Y = [&](double v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };

@@ -14,8 +14,6 @@
 
 namespace preview {
 
-struct PixelRect;
-
 struct AnglePlot {
   ScreenDrawing drawing;
   double area_left = 0, area_right = 0, area_top = 0, area_bottom = 0;  // the plot's axes
