@@ -16,37 +16,49 @@ constexpr int kSlices = 20, kStacks = 12;  // smooth at classroom size, cheap fo
 void set_colour(const Rgb& c) {
   glColor3f(c[0], c[1], c[2]);
 }
+
+// A ghost's colour: toward white by `ghost`, and `1 − ghost` opaque.
+void set_ghost_colour(const Rgb& c, float ghost) {
+  const auto pale = [ghost](float v) { return v + (1.0f - v) * ghost; };
+  glColor4f(pale(c[0]), pale(c[1]), pale(c[2]), 1.0f - ghost);
+}
 }  // namespace
 
 ShapeMeshes::ShapeMeshes() {
   GLUquadric* quadric = gluNewQuadric();
   gluQuadricNormals(quadric, GLU_SMOOTH);
-  sphere_list_ = glGenLists(2);
+  sphere_list_ = glGenLists(4);
   cylinder_list_ = sphere_list_ + 1;
-  glNewList(sphere_list_, GL_COMPILE);
-  gluSphere(quadric, 1.0, kSlices, kStacks);
-  glEndList();
-  glNewList(cylinder_list_, GL_COMPILE);
-  gluCylinder(quadric, 1.0, 1.0, 1.0, kSlices, 1);  // along +z, length 1, open ends
-  glEndList();
+  // The onion skin's ghosts, pale and flat, need a quarter of the triangles (four ghosts of
+  // full meshes took llvmpipe from 44 to 14 fps).
+  for (const int coarse : {0, 2}) {
+    const int slices = coarse ? kSlices / 2 : kSlices, stacks = coarse ? kStacks / 2 : kStacks;
+    glNewList(sphere_list_ + coarse, GL_COMPILE);
+    gluSphere(quadric, 1.0, slices, stacks);
+    glEndList();
+    glNewList(cylinder_list_ + coarse, GL_COMPILE);
+    gluCylinder(quadric, 1.0, 1.0, 1.0, slices, 1);  // along +z, length 1, open ends
+    glEndList();
+  }
   gluDeleteQuadric(quadric);
 }
 
 ShapeMeshes::~ShapeMeshes() {
-  glDeleteLists(sphere_list_, 2);
+  glDeleteLists(sphere_list_, 4);
 }
 
-void ShapeMeshes::sphere(const walk::Vec3& center, double radius) const {
+void ShapeMeshes::sphere(const walk::Vec3& center, double radius, bool coarse) const {
   glPushMatrix();
   glTranslated(center.x(), center.y(), center.z());
   glScaled(radius, radius, radius);
-  glCallList(sphere_list_);
+  glCallList(sphere_list_ + (coarse ? 2 : 0));
   glPopMatrix();
 }
 
-void ShapeMeshes::capsule(const walk::Vec3& a, const walk::Vec3& b, double radius) const {
-  sphere(a, radius);
-  sphere(b, radius);
+void ShapeMeshes::capsule(const walk::Vec3& a, const walk::Vec3& b, double radius,
+                          bool coarse) const {
+  sphere(a, radius, coarse);
+  sphere(b, radius, coarse);
   const walk::Vec3 d = b - a;
   const double length = d.norm();
   if (length < 1e-9) return;
@@ -59,11 +71,23 @@ void ShapeMeshes::capsule(const walk::Vec3& a, const walk::Vec3& b, double radiu
   glTranslated(a.x(), a.y(), a.z());
   glRotated(angle, axis.x(), axis.y(), axis.z());
   glScaled(radius, radius, length);
-  glCallList(cylinder_list_);
+  glCallList(cylinder_list_ + (coarse ? 2 : 0));
   glPopMatrix();
 }
 
-void ShapeMeshes::draw(walk::FigureKind figure, const walk::Shapes& shapes, bool lit) const {
+void ShapeMeshes::draw(walk::FigureKind figure, const walk::Shapes& shapes, bool lit,
+                       float ghost) const {
+  const auto colour = [&](walk::Material m) {
+    if (ghost > 0) {
+      set_ghost_colour(material_colour(figure, m), ghost);
+    } else {
+      set_colour(material_colour(figure, m));
+    }
+  };
+  if (ghost > 0) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  }
   if (lit) {
     glEnable(GL_LIGHTING);
     glEnable(GL_COLOR_MATERIAL);
@@ -74,13 +98,14 @@ void ShapeMeshes::draw(walk::FigureKind figure, const walk::Shapes& shapes, bool
     glEnable(GL_NORMALIZE);  // the cylinders are scaled unevenly
   }
   for (const walk::Capsule& c : shapes.capsules) {
-    set_colour(material_colour(figure, c.material));
-    capsule(c.a, c.b, c.radius);
+    colour(c.material);
+    capsule(c.a, c.b, c.radius, ghost > 0);
   }
   for (const walk::Sphere& s : shapes.spheres) {
-    set_colour(material_colour(figure, s.material));
-    sphere(s.center, s.radius);
+    colour(s.material);
+    sphere(s.center, s.radius, ghost > 0);
   }
+  if (ghost > 0) glDisable(GL_BLEND);
   glDisable(GL_LIGHTING);
   glDisable(GL_COLOR_MATERIAL);
 }
