@@ -1,5 +1,6 @@
 #include "raytrace/camera.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "raytrace/motion.h"
@@ -24,6 +25,7 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
       aperture_(desc.aperture_radius),
       focus_(desc.focus_distance > 0.0f ? desc.focus_distance
                                         : glm::length(desc.target - desc.eye)),
+      ortho_height_(desc.ortho_height),
       travel_(desc.travel) {
   right_ = glm::normalize(glm::cross(forward_, desc.up));
   up_ = glm::cross(right_, forward_);
@@ -32,9 +34,24 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
   corner_ = forward_ - tan_half_h * right_ + tan_half_v_ * up_;
   per_x_ = (2.0f * tan_half_h / width_) * right_;
   per_y_ = (-2.0f * tan_half_v_ / height_) * up_;
+  if (ortho_height_ > 0.0f) {
+    // Parallel rays from a film of ortho_height × ortho_height·aspect around the eye.
+    const float half_v = 0.5f * ortho_height_, half_h = half_v * aspect_;
+    corner_ = -half_h * right_ + half_v * up_;
+    per_x_ = (2.0f * half_h / width_) * right_;
+    per_y_ = (-2.0f * half_v / height_) * up_;
+    // The footprint no longer grows with distance: one pixel's width at the target's
+    // distance, which is where the ground under the figure lies.
+    spread_ = ortho_height_ / height_ / std::max(glm::length(desc.target - desc.eye), 1e-3f);
+  }
 }
 
 Ray Camera::generate(const Vec2f& film, const Vec2f& lens, float time) const {
+  if (ortho_height_ > 0.0f) {
+    Vec3f origin = eye_ + corner_ + film.x * per_x_ + film.y * per_y_;
+    if (!travel_.empty()) origin += travel_at(time);
+    return {origin, forward_, std::numeric_limits<float>::infinity(), time, spread_};
+  }
   // forward + sx right + sy up with sx = (2x/w − 1) tan_h, sy = (1 − 2y/h) tan_v, expanded.
   Vec3f direction = glm::normalize(corner_ + film.x * per_x_ + film.y * per_y_);
   Vec3f origin = eye_;

@@ -1,6 +1,7 @@
 // The camera: a pinhole, or a thin lens when it has an aperture (depth of field focused
-// at focus_distance), and the framing that fits it to a walk: the eye backs off along a
-// chosen view direction until every corner of the figure's box is inside the frame.
+// at focus_distance), or orthographic (parallel rays, CameraDesc::ortho_height), and the framing
+// that fits it to a walk: the eye backs off along a chosen view direction until every corner of the
+// figure's box is inside the frame.
 #pragma once
 
 #include <array>
@@ -16,7 +17,8 @@ class Camera {
   Camera(const CameraDesc& desc, int width, int height);
   // A ray through film position `film` (pixels, continuous, y down) and lens sample `lens`.
   Ray generate(const Vec2f& film, const Vec2f& lens, float time) const;
-  bool has_lens() const { return aperture_ > 0.0f; }  // a pinhole ignores its lens sample
+  // A pinhole or an orthographic camera ignores its lens sample.
+  bool has_lens() const { return aperture_ > 0.0f && ortho_height_ <= 0.0f; }
   // CameraDesc::travel at `time` in [0, 1], piecewise linear between its steps.
   Vec3f travel_at(float time) const;
 
@@ -25,7 +27,8 @@ class Camera {
   float tan_half_v_, aspect_;
   float width_, height_;
   float aperture_, focus_;
-  float spread_;  // one pixel's angular width
+  float ortho_height_;  // m; 0: perspective
+  float spread_;        // one pixel's angular width
   // The unnormalised direction through film point (x, y) is corner_ + x·per_x_ + y·per_y_.
   Vec3f corner_, per_x_, per_y_;
   std::vector<Vec3f> travel_;

@@ -62,6 +62,9 @@ struct CameraDesc {
   float vfov_degrees = 30.0f;
   float aperture_radius = 0.0f;  // m; 0 is a pinhole
   float focus_distance = 0.0f;   // m; 0 focuses on the target
+  // m: the film's height in the world for an orthographic camera (parallel rays along the
+  // view, a side view's true proportions); 0 is a perspective camera.
+  float ortho_height = 0.0f;
   // The camera's translation (eye and target together) at time steps evenly spaced over
   // the shutter, like SceneDesc::poses, so a camera tracking a moving figure moves while
   // the shutter is open; empty: the camera stands still.

@@ -4,6 +4,7 @@
 # walk_image_codec.so beside the programs, that image_io.cpp dlopens only for an image.
 find_package(OpenImageIO REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Freetype REQUIRED)  # the strip's captions (text_raster.h)
 
 add_library(walk_render_app STATIC
   palette.cpp
@@ -19,12 +20,14 @@ add_library(walk_render_app STATIC
   turntable.cpp
   sequence.cpp
   strip.cpp
+  plate.cpp
+  text_raster.cpp
   run.cpp
   bench.cpp
 )
 walk_layer(walk_render_app raytrace/app)
 target_link_libraries(walk_render_app PUBLIC walk_raytrace walk_cli
-                      PRIVATE nlohmann_json::nlohmann_json)
+                      PRIVATE nlohmann_json::nlohmann_json Freetype::Freetype)
 
 add_library(walk_image_codec MODULE image_codec_module.cpp)
 target_include_directories(walk_image_codec PRIVATE

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "raytrace/app/options.h"
+#include "raytrace/app/plate.h"
 #include "raytrace/app/scene_json.h"
 #include "raytrace/app/walk_scene.h"
 
@@ -28,10 +29,20 @@ struct Walk {
 // Solves the options' walk and makes every frame's shapes.
 Walk solve_for_render(const RenderOptions& options);
 
+// One panel of a plate (the strip, its contact sheet): a frame's scene and its caption.
+struct Panel {
+  std::function<SceneDesc()> scene;
+  Caption caption;
+};
+
 struct ImageJob {
   int number;                        // the frame number in names and metadata
-  std::function<SceneDesc()> scene;  // built only when rendered
+  std::function<SceneDesc()> scene;  // built only when rendered; a plate's: its first panel's
   std::vector<std::string> paths;    // one per format
+  // A plate: these panels rendered one by one on plate_layout's grid, captioned (PNG);
+  // empty: the image is `scene`.
+  std::vector<Panel> panels;
+  PlateLayout plate;  // where the panels go
 };
 
 // The run's framing: the options, the walk (empty for a scene file) and the image size.

@@ -19,9 +19,11 @@ constexpr const char* kDrivers = R"(Drivers:
              frames (default 48). -o FOLDER (default out/turntable), frames frame_0000.png…
   sequence   every frame of the walk (or --frames A-B), the camera tracking the figure,
              motion-blurred over --shutter of a frame. -o FOLDER (default out/sequence).
-  strip      the whole walk in one stroboscopic image, up to --poses N poses along the path
-             (Muybridge's plates), and a contact sheet of frames beside it:
-             -o FILE.png (default out/strip.png) and FILE_contact.png.
+  strip      a plate after Muybridge's: up to --poses N poses along the path, each its own
+             numbered panel (side view, orthographic), captioned with its state and time, on
+             a grid read left to right, top to bottom; and a contact sheet of 12 frames even
+             in time, captioned the same way: -o FILE.png (default out/strip.png) and
+             FILE_contact.png.
   still --scene FILE.json renders a scene written by --dump-scene (its camera, lights and
              image size; --size, --spp, --seed, -o ... still apply) instead of a walk.
   --bench    traces the default still (--size, default 320x180, 8 spp) and prints rays/s
@@ -171,9 +173,11 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
               100)
       ->capture_default_str();
   app.add_flag("--area-light", o.look.area_light, "add a soft fill panel left of the camera");
-  check_range(app.add_option("--checker", o.look.checker_size, "ground checker size, m; 0 = plain"),
-              0, 100, "m")
-      ->capture_default_str();
+  const CLI::Option* checker =
+      check_range(app.add_option("--checker", o.look.checker_size,
+                                 "ground checker size, m; 0 = plain (strip: plain unless given)"),
+                  0, 100, "m")
+          ->capture_default_str();
   app.add_flag("--footprints", o.look.footprints, "print where planted feet stood");
   const CLI::Option* azimuth =
       check_range(app.add_option("--azimuth", o.view.azimuth_degrees, "camera azimuth, deg"), -360,
@@ -238,6 +242,7 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
   o.look.sky = parse_enum(kSkyNames, sky, "sky");
   o.sequence = parse_enum(kSamplerNames, sampler, "sampler");
   o.view_given = azimuth->count() > 0 || elevation->count() > 0;
+  o.checker_given = checker->count() > 0;
   if (!o.scene.empty()) {
     if (o.driver != Driver::Still) {
       throw InputError("--scene " + o.scene + ": only the still driver renders a scene file");

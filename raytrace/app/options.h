@@ -73,8 +73,9 @@ struct RenderOptions {
   IntegratorSettings integrator = beauty_integrator();
   SampleSequence sequence = SampleSequence::Sobol;  // --sampler
   LookSettings look;
+  bool checker_given = false;  // the strip's plate has plain ground unless --checker is given
   ViewAngles view;
-  bool view_given = false;
+  bool view_given = false;  // the strip's plate is a side view unless --azimuth/--elevation
   float vfov_degrees = 30.0f;
   float aperture = 0.0f;  // lens radius, m
   float focus = 0.0f;     // m; 0: on the figure

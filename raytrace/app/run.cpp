@@ -14,8 +14,10 @@
 
 #include "raytrace/app/image_io.h"
 #include "raytrace/app/interrupt.h"
+#include "raytrace/app/plate.h"
 #include "raytrace/app/progress.h"
 #include "raytrace/app/scene_json.h"
+#include "raytrace/app/text_raster.h"
 #include "raytrace/app/video.h"
 #include "raytrace/renderer.h"
 #include "solver/io/atomic_file.h"
@@ -28,8 +30,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // One run of walk-render: the driver's jobs, narrowed by --frames and --shard, less what
-// --resume finds done, rendered in turn with a progress bar; then the strip's contact
-// sheet and --video.
+// --resume finds done, rendered in turn with a progress bar (a plate panel by panel);
+// then --video.
 class Run {
  public:
   Run(const RenderOptions& options, Walk walk) : options_(options), walk_(std::move(walk)) {
@@ -68,9 +70,10 @@ class Run {
   Metadata metadata(int number, const RenderResult& result,
                     const std::string& fingerprint = "") const;
   Metadata metadata_of_run(int number, const RenderResult& result) const;
-  std::string fingerprint(const SceneDesc& desc) const;
+  std::string fingerprint(const ImageJob& job) const;
+  std::string fingerprint(const SceneDesc& desc, const std::string& more = "") const;
   bool render_job(const ImageJob& job, int position, ProgressBar& bar, const std::string& dump);
-  bool render_contact_sheet(const std::string& path, int position, ProgressBar& bar);
+  bool render_plate(const ImageJob& job, int position, ProgressBar& bar, const std::string& dump);
   void prepare_folder(const std::string& folder) const;
   void remove_stale_temporaries(const std::string& folder, const std::set<int>& own) const;
   void check_memory(const std::vector<ImageJob>& jobs) const;
@@ -267,10 +270,10 @@ Metadata Run::metadata(int number, const RenderResult& result,
 // frame only when its file records the same: the command line alone would not do (-o,
 // --frames, --shard and --resume change without changing a frame, and the walk's defaults
 // can change under the same command).
-std::string Run::fingerprint(const SceneDesc& desc) const {
+std::string Run::fingerprint(const SceneDesc& desc, const std::string& more) const {
   const RenderSettings s = settings(ctx_.width, ctx_.height);
   std::ostringstream text;
-  text << scene_to_json(desc, ctx_.width, ctx_.height) << "\nspp " << s.spp << " time "
+  text << scene_to_json(desc, ctx_.width, ctx_.height) << more << "\nspp " << s.spp << " time "
        << s.time_budget << " seed " << s.seed << " noise " << s.noise_target << " min_spp "
        << s.min_spp << " depth " << s.integrator.max_depth << " roulette "
        << s.integrator.roulette_depth << " strategy " << static_cast<int>(s.integrator.strategy)
@@ -281,6 +284,20 @@ std::string Run::fingerprint(const SceneDesc& desc) const {
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
   return hex;
+}
+
+// A plate's: every panel's scene at its size, and its caption.
+std::string Run::fingerprint(const ImageJob& job) const {
+  if (job.panels.empty()) return fingerprint(job.scene());
+  std::ostringstream more;
+  more << "\nplate " << job.plate.width << "x" << job.plate.height;
+  for (const Panel& panel : job.panels) {
+    more << "\n"
+         << panel.caption.title << "\n"
+         << panel.caption.detail << "\n"
+         << scene_to_json(panel.scene(), job.plate.panel_width, job.plate.panel_height);
+  }
+  return fingerprint(job.panels.front().scene(), more.str());
 }
 
 Metadata Run::metadata_of_run(int number, const RenderResult& result) const {
@@ -322,7 +339,7 @@ bool Run::complete(const ImageJob& job) const {
     const std::optional<Metadata> m = read_metadata(path);
     if (!m || m->count("walk:partial") == 0 || m->at("walk:partial") != "0") return false;
     // Made by another command or scene (the snowman's frame 3 in the monster's folder).
-    if (expected.empty()) expected = fingerprint(job.scene());
+    if (expected.empty()) expected = fingerprint(job);
     const auto made = m->find("walk:fingerprint");
     if (made == m->end() || made->second != expected) return false;
     // The header and metadata come first in the file: a truncated frame still has them.
@@ -344,6 +361,7 @@ std::string partial_path(const std::string& path) {
 // The job's images and, for the first job, the --dump-scene file (`dump`, or "") go in
 // place together: all of them or none.
 bool Run::render_job(const ImageJob& job, int position, ProgressBar& bar, const std::string& dump) {
+  if (!job.panels.empty()) return render_plate(job, position, bar, dump);
   const SceneDesc desc = job.scene();
   const std::string label = "frame " + std::to_string(job.number);
   const RenderResult result =
@@ -372,38 +390,59 @@ bool Run::render_job(const ImageJob& job, int position, ProgressBar& bar, const 
   return !result.partial;
 }
 
-bool Run::render_contact_sheet(const std::string& path, int position, ProgressBar& bar) {
-  constexpr int kColumns = 4, kGutter = 4;
-  const int cells = std::min(12, walk_.frame_count());
-  const int rows = (cells + kColumns - 1) / kColumns;
-  const int cell_w = (ctx_.width - (kColumns + 1) * kGutter) / kColumns;
-  const int cell_h = cell_w * 9 / 16;
-  const int sheet_w = kColumns * cell_w + (kColumns + 1) * kGutter;
-  const int sheet_h = rows * cell_h + (rows + 1) * kGutter;
-  std::vector<uint8_t> sheet(size_t(sheet_w) * sheet_h * 3, 245);
-  const int saved_w = ctx_.width, saved_h = ctx_.height;
-  ctx_.width = cell_w, ctx_.height = cell_h;  // frame the cells at their own aspect
-  RenderResult last;
-  bool finished = true;
-  for (int c = 0; c < cells && finished; ++c) {
-    const int frame = cells > 1 ? (walk_.frame_count() - 1) * c / (cells - 1) : 0;
-    const SceneDesc desc =
-        ctx_.scene_with({to_pose(walk_.shapes[frame])}, ctx_.tracking_box(frame), options_.view);
-    RenderSettings s = settings(cell_w, cell_h);
-    last = render_scene(device_, desc, s, interrupt_.flag(),
-                        [&](double f) { bar.update(position, (c + f) / cells, "contact sheet"); });
-    finished = !last.partial;
-    const std::vector<uint8_t> rgb = to_srgb8(last.image, ToneSettings{options_.exposure});
-    const int x0 = kGutter + (c % kColumns) * (cell_w + kGutter);
-    const int y0 = kGutter + (c / kColumns) * (cell_h + kGutter);
-    for (int y = 0; y < cell_h; ++y) {
-      std::copy_n(&rgb[size_t(y) * cell_w * 3], size_t(cell_w) * 3,
-                  &sheet[(size_t(y0 + y) * sheet_w + x0) * 3]);
+// A plate's panels rendered one by one at the panel's size, placed on its grid and, in
+// the PNG, captioned. Ctrl-C stops at the panel it is in: the plate so far, marked partial.
+bool Run::render_plate(const ImageJob& job, int position, ProgressBar& bar,
+                       const std::string& dump) {
+  const PlateLayout& layout = job.plate;
+  const int n = static_cast<int>(job.panels.size());
+  Image linear(layout.width, layout.height);
+  Srgb8Image paper{layout.width, layout.height, {}};
+  paper.rgb.resize(size_t(layout.width) * size_t(layout.height) * 3);
+  for (size_t i = 0; i < paper.rgb.size(); ++i) paper.rgb[i] = kPlatePaper[i % 3];
+  const std::unique_ptr<TextRaster> text = TextRaster::load();
+  if (!text && !options_.quiet) {
+    std::fprintf(stderr,
+                 "walk-render: no font at %s (install fonts-dejavu-core); the panels "
+                 "have no captions\n",
+                 kCaptionFont);
+  }
+  RenderResult total;
+  const std::string label = job.number == 0 ? "plate" : "contact sheet";
+  for (int i = 0; i < n && !total.partial; ++i) {
+    const SceneDesc desc = job.panels[size_t(i)].scene();
+    RenderResult r = render_scene(device_, desc, settings(layout.panel_width, layout.panel_height),
+                                  interrupt_.flag(),
+                                  [&](double f) { bar.update(position, (i + f) / n, label); });
+    place_panel(linear, r.image, layout, i);
+    place_panel(paper, to_srgb8(r.image, ToneSettings{options_.exposure}), layout, i);
+    if (text) draw_caption(paper, *text, layout, i, job.panels[size_t(i)].caption);
+    total.spp = std::max(total.spp, r.spp);
+    total.seconds += r.seconds;
+    total.partial = r.partial;
+  }
+  const Metadata md = metadata(job.number, total, fingerprint(job));
+  OutputBatch outputs;
+  std::vector<std::string> written;
+  for (const std::string& path : job.paths) {
+    written.push_back(total.partial ? partial_path(path) : path);
+    if (format_of(path) == ImageFormat::Png) {
+      outputs.add_srgb8(written.back(), layout.width, layout.height, paper.rgb, md);
+    } else {
+      outputs.add_image(written.back(), linear, ToneSettings{options_.exposure}, md);
     }
   }
-  ctx_.width = saved_w, ctx_.height = saved_h;
-  write_srgb8(path, sheet_w, sheet_h, sheet, metadata(0, last));
-  return finished;
+  if (!dump.empty()) {
+    outputs.add_text(
+        dump, scene_to_json(job.panels.front().scene(), layout.panel_width, layout.panel_height));
+  }
+  outputs.commit();
+  if (total.partial) {
+    bar.finish();
+    std::fprintf(stderr, "walk-render: interrupted; wrote %s marked partial\n",
+                 written.front().c_str());
+  }
+  return !total.partial;
 }
 
 int Run::execute() {
@@ -441,21 +480,10 @@ int Run::execute() {
     std::erase_if(jobs, [&](const ImageJob& j) { return complete(j); });
   }
 
-  const bool sheet = options_.driver == Driver::Strip && options_.shard.index == 0;
-  const int count = static_cast<int>(jobs.size()) + (sheet ? 1 : 0);
+  const int count = static_cast<int>(jobs.size());
   ProgressBar bar(count, options_.quiet);
   for (size_t i = 0; i < jobs.size(); ++i) {
     if (!render_job(jobs[i], static_cast<int>(i), bar, i == 0 ? dump : "")) return 130;
-  }
-  if (sheet && !jobs.empty()) {
-    const fs::path strip(jobs.front().paths.front());
-    const std::string path =
-        (strip.parent_path() / (strip.stem().string() + "_contact.png")).string();
-    if (!render_contact_sheet(path, count - 1, bar)) {
-      bar.finish();
-      std::fprintf(stderr, "walk-render: interrupted; wrote %s marked partial\n", path.c_str());
-      return 130;
-    }
   }
   bar.finish();
   if (!options_.video.empty() && !jobs.empty()) {

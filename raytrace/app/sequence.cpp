@@ -18,7 +18,9 @@ std::vector<ImageJob> sequence_jobs(const JobContext& ctx) {
                       desc.camera.travel = ctx.shutter_travel(f);
                       return desc;
                     },
-                    ctx.outputs(folder, f)});
+                    ctx.outputs(folder, f),
+                    {},
+                    {}});
   }
   return jobs;
 }

@@ -18,7 +18,7 @@ std::vector<ImageJob> still_jobs(const JobContext& ctx) {
     paths.push_back(other.string());
   }
   if (ctx.file) {
-    jobs.push_back({0, [&ctx] { return ctx.file->scene; }, paths});
+    jobs.push_back({0, [&ctx] { return ctx.file->scene; }, paths, {}, {}});
     return jobs;
   }
   const int frame = ctx.chosen_frame();
@@ -27,7 +27,9 @@ std::vector<ImageJob> still_jobs(const JobContext& ctx) {
                     return ctx.scene_with({to_pose(ctx.walk.shapes[frame])},
                                           box_of(ctx.walk.shapes[frame]), ctx.options.view);
                   },
-                  paths});
+                  paths,
+                  {},
+                  {}});
   return jobs;
 }
 

@@ -3,11 +3,81 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 
+#include "raytrace/app/image_io.h"
 #include "raytrace/app/palette.h"
 
 namespace walk::rt {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Muybridge's cameras stood in a row beside the track, square to it: a side view, and
+// orthographic, so a limb's length and a stride read true in every panel. Slightly from
+// above (unless --azimuth/--elevation say otherwise), so the feet stand on ground that
+// shows their shadows rather than on a line.
+constexpr ViewAngles kSideView{0.0f, 4.0f};
+
+// An orthographic camera on the centre of `box`, from `view`, its film tall enough that
+// the box's eight corners fit with `margin` to spare.
+CameraDesc side_camera(const std::array<Vec3f, 2>& box, const ViewAngles& view, float aspect,
+                       float margin = 1.12f) {
+  // frame_box gives the view's basis and a distance that keeps the eye outside the box.
+  CameraDesc camera = frame_box(box, view, aspect, 30.0f);
+  const Vec3f forward = glm::normalize(camera.target - camera.eye);
+  const Vec3f right = glm::normalize(glm::cross(forward, camera.up));
+  const Vec3f up = glm::cross(right, forward);
+  float half_v = 0.0f;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3f p{box[corner & 1].x, box[(corner >> 1) & 1].y, box[(corner >> 2) & 1].z};
+    const Vec3f q = p - camera.target;
+    half_v = std::max({half_v, std::abs(glm::dot(q, up)), std::abs(glm::dot(q, right)) / aspect});
+  }
+  camera.ortho_height = 2.0f * margin * half_v;
+  return camera;
+}
+
+// "3  lift (State 2)" over "t = 0.46 s   frame 23   step 1".
+Caption caption_of(int number, const Frame& f) {
+  const std::string state = state_name(f.state);
+  const std::string label = state_label(f.state);
+  Caption c;
+  c.title = std::to_string(number) + "   " +
+            (label.rfind("State", 0) == 0 ? state + " (" + label + ")" : label);
+  char detail[96];
+  std::snprintf(detail, sizeof detail, "t = %.2f s   frame %d   step %d", f.time, f.index, f.step);
+  c.detail = detail;
+  return c;
+}
+
+// The panels of `frames` for a plate of width × height (0: derived), numbered from 1.
+std::vector<Panel> plate_panels(const JobContext& ctx, const std::vector<int>& frames,
+                                const PlateLayout& layout) {
+  const float aspect =
+      static_cast<float>(layout.panel_width) / static_cast<float>(layout.panel_height);
+  const ViewAngles view = ctx.options.view_given ? ctx.options.view : kSideView;
+  std::vector<Panel> panels;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const int frame = frames[i];
+    panels.push_back(
+        {[&ctx, frame, view, aspect] {
+           const std::array<Vec3f, 2> box = ctx.tracking_box(frame);
+           SceneDesc desc = ctx.scene_with({to_pose(ctx.walk.shapes[frame])}, box, view);
+           desc.camera = side_camera(box, view, aspect);
+           // Seen this low, a checker is a stack of stripes: plain ground
+           // (its shadows) unless --checker asks for one.
+           if (!ctx.options.checker_given) desc.ground.checker_size = 0.0f;
+           return desc;
+         },
+         caption_of(static_cast<int>(i) + 1, ctx.walk.timeline.frames[size_t(frame)])});
+  }
+  return panels;
+}
+
+}  // namespace
 
 std::vector<ImageJob> strip_jobs(const JobContext& ctx) {
   std::vector<ImageJob> jobs;
@@ -32,31 +102,32 @@ std::vector<ImageJob> strip_jobs(const JobContext& ctx) {
                  tracks[0].back() - tracks[0].front(), static_cast<int>(frames.size()), width,
                  static_cast<int>(frames.size()), ctx.options.strip_poses);
   }
-  jobs.push_back(
-      {0,
-       [&ctx, frames] {
-         // Earlier poses fainter, the last one solid: time reads left to right.
-         const int n = static_cast<int>(frames.size());
-         const std::vector<MaterialDesc> palette = figure_palette(ctx.walk.figure);
-         PoseDesc merged;
-         std::vector<MaterialDesc> materials = palette;
-         for (int i = 0; i < n; ++i) {
-           const int frame = frames[static_cast<size_t>(i)];
-           const float fade =
-               n > 1 ? 0.45f * static_cast<float>(n - 1 - i) / static_cast<float>(n - 1) : 0.0f;
-           const int offset = static_cast<int>(materials.size());
-           const std::vector<MaterialDesc> faded_palette =
-               faded(palette, Color(0.85f, 0.85f, 0.82f), fade);
-           materials.insert(materials.end(), faded_palette.begin(), faded_palette.end());
-           const PoseDesc p = to_pose(ctx.walk.shapes[frame], offset);
-           merged.spheres.insert(merged.spheres.end(), p.spheres.begin(), p.spheres.end());
-           merged.capsules.insert(merged.capsules.end(), p.capsules.begin(), p.capsules.end());
-         }
-         SceneDesc desc = ctx.scene_with({merged}, ctx.walk.box, ctx.options.view);
-         desc.materials = materials;
-         return desc;
-       },
-       {path}});
+  // --size sets the plate's size; without it the plate is as tall as its panels need.
+  const PlateLayout layout = plate_layout(static_cast<int>(frames.size()), ctx.width,
+                                          ctx.options.size_given ? ctx.height : 0);
+  std::vector<Panel> panels = plate_panels(ctx, frames, layout);
+  const std::function<SceneDesc()> first = panels.front().scene;
+  std::vector<std::string> paths{path};
+  if (ctx.options.format == "both") {
+    paths.push_back(fs::path(path)
+                        .replace_extension(format_of(path) == ImageFormat::Png ? ".exr" : ".png")
+                        .string());
+  }
+  jobs.push_back({0, first, paths, std::move(panels), layout});
+  // The contact sheet: 12 frames evenly in time (where the strip is even in distance),
+  // labelled the same way; PNG only, as wide as the strip.
+  const fs::path strip(path);
+  const std::string sheet =
+      (strip.parent_path() / (strip.stem().string() + "_contact.png")).string();
+  const int cells = std::min(12, ctx.walk.frame_count());
+  std::vector<int> sheet_frames;
+  for (int c = 0; c < cells; ++c) {
+    sheet_frames.push_back(cells > 1 ? (ctx.walk.frame_count() - 1) * c / (cells - 1) : 0);
+  }
+  const PlateLayout sheet_layout = plate_layout(cells, ctx.width, 0);
+  std::vector<Panel> sheet_panels = plate_panels(ctx, sheet_frames, sheet_layout);
+  const std::function<SceneDesc()> sheet_first = sheet_panels.front().scene;
+  jobs.push_back({1, sheet_first, {sheet}, std::move(sheet_panels), sheet_layout});
   return jobs;
 }
 

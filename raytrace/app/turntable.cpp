@@ -27,7 +27,9 @@ std::vector<ImageJob> turntable_jobs(const JobContext& ctx) {
                                            static_cast<float>(ctx.options.turntable_frames);
                       return ctx.scene_with({to_pose(ctx.walk.shapes[frame])}, box, v, distance);
                     },
-                    ctx.outputs(folder, i)});
+                    ctx.outputs(folder, i),
+                    {},
+                    {}});
   }
   return jobs;
 }

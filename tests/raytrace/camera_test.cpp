@@ -160,3 +160,24 @@ TEST_CASE("camera: travel moves the whole camera over the shutter, piecewise lin
     CHECK(ray.time == time);
   }
 }
+
+TEST_CASE("camera: an orthographic camera's rays are parallel, from a film of ortho_height") {
+  CameraDesc c;
+  c.eye = {0.0f, 1.0f, 5.0f};
+  c.target = {0.0f, 1.0f, 0.0f};
+  c.ortho_height = 2.0f;  // 2 m tall, 2·320/180 m wide, centred on the eye
+  const Camera camera(c, kWidth, kHeight);
+  CHECK_FALSE(camera.has_lens());
+  const float half_w = 1.0f * kWidth / kHeight;
+  const Ray top_left = camera.generate({0.0f, 0.0f}, {0.5f, 0.5f}, 0.0f);
+  const Ray bottom_right = camera.generate({float(kWidth), float(kHeight)}, {0.5f, 0.5f}, 0.0f);
+  const Ray centre = camera.generate({kWidth / 2.0f, kHeight / 2.0f}, {0.5f, 0.5f}, 0.0f);
+  for (const Ray& r : {top_left, bottom_right, centre}) {
+    CHECK(glm::length(r.direction - Vec3f(0.0f, 0.0f, -1.0f)) < 1e-6f);
+  }
+  CHECK(glm::length(top_left.origin - Vec3f(-half_w, 2.0f, 5.0f)) < 1e-5f);
+  CHECK(glm::length(bottom_right.origin - Vec3f(half_w, 0.0f, 5.0f)) < 1e-5f);
+  CHECK(glm::length(centre.origin - c.eye) < 1e-5f);
+  // A pixel's footprint is its width (2 m / 180) at the target's distance, 5 m.
+  CHECK(centre.spread * 5.0f == Approx(2.0f / kHeight));
+}

@@ -250,7 +250,7 @@ TEST_CASE("onto a full disk: one line 'no space left writing', no temporary, the
       {"still -o " + (disk.root / "old.exr").string(), "old.exr"},
       // Two steps hold two poses without a notice on stderr.
       {"strip --poses 2 -o " + (disk.root / "strip.png").string(), "strip.png",
-       " --size 32x18 --spp 1 --noise 0 --steps 2"},
+       " --size 64x64 --spp 1 --noise 0 --steps 2"},  // two 29 x 32 panels, captioned
       {"sequence --frames 0-0 -o " + (disk.root / "seq").string(), "seq/frame_0000.png"},
   };
   if (walk::program_exists("ffmpeg")) {

@@ -1,11 +1,20 @@
 // The strip's pose selection: poses spread along the body's path rather than over frame
 // numbers, the hips and the head of each at least the figure's width ahead of the last
-// pose's, fewer poses when the walk is too short.
+// pose's, fewer poses when the walk is too short. The plate they go on: numbered panels on
+// a grid read left to right, top to bottom, each captioned; and walk-render's strip and
+// contact sheet as such plates.
+#include <unistd.h>
 #include <catch2/catch.hpp>
+
 #include <cmath>
+#include <filesystem>
 
 #include "raytrace/app/drivers.h"
+#include "raytrace/app/image_io.h"
+#include "raytrace/app/plate.h"
+#include "raytrace/app/text_raster.h"
 #include "raytrace/app/walk_scene.h"
+#include "solver/model/input_error.h"
 #include "solver/model/state_machine.h"
 
 using walk::rt::strip_frames;
@@ -137,4 +146,153 @@ TEST_CASE("strip poses: a walk too short for --poses N gets fewer, one when it d
   CHECK(strip_frames({std::vector<double>(20, 0.5)}, 7, 0.2) == std::vector<int>{19});
   CHECK(strip_frames({{0.0, 1.0}}, 7, 0.2) == std::vector<int>{0, 1});
   CHECK(strip_frames({}, 7, 0.2).empty());
+}
+
+using walk::rt::plate_layout;
+using walk::rt::PlateLayout;
+
+namespace {
+
+// Panel i's box [x0, x1) × [y0, y1), caption included.
+struct Box {
+  int x0, y0, x1, y1;
+};
+Box cell(const PlateLayout& p, int i) {
+  const auto [x, y] = p.origin(i);
+  return {x, y, x + p.panel_width, y + p.panel_height + p.caption_height};
+}
+
+}  // namespace
+
+TEST_CASE("plate: rows of at most six, as even as they go") {
+  CHECK(walk::rt::plate_columns(1) == 1);
+  CHECK(walk::rt::plate_columns(4) == 4);
+  CHECK(walk::rt::plate_columns(6) == 6);
+  CHECK(walk::rt::plate_columns(7) == 4);   // 4 + 3, not 6 + 1
+  CHECK(walk::rt::plate_columns(12) == 6);  // 6 + 6
+  CHECK(walk::rt::plate_columns(13) == 5);  // three rows: 5 + 5 + 3
+}
+
+TEST_CASE("plate: panels inside the plate, apart, read left to right then top to bottom") {
+  for (const auto& [n, width, height] : {std::tuple{7, 1600, 0}, std::tuple{12, 640, 0},
+                                         std::tuple{4, 800, 300}, std::tuple{13, 1000, 900}}) {
+    INFO(n << " panels, " << width << "x" << height);
+    const PlateLayout p = plate_layout(n, width, height);
+    CHECK(p.width == width);
+    if (height > 0) CHECK(p.height == height);
+    CHECK(p.columns * p.rows >= n);
+    CHECK((p.rows - 1) * p.columns < n);  // no empty row
+    if (height == 0) CHECK(p.panel_height * 4 == Approx(p.panel_width * 5).margin(4));
+    for (int i = 0; i < n; ++i) {
+      const Box a = cell(p, i);
+      CHECK(a.x0 >= p.gutter);
+      CHECK(a.y0 >= p.gutter);
+      CHECK(a.x1 <= p.width - p.gutter);
+      CHECK(a.y1 <= p.height - p.gutter);
+      for (int j = i + 1; j < n; ++j) {
+        const Box b = cell(p, j);
+        // Later panels are to the right on the same row, or on a row below.
+        const bool right = b.y0 == a.y0 && b.x0 >= a.x1 + p.gutter;
+        const bool below = b.y0 >= a.y1 + p.gutter;
+        CHECK((right || below));
+        if (j == i + 1 && j % p.columns == 0) CHECK(b.x0 == p.gutter);  // a new row starts left
+      }
+    }
+  }
+  CHECK_THROWS_AS(plate_layout(7, 40, 30), walk::InputError);  // panels under 8 x 8 pixels
+}
+
+TEST_CASE("plate: a panel's pixels land at its place, the paper around it stays") {
+  const PlateLayout p = plate_layout(3, 200, 120);
+  walk::rt::Srgb8Image plate{p.width, p.height,
+                             std::vector<uint8_t>(size_t(p.width) * p.height * 3, 7)};
+  const std::vector<uint8_t> panel(size_t(p.panel_width) * p.panel_height * 3, 200);
+  walk::rt::place_panel(plate, panel, p, 2);
+  auto at = [&](int x, int y) { return plate.rgb[(size_t(y) * p.width + x) * 3]; };
+  const auto [x0, y0] = p.origin(2);
+  CHECK(at(x0, y0) == 200);
+  CHECK(at(x0 + p.panel_width - 1, y0 + p.panel_height - 1) == 200);
+  CHECK(at(x0 - 1, y0) == 7);
+  CHECK(at(x0, y0 + p.panel_height) == 7);  // the caption's band
+  CHECK(at(p.origin(0)[0], p.origin(0)[1]) == 7);
+  walk::rt::Image linear(p.width, p.height);
+  walk::rt::Image one(p.panel_width, p.panel_height);
+  one.color.assign(one.color.size(), walk::rt::Color(0.5f));
+  walk::rt::place_panel(linear, one, p, 1);
+  CHECK(linear.color[linear.index(p.origin(1)[0], p.origin(1)[1])].x == 0.5f);
+  CHECK(linear.color[linear.index(p.origin(0)[0], p.origin(0)[1])].x == 0.0f);
+}
+
+TEST_CASE("plate: captions are drawn in their band, and narrow ones shrink to fit") {
+  const std::unique_ptr<walk::rt::TextRaster> text = walk::rt::TextRaster::load();
+  if (!text) {
+    WARN("skipped: no font at " << walk::rt::kCaptionFont);
+    return;
+  }
+  CHECK(text->width("WWW", 20) > text->width("iii", 20));
+  CHECK(text->width("12", 40) > text->width("12", 20));
+  const PlateLayout p = plate_layout(2, 300, 0);
+  walk::rt::Srgb8Image plate{p.width, p.height,
+                             std::vector<uint8_t>(size_t(p.width) * p.height * 3, 255)};
+  const std::string long_detail(60, 'W');  // far wider than a panel at any legible size
+  walk::rt::draw_caption(plate, *text, p, 1, {"2   lift (State 2)", long_detail});
+  int inked = 0, outside = 0;
+  for (int y = 0; y < p.height; ++y) {
+    for (int x = 0; x < p.width; ++x) {
+      const bool dark = plate.rgb[(size_t(y) * p.width + x) * 3] < 128;
+      const auto [x0, y0] = p.origin(1);
+      const bool band = x >= x0 && x < x0 + p.panel_width && y >= y0 + p.panel_height &&
+                        y < y0 + p.panel_height + p.caption_height;
+      inked += dark && band;
+      outside += dark && !band;
+    }
+  }
+  CHECK(inked > 50);
+  CHECK(outside == 0);
+}
+
+TEST_CASE("walk-render strip: a plate of numbered, captioned panels and a contact sheet") {
+  const std::string render = std::string(WALK_BINARY_DIR) + "/walk-render";
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("walk-render-plate-" + std::to_string(getpid()));
+  std::filesystem::create_directories(folder);
+  const std::string strip = (folder / "strip.png").string();
+  // Two steps of the stick person hold four poses (strip_frames above): 4 panels in a row.
+  const int status = std::system((render +
+                                  " strip --figure stick --steps 2 --poses 4 --spp 1 "
+                                  "--noise 0 --threads 1 -q -o " +
+                                  strip + " 2>/dev/null")
+                                     .c_str());
+  REQUIRE(status == 0);
+  int w = 0, h = 0;
+  const auto rgb = walk::rt::read_srgb8(strip, &w, &h);
+  REQUIRE(rgb.has_value());
+  // Without --size: 1600 wide, as tall as four 4:5 panels and their captions need.
+  const PlateLayout p = plate_layout(4, 1600, 0);
+  CHECK(p.rows == 1);
+  CHECK(w == p.width);
+  CHECK(h == p.height);
+  auto pixel = [&](int x, int y) { return &(*rgb)[(size_t(y) * w + x) * 3]; };
+  for (int i = 0; i < 4; ++i) {
+    INFO("panel " << i + 1);
+    const auto [x0, y0] = p.origin(i);
+    // The paper left of the panel, a rendered panel (not paper) and ink in the caption.
+    CHECK(pixel(x0 - 1, y0 + 10)[0] == walk::rt::kPlatePaper[0]);
+    CHECK(pixel(x0 + p.panel_width / 2, y0 + 2)[0] != walk::rt::kPlatePaper[0]);
+    int ink = 0;
+    for (int y = y0 + p.panel_height; y < y0 + p.panel_height + p.caption_height; ++y)
+      for (int x = x0; x < x0 + p.panel_width; ++x) ink += pixel(x, y)[0] < 100;
+    if (walk::rt::TextRaster::load()) CHECK(ink > 100);
+  }
+  const auto md = walk::rt::read_metadata(strip);
+  REQUIRE(md.has_value());
+  CHECK(md->at("walk:driver") == "strip");
+  CHECK(md->at("walk:partial") == "0");
+  const std::string sheet = (folder / "strip_contact.png").string();
+  REQUIRE(walk::rt::read_srgb8(sheet, &w, &h).has_value());
+  const PlateLayout twelve = plate_layout(12, 1600, 0);
+  CHECK(twelve.columns == 6);
+  CHECK(w == twelve.width);
+  CHECK(h == twelve.height);
+  std::filesystem::remove_all(folder);
 }

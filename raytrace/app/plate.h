@@ -1,0 +1,57 @@
+// A plate after Muybridge's: separate panels on a grid, read left to right and top to
+// bottom, each with a caption under it (its number, state and time). The strip and its
+// contact sheet are plates; this is their geometry and their assembly from the panels'
+// renders. Pure functions of sizes and pixels, so they are tested without rendering.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "raytrace/app/text_raster.h"
+#include "raytrace/image.h"
+
+namespace walk::rt {
+
+// A panel's caption: a title line (its number and state) and a detail line (time, frame).
+struct Caption {
+  std::string title;
+  std::string detail;
+};
+
+struct PlateLayout {
+  int panels = 0;
+  int columns = 0, rows = 0;
+  int panel_width = 0, panel_height = 0;  // each panel's render, pixels
+  int gutter = 0;                         // between panels and around them
+  int caption_height = 0;                 // under each panel
+  int caption_px = 0;                     // the caption's font size, pixels to the em
+  int width = 0, height = 0;              // the whole plate
+
+  // The top-left corner of panel i (0 is the top left, then along the row).
+  std::array<int, 2> origin(int i) const;
+};
+
+// Rows of at most six, as even as they go: 4 → 1 × 4, 7 → 2 × 4 (4 + 3), 12 → 2 × 6.
+int plate_columns(int panels);
+
+// The plate of `panels` panels `width` pixels wide. `height` 0 derives it from panels
+// 4:5 (portrait: a standing figure); otherwise the panels fill `height`. Throws
+// InputError when the size leaves a panel smaller than 8 × 8 pixels.
+PlateLayout plate_layout(int panels, int width, int height = 0);
+
+// Panel i's render (`panel`, panel_width × panel_height) into the plate at its place;
+// the plate is width × height with the gutters left as they are.
+void place_panel(Image& plate, const Image& panel, const PlateLayout& layout, int i);
+void place_panel(Srgb8Image& plate, const std::vector<uint8_t>& panel_rgb,
+                 const PlateLayout& layout, int i);
+
+// The caption of panel i under it, clipped to its width (a long line is shrunk to fit).
+void draw_caption(Srgb8Image& plate, const TextRaster& text, const PlateLayout& layout, int i,
+                  const Caption& caption);
+
+// The paper around the panels, sRGB.
+inline constexpr std::array<uint8_t, 3> kPlatePaper{246, 244, 238};
+inline constexpr std::array<uint8_t, 3> kPlateInk{24, 24, 28};
+
+}  // namespace walk::rt
