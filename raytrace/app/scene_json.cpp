@@ -107,6 +107,8 @@ std::string scene_to_json(const SceneDesc& s, int width, int height) {
                          {"vfov_degrees", number(c.vfov_degrees)},
                          {"aperture_radius", number(c.aperture_radius)},
                          {"focus_distance", number(c.focus_distance)}};
+  // Only an orthographic camera has the key, so a perspective scene's file is as it was.
+  if (c.ortho_height > 0.0f) camera["ortho_height"] = number(c.ortho_height);
   if (!c.travel.empty()) {
     ordered_json travel = ordered_json::array();
     for (const Vec3f& t : c.travel) travel.push_back(vec(t));
@@ -621,7 +623,7 @@ class Reader {
 
   CameraDesc camera(const json& v, const std::string& path) const {
     object(v, path, "the camera", {"eye", "target"},
-           {"up", "vfov_degrees", "aperture_radius", "focus_distance", "travel"});
+           {"up", "vfov_degrees", "aperture_radius", "focus_distance", "ortho_height", "travel"});
     CameraDesc c;
     c.eye = vec3(v["eye"], join(path, "eye"), kCoordinate);
     c.target = vec3(v["target"], join(path, "target"), kCoordinate);
@@ -634,6 +636,9 @@ class Reader {
     }
     if (const json* f = find(v, "focus_distance")) {
       c.focus_distance = real(*f, join(path, "focus_distance"), {0.0, 1e5});
+    }
+    if (const json* o = find(v, "ortho_height")) {
+      c.ortho_height = real(*o, join(path, "ortho_height"), {0.0, 1e5});
     }
     check_camera_basis(c, path);
     return c;
