@@ -8,8 +8,7 @@ namespace preview {
 
 void write_png_atomically(const std::string& path, int width, int height,
                           const std::vector<std::uint8_t>& rgb) {
-  const OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-  walk::write_checked_image(path, "png", spec, OIIO::TypeDesc::UINT8, rgb.data())->commit();
+  walk::write_checked_png(path, width, height, rgb)->commit();
 }
 
 std::string next_screenshot_path(const std::string& folder, const std::string& stem) {

@@ -26,7 +26,7 @@ add_library(walk_render_app STATIC
   bench.cpp
 )
 walk_layer(walk_render_app raytrace/app)
-target_link_libraries(walk_render_app PUBLIC walk_raytrace walk_cli
+target_link_libraries(walk_render_app PUBLIC walk_raytrace walk_cli walk_image_file
                       PRIVATE nlohmann_json::nlohmann_json Freetype::Freetype)
 
 add_library(walk_image_codec MODULE image_codec_module.cpp)

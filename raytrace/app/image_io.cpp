@@ -11,6 +11,7 @@
 
 #include "raytrace/app/image_codec_module.h"
 #include "solver/io/atomic_file.h"
+#include "solver/io/image_file.h"
 #include "solver/io/loadable_module.h"
 #include "solver/model/input_error.h"
 
@@ -92,12 +93,9 @@ Decoded decode(const std::string& path, bool pixels, int channels, bool is_float
   return decoded;
 }
 
-// Why the image written at `path` is not the one asked for, or "" when it is. OIIO's PNG
-// writer reports no failed write (a full disk gives a short file and success), so the
-// file is read back, pixels and all, before it may replace anything.
+// Why the image written at `path` is not the one asked for, or "" when it is: the file is
+// read back, pixels and all, before it may replace anything.
 std::string read_back_error(const std::string& path, const Layout& layout, const void* pixels) {
-  std::error_code ec;
-  if (fs::file_size(path, ec) == 0 || ec) return "the image writer wrote nothing";
   const Decoded got = decode(path, true, -1, layout.is_float);
   if (got.status == kWalkImageUnopenable)
     return "the written file does not read back: " + got.error;
@@ -134,24 +132,11 @@ std::string read_back_error(const std::string& path, const Layout& layout, const
   return "";
 }
 
-// Appends `bytes` to `file`; a full disk is said as such (AtomicFile reports its errno).
-void write_bytes(AtomicFile& file, std::string_view bytes) {
-  try {
-    file.write(bytes);
-  } catch (const InputError& e) {
-    if (std::string(e.what()).find(std::strerror(ENOSPC)) == std::string::npos) throw;
-    throw InputError("no space left writing " + file.target() + " (" +
-                     std::to_string(bytes.size()) + " bytes)");
-  }
-}
-
-// Encodes through the module into memory, writes the bytes into an AtomicFile (every write
-// checked: OIIO's own PNG writer reports no failed write, so a full disk gave a short file
-// and success), and reads the file back; the caller puts it in place.
+// Encodes through the module into memory and hands the bytes to the one checked writer
+// (solver/io/image_file.h), which reads the file back through the module before it may
+// replace anything; the caller puts it in place.
 std::unique_ptr<AtomicFile> write_checked(const std::string& path, const Layout& layout,
                                           const void* pixels) {
-  auto made = std::make_unique<AtomicFile>(path);
-  AtomicFile& file = *made;
   std::vector<const char*> names, attributes;
   for (const std::string& name : layout.channel_names) names.push_back(name.c_str());
   for (const auto& [key, value] : layout.metadata) {
@@ -167,19 +152,43 @@ std::unique_ptr<AtomicFile> write_checked(const std::string& path, const Layout&
   std::string bytes;
   std::array<char, 512> error{};
   const LoadableModule module = codec();
+  // The bytes go to memory: the name only tells the writer what it writes.
   const int status = module.entry<WalkImageEncode>(kImageEncodeEntryPoint)(
-      &c_layout, pixels, file.path().c_str(),
+      &c_layout, pixels, path.c_str(),
       [](void* sink, const unsigned char* data, size_t size) {
         static_cast<std::string*>(sink)->append(reinterpret_cast<const char*>(data), size);
       },
       &bytes, error.data(), error.size());
-  std::string reason = error.data();
-  if (status == 0) {
-    write_bytes(file, bytes);
-    reason = read_back_error(file.path(), layout, pixels);
+  if (status != 0) throw InputError("cannot write " + path + ": " + error.data());
+  return walk::write_checked(path, bytes, [&](const std::string& written) {
+    return read_back_error(written, layout, pixels);
+  });
+}
+
+// A PNG's text as OpenImageIO wrote it before, so every reader finds the same keys:
+// "Software", and ImageDescription under PNG's own keyword, "Description".
+PngText png_text_of(const Metadata& metadata) {
+  PngText text(metadata.begin(), metadata.end());
+  text["Software"] = "walk-render";
+  if (const auto d = text.find("ImageDescription"); d != text.end()) {
+    text["Description"] = d->second;
+    text.erase(d);
   }
-  if (status != 0 || !reason.empty()) throw InputError("cannot write " + path + ": " + reason);
-  return made;
+  return text;
+}
+
+Metadata metadata_of_png(PngText text) {
+  if (const auto d = text.find("Description"); d != text.end()) {
+    text["ImageDescription"] = d->second;
+    text.erase(d);
+  }
+  return text;
+}
+
+std::optional<std::string> file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 // By the name the user gave: the temporary of a link to a device has no extension.
@@ -189,6 +198,10 @@ std::string writer_for(const std::string& path) {
 
 std::unique_ptr<AtomicFile> srgb8_file(const std::string& path, int width, int height,
                                        const std::vector<uint8_t>& rgb, const Metadata& metadata) {
+  // PNG without OpenImageIO: loading it cost more than a small still takes to render.
+  if (format_of(path) == ImageFormat::Png) {
+    return write_checked_png(path, width, height, rgb, png_text_of(metadata));
+  }
   Layout layout;
   layout.format = writer_for(path);
   layout.width = width;
@@ -251,7 +264,7 @@ void OutputBatch::add_srgb8(const std::string& path, int width, int height,
 
 void OutputBatch::add_text(const std::string& path, std::string_view text) {
   auto file = std::make_unique<AtomicFile>(path);
-  write_bytes(*file, text);
+  write_or_say_disk_full(*file, text);
   files_.push_back(std::move(file));
 }
 
@@ -276,59 +289,50 @@ void write_image(const std::string& path, const Image& image, const ToneSettings
 }
 
 std::optional<Metadata> read_metadata(const std::string& path) {
+  if (lower_extension(path) == ".png") {
+    const std::optional<std::string> bytes = file_bytes(path);
+    if (!bytes) return std::nullopt;
+    PngProblem problem = PngProblem::None;
+    std::optional<PngImage> png = decode_png(*bytes, &problem, false);
+    if (png) return metadata_of_png(std::move(png->text));
+    if (problem == PngProblem::Broken) return std::nullopt;
+  }
   Decoded decoded = decode(path, false, -1, false);
   if (decoded.status != kWalkImageRead) return std::nullopt;
   return std::move(decoded.metadata);
 }
 
-namespace {
-
-// CRC-32 as PNG uses it (ISO 3309, polynomial 0xEDB88320), over the chunk type and data.
-uint32_t png_crc(const unsigned char* bytes, size_t size) {
-  static const std::array<uint32_t, 256> table = [] {
-    std::array<uint32_t, 256> t{};
-    for (uint32_t n = 0; n < 256; ++n) {
-      uint32_t c = n;
-      for (int k = 0; k < 8; ++k) c = (c & 1u) != 0 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      t[n] = c;
-    }
-    return t;
-  }();
-  uint32_t c = 0xFFFFFFFFu;
-  for (size_t i = 0; i < size; ++i) c = table[(c ^ bytes[i]) & 0xFFu] ^ (c >> 8);
-  return c ^ 0xFFFFFFFFu;
-}
-
-// Whether the PNG's chunks run whole, each CRC right, up to IEND. Checked before libpng
-// decodes it: libpng reports a short file on stderr itself ("libpng error: …").
-bool png_chunks_intact(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto* bytes = reinterpret_cast<const unsigned char*>(file.data());
-  constexpr size_t kSignature = 8;
-  auto be32 = [&](size_t at) {
-    return uint32_t(bytes[at]) << 24 | uint32_t(bytes[at + 1]) << 16 |
-           uint32_t(bytes[at + 2]) << 8 | uint32_t(bytes[at + 3]);
-  };
-  for (size_t at = kSignature; at + 12 <= file.size();) {
-    const size_t length = be32(at);
-    if (length > file.size() - at - 12) return false;  // cut short inside this chunk
-    if (png_crc(bytes + at + 4, length + 4) != be32(at + 8 + length)) return false;
-    if (file.compare(at + 4, 4, "IEND") == 0) return true;
-    at += 12 + length;
-  }
-  return false;
-}
-
-}  // namespace
-
 bool reads_whole(const std::string& path) {
-  if (format_of(path) == ImageFormat::Png && !png_chunks_intact(path)) return false;
+  if (format_of(path) == ImageFormat::Png) {
+    // Every chunk whole, each CRC right, up to IEND, and every pixel inflates.
+    const std::optional<std::string> bytes = file_bytes(path);
+    if (!bytes) return false;
+    PngProblem problem = PngProblem::None;
+    if (decode_png(*bytes, &problem)) return true;
+    if (problem == PngProblem::Broken) return false;
+  }
   // A short file is an answer here, not an error to report.
   return decode(path, true, -1, true).status == kWalkImageRead;
 }
 
 std::optional<std::vector<uint8_t>> read_srgb8(const std::string& path, int* width, int* height) {
+  if (lower_extension(path) == ".png") {
+    const std::optional<std::string> bytes = file_bytes(path);
+    if (!bytes) return std::nullopt;
+    PngProblem problem = PngProblem::None;
+    if (const std::optional<PngImage> png = decode_png(*bytes, &problem)) {
+      // Channels 0–2 (grey repeated; an alpha channel dropped).
+      *width = png->width;
+      *height = png->height;
+      const size_t count = size_t(png->width) * size_t(png->height), n = size_t(png->channels);
+      std::vector<uint8_t> rgb(count * 3);
+      for (size_t i = 0; i < count; ++i) {
+        for (size_t c = 0; c < 3; ++c) rgb[i * 3 + c] = png->pixels[i * n + (n >= 3 ? c : 0)];
+      }
+      return rgb;
+    }
+    if (problem == PngProblem::Broken) return std::nullopt;
+  }
   // Channels 0–2 whatever the file has (an alpha channel is dropped).
   Decoded decoded = decode(path, true, 3, false);
   if (decoded.status != kWalkImageRead) return std::nullopt;

@@ -40,10 +40,8 @@ if(RSVG_FOUND AND CAIRO_FOUND)
   add_dependencies(walk_plot_png walk_svg_png)
 endif()
 
-# Image files (image_file.h): walk-render's and walk-preview's, encoded by OpenImageIO and
-# checked on the way to disk. A library of its own so walk-solve does not need OIIO.
-find_package(OpenImageIO QUIET)
-if(OpenImageIO_FOUND)
-  add_library(walk_image_file STATIC image_file.cpp)
-  target_link_libraries(walk_image_file PUBLIC walk_io OpenImageIO::OpenImageIO)
-endif()
+# Image files (image_file.h): walk-render's and walk-preview's, checked on the way to disk;
+# PNG encoded and decoded with zlib (OpenImageIO, for EXR, stays in walk-render's module).
+find_package(ZLIB REQUIRED)
+add_library(walk_image_file STATIC image_file.cpp)
+target_link_libraries(walk_image_file PUBLIC walk_io PRIVATE ZLIB::ZLIB)

@@ -1,30 +1,65 @@
-// An image file written the one way every image output is (walk-render's PNG and EXR,
-// walk-preview's snapshot): encoded by OpenImageIO into memory, its bytes written through an
-// AtomicFile with every write checked, then read back, pixels and all, before it may replace
-// anything. OIIO's own PNG writer reports no failed write (a full disk gave a short file and
-// success), so neither its writes nor its word are trusted.
+// The one image writer every image output goes through (walk-render's PNG and EXR,
+// walk-preview's snapshot): the file's bytes written through an AtomicFile with every write
+// checked (a full disk is "no space left writing TARGET (N bytes)"), then read back before
+// it may replace anything; the caller commits it, alone or with the other outputs of its
+// run. PNG is encoded here, with zlib, and read back pixel for pixel: OpenImageIO (which
+// walk-render keeps for EXR, in a module) costs some 260 shared libraries to load, more
+// than a small still takes to render.
 #pragma once
 
-#include <OpenImageIO/imageio.h>
-
+#include <cstdint>
+#include <functional>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "solver/io/atomic_file.h"
 
 namespace walk {
 
+// A PNG's text chunks: keyword → text ("walk:seed" → "7"), each a tEXt chunk.
+using PngText = std::map<std::string, std::string>;
+
 // Appends `bytes` to `file`; a full disk is said as such, in one line: "no space left
 // writing TARGET (N bytes)". Other failures are AtomicFile's InputError.
 void write_or_say_disk_full(AtomicFile& file, std::string_view bytes);
 
-// Writes `pixels` (of `type`, laid out as `spec` says, channels interleaved) as an image in
-// OIIO's `format` ("png", "exr") into an AtomicFile for `path`, and checks the file reads back
-// as the same pixels. Returns the file written but not yet committed: the caller puts it in
-// place, alone or with the other outputs of its run. Throws InputError naming the path.
-std::unique_ptr<AtomicFile> write_checked_image(const std::string& path, const char* format,
-                                                const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
-                                                const void* pixels);
+// Writes `bytes` into an AtomicFile for `path` and asks `read_back` (given the written
+// file's name) why it is not the image meant, "" when it is. Returns the file written but
+// not committed. Throws InputError "cannot write PATH: WHY" (or the full disk's line).
+std::unique_ptr<AtomicFile> write_checked(
+    const std::string& path, std::string_view bytes,
+    const std::function<std::string(const std::string& written)>& read_back);
+
+// 8-bit RGB (`rgb`, top row first) as a PNG: IHDR, one tEXt chunk per `text` entry in key
+// order, IDAT (each row's filter chosen by the least sum of absolute differences, then
+// zlib), IEND. Keywords must be 1–79 Latin-1 characters, the text free of NUL.
+std::string encode_png(int width, int height, const std::vector<std::uint8_t>& rgb,
+                       const PngText& text = {});
+
+// A PNG's pixels (8 bits a channel) and text.
+struct PngImage {
+  int width = 0, height = 0, channels = 0;  // 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA
+  std::vector<std::uint8_t> pixels;         // channels interleaved, top row first
+  PngText text;
+};
+
+// Why decode_png returned nothing: a file this decoder does not cover (16-bit, palette,
+// interlaced) is Unsupported, for which a caller may try another reader; a file cut short
+// or damaged (a chunk's CRC, a missing IEND, too few pixels) is Broken.
+enum class PngProblem { None, Unsupported, Broken };
+
+// Decodes a PNG's bytes: every chunk's CRC checked, up to IEND. On failure, nothing, and
+// `problem` (if given) says which kind.
+std::optional<PngImage> decode_png(std::string_view bytes, PngProblem* problem = nullptr,
+                                   bool pixels = true);
+
+// write_checked of encode_png's bytes, read back pixel for pixel (and its text).
+std::unique_ptr<AtomicFile> write_checked_png(const std::string& path, int width, int height,
+                                              const std::vector<std::uint8_t>& rgb,
+                                              const PngText& text = {});
 
 }  // namespace walk
