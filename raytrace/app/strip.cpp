@@ -37,6 +37,13 @@ CameraDesc side_camera(const std::array<Vec3f, 2>& box, const ViewAngles& view, 
     half_v = std::max({half_v, std::abs(glm::dot(q, up)), std::abs(glm::dot(q, right)) / aspect});
   }
   camera.ortho_height = 2.0f * margin * half_v;
+  // Parallel rays start on the film, around the eye: back far enough that the film's
+  // lower edge is above the ground (the box's floor), or its rays would start under it.
+  // Moving back along the view changes nothing else in an orthographic image.
+  const float below = margin * half_v * std::abs(up.y) - (camera.target.y - box[0].y);
+  const float needed = below / std::max(-forward.y, 1e-3f) + 1.0f;
+  const float distance = glm::length(camera.eye - camera.target);
+  if (needed > distance) camera.eye = camera.target - needed * forward;
   return camera;
 }
 

@@ -145,6 +145,12 @@ std::optional<PngImage> decode_png(std::string_view bytes, PngProblem* problem, 
   bool ended = false;
   for (size_t at = kSignature.size(); at + 12 <= bytes.size();) {
     const size_t length = get32(bytes, at);
+    // Without pixels, the header and the text before them are the answer: a file cut
+    // short in its pixels still says what made it (--resume reads that first).
+    if (!pixels && bytes.compare(at + 4, 4, "IDAT") == 0) {
+      ended = true;
+      break;
+    }
     if (length > bytes.size() - at - 12) return std::nullopt;  // cut short inside it
     const std::string_view type = bytes.substr(at + 4, 4), data = bytes.substr(at + 8, length);
     const auto* typed = reinterpret_cast<const Bytef*>(bytes.data() + at + 4);

@@ -53,7 +53,8 @@ struct PngImage {
 enum class PngProblem { None, Unsupported, Broken };
 
 // Decodes a PNG's bytes: every chunk's CRC checked, up to IEND. On failure, nothing, and
-// `problem` (if given) says which kind.
+// `problem` (if given) says which kind. Without `pixels`, only the header and the text
+// chunks before the first IDAT (where writers put them), read up to that IDAT.
 std::optional<PngImage> decode_png(std::string_view bytes, PngProblem* problem = nullptr,
                                    bool pixels = true);
 
