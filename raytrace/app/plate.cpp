@@ -76,7 +76,9 @@ void place_panel(Srgb8Image& plate, const std::vector<uint8_t>& panel_rgb,
 
 void draw_caption(Srgb8Image& plate, const TextRaster& text, const PlateLayout& layout, int i,
                   const Caption& caption) {
-  const auto [x0, y0] = layout.origin(i);
+  // Not a structured binding: the lambdas below use x0 (C++20, but not clang 14's).
+  const std::array<int, 2> corner = layout.origin(i);
+  const int x0 = corner[0], y0 = corner[1];
   const int px = layout.caption_px;
   const int top = y0 + layout.panel_height;
   // Drawn into the caption's band alone, so nothing spills onto the next panel.

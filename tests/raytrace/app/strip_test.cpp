@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "raytrace/app/drivers.h"
 #include "raytrace/app/image_io.h"
@@ -258,11 +260,11 @@ TEST_CASE("walk-render strip: a plate of numbered, captioned panels and a contac
   std::filesystem::create_directories(folder);
   const std::string strip = (folder / "strip.png").string();
   // Two steps of the stick person hold four poses (strip_frames above): 4 panels in a row.
-  const int status = std::system((render +
-                                  " strip --figure stick --steps 2 --poses 4 --spp 1 "
-                                  "--noise 0 --threads 1 -q -o " +
-                                  strip + " 2>/dev/null")
-                                     .c_str());
+  const std::string dump = (folder / "panel.json").string();
+  const std::string command = render + " strip --figure stick --steps 2 --poses 4 --spp 1 " +
+                              "--noise 0 --threads 1 -q -o " + strip + " --dump-scene " + dump +
+                              " 2>/dev/null";
+  const int status = std::system(command.c_str());
   REQUIRE(status == 0);
   int w = 0, h = 0;
   const auto rgb = walk::rt::read_srgb8(strip, &w, &h);
@@ -288,6 +290,15 @@ TEST_CASE("walk-render strip: a plate of numbered, captioned panels and a contac
   REQUIRE(md.has_value());
   CHECK(md->at("walk:driver") == "strip");
   CHECK(md->at("walk:partial") == "0");
+  // --dump-scene is the first panel's scene, its orthographic camera included, and it
+  // renders again as a still.
+  std::ifstream dumped(dump);
+  const std::string json((std::istreambuf_iterator<char>(dumped)),
+                         std::istreambuf_iterator<char>());
+  CHECK(json.find("\"ortho_height\"") != std::string::npos);
+  const std::string again = render + " still --scene " + dump + " --size 40x50 --spp 1 -q -o " +
+                            (folder / "again.png").string();
+  CHECK(std::system(again.c_str()) == 0);
   const std::string sheet = (folder / "strip_contact.png").string();
   REQUIRE(walk::rt::read_srgb8(sheet, &w, &h).has_value());
   const PlateLayout twelve = plate_layout(12, 1600, 0);
