@@ -79,6 +79,8 @@ def make_material(m, index):
         bsdf = nt.nodes.new("ShaderNodeBsdfDiffuse")
         bsdf.inputs["Color"].default_value = color
         bsdf.inputs["Roughness"].default_value = 0.0  # Lambert
+    elif kind == "rough_plastic":
+        bsdf = plastic_shader(nt, color, rough)
     else:
         bsdf = nt.nodes.new("ShaderNodeBsdfPrincipled")
         bsdf.distribution = "GGX"
@@ -87,17 +89,50 @@ def make_material(m, index):
         bsdf.inputs["Specular Tint"].default_value = 0.0
         bsdf.inputs["Sheen"].default_value = 0.0
         bsdf.inputs["Clearcoat"].default_value = 0.0
-        if kind == "rough_plastic":
-            bsdf.inputs["Metallic"].default_value = 0.0
-            bsdf.inputs["Specular"].default_value = 0.5  # F0 = 0.08 * 0.5 = 0.04, IOR 1.5
-            bsdf.inputs["IOR"].default_value = 1.5
-        elif kind == "rough_metal":
+        if kind == "rough_metal":
             bsdf.inputs["Metallic"].default_value = 1.0  # base colour = F0 (Schlick)
             bsdf.inputs["Specular"].default_value = 0.5
         else:
             raise SystemExit(f"cycles_scene.py: unknown material kind {kind!r}")
     nt.links.new(bsdf.outputs[0], out.inputs["Surface"])
     return mat
+
+
+# walk-render's rough plastic (raytrace/bsdf.cpp) is a GGX coat (Schlick, F0 = 0.04, IOR
+# 1.5) over a diffuse base that light enters and leaves through the coat:
+#   f = f_GGX(wo, wi) + color/pi * (1 - F(wi)) * (1 - F(wo)).
+# Principled v1 adds its diffuse unattenuated (15.6 % brighter figure). Cycles has no
+# closure weighted by the light's direction, so (1 - F(wi)) is its cosine-weighted mean,
+# 1 - F_mean with F_mean = F0 + (1 - F0)/21 (the mean of Schlick's (1 - mu)^5 against
+# 2 mu d mu), and (1 - F(wo)) is exact, a Fresnel node (the true dielectric Fresnel at
+# IOR 1.5, within 0.01 of Schlick's below 70 degrees) as the factor of a mix with nothing.
+PLASTIC_F0 = 0.04
+PLASTIC_F_MEAN = PLASTIC_F0 + (1.0 - PLASTIC_F0) / 21.0
+
+
+def plastic_shader(nt, color, rough):
+    coat = nt.nodes.new("ShaderNodeBsdfPrincipled")  # the coat alone: a black base
+    coat.distribution = "GGX"
+    coat.inputs["Base Color"].default_value = (0.0, 0.0, 0.0, 1.0)
+    coat.inputs["Metallic"].default_value = 0.0
+    coat.inputs["Specular"].default_value = 0.5  # F0 = 0.08 * 0.5 = 0.04, IOR 1.5
+    coat.inputs["IOR"].default_value = 1.5
+    coat.inputs["Roughness"].default_value = rough
+    coat.inputs["Specular Tint"].default_value = 0.0
+    coat.inputs["Sheen"].default_value = 0.0
+    coat.inputs["Clearcoat"].default_value = 0.0
+    base = nt.nodes.new("ShaderNodeBsdfDiffuse")
+    base.inputs["Color"].default_value = [c * (1.0 - PLASTIC_F_MEAN) for c in color[:3]] + [1.0]
+    base.inputs["Roughness"].default_value = 0.0
+    fresnel = nt.nodes.new("ShaderNodeFresnel")
+    fresnel.inputs["IOR"].default_value = 1.5
+    out_of_coat = nt.nodes.new("ShaderNodeMixShader")  # (1 - F(wo)) * base + F(wo) * nothing
+    nt.links.new(fresnel.outputs["Fac"], out_of_coat.inputs["Fac"])
+    nt.links.new(base.outputs[0], out_of_coat.inputs[1])
+    both = nt.nodes.new("ShaderNodeAddShader")
+    nt.links.new(out_of_coat.outputs[0], both.inputs[0])
+    nt.links.new(coat.outputs[0], both.inputs[1])
+    return both
 
 
 def points_node_group(mat):
