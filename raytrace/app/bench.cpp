@@ -1,5 +1,6 @@
 #include "raytrace/app/bench.h"
 
+#include <sys/resource.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -25,6 +26,16 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The process's CPU time (every thread, user and system).
+double cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  auto seconds = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
 // The recorded rays are replayed this many times each round: the recording keeps one
@@ -255,26 +266,55 @@ int run_bench(const RenderOptions& given) {
     return std::sqrt(std::max(0.0, measured * measured - noise * noise));
   };
   const double pixels_scale = (1280.0 * 720.0) / (width * height);
-  std::optional<double> linear_time, display_time;
+  const double pixel_count = static_cast<double>(width) * height;
   const int max_spp = half.spp / 2;
-  std::printf("    spp     time   rel. RMSE linear (worst 1%% of pixels' share)   display\n");
-  for (int k = 4; k <= 2 * static_cast<int>(std::log2(max_spp)); ++k) {
-    // 4, 6, 8, 12, 16, 24, … : powers of two and the midpoints between them.
-    const int spp = (k % 2 == 0) ? 1 << (k / 2) : 3 << (k / 2 - 1);
+
+  // A render's error against the reference, and what it cost.
+  // CPU seconds beside wall seconds: on a shared machine the wall clock also counts the
+  // time other programs held the cores, the CPU clock much less of it.
+  // And the rays traced: the work done, which no other load changes and which, unlike the
+  // camera samples, counts a sample of the figure (bounces, shadow rays) above one of sky.
+  struct Point {
+    int spp;
+    double seconds, cpu_seconds, samples, rays, linear, display;
+  };
+  auto measure = [&](const RenderSettings& settings) {
+    const double cpu_start = cpu_seconds();
+    const RenderResult r = render(scene, lights, camera, settings);
+    return std::make_pair(
+        Point{
+            settings.spp, r.seconds, cpu_seconds() - cpu_start,
+            static_cast<double>(r.camera_samples) / pixel_count,
+            static_cast<double>(r.rays.total()),
+            without_noise(relative_rmse(r.image, reference), linear_noise),
+            without_noise(relative_rmse(displayed(r.image, ev), reference_display), display_noise)},
+        r.image);
+  };
+
+  // The --noise 0 ladder: every pixel takes every sample.
+  std::vector<Point> ladder;
+  auto ladder_spp = [](int k) { return (k % 2 == 0) ? 1 << (k / 2) : 3 << (k / 2 - 1); };
+  int next_k = 4;  // 4, 6, 8, 12, 16, 24, … : powers of two and the midpoints between them
+  auto extend_ladder = [&] {
+    if (ladder_spp(next_k) > max_spp) return false;
     RenderSettings trial = s;
-    trial.spp = spp;
-    const RenderResult r = render(scene, lights, camera, trial);
-    const double linear = without_noise(relative_rmse(r.image, reference), linear_noise);
-    const double display =
-        without_noise(relative_rmse(displayed(r.image, ev), reference_display), display_noise);
-    std::printf("  %5d  %7.2f s   %.4f (%2.0f%%)                              %.4f\n", spp,
-                r.seconds, linear, 100.0 * worst_share(r.image, reference, 0.01), display);
-    if (!display_time && display < 0.01) display_time = r.seconds;
-    if (!linear_time && linear < 0.01) {
-      linear_time = r.seconds;
-      if (!options.output.empty()) write_error_map(options.output, r.image, reference);
+    trial.spp = ladder_spp(next_k++);
+    auto [point, image] = measure(trial);
+    ladder.push_back(point);
+    std::printf("  %5d  %7.2f s   %.4f (%2.0f%%)                              %.4f\n", point.spp,
+                point.seconds, point.linear, 100.0 * worst_share(image, reference, 0.01),
+                point.display);
+    if (!options.output.empty() && point.linear < 0.01 &&
+        (ladder.size() == 1 || ladder[ladder.size() - 2].linear >= 0.01)) {
+      write_error_map(options.output, image, reference);
     }
-    if (linear_time && display_time) break;
+    return true;
+  };
+  std::optional<double> linear_time, display_time;
+  std::printf("    spp     time   rel. RMSE linear (worst 1%% of pixels' share)   display\n");
+  while ((!linear_time || !display_time) && extend_ladder()) {
+    if (!display_time && ladder.back().display < 0.01) display_time = ladder.back().seconds;
+    if (!linear_time && ladder.back().linear < 0.01) linear_time = ladder.back().seconds;
   }
   auto report = [&](const char* what, const std::optional<double>& t) {
     if (t) {
@@ -287,6 +327,107 @@ int run_bench(const RenderOptions& given) {
   };
   report("linear", linear_time);
   report("display", display_time);
+
+  // What --noise 0 costs to reach a linear error: interpolated in log-log between the
+  // ladder's points around it (error ~ cost^-slope between them), the ladder climbed
+  // further if it has not got that low yet. Empty beyond the ladder's last rung.
+  auto at_error = [&](double error, double Point::*cost,
+                      double Point::*metric = &Point::linear) -> std::optional<double> {
+    // Between powers of two only: Sobol' points are worse at the midpoints than between
+    // (not whole nets), and --noise 0 should be given its best case.
+    auto rungs = [&] {
+      std::vector<Point> r;
+      for (const Point& p : ladder) {
+        if ((p.spp & (p.spp - 1)) == 0) r.push_back(p);
+      }
+      return r;
+    };
+    while (rungs().back().*metric > error && extend_ladder()) {
+    }
+    const std::vector<Point> r = rungs();
+    for (size_t i = 0; i < r.size(); ++i) {
+      if (r[i].*metric > error) continue;
+      if (i == 0) return r[0].*cost;
+      const Point& lo = r[i - 1];
+      const Point& hi = r[i];
+      const double f = std::log(lo.*metric / error) / std::log(lo.*metric / hi.*metric);
+      return std::exp(std::log(lo.*cost) + f * (std::log(hi.*cost) - std::log(lo.*cost)));
+    }
+    return std::nullopt;
+  };
+
+  // Adaptive sampling (adaptive.h) at the given --noise and --min-spp, capped at the
+  // common sample counts, against --noise 0 at the same error from the ladder, linear and
+  // displayed: what it saves in rays traced, in CPU time and in wall time (the last two
+  // as the machine's load allows), and in camera samples (which flatter it: a sample of
+  // sky costs less than one of the figure).
+  RenderSettings adaptive = s;
+  adaptive.noise_target = options.noise_target > 0.0f ? options.noise_target : 0.01f;
+  std::printf(
+      "  adaptive --noise %g --min-spp %d against --noise 0 at equal error (saved = 1 - "
+      "adaptive/--noise 0):\n"
+      "    cap  mean spp  linear  display | at equal linear error saved: rays    CPU   wall "
+      "samples | at equal display error: rays    CPU\n",
+      adaptive.noise_target, options.min_spp);
+  auto saved = [](double adaptive_cost, const std::optional<double>& plain_cost) {
+    return plain_cost ? 100.0 * (1.0 - adaptive_cost / *plain_cost) : std::nan("");
+  };
+  for (const int cap : {16, 32, 64, 128, 256}) {
+    if (cap > max_spp) break;
+    adaptive.spp = cap;
+    adaptive.min_spp = std::min(options.min_spp, cap);
+    const Point p = measure(adaptive).first;
+    std::printf(
+        "  %5d  %7.1f   %.4f  %.4f  |                           %4.0f%%  %4.0f%%  %4.0f%%   "
+        "%4.0f%%  "
+        "|                        %4.0f%%  %4.0f%%\n",
+        cap, p.samples, p.linear, p.display, saved(p.rays, at_error(p.linear, &Point::rays)),
+        saved(p.cpu_seconds, at_error(p.linear, &Point::cpu_seconds)),
+        saved(p.seconds, at_error(p.linear, &Point::seconds)),
+        saved(p.samples, at_error(p.linear, &Point::samples)),
+        saved(p.rays, at_error(p.display, &Point::rays, &Point::display)),
+        saved(p.cpu_seconds, at_error(p.display, &Point::cpu_seconds, &Point::display)));
+  }
+
+  // Time to 1% linear with adaptive sampling: the cap at the ladder's top, the target
+  // tightened by √2 from 0.04 until the error is below 1%, the cost at exactly 1%
+  // interpolated in log-log between the last two targets, as --noise 0's is between its
+  // powers of two. The ratio is to --noise 0 in this run (the old sampler: its variance
+  // test stopped no pixel at these counts).
+  adaptive.spp = max_spp;
+  adaptive.min_spp = std::min(options.min_spp, max_spp);
+  std::optional<Point> above;
+  for (double target = 0.04; target > 0.002; target /= std::sqrt(2.0)) {
+    adaptive.noise_target = static_cast<float>(target);
+    const Point p = measure(adaptive).first;
+    if (p.linear >= 0.01) {
+      above = p;
+      continue;
+    }
+    auto at_1 = [&](double Point::*cost) {
+      if (!above) return p.*cost;
+      const double f = std::log(above->linear / 0.01) / std::log(above->linear / p.linear);
+      return std::exp(std::log((*above).*cost) +
+                      f * (std::log(p.*cost) - std::log((*above).*cost)));
+    };
+    const double wall = at_1(&Point::seconds), cpu = at_1(&Point::cpu_seconds),
+                 ray_count = at_1(&Point::rays);
+    std::printf(
+        "  time to 1%% RMSE, linear, adaptive (--noise %.4f, cap %d: %.1f mean spp, %.4f): %.2f s "
+        "= %.1f s scaled to 1280x720 (goal < 8 s)\n",
+        target, max_spp, p.samples, p.linear, wall, wall * pixels_scale);
+    const std::optional<double> plain_wall = at_error(0.01, &Point::seconds);
+    const std::optional<double> plain_cpu = at_error(0.01, &Point::cpu_seconds);
+    const std::optional<double> plain_rays = at_error(0.01, &Point::rays);
+    if (plain_wall && plain_cpu && plain_rays) {
+      std::printf(
+          "    against --noise 0 at 1%%: x%.2f sooner by the wall clock (%.2f s), x%.2f by CPU "
+          "time (%.2f s against %.2f s), x%.2f fewer rays (%.3g against %.3g)\n",
+          *plain_wall / wall, *plain_wall, *plain_cpu / cpu, cpu, *plain_cpu,
+          *plain_rays / ray_count, ray_count, *plain_rays);
+    }
+    break;
+  }
   return 0;
 }
 
