@@ -26,8 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_folder(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("walk-image-file-" + std::to_string(getpid())) / name;
+  fs::path dir = fs::temp_directory_path() / ("walk-image-file-" + std::to_string(getpid())) / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
