@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "solver/io/progress.h"
 #include "solver/model/input_error.h"
 #include "solver/model/params.h"
 
@@ -65,27 +66,19 @@ std::string RenderLauncher::launch(const walk::WalkSpec& spec, int frame,
   return status();
 }
 
-namespace {
-std::string minutes_seconds(double seconds) {
-  const int whole = static_cast<int>(seconds + 0.5);
-  return std::to_string(whole / 60) + ":" + (whole % 60 < 10 ? "0" : "") +
-         std::to_string(whole % 60);
-}
-}  // namespace
-
 std::string RenderLauncher::status() const {
   if (!running()) return result_;
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   return "walk-render: frame " + std::to_string(frame_) + " \u2192 " + output_ + ", " +
-         minutes_seconds(seconds) + " so far (log " + log_ + ")";
+         walk::minutes_seconds(seconds) + " so far (log " + log_ + ")";
 }
 
 std::optional<std::string> RenderLauncher::poll() {
   if (!running()) return std::nullopt;
   const std::optional<int> exit = child_->poll();
   if (!exit) return std::nullopt;
-  const std::string took = minutes_seconds(
+  const std::string took = walk::minutes_seconds(
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count());
   // The renderer's own last line says why it failed (it prints nothing when it succeeds).
   std::string last;

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <regex>
 #include <set>
@@ -112,4 +113,25 @@ TEST_CASE("the rules cover every source folder") {
       CHECK(ruled.count(folder) == 1);
     }
   }
+}
+
+// ctest runs each case by passing its name to the test binary, so a name that starts with
+// '-' is read as an option ("Unrecognised token: --video") and the case fails without running.
+TEST_CASE("no test case name starts with a dash") {
+  const fs::path root = WALK_SOURCE_DIR;
+  const std::regex name(R"re(TEST_CASE\(\s*"([^"]*))re");
+  int cases = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(root / "tests")) {
+    if (entry.path().extension() != ".cpp") continue;
+    std::ifstream in(entry.path());
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), name);
+         it != std::sregex_iterator(); ++it) {
+      const std::string found = (*it)[1].str();
+      INFO(fs::relative(entry.path(), root).string() << ": \"" << found << "\"");
+      CHECK((found.empty() || found[0] != '-'));
+      ++cases;
+    }
+  }
+  CHECK(cases > 300);
 }

@@ -71,7 +71,8 @@ TEST_CASE("onion skin every K frames: K apart from the step's first frame", "[on
   CHECK(static_cast<int>(ghosts.size()) == (last - first) / 10 + 1);
 }
 
-TEST_CASE("--onion takes states or a number of frames; k turns it on and off", "[onion][cli]") {
+TEST_CASE("walk-preview --onion takes states or a number of frames; k turns it on and off",
+          "[onion][cli]") {
   CHECK(parse_onion("states").every == 0);
   CHECK(parse_onion("5").every == 5);
   for (const char* bad : {"0", "-3", "1001", "5x", "", "stat"}) {
