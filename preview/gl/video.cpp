@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <csignal>
@@ -13,6 +14,8 @@
 #include <sstream>
 
 #include "preview/gl/offscreen.h"
+#include "preview/player.h"
+#include "preview/screen_layout.h"
 #include "solver/io/interrupt.h"
 #include "solver/io/process.h"
 #include "solver/io/progress.h"
@@ -141,6 +144,16 @@ const std::string& with_ffmpeg(const std::string& path) {
   return path;
 }
 
+// The lesson panel's offset for frame i of n of the current state: i/n of the way down.
+void scroll_with_state(const FrameDrawer& drawer, ViewState& state, Size size) {
+  const walk::Frame& frame = state.frame();
+  const int limit = lesson_scroll_limit(drawer.layout(state, size.width, size.height));
+  const double through =
+      frame.frames_in_state > 0 ? double(frame.frame_in_state) / frame.frames_in_state : 0.0;
+  state.lesson_scroll = {span_of(state.timeline(), state.player.frame()),
+                         static_cast<int>(std::lround(std::clamp(through, 0.0, 1.0) * limit))};
+}
+
 }  // namespace
 
 VideoOutput::VideoOutput(const std::string& path)
@@ -155,15 +168,19 @@ int VideoOutput::write(const FrameDrawer& drawer, ViewState& state, Size size, i
   walk::ChildProcess ffmpeg = walk::ChildProcess::start(
       ffmpeg_video_args(size, video_frame_rate(timeline.spec.params.dt), file_.path(), gif_),
       {log.path()}, walk::ProcessInput::Pipe);
-  walk::ProgressBar bar(frames, false);
+  walk::ProgressBar bar("walk-preview", frames, false);
+  // A film plays: its HUD says so, and since nobody can scroll it, a lesson's text scrolls
+  // through each state as the state plays (from its top at the state's first frame to its
+  // end at the last).
+  if (!state.player.playing()) state.player.toggle_play(timeline);
   bool piped = true;
   for (int i = 0; i < frames && piped && !interrupt_.interrupted(); ++i) {
     state.player.seek(i);
-    drawer.clamp_scroll(state, size.width, size.height);
+    scroll_with_state(drawer, state, size);
     target.bind();
     drawer.draw(state, size.width, size.height);
     piped = write_all(ffmpeg.input(), target.read_rgb(), interrupt_);
-    bar.update(i, 1.0, "frame");
+    bar.update(i, 1.0, "frame " + std::to_string(i));
   }
   bar.finish();
   const int status = ffmpeg.wait();

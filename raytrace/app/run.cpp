@@ -482,7 +482,7 @@ int Run::execute() {
   }
 
   const int count = static_cast<int>(jobs.size());
-  ProgressBar bar(count, options_.quiet);
+  ProgressBar bar("walk-render", count, options_.quiet);
   for (size_t i = 0; i < jobs.size(); ++i) {
     if (!render_job(jobs[i], static_cast<int>(i), bar, i == 0 ? dump : "")) return 130;
   }

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <utility>
 
 namespace walk {
 
@@ -18,15 +19,16 @@ std::string minutes_seconds(double seconds) {
   return fmt::format("{}:{:02}", whole / 60, whole % 60);
 }
 
-ProgressBar::ProgressBar(int images, bool quiet)
-    : ProgressBar(images,
+ProgressBar::ProgressBar(std::string program, int images, bool quiet)
+    : ProgressBar(std::move(program), images,
                   quiet                   ? ProgressStyle::Silent
                   : isatty(STDERR_FILENO) ? ProgressStyle::Bar
                                           : ProgressStyle::Lines,
                   stderr) {}
 
-ProgressBar::ProgressBar(int images, ProgressStyle style, std::FILE* out)
-    : images_(std::max(images, 1)),
+ProgressBar::ProgressBar(std::string program, int images, ProgressStyle style, std::FILE* out)
+    : program_(std::move(program)),
+      images_(std::max(images, 1)),
       style_(style),
       out_(out),
       start_(std::chrono::steady_clock::now()),
@@ -51,7 +53,7 @@ void ProgressBar::update(int image, double fraction, const std::string& label) {
     if (tenth < next_tenth_ && now - last_draw_ < kLineInterval) return;
     next_tenth_ = std::max(next_tenth_, tenth + 1);
     last_draw_ = now;
-    fmt::print(out_, "walk-render: {} ({}/{}), {} %, {} elapsed, ETA {}\n", label, image + 1,
+    fmt::print(out_, "{}: {} ({}/{}), {} %, {} elapsed, ETA {}\n", program_, label, image + 1,
                images_, percent, minutes_seconds(elapsed), eta);
     std::fflush(out_);
     return;

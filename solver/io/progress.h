@@ -15,9 +15,10 @@ enum class ProgressStyle { Bar, Lines, Silent };
 
 class ProgressBar {
  public:
-  // Bar when stderr is a terminal, Lines when it is not, Silent when `quiet`.
-  ProgressBar(int images, bool quiet);
-  ProgressBar(int images, ProgressStyle style, std::FILE* out);
+  // Bar when stderr is a terminal, Lines when it is not, Silent when `quiet`. `program`
+  // starts each line ("walk-render: frame 38 (3/40), …").
+  ProgressBar(std::string program, int images, bool quiet);
+  ProgressBar(std::string program, int images, ProgressStyle style, std::FILE* out);
   ~ProgressBar();
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
@@ -26,6 +27,7 @@ class ProgressBar {
   void finish();
 
  private:
+  std::string program_;
   int images_;
   ProgressStyle style_;
   std::FILE* out_;

@@ -23,7 +23,7 @@ std::string written(ProgressStyle style, int images) {
   std::FILE* out = std::tmpfile();
   REQUIRE(out != nullptr);
   {
-    ProgressBar bar(images, style, out);
+    ProgressBar bar("walk-render", images, style, out);
     for (int i = 0; i < images; ++i) {
       for (const double f : {0.0, 0.25, 0.5, 0.75, 1.0}) {
         bar.update(i, f, "frame " + std::to_string(100 + i));
