@@ -36,18 +36,40 @@ struct AdaptiveState {
       : halves(pixels), converged(pixels, 0), errors(pixels), window(pixels) {}
 };
 
-struct Tile {
-  int x0, y0, x1, y1;
-};
-
-std::vector<Tile> make_tiles(int width, int height) {
-  std::vector<Tile> tiles;
-  for (int y = 0; y < height; y += kTileSize) {
-    for (int x = 0; x < width; x += kTileSize) {
-      tiles.push_back({x, y, std::min(x + kTileSize, width), std::min(y + kTileSize, height)});
+// The pixels in tile order: 16×16 tiles row by row, each tile's pixels row by row, so
+// that neighbouring camera samples (and their rays) stay together in a batch.
+std::vector<uint32_t> tile_order(int width, int height) {
+  std::vector<uint32_t> order;
+  order.reserve(size_t(width) * height);
+  for (int ty = 0; ty < height; ty += kTileSize) {
+    for (int tx = 0; tx < width; tx += kTileSize) {
+      for (int y = ty; y < std::min(ty + kTileSize, height); ++y) {
+        for (int x = tx; x < std::min(tx + kTileSize, width); ++x) {
+          order.push_back(static_cast<uint32_t>(size_t(y) * width + x));
+        }
+      }
     }
   }
-  return tiles;
+  return order;
+}
+
+// A pass's work, cut into units of about kUnitSamples camera samples over the pixels still
+// sampling (in tile order), so every unit costs about the same however many pixels
+// adaptive sampling has stopped. Whole 16×16 tiles were uneven once most pixels had
+// stopped: the one tile left with the figure's edge ran alone at the end of a pass while
+// the other thread spun idle, which cost CPU time for no rays.
+constexpr size_t kUnitSamples = 1024;
+
+struct WorkUnit {
+  size_t begin, end;  // into the pass's pixel list
+};
+
+std::vector<WorkUnit> make_units(size_t pixels, int pass) {
+  const size_t per_unit = std::max<size_t>(1, kUnitSamples / static_cast<size_t>(pass));
+  std::vector<WorkUnit> units;
+  for (size_t b = 0; b < pixels; b += per_unit)
+    units.push_back({b, std::min(pixels, b + per_unit)});
+  return units;
 }
 
 // The passes' sample counts: 1, 1, 2, 4, … so early passes show the whole image soon
@@ -63,8 +85,8 @@ struct SampleSlot {
   int x, y, index;
 };
 
-// What a thread keeps from tile to tile: the camera samples of a batch, their paths.
-struct TileWorkspace {
+// What a thread keeps from unit to unit: the camera samples of a batch, their paths.
+struct PassWorkspace {
   std::vector<SampleSlot> slots;
   std::vector<Sampler> samplers;
   std::vector<Draw2D> draws;
@@ -75,9 +97,9 @@ struct TileWorkspace {
   PathWorkspace paths;
 };
 
-class TileRenderer {
+class PassRenderer {
  public:
-  TileRenderer(const Scene& scene, const Lights& lights, const Camera& camera,
+  PassRenderer(const Scene& scene, const Lights& lights, const Camera& camera,
                const RenderSettings& settings, std::vector<PixelSums>& pixels,
                AdaptiveState& adaptive)
       : integrator_(scene, lights, settings.integrator),
@@ -87,17 +109,16 @@ class TileRenderer {
         pixels_(pixels),
         adaptive_(adaptive) {}
 
-  void render(const Tile& tile, int first_sample, int end_sample, RayStats& stats,
-              TileWorkspace& w) const {
-    // The tile's camera samples, pixel by pixel (a pixel adds its samples in index order,
+  void render(std::span<const uint32_t> pixels, int first_sample, int end_sample, RayStats& stats,
+              PassWorkspace& w) const {
+    // The unit's camera samples, pixel by pixel (a pixel adds its samples in index order,
     // as the determinism of its sums requires), traced kBatch at a time.
     std::vector<SampleSlot>& slots = w.slots;
     slots.clear();
-    for (int y = tile.y0; y < tile.y1; ++y) {
-      for (int x = tile.x0; x < tile.x1; ++x) {
-        if (adaptive_.converged[size_t(y) * settings_.width + x]) continue;
-        for (int s = first_sample; s < end_sample; ++s) slots.push_back({x, y, s});
-      }
+    for (const uint32_t pixel : pixels) {
+      const int x = static_cast<int>(pixel % static_cast<uint32_t>(settings_.width));
+      const int y = static_cast<int>(pixel / static_cast<uint32_t>(settings_.width));
+      for (int s = first_sample; s < end_sample; ++s) slots.push_back({x, y, s});
     }
     for (size_t b = 0; b < slots.size(); b += kBatch) {
       add_samples(std::span(slots).subspan(b, std::min(kBatch, slots.size() - b)), stats, w);
@@ -108,7 +129,7 @@ class TileRenderer {
   // Enough paths that a bounce's rays fill Embree's packets, few enough to stay in cache.
   static constexpr size_t kBatch = 256;
 
-  void add_samples(std::span<const SampleSlot> slots, RayStats& stats, TileWorkspace& w) const {
+  void add_samples(std::span<const SampleSlot> slots, RayStats& stats, PassWorkspace& w) const {
     std::vector<Sampler>& samplers = w.samplers;
     std::vector<Ray>& rays = w.rays;
     samplers.clear();
@@ -199,15 +220,16 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
   StoppingRule rule;  // its window and floor as adaptive.h has them
   rule.target = settings.noise_target;
   rule.min_samples = settings.min_spp;
-  const std::vector<Tile> tiles = make_tiles(settings.width, settings.height);
-  const TileRenderer tile_renderer(scene, lights, camera, settings, pixels, adaptive);
+  const std::vector<uint32_t> order = tile_order(settings.width, settings.height);
+  std::vector<uint32_t> active;  // the pass's pixels: those still sampling, in tile order
+  const PassRenderer pass_renderer(scene, lights, camera, settings, pixels, adaptive);
   RenderResult result;
   std::mutex merge;
-  std::atomic<size_t> tiles_done{0};
+  std::atomic<size_t> units_done{0};
   const int threads =
       settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
   tbb::task_arena arena(threads);
-  tbb::enumerable_thread_specific<TileWorkspace> workspaces;
+  tbb::enumerable_thread_specific<PassWorkspace> workspaces;
 
   int done = 0;
   while (done < settings.spp) {
@@ -219,13 +241,18 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
       if (left < per_sample) break;
       pass = std::min(pass, std::max(1, static_cast<int>(left / per_sample)));
     }
+    active.clear();
+    for (const uint32_t pixel : order) {
+      if (!adaptive.converged[pixel]) active.push_back(pixel);
+    }
+    const std::vector<WorkUnit> units = make_units(active.size(), pass);
     std::atomic<bool> cancelled{false};
-    tiles_done = 0;
+    units_done = 0;
     arena.execute([&] {
       tbb::parallel_for(
-          tbb::blocked_range<size_t>(0, tiles.size(), 1),
+          tbb::blocked_range<size_t>(0, units.size(), 1),
           [&](const tbb::blocked_range<size_t>& range) {
-            for (size_t t = range.begin(); t != range.end(); ++t) {
+            for (size_t u = range.begin(); u != range.end(); ++u) {
               if (cancel && cancel->load(std::memory_order_relaxed)) {
                 cancelled = true;
                 return;
@@ -236,7 +263,9 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
                 stats.intersect_log = &hits;
                 stats.occluded_log = &shadows;
               }
-              tile_renderer.render(tiles[t], done, done + pass, stats, workspaces.local());
+              const std::span<const uint32_t> unit_pixels =
+                  std::span(active).subspan(units[u].begin, units[u].end - units[u].begin);
+              pass_renderer.render(unit_pixels, done, done + pass, stats, workspaces.local());
               const std::lock_guard<std::mutex> lock(merge);
               result.rays.camera += stats.camera;
               result.rays.bounce += stats.bounce;
@@ -244,7 +273,7 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
               result.intersect_rays.append(hits);
               result.occluded_rays.append(shadows);
               const double in_pass =
-                  static_cast<double>(++tiles_done) / static_cast<double>(tiles.size());
+                  static_cast<double>(++units_done) / static_cast<double>(units.size());
               if (progress) {
                 progress(settings.time_budget > 0.0
                              ? std::min(1.0, elapsed() / settings.time_budget)

@@ -1,6 +1,7 @@
-// The render loop: passes of samples over 16×16 tiles in parallel (TBB), each pixel
+// The render loop: passes of samples over the image in parallel (TBB), each pixel
 // accumulating its own samples; a fixed sample count or a time budget; adaptive sampling
-// that retires pixels whose noise is below a target (adaptive.h); cancellation between tiles.
+// that retires pixels whose noise is below a target (adaptive.h); cancellation between
+// units of work (about 1024 camera samples of pixels in 16×16-tile order).
 #pragma once
 
 #include <atomic>

@@ -301,9 +301,9 @@ int run_bench(const RenderOptions& given) {
     trial.spp = ladder_spp(next_k++);
     auto [point, image] = measure(trial);
     ladder.push_back(point);
-    std::printf("  %5d  %7.2f s   %.4f (%2.0f%%)                              %.4f\n", point.spp,
-                point.seconds, point.linear, 100.0 * worst_share(image, reference, 0.01),
-                point.display);
+    std::printf("  %5d  %7.2f s   %.4f (%2.0f%%)                              %.4f   %5.0f\n",
+                point.spp, point.seconds, point.linear, 100.0 * worst_share(image, reference, 0.01),
+                point.display, 1e9 * point.cpu_seconds / point.rays);
     if (!options.output.empty() && point.linear < 0.01 &&
         (ladder.size() == 1 || ladder[ladder.size() - 2].linear >= 0.01)) {
       write_error_map(options.output, image, reference);
@@ -311,7 +311,8 @@ int run_bench(const RenderOptions& given) {
     return true;
   };
   std::optional<double> linear_time, display_time;
-  std::printf("    spp     time   rel. RMSE linear (worst 1%% of pixels' share)   display\n");
+  std::printf(
+      "    spp     time   rel. RMSE linear (worst 1%% of pixels' share)   display  CPU ns/ray\n");
   while ((!linear_time || !display_time) && extend_ladder()) {
     if (!display_time && ladder.back().display < 0.01) display_time = ladder.back().seconds;
     if (!linear_time && ladder.back().linear < 0.01) linear_time = ladder.back().seconds;
@@ -422,11 +423,80 @@ int run_bench(const RenderOptions& given) {
     if (plain_wall && plain_cpu && plain_rays) {
       std::printf(
           "    against --noise 0 at 1%%: x%.2f sooner by the wall clock (%.2f s), x%.2f by CPU "
-          "time (%.2f s against %.2f s), x%.2f fewer rays (%.3g against %.3g)\n",
+          "time (%.2f s against %.2f s), x%.2f fewer rays (%.3g against %.3g); CPU per ray "
+          "%.0f ns against %.0f ns (x%.2f)\n",
           *plain_wall / wall, *plain_wall, *plain_cpu / cpu, cpu, *plain_cpu,
-          *plain_rays / ray_count, ray_count, *plain_rays);
+          *plain_rays / ray_count, ray_count, *plain_rays, 1e9 * cpu / ray_count,
+          1e9 * *plain_cpu / *plain_rays, (cpu / ray_count) / (*plain_cpu / *plain_rays));
     }
     break;
+  }
+
+  // Where the variance comes from: each strategy alone, by the squared difference of two
+  // renders of independent seeds (half of it is one render's variance, no reference
+  // needed), at 16 spp, as a share of the full render's variance, with its rays and CPU
+  // time and the share the worst 1% of pixels hold. Efficiency = 1 / (variance × CPU).
+  std::printf(
+      "  variance by strategy at 16 spp (two seeds; relative = variance / mean luminance^2 of "
+      "the full render):\n"
+      "    strategy            relative var   share  worst 1%%     rays     CPU s  "
+      "efficiency vs MIS\n");
+  struct Variant {
+    const char* name;
+    bool sun, sky;
+    LightStrategy strategy;
+    bool roulette;
+  };
+  const Variant variants[] = {
+      {"MIS, sun + sky", true, true, LightStrategy::Mis, true},
+      {"MIS, sun only", true, false, LightStrategy::Mis, true},
+      {"MIS, sky only", false, true, LightStrategy::Mis, true},
+      {"NEE only", true, true, LightStrategy::NeeOnly, true},
+      {"BSDF only", true, true, LightStrategy::BsdfOnly, true},
+      {"MIS, no roulette", true, true, LightStrategy::Mis, false},
+  };
+  double full_variance = 0.0, full_mean = 0.0, full_efficiency = 0.0;
+  for (const Variant& v : variants) {
+    SceneDesc variant_desc = desc;
+    if (!v.sun) variant_desc.sun.reset();
+    if (!v.sky) {
+      variant_desc.sky.kind = SkyKind::Uniform;
+      variant_desc.sky.uniform = Color(0.0f);
+    }
+    const Scene variant_scene(device, variant_desc);
+    const Lights variant_lights = make_lights(variant_desc);
+    RenderSettings pair = s;
+    pair.spp = 16;
+    pair.integrator.strategy = v.strategy;
+    if (!v.roulette) pair.integrator.roulette_depth = pair.integrator.max_depth + 1;
+    const double cpu_start = cpu_seconds();
+    pair.seed = options.seed + 3000;
+    const RenderResult first = render(variant_scene, variant_lights, camera, pair);
+    pair.seed = options.seed + 4000;
+    const RenderResult second = render(variant_scene, variant_lights, camera, pair);
+    const double cpu = 0.5 * (cpu_seconds() - cpu_start);
+    std::vector<double> squared(first.image.color.size());
+    double mean = 0.0;
+    for (size_t i = 0; i < squared.size(); ++i) {
+      const double d = luminance(first.image.color[i]) - luminance(second.image.color[i]);
+      squared[i] = 0.5 * d * d;
+      mean += 0.5 * (luminance(first.image.color[i]) + luminance(second.image.color[i]));
+    }
+    const double variance =
+        std::accumulate(squared.begin(), squared.end(), 0.0) / static_cast<double>(squared.size());
+    mean /= static_cast<double>(squared.size());
+    if (full_variance == 0.0) {
+      full_variance = variance, full_mean = mean;
+      full_efficiency = 1.0 / (variance * cpu);
+    }
+    std::sort(squared.begin(), squared.end(), std::greater<>());
+    const size_t worst = std::max<size_t>(1, squared.size() / 100);
+    const double worst_sum = std::accumulate(squared.begin(), squared.begin() + worst, 0.0);
+    std::printf("    %-18s  %11.3g  %5.0f%%  %7.0f%%  %8.3g  %7.2f  %8.2f  (mean %.4g)\n", v.name,
+                variance / (full_mean * full_mean), 100.0 * variance / full_variance,
+                100.0 * worst_sum / (variance * static_cast<double>(squared.size())),
+                0.5 * static_cast<double>(first.rays.total() + second.rays.total()), cpu,
+                1.0 / (variance * cpu) / full_efficiency, mean);
   }
   return 0;
 }
