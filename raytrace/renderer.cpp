@@ -57,7 +57,7 @@ std::vector<uint32_t> tile_order(int width, int height) {
 // sampling (in tile order), so every unit costs about the same however many pixels
 // adaptive sampling has stopped. Whole 16×16 tiles were uneven once most pixels had
 // stopped: the one tile left with the figure's edge ran alone at the end of a pass while
-// the other thread spun idle, which cost CPU time for no rays.
+// the other thread waited.
 constexpr size_t kUnitSamples = 1024;
 
 struct WorkUnit {
