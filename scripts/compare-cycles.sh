@@ -8,8 +8,15 @@
 #   cp build/walk-render /tmp/wr && WALK_BIN=/tmp/wr bash scripts/compare-cycles.sh
 #                                             # a snapshot, if someone may rebuild meanwhile
 #   WR_LADDER="4 8 16" CY_LADDER="4 8 16" WR_REF=256 CY_REF=128 bash scripts/compare-cycles.sh
+#   SCENE_ARGS="--figure snowman --at pullup:0.3 --sky gradient" OUT=out/compare-snowman \
+#     SIZE=160x90 bash scripts/compare-cycles.sh              # another scene
 #
-# Output: out/compare/ (scene.json, every image, runs.tsv, table.txt, side_by_side.png).
+# walk-render runs twice: its biased default (--clamp 20 --regularize 0.3) and --unbiased,
+# each with its own ladder and reference (UNBIASED=0 skips the second). Everything runs
+# under `nice -n $NICE` (15): the machine is shared.
+#
+# Output: $OUT (out/compare/: scene.json, every image, runs.tsv, table.txt, regions.txt,
+# side_by_side.png).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -20,7 +27,13 @@ WR_LADDER=${WR_LADDER:-"4 8 16 32 64 128 256"}
 CY_LADDER=${CY_LADDER:-"4 8 16 32 64 128 256 512"}
 WR_REF=${WR_REF:-512}   # samples in EACH of the two reference halves (seeds 1001, 1002)
 CY_REF=${CY_REF:-768}
-OUT=out/compare
+UNBIASED=${UNBIASED:-1}          # also walk-render --unbiased, its own ladder and reference
+WU_LADDER=${WU_LADDER:-$WR_LADDER}
+WU_REF=${WU_REF:-$WR_REF}
+SCENE_ARGS=${SCENE_ARGS:-"--figure stick --at step:0.5"}  # the main job's still
+NICE=${NICE:-15}
+OUT=${OUT:-out/compare}
+nice_() { nice -n "$NICE" "$@"; }
 
 if ! command -v blender >/dev/null 2>&1; then
   apt-get update
@@ -36,8 +49,9 @@ echo "# $(date -u '+%F %T UTC'); $(uptime)" | tee "$OUT/load.txt"
 blender --version | head -1 | tee -a "$OUT/load.txt"
 echo "walk-render: $WALK_BIN sha256 $(sha256sum "$WALK_BIN" | cut -c1-16), built $(date -u -r "$WALK_BIN" '+%F %T UTC'); git HEAD $(git rev-parse --short HEAD 2>/dev/null || echo '?')" | tee -a "$OUT/load.txt"
 
-# The scene: the main job's still (stick person, mid-stride), at the comparison size.
-"$WALK_BIN" still --figure stick --at step:0.5 --size "$SIZE" --spp 1 --threads "$THREADS" -q \
+# The scene: the main job's still (stick person, mid-stride) unless SCENE_ARGS says otherwise.
+# shellcheck disable=SC2086  # SCENE_ARGS is a list of options
+"$WALK_BIN" still $SCENE_ARGS --size "$SIZE" --spp 1 --threads "$THREADS" -q \
   --dump-scene "$OUT/scene.json" -o "$OUT/dump_preview.png"
 
 RUNS="$OUT/runs.tsv"
@@ -48,16 +62,19 @@ now() { date +%s.%N; }
 # walk-render: fixed samples (--noise 0: adaptive sampling off, as Cycles' below), its
 # defaults otherwise (Sobol', --clamp 20, --regularize 0.3, --max-depth 8).
 # seconds = the render's own walk:render_seconds; total = the process (parse, BVH, write).
-walk() {  # kind spp seed name
-  local t0 t1 exr="$OUT/wr_$4.exr"
+walk() {  # kind spp seed name [renderer label, extra args]
+  local kind=$1 spp=$2 seed=$3 name=$4 label=${5:-walk-render}
+  shift 4
+  [ $# -gt 0 ] && shift
+  local t0 t1 exr="$OUT/wr_$name.exr"
   t0=$(now)
-  "$WALK_BIN" still --scene "$OUT/scene.json" --spp "$2" --seed "$3" --noise 0 \
-    --threads "$THREADS" -q --format both -o "$exr"
+  nice_ "$WALK_BIN" still --scene "$OUT/scene.json" --spp "$spp" --seed "$seed" --noise 0 \
+    --threads "$THREADS" -q --format both -o "$exr" "$@"
   t1=$(now)
   local s
   s=$(oiiotool --info -v "$exr" | sed -n 's/.*walk:render_seconds: "\(.*\)"/\1/p')
-  printf 'walk-render\t%s\t%s\t%s\t%s\t%s\n' "$1" "$2" "$s" "$(echo "$t1 - $t0" | bc -l)" "$exr" >>"$RUNS"
-  echo "walk-render $1 spp=$2 seed=$3: ${s}s"
+  printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$label" "$kind" "$spp" "$s" "$(echo "$t1 - $t0" | bc -l)" "$exr" >>"$RUNS"
+  echo "$label $kind spp=$spp seed=$seed $*: ${s}s"
 }
 
 # Cycles: seconds = sampling only (Blender's own clock from 'Sample 0/N' to 'Finished');
@@ -67,7 +84,7 @@ cycles() {  # kind spp seed name [extra args]
   local kind=$1 spp=$2 seed=$3 name=$4
   shift 4
   local exr="$OUT/cy_$name.exr" log="$OUT/cy_$name.log"
-  if ! blender -b --factory-startup --python tools/cycles_scene.py -- "$OUT/scene.json" \
+  if ! nice_ blender -b --factory-startup --python tools/cycles_scene.py -- "$OUT/scene.json" \
       "$OUT/cy_$name.png" --exr "$exr" --samples "$spp" --seed "$seed" --threads "$THREADS" "$@" \
       >"$log" 2>&1; then
     if grep -q CYCLES_NO_OIDN "$log"; then
@@ -114,9 +131,9 @@ s.pop("ground", None)
 s["sun"] = None
 json.dump(s, open(sys.argv[2], "w"), indent=1)
 PY
-"$WALK_BIN" still --scene "$OUT/sky_probe.json" --spp 64 --noise 0 --threads "$THREADS" -q \
+nice_ "$WALK_BIN" still --scene "$OUT/sky_probe.json" --spp 64 --noise 0 --threads "$THREADS" -q \
   -o "$OUT/sky_probe_wr.exr"
-blender -b --factory-startup --python tools/cycles_scene.py -- "$OUT/sky_probe.json" \
+nice_ blender -b --factory-startup --python tools/cycles_scene.py -- "$OUT/sky_probe.json" \
   "$OUT/sky_probe_cy.png" --exr "$OUT/sky_probe_cy.exr" --samples 64 --threads "$THREADS" \
   >"$OUT/sky_probe_cy.log" 2>&1
 avg() { oiiotool --stats "$1" | sed -n 's/.*Stats Avg: \([^ ]*\) \([^ ]*\) \([^ ]*\).*/\1 \2 \3/p' | head -1; }
@@ -131,6 +148,11 @@ PY
 for n in $WR_LADDER; do walk rung "$n" 1 "$n"; done
 walk ref "$WR_REF" 1001 ref_a
 walk ref "$WR_REF" 1002 ref_b
+if [ "$UNBIASED" = 1 ]; then
+  for n in $WU_LADDER; do walk rung "$n" 1 "u$n" walk-render-unbiased --unbiased; done
+  walk ref "$WU_REF" 1001 uref_a walk-render-unbiased --unbiased
+  walk ref "$WU_REF" 1002 uref_b walk-render-unbiased --unbiased
+fi
 
 for n in $CY_LADDER; do cycles rung "$n" 1 "$n"; done
 cycles ref "$CY_REF" 1001 ref_a
@@ -140,3 +162,18 @@ cycles rung 16 1 16_oidn --denoise
 
 echo "# after: $(uptime)" | tee -a "$OUT/load.txt"
 python3 tools/image_rmse.py "$RUNS" --side-by-side "$OUT/side_by_side.png" | tee "$OUT/table.txt"
+
+# Per region (tools/cycles_regions.py): each converged reference (the mean of its two halves)
+# against Cycles', the regions from walk-render's first-hit layers.
+mean_of_halves() {  # a.exr b.exr out.exr
+  oiiotool "$1" --ch R,G,B "$2" --ch R,G,B --add --mulc 0.5 -o "$3"
+}
+mean_of_halves "$OUT/wr_ref_a.exr" "$OUT/wr_ref_b.exr" "$OUT/wr_ref.exr"
+mean_of_halves "$OUT/cy_ref_a.exr" "$OUT/cy_ref_b.exr" "$OUT/cy_ref.exr"
+refs=("$OUT/wr_ref.exr")
+if [ "$UNBIASED" = 1 ]; then
+  mean_of_halves "$OUT/wr_uref_a.exr" "$OUT/wr_uref_b.exr" "$OUT/wr_uref.exr"
+  refs+=("$OUT/wr_uref.exr")
+fi
+python3 tools/cycles_regions.py --regions "$OUT/wr_ref_a.exr" "$OUT/cy_ref.exr" "${refs[@]}" |
+  tee "$OUT/regions.txt"

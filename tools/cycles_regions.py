@@ -3,10 +3,14 @@
 picture in both renders, and their ratio (docs/cycles.md, "Materials").
 
     python3 tools/cycles_regions.py WALK.exr CYCLES.exr [CYCLES2.exr ...]
+    python3 tools/cycles_regions.py --regions WALK.exr BASE.exr OTHER.exr [OTHER2.exr ...]
 
 WALK.exr is a converged walk-render EXR (its layers name the regions); each CYCLES.exr a
-converged Cycles render of the same scene (tools/cycles_scene.py --exr). Regions, from
-walk-render's first-hit layers:
+converged Cycles render of the same scene (tools/cycles_scene.py --exr). Each ratio is that
+column's image over the first image (CYCLES / WALK). With --regions the regions come from
+WALK.exr's layers and the first image is BASE.exr (its RGB only), so `--regions wr.exr
+cy.exr wr.exr wr_unbiased.exr` gives walk-render's default and --unbiased over Cycles'.
+Regions, from walk-render's first-hit layers:
   sky          Z = +inf (nothing hit)
   figure       hit, normal not straight up (the ground's normal is exactly +y)
   ground       the ground nearer than 1.5x the median ground distance, lit
@@ -67,12 +71,21 @@ def regions(walk_exr):
 
 
 def main():
-    if len(sys.argv) < 3:
-        raise SystemExit(__doc__)
-    label, walk = regions(sys.argv[1])
-    others = [(path, channels(path, ["R", "G", "B"])) for path in sys.argv[2:]]
+    args = sys.argv[1:]
+    if args[:1] == ["--regions"]:
+        if len(args) < 4:
+            raise SystemExit(__doc__)
+        label, _ = regions(args[1])
+        base_name, walk = args[2], channels(args[2], ["R", "G", "B"])
+        paths = args[3:]
+    else:
+        if len(args) < 2:
+            raise SystemExit(__doc__)
+        label, walk = regions(args[0])
+        base_name, paths = "walk-render", args[1:]
+    others = [(path, channels(path, ["R", "G", "B"])) for path in paths]
     names = ["ground", "shadow", "far ground", "sky", "figure"]
-    print("| region | pixels | walk-render | " +
+    print(f"| region | pixels | {base_name} | " +
           " | ".join(f"{p} | ratio | median pixel diff" for p, _ in others) + " |")
     print("|---|---|---|" + "---|---|---|" * len(others))
     for name in names:
@@ -83,7 +96,7 @@ def main():
         row = f"| {name} | {len(idx)} | {w:.4f} |"
         for _, px in others:
             c = sum(luminance(px[i]) for i in idx) / len(idx)
-            # Per pixel: |Cycles / walk-render - 1|, its median over the region (noise
+            # Per pixel: |this / the first image - 1|, its median over the region (noise
             # of both references included).
             diffs = sorted(abs(luminance(px[i]) / max(luminance(walk[i]), 1e-9) - 1.0)
                            for i in idx)

@@ -171,7 +171,7 @@ def main():
     for r in rows:
         if r["renderer"] not in renderers:
             renderers.append(r["renderer"])
-    own = {"walk-render": "neutral"}
+    own = {"walk-render": "neutral", "walk-render-unbiased": "neutral"}
     refs, results = {}, {}
     for name in renderers:
         halves = [read_rgb(r["exr"]) for r in rows if r["renderer"] == name and r["kind"] == "ref"]
@@ -213,11 +213,41 @@ def main():
             for name in renderers:
                 t, x = times[(name, mode, clock)]
                 cells.append(f"{name} {t:.3f} s{'*' if x else ''}")
-            ratio = ""
-            if len(renderers) == 2:
-                ta, tb = times[(renderers[0], mode, clock)][0], times[(renderers[1], mode, clock)][0]
-                ratio = f"  ratio {renderers[1]}/{renderers[0]} = {tb / ta:.2f}x"
+            # Every pair, later over earlier: with walk-render, walk-render-unbiased, cycles
+            # that is the price of unbiasedness and the lead over Cycles both ways.
+            ratios = []
+            for i, a in enumerate(renderers):
+                for b in renderers[i + 1:]:
+                    ta, tb = times[(a, mode, clock)][0], times[(b, mode, clock)][0]
+                    ratios.append(f"{b}/{a} = {tb / ta:.2f}x")
+            ratio = ("  ratio " + ", ".join(ratios)) if ratios else ""
             print(f"  {mode:<4} {what:<31} " + ", ".join(cells) + ratio)
+
+    # The bias itself: walk-render's rungs against the unbiased reference (the truth up to
+    # its own noise, which is subtracted) instead of their own. A biased render's error
+    # then stops falling at the bias; the time to the target is the honest one.
+    truth = "walk-render-unbiased"
+    if truth in refs:
+        print()
+        print(f"against {truth}'s reference (the bias counted; lin, disp):")
+        for name in renderers:
+            if not name.startswith("walk-render"):
+                continue
+            errs = {m: [] for m in ("lin", "disp")}
+            for r, _, px in results[name]:
+                for m in errs:
+                    errs[m].append((r, refs[truth].rel_rmse(px, m)))
+            own_ref = refs[name]
+            bias = {m: refs[truth].rel_rmse(own_ref.linear, m) for m in errs}
+            print(f"  {name:<22} rungs " + " ".join(
+                f"{r['spp']}:{100*e:.2f}%/{100*d:.2f}%"
+                for (r, e), (_, d) in zip(errs["lin"], errs["disp"])))
+            print(f"  {name:<22} its reference vs the unbiased one: lin {100*bias['lin']:.2f}%, "
+                  f"disp {100*bias['disp']:.2f}% (includes this reference's own noise "
+                  f"{100*own_ref.ref_rel_rmse('lin'):.2f}%, {100*own_ref.ref_rel_rmse('disp'):.2f}%)")
+            for m in errs:
+                t, x = time_to(args.target, [(r["sec"], e) for r, e in errs[m]])
+                print(f"  {name:<22} {m} time to {100*args.target:g}%: {t:.3f} s{'*' if x else ''}")
 
     if args.side_by_side:
         tmp = tempfile.mkdtemp()
