@@ -12,7 +12,9 @@
 #     SIZE=160x90 bash scripts/compare-cycles.sh              # another scene
 #
 # walk-render runs twice: its biased default (--clamp 20 --regularize 0.3) and --unbiased,
-# each with its own ladder and reference (UNBIASED=0 skips the second). Everything runs
+# each with its own ladder and reference (UNBIASED=0 skips the second); Cycles' reference
+# is rendered a second time unbiased too (tools/cycles_scene.py --unbiased: clamp and filter
+# glossy off), for the per-region table only (CY_UNBIASED=0 skips it). Everything runs
 # under `nice -n $NICE` (15): the machine is shared.
 #
 # Output: $OUT (out/compare/: scene.json, every image, runs.tsv, table.txt, regions.txt,
@@ -30,6 +32,7 @@ CY_REF=${CY_REF:-768}
 UNBIASED=${UNBIASED:-1}          # also walk-render --unbiased, its own ladder and reference
 WU_LADDER=${WU_LADDER:-$WR_LADDER}
 WU_REF=${WU_REF:-$WR_REF}
+CY_UNBIASED=${CY_UNBIASED:-$UNBIASED}  # also Cycles' reference with --unbiased (regions only)
 SCENE_ARGS=${SCENE_ARGS:-"--figure stick --at step:0.5"}  # the main job's still
 NICE=${NICE:-15}
 OUT=${OUT:-out/compare}
@@ -159,6 +162,10 @@ cycles ref "$CY_REF" 1001 ref_a
 cycles ref "$CY_REF" 1002 ref_b
 # OpenImageDenoise (labelled, not in the ladder's headline); Debian's 3.4.1 lacks it.
 cycles rung 16 1 16_oidn --denoise
+if [ "$CY_UNBIASED" = 1 ]; then  # not a renderer of the table: its own file
+  RUNS="$OUT/runs_cycles_unbiased.tsv" cycles ref "$CY_REF" 1001 uref_a --unbiased
+  RUNS="$OUT/runs_cycles_unbiased.tsv" cycles ref "$CY_REF" 1002 uref_b --unbiased
+fi
 
 echo "# after: $(uptime)" | tee -a "$OUT/load.txt"
 python3 tools/image_rmse.py "$RUNS" --side-by-side "$OUT/side_by_side.png" | tee "$OUT/table.txt"
@@ -174,6 +181,10 @@ refs=("$OUT/wr_ref.exr")
 if [ "$UNBIASED" = 1 ]; then
   mean_of_halves "$OUT/wr_uref_a.exr" "$OUT/wr_uref_b.exr" "$OUT/wr_uref.exr"
   refs+=("$OUT/wr_uref.exr")
+fi
+if [ "$CY_UNBIASED" = 1 ]; then
+  mean_of_halves "$OUT/cy_uref_a.exr" "$OUT/cy_uref_b.exr" "$OUT/cy_uref.exr"
+  refs+=("$OUT/cy_uref.exr")
 fi
 python3 tools/cycles_regions.py --regions "$OUT/wr_ref_a.exr" "$OUT/cy_ref.exr" "${refs[@]}" |
   tee "$OUT/regions.txt"

@@ -47,9 +47,17 @@ def parse_args():
     p.add_argument("--sky-gain", type=float, default=None,
                    help="Background strength for a daylight sky (default: scale/0.06)")
     p.add_argument("--max-bounces", type=int, default=8)
-    p.add_argument("--clamp", type=float, default=20.0)
+    p.add_argument("--clamp", type=float, default=20.0,
+                   help="sample_clamp_direct and _indirect (ours: --clamp 20); 0 = off")
+    p.add_argument("--filter-glossy", type=float, default=1.0,
+                   help="Cycles' filter glossy (its default 1.0); 0 = off")
+    p.add_argument("--unbiased", action="store_true",
+                   help="--clamp 0 --filter-glossy 0: Cycles' counterpart of walk-render --unbiased")
     p.add_argument("--blend", default="", help="also save the .blend here")
-    return p.parse_args(argv)
+    args = p.parse_args(argv)
+    if args.unbiased:
+        args.clamp, args.filter_glossy = 0.0, 0.0
+    return args
 
 
 def w2b(v):
@@ -438,6 +446,7 @@ def configure_render(args, image):
     cy.transparent_max_bounces = args.max_bounces
     cy.sample_clamp_direct = args.clamp
     cy.sample_clamp_indirect = args.clamp
+    cy.blur_glossy = args.filter_glossy  # 'Filter Glossy' in the UI
     cy.pixel_filter_type = "GAUSSIAN"
     cy.filter_width = 2.0  # Cycles' Gaussian has sigma = width / 4: 0.5 px, as ours
     if hasattr(cy, "use_light_tree"):
