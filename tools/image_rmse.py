@@ -238,13 +238,15 @@ def main():
                 for m in errs:
                     errs[m].append((r, refs[truth].rel_rmse(px, m)))
             own_ref = refs[name]
-            bias = {m: refs[truth].rel_rmse(own_ref.linear, m) for m in errs}
+            # rel_rmse subtracts the unbiased reference's noise; take this one's off too.
+            bias = {m: math.sqrt(max(refs[truth].rel_rmse(own_ref.linear, m) ** 2 -
+                                     own_ref.ref_rel_rmse(m) ** 2, 0.0)) for m in errs}
             print(f"  {name:<22} rungs " + " ".join(
                 f"{r['spp']}:{100*e:.2f}%/{100*d:.2f}%"
                 for (r, e), (_, d) in zip(errs["lin"], errs["disp"])))
-            print(f"  {name:<22} its reference vs the unbiased one: lin {100*bias['lin']:.2f}%, "
-                  f"disp {100*bias['disp']:.2f}% (includes this reference's own noise "
-                  f"{100*own_ref.ref_rel_rmse('lin'):.2f}%, {100*own_ref.ref_rel_rmse('disp'):.2f}%)")
+            print(f"  {name:<22} bias (its reference against the unbiased one, both references' "
+                  f"noise subtracted): lin {100*bias['lin']:.2f}%, disp {100*bias['disp']:.2f}%; "
+                  f"mean lum {own_ref.mean['lin'] / refs[truth].mean['lin']:.5f} of the unbiased")
             for m in errs:
                 t, x = time_to(args.target, [(r["sec"], e) for r, e in errs[m]])
                 print(f"  {name:<22} {m} time to {100*args.target:g}%: {t:.3f} s{'*' if x else ''}")
