@@ -203,16 +203,19 @@ def main():
     print(f"time to {100*args.target:g}% relative RMSE (log-log interpolation; * = extrapolated):")
     times = {}
     for mode in ("lin", "disp", "own"):
-        for clock in ("sec", "total"):
+        for clock in ("sec", "total", "spp"):
             for name in renderers:
                 rungs = [(r[clock], e[mode]) for r, e, _ in results[name] if "oidn" not in r["exr"]]
                 times[(name, mode, clock)] = time_to(args.target, rungs)
     for mode in ("lin", "disp", "own"):
-        for clock, what in (("sec", "render (Cycles: sampling only)"), ("total", "render incl. scene sync")):
+        # Samples as well as seconds: the load changes between rungs, the samples don't.
+        for clock, what in (("sec", "render (Cycles: sampling only)"), ("total", "render incl. scene sync"),
+                            ("spp", "samples per pixel")):
             cells = []
             for name in renderers:
                 t, x = times[(name, mode, clock)]
-                cells.append(f"{name} {t:.3f} s{'*' if x else ''}")
+                unit = " spp" if clock == "spp" else " s"
+                cells.append(f"{name} {t:.3f}{unit}{'*' if x else ''}")
             # Every pair, later over earlier: with walk-render, walk-render-unbiased, cycles
             # that is the price of unbiasedness and the lead over Cycles both ways.
             ratios = []
