@@ -5,8 +5,9 @@
 # renderer's converged reference (tools/image_rmse.py), and the time each needs to 1%.
 #
 #   bash scripts/compare-cycles.sh            # WALK_BIN=./build/walk-render by default
-#   cp build/walk-render /tmp/wr && WALK_BIN=/tmp/wr bash scripts/compare-cycles.sh
-#                                             # a snapshot, if someone may rebuild meanwhile
+#   cp build/walk-render build/walk_image_codec.so /tmp/ && WALK_BIN=/tmp/walk-render \
+#     bash scripts/compare-cycles.sh  # a snapshot, if someone may rebuild meanwhile (the
+#                                     # codec .so must sit beside it: walk-render loads it there)
 #   WR_LADDER="4 8 16" CY_LADDER="4 8 16" WR_REF=256 CY_REF=128 bash scripts/compare-cycles.sh
 #   SCENE_ARGS="--figure snowman --at pullup:0.3 --sky gradient" OUT=out/compare-snowman \
 #     SIZE=160x90 bash scripts/compare-cycles.sh              # another scene
