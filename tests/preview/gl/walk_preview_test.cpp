@@ -18,38 +18,21 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/shell_run.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
 const std::string kProgram = std::string(WALK_BINARY_DIR) + "/walk-preview";
 
-struct Run {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using Run = walk::testing::ShellRun;
+using walk::testing::read_text;
+using walk::testing::run_in;
 
 // A fresh folder per test, so screenshots (out/) and outputs never mix.
 fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("walk-preview-test-" + std::to_string(getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-Run run_in(const fs::path& dir, const std::string& command) {
-  const std::string full = "cd '" + dir.string() + "' && " + command + " >stdout.txt 2>stderr.txt";
-  const int raw = std::system(full.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_text(dir / "stdout.txt"),
-          read_text(dir / "stderr.txt")};
+  return walk::testing::scratch_folder("walk-preview-test", name);
 }
 
 // walk-preview with these arguments and no display at all.
