@@ -68,39 +68,6 @@ bool ends_with(const std::string& text, const std::string& tail) {
          text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-// A log file for ffmpeg in TMPDIR (never on the disk the video fills), removed after.
-class FfmpegLog {
- public:
-  FfmpegLog() {
-    std::error_code ec;
-    fs::path folder = fs::temp_directory_path(ec);
-    if (ec) folder = "/tmp";
-    std::string name = (folder / "walk-preview-ffmpeg-XXXXXX").string();
-    const int fd = ::mkstemp(name.data());
-    if (fd >= 0) ::close(fd), path_ = name;
-  }
-  ~FfmpegLog() {
-    std::error_code ec;
-    if (!path_.empty()) fs::remove(path_, ec);
-  }
-  FfmpegLog(const FfmpegLog&) = delete;
-  FfmpegLog& operator=(const FfmpegLog&) = delete;
-
-  const std::string& path() const { return path_; }
-  // Its last line, shortened: the reason for a message of one line.
-  std::string last_line() const {
-    std::ifstream in(path_);
-    std::string line, last;
-    while (std::getline(in, line)) {
-      if (!line.empty()) last = line;
-    }
-    return last.size() > 200 ? last.substr(0, 200) + "..." : last;
-  }
-
- private:
-  std::string path_;
-};
-
 // A write into a pipe whose reader died must fail with EPIPE, not kill us before the
 // temporary is removed.
 class IgnoredSigpipe {
@@ -163,7 +130,7 @@ int VideoOutput::write(const FrameDrawer& drawer, ViewState& state, Size size, i
   const walk::Timeline& timeline = state.timeline();
   const int frames = static_cast<int>(timeline.frames.size());
   const OffscreenTarget target(size.width, size.height, samples);
-  const FfmpegLog log;
+  const walk::ProcessLog log("walk-preview-ffmpeg");
   const IgnoredSigpipe sigpipe;
   walk::ChildProcess ffmpeg = walk::ChildProcess::start(
       ffmpeg_video_args(size, video_frame_rate(timeline.spec.params.dt), file_.path(), gif_),

@@ -25,44 +25,6 @@ void require_ffmpeg() {
   }
 }
 
-namespace {
-
-// A log file for ffmpeg in TMPDIR (never on the disk the video fills), removed after.
-struct FfmpegLog {
-  std::string path;
-  FfmpegLog() {
-    std::error_code ec;
-    fs::path folder = fs::temp_directory_path(ec);
-    if (ec) folder = "/tmp";
-    std::string name = (folder / "walk-render-ffmpeg-XXXXXX").string();
-    const int fd = ::mkstemp(name.data());
-    if (fd >= 0) ::close(fd), path = name;
-  }
-  ~FfmpegLog() {
-    std::error_code ec;
-    if (!path.empty()) fs::remove(path, ec);
-  }
-  FfmpegLog(const FfmpegLog&) = delete;
-  FfmpegLog& operator=(const FfmpegLog&) = delete;
-
-  std::string text() const {
-    std::ifstream in(path);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  }
-};
-
-// The last line ffmpeg said, shortened: the reason for a message of one line.
-std::string last_line(const std::string& text) {
-  std::istringstream in(text);
-  std::string line, last;
-  while (std::getline(in, line)) {
-    if (!line.empty()) last = line;
-  }
-  return last.size() > 200 ? last.substr(0, 200) + "..." : last;
-}
-
-}  // namespace
-
 void make_video(const std::string& pattern, int first_number, int fps, const std::string& video) {
   require_ffmpeg();
   // ffmpeg writes the temporary (it has the video's extension, which picks the container);
@@ -87,11 +49,11 @@ void make_video(const std::string& pattern, int first_number, int fps, const std
   }
   args.push_back(file.path());
   // ffmpeg's complaints go to a log, so that a failure is one line of ours.
-  const FfmpegLog log;
-  const int status = run_process(args, {log.path});
+  const ProcessLog log("walk-render-ffmpeg");
+  const int status = run_process(args, {log.path()});
   if (status != 0) {
     const std::string said = log.text();
-    const std::string why = last_line(said);
+    const std::string why = log.last_line();
     if (said.find(std::strerror(ENOSPC)) != std::string::npos) {
       throw InputError("no space left writing " + video);
     }

@@ -9,6 +9,9 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <utility>
 
@@ -153,6 +156,34 @@ bool program_exists(const std::string& program) {
     if (!dir.empty() && ::access((dir + "/" + program).c_str(), X_OK) == 0) return true;
   }
   return false;
+}
+
+ProcessLog::ProcessLog(const std::string& name) {
+  std::error_code ec;
+  std::filesystem::path folder = std::filesystem::temp_directory_path(ec);
+  if (ec) folder = "/tmp";
+  std::string file = (folder / (name + "-XXXXXX")).string();
+  const int fd = ::mkstemp(file.data());
+  if (fd >= 0) ::close(fd), path_ = file;
+}
+
+ProcessLog::~ProcessLog() {
+  std::error_code ec;
+  if (!path_.empty()) std::filesystem::remove(path_, ec);
+}
+
+std::string ProcessLog::text() const {
+  std::ifstream in(path_);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string ProcessLog::last_line() const {
+  std::istringstream in(text());
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last.size() > 200 ? last.substr(0, 200) + "..." : last;
 }
 
 }  // namespace walk

@@ -62,4 +62,22 @@ int run_process(const std::vector<std::string>& argv, const ProcessOutput& outpu
 // one of PATH's folders.
 bool program_exists(const std::string& program);
 
+// A temporary file in TMPDIR for a child's stderr (never on the disk its output fills),
+// removed with this object: what the child said becomes one line of ours.
+class ProcessLog {
+ public:
+  explicit ProcessLog(const std::string& name);  // the file is TMPDIR/NAME-XXXXXX
+  ~ProcessLog();
+  ProcessLog(const ProcessLog&) = delete;
+  ProcessLog& operator=(const ProcessLog&) = delete;
+
+  const std::string& path() const { return path_; }  // empty if none could be made
+  std::string text() const;
+  // Its last non-empty line, cut at 200 bytes: the reason in a one-line message.
+  std::string last_line() const;
+
+ private:
+  std::string path_;
+};
+
 }  // namespace walk

@@ -144,3 +144,29 @@ TEST_CASE("the input pipe is not inherited by the next child, so end-of-file sti
 
 }  // namespace
 }  // namespace walk
+
+namespace walk {
+namespace {
+
+TEST_CASE("process log: a child's stderr, its last line for a message, removed after") {
+  std::string path;
+  {
+    const ProcessLog log("walk-process-log-test");
+    path = log.path();
+    REQUIRE_FALSE(path.empty());
+    CHECK(std::filesystem::exists(path));
+    const std::string long_line(300, 'x');
+    CHECK(
+        run_process({"sh", "-c", "echo first >&2; echo >&2; echo " + long_line + " >&2; echo >&2"},
+                    {path}) == 0);
+    CHECK(log.text() == "first\n\n" + long_line + "\n\n");
+    CHECK(log.last_line() == std::string(200, 'x') + "...");  // blank lines skipped, cut
+    CHECK(run_process({"sh", "-c", "echo 'ffmpeg: No space left on device' >&2; exit 1"}, {path}) ==
+          1);
+    CHECK(log.last_line() == "ffmpeg: No space left on device");
+  }
+  CHECK_FALSE(std::filesystem::exists(path));
+}
+
+}  // namespace
+}  // namespace walk
