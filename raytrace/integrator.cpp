@@ -28,7 +28,8 @@ void Integrator::shade(int depth, std::span<Color> radiance, std::span<FirstHit>
     Color& total = radiance[path.sample];
     const float mis_pdf = (use_nee && depth > 0) ? path.bsdf_pdf : 0.0f;
     if (!hits[i]) {
-      if (count_emission) total += path.throughput * lights_.escaped(ray.direction, mis_pdf);
+      if (count_emission)
+        total += path.throughput * lights_.escaped(ray.direction, mis_pdf, path.sky_density);
       continue;
     }
     const SurfaceHit& hit = *hits[i];
@@ -63,7 +64,8 @@ void Integrator::sample_lights(std::span<Sampler> samplers, PathWorkspace& w) co
     points_2d(w.draws, w.sequence, w.points);
     for (size_t v = 0; v < vertices.size(); ++v) {
       const PathVertex& vx = vertices[v];
-      const std::optional<LightSample> ls = lights_.sample(light, vx.hit.position, w.points[v]);
+      const std::optional<LightSample> ls =
+          lights_.sample(light, vx.hit.position, w.points[v], vx.sky_density);
       if (!ls || is_black(ls->radiance)) continue;
       const Vec3f wi_local = vx.frame.to_local(ls->wi);
       float bsdf_pdf;
@@ -142,6 +144,7 @@ void Integrator::scatter(int depth, std::span<Sampler> samplers, PathWorkspace& 
     path.ray.time = vx.time;
     path.throughput = throughput;
     path.bsdf_pdf = bs->pdf;
+    path.sky_density = vx.sky_density;
   }
 }
 

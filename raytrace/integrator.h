@@ -66,6 +66,8 @@ struct PathState {
   Ray ray;
   Color throughput{1.0f};
   float bsdf_pdf = 0.0f;  // density of the BSDF sample that made `ray`; 0 for the camera ray
+  // The sky density NEE used at the vertex `ray` left: MIS must weigh against that one.
+  SkyDensity sky_density = SkyDensity::Radiance;
 };
 
 // A path at a surface it scatters from.
@@ -77,7 +79,8 @@ struct PathVertex {
         bsdf(surface_bsdf),
         frame(surface.normal),
         wo(frame.to_local(-path.ray.direction)),
-        time(path.ray.time) {}
+        time(path.ray.time),
+        sky_density(sky_density_at(surface.normal)) {}
 
   int sample;
   Color throughput;  // as the path arrived
@@ -86,6 +89,7 @@ struct PathVertex {
   ShadingFrame frame;
   Vec3f wo;  // towards where the path came from, in the shading frame
   float time;
+  SkyDensity sky_density;  // which of the sky's densities NEE draws from here
 };
 
 // A light sample waiting for its shadow ray: what it adds if nothing is in the way.

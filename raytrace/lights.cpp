@@ -32,7 +32,8 @@ Lights::Lights(Sky sky, std::optional<SunLight> sun, std::vector<RectLight> rect
   for (const RectLight& r : rects_) rect_geometry_.push_back({r.normal(), r.area()});
 }
 
-std::optional<LightSample> Lights::sample(int light, const Vec3f& p, const Vec2f& u) const {
+std::optional<LightSample> Lights::sample(int light, const Vec3f& p, const Vec2f& u,
+                                          SkyDensity sky_density) const {
   if (!active_[light]) return std::nullopt;
   if (light == sun_index()) {
     const Vec3f wi = sun_frame_.to_world(sample_uniform_cone(u, sun_cos_max_));
@@ -41,7 +42,7 @@ std::optional<LightSample> Lights::sample(int light, const Vec3f& p, const Vec2f
   if (light == sky_index()) {
     float pdf;
     Color radiance;
-    const Vec3f wi = sky_.sample(u, &pdf, &radiance);
+    const Vec3f wi = sky_.sample(u, &pdf, &radiance, sky_density);
     if (!(pdf > 0.0f)) return std::nullopt;
     return LightSample{wi, kInfinity, radiance, pdf};
   }
@@ -57,11 +58,12 @@ std::optional<LightSample> Lights::sample(int light, const Vec3f& p, const Vec2f
   return LightSample{wi, dist, rect.radiance, dist2 / (cos_light * geometry.area)};
 }
 
-Color Lights::escaped(const Vec3f& direction, float bsdf_pdf) const {
+Color Lights::escaped(const Vec3f& direction, float bsdf_pdf, SkyDensity sky_density) const {
   // The sky's density is only needed to weigh a BSDF sample (camera rays skip it).
   const bool weigh = bsdf_pdf > 0.0f && active_[sky_index()];
   float sky_pdf = 0.0f;
-  const Color sky = weigh ? sky_.radiance_and_pdf(direction, &sky_pdf) : sky_.radiance(direction);
+  const Color sky =
+      weigh ? sky_.radiance_and_pdf(direction, &sky_pdf, sky_density) : sky_.radiance(direction);
   Color total = sky * mis_weight(sky_pdf, bsdf_pdf);
   if (sun_ && glm::dot(direction, sun_->direction) >= sun_cos_max_) {
     total += sun_radiance_ * mis_weight(sun_pdf_, bsdf_pdf);

@@ -30,6 +30,13 @@ struct RectLight {
   float area() const { return glm::length(glm::cross(edge_u, edge_v)); }
 };
 
+// The sky density NEE uses at a vertex of shading normal `normal`: RadianceUp where the
+// normal is +y to within ~0.08° (the ground), where the directions it never draws (below the
+// horizon) carry a cosine of at most ~1.4e-3 and are hidden by the ground itself anyway.
+inline SkyDensity sky_density_at(const Vec3f& normal) {
+  return normal.y >= 1.0f - 1e-6f ? SkyDensity::RadianceUp : SkyDensity::Radiance;
+}
+
 struct LightSample {
   Vec3f wi;        // from the shading point towards the light
   float distance;  // to the light (infinite lights: +inf)
@@ -50,12 +57,15 @@ class Lights {
   // ground for no gain in speed.
   int count() const { return 2 + static_cast<int>(rects_.size()); }
   bool active(int light) const { return active_[light]; }
-  std::optional<LightSample> sample(int light, const Vec3f& p, const Vec2f& u) const;
+  // `sky_density`: the sky's sampling density at this vertex (sky_density_at).
+  std::optional<LightSample> sample(int light, const Vec3f& p, const Vec2f& u,
+                                    SkyDensity sky_density = SkyDensity::Radiance) const;
 
   // Radiance of every infinite light along an escaping direction, each weighted against
   // NEE by the power heuristic (`bsdf_pdf` ≤ 0 means: the ray was not BSDF sampled, or
-  // NEE is off, so weight 1).
-  Color escaped(const Vec3f& direction, float bsdf_pdf) const;
+  // NEE is off, so weight 1). `sky_density`: the one NEE used at the vertex the ray left.
+  Color escaped(const Vec3f& direction, float bsdf_pdf,
+                SkyDensity sky_density = SkyDensity::Radiance) const;
   // Radiance of rect `index` seen from `origin` at `point`, MIS-weighted the same way.
   Color rect_hit(int index, const Vec3f& origin, const Vec3f& point, const Vec3f& direction,
                  float bsdf_pdf) const;

@@ -89,12 +89,15 @@ Sky::Sky(const SkySettings& settings, bool ground_below) : settings_(settings) {
   // inside the disc (cells cut by the rim are sampled only where they are inside).
   // Every cell that touches the disc keeps some weight, so no direction has density 0.
   std::vector<float> weights(size_t(kGrid) * 2 * kGrid);
+  // The same over the upper disc, each subsample weighed by its y as well (the lower
+  // disc keeps weight 0: a surface facing +y sees none of it).
+  std::vector<float> up_weights(weights.size(), 0.0f);
   double sphere_total = 0.0;  // ∫ luminance dω, for the mean
   const float cell = 2.0f / kGrid, sub = cell / kSubsamples;
   for (int half = 0; half < 2; ++half) {
     for (int j = 0; j < kGrid; ++j) {
       for (int i = 0; i < kGrid; ++i) {
-        double sum = 0.0;
+        double sum = 0.0, up_sum = 0.0;
         int inside = 0;
         for (int b = 0; b < kSubsamples; ++b) {
           for (int a = 0; a < kSubsamples; ++a) {
@@ -104,12 +107,16 @@ Sky::Sky(const SkySettings& settings, bool ground_below) : settings_(settings) {
                               (static_cast<float>(b) + 0.5f) * sub};
             if (glm::dot(p, p) > 1.0f) continue;
             ++inside;
-            sum += std::max(luminance(radiance(SkyMap::from_disc(p, half == 1))), 0.0f);
+            const Vec3f d = SkyMap::from_disc(p, half == 1);
+            const float l = std::max(luminance(radiance(d)), 0.0f);
+            sum += l;
+            up_sum += l * std::max(d.y, 0.0f);
           }
         }
         // dω = 2 dA on the disc.
         sphere_total += sum * 2.0 * sub * sub;
         float w = static_cast<float>(sum / (kSubsamples * kSubsamples));
+        float up_w = static_cast<float>(up_sum / (kSubsamples * kSubsamples));
         if (inside == 0) {
           // A sliver of the disc the subsamples missed: weigh it as one subsample at the
           // cell's point nearest the centre, if that point is inside.
@@ -117,17 +124,20 @@ Sky::Sky(const SkySettings& settings, bool ground_below) : settings_(settings) {
                          grid_coordinate(static_cast<float>(j), kGrid)};
           const Vec2f nearest = glm::clamp(Vec2f(0.0f), lo, lo + Vec2f(cell));
           if (glm::dot(nearest, nearest) < 1.0f) {
-            w = std::max(luminance(radiance(SkyMap::from_disc(nearest, half == 1))), 0.0f) /
-                (kSubsamples * kSubsamples);
+            const Vec3f d = SkyMap::from_disc(nearest, half == 1);
+            w = std::max(luminance(radiance(d)), 0.0f) / (kSubsamples * kSubsamples);
+            up_w = w * std::max(d.y, 0.0f);
           }
         }
         if (half == 1 && ground_below) w *= kLowerShare;
         weights[(size_t(half) * kGrid + j) * kGrid + i] = w;
+        if (half == 0) up_weights[size_t(j) * kGrid + i] = up_w;
       }
     }
   }
   mean_luminance_ = static_cast<float>(sphere_total / (4.0 * std::numbers::pi));
   distribution_ = std::make_unique<Distribution2D>(weights, kGrid, 2 * kGrid);
+  up_distribution_ = std::make_unique<Distribution2D>(up_weights, kGrid, 2 * kGrid);
 }
 
 Color Sky::daylight(const Vec3f& d) const {
@@ -185,14 +195,14 @@ Color Sky::evaluate(const Vec3f& d) const {
 }
 
 // The grid's [0,1)² coordinates: x across the disc, y down the upper disc then the lower.
-Vec3f Sky::sample(const Vec2f& u, float* pdf) const {
+Vec3f Sky::sample(const Vec2f& u, float* pdf, SkyDensity density) const {
   Color ignored;
-  return sample(u, pdf, &ignored);
+  return sample(u, pdf, &ignored, density);
 }
 
-Vec3f Sky::sample(const Vec2f& u, float* pdf, Color* radiance) const {
+Vec3f Sky::sample(const Vec2f& u, float* pdf, Color* radiance, SkyDensity density) const {
   float pdf_grid;
-  const Vec2f g = distribution_->sample(u, &pdf_grid);
+  const Vec2f g = distribution(density).sample(u, &pdf_grid);
   const bool lower = g.y >= 0.5f;
   const Vec2f p{2.0f * g.x - 1.0f, 4.0f * (lower ? g.y - 0.5f : g.y) - 1.0f};
   if (glm::dot(p, p) > 1.0f) {  // the part of a rim cell outside the disc: no sample
@@ -207,19 +217,19 @@ Vec3f Sky::sample(const Vec2f& u, float* pdf, Color* radiance) const {
   return d;
 }
 
-float Sky::pdf(const Vec3f& d) const {
-  return pdf(SkyMap::to_disc(d), d.y < 0.0f);
+float Sky::pdf(const Vec3f& d, SkyDensity density) const {
+  return pdf(SkyMap::to_disc(d), d.y < 0.0f, density);
 }
 
-float Sky::pdf(const Vec2f& p, bool lower) const {
+float Sky::pdf(const Vec2f& p, bool lower, SkyDensity density) const {
   const Vec2f g{(p.x + 1.0f) * 0.5f, ((p.y + 1.0f) * 0.5f + (lower ? 1.0f : 0.0f)) * 0.5f};
-  return distribution_->pdf(glm::min(g, Vec2f(0x1.fffffep-1f))) / 16.0f;
+  return distribution(density).pdf(glm::min(g, Vec2f(0x1.fffffep-1f))) / 16.0f;
 }
 
-Color Sky::radiance_and_pdf(const Vec3f& d, float* pdf_out) const {
+Color Sky::radiance_and_pdf(const Vec3f& d, float* pdf_out, SkyDensity density) const {
   const Vec2f p = SkyMap::to_disc(d);
   const bool lower = d.y < 0.0f;
-  *pdf_out = pdf(p, lower);
+  *pdf_out = pdf(p, lower, density);
   return table_.empty() ? evaluate(d) : table_lookup(p, lower);
 }
 

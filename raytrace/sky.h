@@ -47,6 +47,12 @@ struct SkyMap {
   static Vec3f from_disc(const Vec2f& p, bool lower);
 };
 
+// Which density the sky's samples follow. Radiance: ∝ radiance × solid angle, for any
+// surface. RadianceUp: ∝ radiance × max(0, y), the irradiance integrand of a surface facing
+// +y exactly (the ground): no sample is spent where its cosine is ≈ 0, and none below the
+// horizon, where such a surface sees nothing.
+enum class SkyDensity { Radiance, RadianceUp };
+
 class Sky {
  public:
   // `ground_below`: an opaque ground hides the lower hemisphere from everything above it,
@@ -55,14 +61,16 @@ class Sky {
   explicit Sky(const SkySettings& settings, bool ground_below = false);
 
   Color radiance(const Vec3f& direction) const;
-  // A direction drawn roughly in proportion to radiance × solid angle, and its density.
-  Vec3f sample(const Vec2f& u, float* pdf) const;
+  // A direction drawn roughly in proportion to `density`, and its density.
+  Vec3f sample(const Vec2f& u, float* pdf, SkyDensity density = SkyDensity::Radiance) const;
   // The same, with the radiance along it (read from the disc point the sample starts
   // from, rather than mapping the direction back to it).
-  Vec3f sample(const Vec2f& u, float* pdf, Color* radiance) const;
-  float pdf(const Vec3f& direction) const;
+  Vec3f sample(const Vec2f& u, float* pdf, Color* radiance,
+               SkyDensity density = SkyDensity::Radiance) const;
+  float pdf(const Vec3f& direction, SkyDensity density = SkyDensity::Radiance) const;
   // radiance(direction), and *pdf = pdf(direction), mapping the direction to its disc once.
-  Color radiance_and_pdf(const Vec3f& direction, float* pdf) const;
+  Color radiance_and_pdf(const Vec3f& direction, float* pdf,
+                         SkyDensity density = SkyDensity::Radiance) const;
   // Mean luminance over the whole sphere: how bright the sky is, for light selection.
   float mean_luminance() const { return mean_luminance_; }
   const SkySettings& settings() const { return settings_; }
@@ -72,14 +80,17 @@ class Sky {
   Color evaluate(const Vec3f& direction) const;  // the model itself, uncached
   Color table_lookup(const Vec3f& direction) const;
   Color table_lookup(const Vec2f& disc_point, bool lower) const;
-  float pdf(const Vec2f& disc_point, bool lower) const;
+  float pdf(const Vec2f& disc_point, bool lower, SkyDensity density) const;
+  const Distribution2D& distribution(SkyDensity density) const {
+    return density == SkyDensity::RadianceUp ? *up_distribution_ : *distribution_;
+  }
 
   SkySettings settings_;
   // Preetham's zenith values and Perez coefficients for Y, x, y (computed once).
   float zenith_Y_ = 0, zenith_x_ = 0, zenith_y_ = 0;
   float perez_[3][5] = {};
   float theta_sun_ = 0;
-  std::unique_ptr<Distribution2D> distribution_;
+  std::unique_ptr<Distribution2D> distribution_, up_distribution_;
   // The daylight model is costly (exp, acos, a colour transform): it is tabulated once on
   // a fine grid over both discs and looked up bilinearly.
   std::vector<Color> table_;

@@ -112,3 +112,78 @@ TEST_CASE("sample() draws from the density pdf() reports, and estimates the inte
     }
   }
 }
+
+TEST_CASE(
+    "the upward density is radiance x max(0, y): it integrates to 1 over the upper "
+    "hemisphere and estimates the irradiance of a surface facing +y") {
+  const Sky plain(test_daylight());
+  // E = ∫ L max(0, y) dω, independently by quadrature.
+  const double reference = quadrature(
+      [&](const Vec3f& d) { return luminance(plain.radiance(d)) * std::max(d.y, 0.0f); });
+  for (bool ground : {false, true}) {
+    const Sky sky(test_daylight(), ground);
+    const double upper = quadrature(
+        [&](const Vec3f& d) { return d.y > 0.0f ? sky.pdf(d, SkyDensity::RadianceUp) : 0.0f; });
+    const double lower = quadrature(
+        [&](const Vec3f& d) { return d.y < 0.0f ? sky.pdf(d, SkyDensity::RadianceUp) : 0.0f; });
+    double estimate = 0.0;
+    int rejected = 0;
+    const int n = 1 << 16;
+    for (int i = 0; i < n; ++i) {
+      Sampler sampler(7, 0, static_cast<uint32_t>(i));
+      float pdf = 0.0f;
+      Color radiance;
+      const Vec3f d = sky.sample(sampler.next_2d(), &pdf, &radiance, SkyDensity::RadianceUp);
+      if (!(pdf > 0.0f)) {
+        ++rejected;
+        continue;
+      }
+      REQUIRE(d.y > 0.0f);  // nothing below the horizon
+      REQUIRE(sky.pdf(d, SkyDensity::RadianceUp) == Approx(pdf).epsilon(1e-3));
+      estimate += luminance(radiance) * d.y / pdf;
+    }
+    estimate /= n;
+    const double share = static_cast<double>(rejected) / n;
+    INFO("ground " << ground << ": upper " << upper << ", lower " << lower << ", rejected " << share
+                   << ", estimate " << estimate << ", quadrature " << reference);
+    CHECK(lower == 0.0);
+    CHECK(share < 0.05);
+    CHECK(upper == Approx(1.0 - share).margin(0.003));
+    CHECK(estimate == Approx(reference).epsilon(0.01));
+  }
+}
+
+TEST_CASE("under a uniform sky the upward density leaves a level surface almost no variance") {
+  // A diffuse plane facing +y under radiance L: E = π L. Sampling ∝ solid angle (the
+  // Radiance density of a uniform sky, 1/4π) gives the estimator 4π L max(0, y), of
+  // relative standard deviation √(E[X²]/E² − 1) = √(16π²·(1/6)/π² − 1) = √(5/3). Sampling
+  // ∝ max(0, y) would give exactly π L every time; the grid's cells are constant in y only
+  // to within their size, so some is left, but a small fraction of that.
+  SkySettings settings;
+  settings.kind = SkyKind::Uniform;
+  settings.uniform = Color(2.0f);
+  const Sky sky(settings);
+  const double expected = M_PI * 2.0;
+  for (SkyDensity density : {SkyDensity::Radiance, SkyDensity::RadianceUp}) {
+    double sum = 0.0, sum2 = 0.0;
+    const int n = 1 << 16;
+    for (int i = 0; i < n; ++i) {
+      Sampler sampler(11, 0, static_cast<uint32_t>(i));
+      float pdf = 0.0f;
+      Color radiance;
+      const Vec3f d = sky.sample(sampler.next_2d(), &pdf, &radiance, density);
+      const double x = pdf > 0.0f ? luminance(radiance) * std::max(d.y, 0.0f) / pdf : 0.0;
+      sum += x;
+      sum2 += x * x;
+    }
+    const double mean = sum / n, relative_sd = std::sqrt(sum2 / n - mean * mean) / mean;
+    INFO("density " << static_cast<int>(density) << ": mean " << mean << ", relative sd "
+                    << relative_sd);
+    CHECK(mean == Approx(expected).epsilon(0.01));
+    if (density == SkyDensity::Radiance) {
+      CHECK(relative_sd == Approx(std::sqrt(5.0 / 3.0)).epsilon(0.05));
+    } else {
+      CHECK(relative_sd < 0.1 * std::sqrt(5.0 / 3.0));
+    }
+  }
+}
