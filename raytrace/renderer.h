@@ -16,8 +16,9 @@
 namespace walk::rt {
 
 // Bumped whenever a change makes the same scene and settings render other pixels (2: the
-// adaptive sampler's half-buffer rule), so frames rendered before are not kept by --resume.
-inline constexpr int kRendererRevision = 2;
+// adaptive sampler's half-buffer rule; 3: the sky sampled ∝ radiance × cos on the ground),
+// so frames rendered before are not kept by --resume.
+inline constexpr int kRendererRevision = 3;
 
 struct RenderSettings {
   int width = 640, height = 360;
