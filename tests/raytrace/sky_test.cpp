@@ -3,10 +3,13 @@
 // equal-area and inverts exactly, the sampling density is the one sample() draws from
 // (it integrates to 1 less the rim cells' share outside the discs), and the sky-sampled estimate of
 // ∫ L dω matches the quadrature — also when an opaque ground makes the lower hemisphere a token
-// share.
+// share. The upward density (∝ radiance × max(0, y), for the ground) integrates to 1 over the
+// upper hemisphere, estimates a level surface's irradiance, and under a uniform sky leaves
+// that estimate a small fraction of the closed-form variance of sampling ∝ solid angle.
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "raytrace/lights.h"
 #include "raytrace/sampler.h"
 #include "raytrace/sky.h"
 
@@ -186,4 +189,13 @@ TEST_CASE("under a uniform sky the upward density leaves a level surface almost 
       CHECK(relative_sd < 0.1 * std::sqrt(5.0 / 3.0));
     }
   }
+}
+
+TEST_CASE("NEE picks the upward density only at vertices facing +y") {
+  CHECK(sky_density_at({0.0f, 1.0f, 0.0f}) == SkyDensity::RadianceUp);
+  // Tilted by 1°, a surface sees a sliver below the horizon, where the upward density is 0:
+  // the general density, which reaches there.
+  const float tilt = glm::radians(1.0f);
+  CHECK(sky_density_at({std::sin(tilt), std::cos(tilt), 0.0f}) == SkyDensity::Radiance);
+  CHECK(sky_density_at({0.0f, -1.0f, 0.0f}) == SkyDensity::Radiance);  // the ground from below
 }
