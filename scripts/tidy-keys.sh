@@ -27,15 +27,23 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 ninja -C "$build" -t deps 2>/dev/null |
   awk -v b="$build_abs/" '
-    function abs(p) { return substr(p, 1, 1) == "/" ? p : b p }
+    # Absolute, and without "x/.." or "./" (ninja writes a source as "../solver/…" in one
+    # build and as an absolute path in another).
+    function abs(p) {
+      if (substr(p, 1, 1) != "/") p = b p
+      while (match(p, /\/[^\/]+\/\.\.\//) && substr(p, RSTART + 1, 3) != "../")
+        p = substr(p, 1, RSTART) substr(p, RSTART + RLENGTH)
+      gsub(/\/\.\//, "/", p)
+      return p
+    }
     /^[^ ].*: #deps/ { src = ""; next }
     /^    / { d = abs($1); if (src == "") src = d; print src "\t" d }' > "$work/deps"
 
 # Every dependency hashed once (symlinks followed: the layers' headers are links).
-cut -f2 "$work/deps" | sort -u | tr '\n' '\0' | xargs -0 -r sha256sum > "$work/hashes"
+cut -f2 "$work/deps" | LC_ALL=C sort -u | tr '\n' '\0' | xargs -0 -r sha256sum > "$work/hashes"
 
 # Each source as the repo-relative path git lists.
-cut -f1 "$work/deps" | sort -u > "$work/sources"
+cut -f1 "$work/deps" | LC_ALL=C sort -u > "$work/sources"
 realpath -m --relative-to="$root" $(cat "$work/sources") | paste - "$work/sources" > "$work/units"
 
 # The compile command of each source.
@@ -52,8 +60,8 @@ for unit in "${units[@]}"; do
   {
     echo "$common"
     awk -F'\t' -v s="$root/$unit" '$1 == s { print $2 }' "$work/commands"
-    awk -F'\t' -v s="$src" '$1 == s { print $2 }' "$work/deps" | sort -u |
+    awk -F'\t' -v s="$src" '$1 == s { print $2 }' "$work/deps" | LC_ALL=C sort -u |
       awk 'NR == FNR { h[substr($0, 67)] = $1; next } { print $0, h[$0] }' "$work/hashes" -
-  } | sed -e "s|$build_abs|@BUILD|g" -e "s|$root|@ROOT|g" | sha256sum |
+  } | sed -e "s|$build_abs|@BUILD|g" -e "s|$root|@ROOT|g" | LC_ALL=C sort | sha256sum |
     awk -v u="$unit" '{ print $1, u }'
 done
