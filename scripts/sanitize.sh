@@ -45,4 +45,12 @@ export ASAN_OPTIONS="$(grep -v '^#' tests/sanitizer/asan.options | paste -sd:)"
 export UBSAN_OPTIONS="$(grep -v '^#' tests/sanitizer/ubsan.options | paste -sd:)"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp:print_suppressions=0"
 cd build-sanitize
-ctest --output-on-failure -j "${WALK_JOBS:-$(nproc)}" --timeout 1800 "${ctest_args[@]}"
+# walk-preview's GL tests run with leak checking off (ASan and UBSan stay on): Mesa's
+# llvmpipe leaks at exit from its JIT-compiled code, which LSan can only name
+# "<unknown module>" (frames 1 deep), so no suppression can match it; see lsan.supp.
+ctest --output-on-failure -j "${WALK_JOBS:-$(nproc)}" --timeout 1800 "${ctest_args[@]}" \
+  -E '^preview_gl_tests:'
+if [ -x preview_gl_tests ] && { [ ${#build_args[@]} -eq 0 ] || [[ " ${build_args[*]} " == *" preview_gl_tests "* ]]; }; then
+  ASAN_OPTIONS=${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0} \
+    ctest --output-on-failure -j "${WALK_JOBS:-$(nproc)}" --timeout 1800 -R '^preview_gl_tests:'
+fi
