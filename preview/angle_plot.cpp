@@ -57,8 +57,9 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
   double lo = 0, hi = 0;
   for (const walk::Frame& f : tl.frames) {
     for (const walk::AngleCurve& c : curves) {
-      lo = std::min(lo, c.degrees_at(f));
-      hi = std::max(hi, c.degrees_at(f));
+      const double degrees = c.degrees_at(f);
+      lo = std::min(lo, degrees);
+      hi = std::max(hi, degrees);
     }
   }
   const double top = ry + margin + 2.0 * px;          // under the title line
