@@ -6,12 +6,14 @@
 #include <tbb/task_arena.h>
 
 #include <chrono>
+#include <cstdarg>
 #include <cstdio>
 #include <functional>
 #include <limits>
 #include <numeric>
 #include <optional>
 #include <span>
+#include <string>
 
 #include "raytrace/app/drivers.h"
 #include "raytrace/app/image_io.h"
@@ -136,6 +138,16 @@ double worst_share(const Image& image, const Image& reference, double fraction) 
       std::max<size_t>(1, static_cast<size_t>(fraction * static_cast<double>(errors.size())));
   const double total = std::accumulate(errors.begin(), errors.end(), 0.0);
   return total > 0.0 ? std::accumulate(errors.begin(), errors.begin() + worst, 0.0) / total : 0.0;
+}
+
+// printf onto the end of a string.
+[[gnu::format(printf, 2, 3)]] void appendf(std::string& out, const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  char buffer[1024];
+  const int n = std::vsnprintf(buffer, sizeof buffer, format, args);
+  va_end(args);
+  if (n > 0) out.append(buffer, std::min(static_cast<size_t>(n), sizeof buffer - 1));
 }
 
 // |luminance error| × 10 as grey: where the noise is (-o FILE.png).
@@ -292,6 +304,12 @@ int run_bench(const RenderOptions& given) {
   };
 
   // The --noise 0 ladder: every pixel takes every sample.
+  // The tables are printed once every number is in: the adaptive rows below climb the
+  // ladder further when they reach a lower error than it has, and a rung printed then
+  // would land among them.
+  std::string ladder_rows =
+      "    spp     time   rel. RMSE linear (worst 1% of pixels' share)   display  CPU ns/ray\n";
+  std::string ladder_summary, adaptive_rows;
   std::vector<Point> ladder;
   auto ladder_spp = [](int k) { return (k % 2 == 0) ? 1 << (k / 2) : 3 << (k / 2 - 1); };
   int next_k = 4;  // 4, 6, 8, 12, 16, 24, … : powers of two and the midpoints between them
@@ -301,9 +319,10 @@ int run_bench(const RenderOptions& given) {
     trial.spp = ladder_spp(next_k++);
     auto [point, image] = measure(trial);
     ladder.push_back(point);
-    std::printf("  %5d  %7.2f s   %.4f (%2.0f%%)                              %.4f   %5.0f\n",
-                point.spp, point.seconds, point.linear, 100.0 * worst_share(image, reference, 0.01),
-                point.display, 1e9 * point.cpu_seconds / point.rays);
+    appendf(ladder_rows,
+            "  %5d  %7.2f s   %.4f (%2.0f%%)                              %.4f   %5.0f\n",
+            point.spp, point.seconds, point.linear, 100.0 * worst_share(image, reference, 0.01),
+            point.display, 1e9 * point.cpu_seconds / point.rays);
     if (!options.output.empty() && point.linear < 0.01 &&
         (ladder.size() == 1 || ladder[ladder.size() - 2].linear >= 0.01)) {
       write_error_map(options.output, image, reference);
@@ -311,19 +330,18 @@ int run_bench(const RenderOptions& given) {
     return true;
   };
   std::optional<double> linear_time, display_time;
-  std::printf(
-      "    spp     time   rel. RMSE linear (worst 1%% of pixels' share)   display  CPU ns/ray\n");
   while ((!linear_time || !display_time) && extend_ladder()) {
     if (!display_time && ladder.back().display < 0.01) display_time = ladder.back().seconds;
     if (!linear_time && ladder.back().linear < 0.01) linear_time = ladder.back().seconds;
   }
   auto report = [&](const char* what, const std::optional<double>& t) {
     if (t) {
-      std::printf(
+      appendf(
+          ladder_summary,
           "  time to 1%% RMSE, %-7s %6.2f s at %dx%d = %.1f s scaled to 1280x720 (goal < 60 s)\n",
           what, *t, width, height, *t * pixels_scale);
     } else {
-      std::printf("  time to 1%% RMSE, %-7s not reached below %d spp\n", what, max_spp);
+      appendf(ladder_summary, "  time to 1%% RMSE, %-7s not reached below %d spp\n", what, max_spp);
     }
   };
   report("linear", linear_time);
@@ -364,12 +382,12 @@ int run_bench(const RenderOptions& given) {
   // sky costs less than one of the figure).
   RenderSettings adaptive = s;
   adaptive.noise_target = options.noise_target > 0.0f ? options.noise_target : 0.01f;
-  std::printf(
-      "  adaptive --noise %g --min-spp %d against --noise 0 at equal error (saved = 1 - "
-      "adaptive/--noise 0):\n"
-      "    cap  mean spp  linear  display | at equal linear error saved: rays    CPU   wall "
-      "samples | at equal display error: rays    CPU\n",
-      adaptive.noise_target, options.min_spp);
+  appendf(adaptive_rows,
+          "  adaptive --noise %g --min-spp %d against --noise 0 at equal error (saved = 1 - "
+          "adaptive/--noise 0):\n"
+          "    cap  mean spp  linear  display | at equal linear error saved: rays    CPU   wall "
+          "samples | at equal display error: rays    CPU\n",
+          adaptive.noise_target, options.min_spp);
   auto saved = [](double adaptive_cost, const std::optional<double>& plain_cost) {
     return plain_cost ? 100.0 * (1.0 - adaptive_cost / *plain_cost) : std::nan("");
   };
@@ -378,16 +396,16 @@ int run_bench(const RenderOptions& given) {
     adaptive.spp = cap;
     adaptive.min_spp = std::min(options.min_spp, cap);
     const Point p = measure(adaptive).first;
-    std::printf(
-        "  %5d  %7.1f   %.4f  %.4f  |                           %4.0f%%  %4.0f%%  %4.0f%%   "
-        "%4.0f%%  "
-        "|                        %4.0f%%  %4.0f%%\n",
-        cap, p.samples, p.linear, p.display, saved(p.rays, at_error(p.linear, &Point::rays)),
-        saved(p.cpu_seconds, at_error(p.linear, &Point::cpu_seconds)),
-        saved(p.seconds, at_error(p.linear, &Point::seconds)),
-        saved(p.samples, at_error(p.linear, &Point::samples)),
-        saved(p.rays, at_error(p.display, &Point::rays, &Point::display)),
-        saved(p.cpu_seconds, at_error(p.display, &Point::cpu_seconds, &Point::display)));
+    appendf(adaptive_rows,
+            "  %5d  %7.1f   %.4f  %.4f  |                           %4.0f%%  %4.0f%%  %4.0f%%   "
+            "%4.0f%%  "
+            "|                        %4.0f%%  %4.0f%%\n",
+            cap, p.samples, p.linear, p.display, saved(p.rays, at_error(p.linear, &Point::rays)),
+            saved(p.cpu_seconds, at_error(p.linear, &Point::cpu_seconds)),
+            saved(p.seconds, at_error(p.linear, &Point::seconds)),
+            saved(p.samples, at_error(p.linear, &Point::samples)),
+            saved(p.rays, at_error(p.display, &Point::rays, &Point::display)),
+            saved(p.cpu_seconds, at_error(p.display, &Point::cpu_seconds, &Point::display)));
   }
 
   // Time to 1% linear with adaptive sampling: the cap at the ladder's top, the target
@@ -413,7 +431,8 @@ int run_bench(const RenderOptions& given) {
     };
     const double wall = at_1(&Point::seconds), cpu = at_1(&Point::cpu_seconds),
                  ray_count = at_1(&Point::rays);
-    std::printf(
+    appendf(
+        adaptive_rows,
         "  time to 1%% RMSE, linear, adaptive (--noise %.4f, cap %d: %.1f mean spp, %.4f): %.2f s "
         "= %.1f s scaled to 1280x720 (goal < 8 s)\n",
         target, max_spp, p.samples, p.linear, wall, wall * pixels_scale);
@@ -421,16 +440,20 @@ int run_bench(const RenderOptions& given) {
     const std::optional<double> plain_cpu = at_error(0.01, &Point::cpu_seconds);
     const std::optional<double> plain_rays = at_error(0.01, &Point::rays);
     if (plain_wall && plain_cpu && plain_rays) {
-      std::printf(
-          "    against --noise 0 at 1%%: x%.2f sooner by the wall clock (%.2f s), x%.2f by CPU "
-          "time (%.2f s against %.2f s), x%.2f fewer rays (%.3g against %.3g); CPU per ray "
-          "%.0f ns against %.0f ns (x%.2f)\n",
-          *plain_wall / wall, *plain_wall, *plain_cpu / cpu, cpu, *plain_cpu,
-          *plain_rays / ray_count, ray_count, *plain_rays, 1e9 * cpu / ray_count,
-          1e9 * *plain_cpu / *plain_rays, (cpu / ray_count) / (*plain_cpu / *plain_rays));
+      appendf(adaptive_rows,
+              "    against --noise 0 at 1%%: x%.2f sooner by the wall clock (%.2f s), x%.2f by CPU "
+              "time (%.2f s against %.2f s), x%.2f fewer rays (%.3g against %.3g); CPU per ray "
+              "%.0f ns against %.0f ns (x%.2f)\n",
+              *plain_wall / wall, *plain_wall, *plain_cpu / cpu, cpu, *plain_cpu,
+              *plain_rays / ray_count, ray_count, *plain_rays, 1e9 * cpu / ray_count,
+              1e9 * *plain_cpu / *plain_rays, (cpu / ray_count) / (*plain_cpu / *plain_rays));
     }
     break;
   }
+
+  std::fputs(ladder_rows.c_str(), stdout);
+  std::fputs(ladder_summary.c_str(), stdout);
+  std::fputs(adaptive_rows.c_str(), stdout);
 
   // Where the variance comes from: each strategy alone, by the squared difference of two
   // renders of independent seeds (half of it is one render's variance, no reference
