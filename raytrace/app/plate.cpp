@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "solver/model/input_error.h"
 
@@ -33,7 +34,8 @@ PlateLayout plate_layout(int panels, int width, int height) {
   p.panel_width = (width - (p.columns + 1) * p.gutter) / p.columns;
   // Two lines of text, legible at print size yet below a tenth of the panel's width.
   p.caption_px = std::clamp(p.panel_width / 14, 9, 28);
-  p.caption_height = static_cast<int>(std::lround(2.9 * p.caption_px));
+  p.ruler_height = static_cast<int>(std::lround(1.35 * p.caption_px));
+  p.caption_height = p.ruler_height + static_cast<int>(std::lround(2.9 * p.caption_px));
   if (height <= 0) {
     p.panel_height = p.panel_width * 5 / 4;
     p.height = p.rows * (p.panel_height + p.caption_height) + (p.rows + 1) * p.gutter;
@@ -98,11 +100,109 @@ void draw_caption(Srgb8Image& plate, const TextRaster& text, const PlateLayout& 
     while (size > 6 && text.width(line, size) > layout.panel_width) --size;
     return size;
   };
-  text.draw(band, 0, static_cast<int>(std::lround(1.15 * px)), caption.title,
+  const int below_ruler = layout.ruler_height;
+  text.draw(band, 0, below_ruler + static_cast<int>(std::lround(1.15 * px)), caption.title,
             fitted(caption.title, px), kPlateInk);
-  text.draw(band, 0, static_cast<int>(std::lround(2.35 * px)), caption.detail,
+  text.draw(band, 0, below_ruler + static_cast<int>(std::lround(2.35 * px)), caption.detail,
             fitted(caption.detail, static_cast<int>(std::lround(0.85 * px))), kPlateInk);
   copy_rows(false);
+}
+
+std::optional<PanelScale> side_scale(const CameraDesc& camera, int panel_height) {
+  if (camera.ortho_height <= 0.0f || panel_height <= 0) return std::nullopt;
+  // The film's horizontal, as Camera builds it: forward × up.
+  const Vec3f forward = glm::normalize(camera.target - camera.eye);
+  const Vec3f right = glm::normalize(glm::cross(forward, camera.up));
+  if (!(std::abs(right.x) >= std::cos(glm::radians(0.1f)))) return std::nullopt;
+  // The film's centre is on the eye (travel: a still's camera stands still, else its
+  // mid-shutter place); a column's parallel ray lies at eye.x + right.x · s.
+  Vec3f eye = camera.eye;
+  if (!camera.travel.empty()) eye += camera.travel[camera.travel.size() / 2];
+  const double per_metre = static_cast<double>(panel_height) / camera.ortho_height;
+  return PanelScale{eye.x, std::copysign(per_metre, static_cast<double>(right.x))};
+}
+
+std::vector<RulerTick> ruler_ticks(const PanelScale& scale, int panel_width,
+                                   const std::function<int(const std::string&)>& label_width,
+                                   int gap) {
+  std::vector<RulerTick> ticks;
+  const double spacing = std::abs(scale.pixels_per_metre);  // pixels a metre
+  if (!(spacing > 0.0) || panel_width <= 0) return ticks;
+  // The panel's x range; the ticks counted in tenths of a metre, so 0.5 m is exact.
+  const double a = scale.x_at_centre - 0.5 * panel_width / spacing;
+  const double b = scale.x_at_centre + 0.5 * panel_width / spacing;
+  const long first = static_cast<long>(std::ceil(std::min(a, b) * 10.0 - 1e-9));
+  const long last = static_cast<long>(std::floor(std::max(a, b) * 10.0 + 1e-9));
+  const bool minors = 0.1 * spacing >= 4.0;
+  const bool majors = 0.5 * spacing >= 3.0;
+  auto name = [](long tenths) {
+    char s[32];
+    std::snprintf(s, sizeof s, "%g m", static_cast<double>(tenths) / 10.0);
+    return std::string(s);
+  };
+  // Numbered every `step` tenths (0.5, 1, 2, 5, 10, 20… m): the first at which the widest
+  // number and a gap fit between two numbered ticks.
+  auto numbers_fit = [&](long step) {
+    int widest = 0;
+    for (long t = first - (first % step) - step; t <= last + step; t += step)
+      widest = std::max(widest, label_width(name(t)));
+    return widest + gap <= static_cast<double>(step) * 0.1 * spacing;
+  };
+  long step = 5;
+  for (long decade = 1; decade < 100000000L && !numbers_fit(step); decade *= 10) {
+    for (const long m : {10L, 20L, 50L}) {
+      step = m * decade;
+      if (numbers_fit(step)) break;
+    }
+  }
+  for (long t = first; t <= last; ++t) {
+    const bool numbered = t % step == 0, major = numbered || t % 5 == 0;
+    if (!numbered && !(major ? majors : minors)) continue;
+    RulerTick tick{scale.column(static_cast<double>(t) / 10.0, panel_width), major, ""};
+    if (numbered) {
+      const std::string label = name(t);
+      const double half = 0.5 * label_width(label);
+      // Whole inside the panel, or not at all.
+      if (tick.column - half >= 0.0 && tick.column + half <= panel_width) tick.label = label;
+    }
+    ticks.push_back(std::move(tick));
+  }
+  return ticks;
+}
+
+void draw_ruler(Srgb8Image& plate, const TextRaster& text, const PlateLayout& layout, int i,
+                const PanelScale& scale) {
+  const std::array<int, 2> corner = layout.origin(i);
+  const int x0 = corner[0], top = corner[1] + layout.panel_height;
+  const int px = layout.caption_px;
+  const int number_px = std::max(7, static_cast<int>(std::lround(0.62 * px)));
+  const int line_y = top + std::max(1, static_cast<int>(std::lround(0.18 * px)));
+  const int thickness = std::max(1, px / 14);
+  const int minor_length = std::max(2, static_cast<int>(std::lround(0.25 * px)));
+  const int major_length = std::max(3, static_cast<int>(std::lround(0.45 * px)));
+  // Rectangles clipped to the panel's columns and the ruler's rows: nothing leaves them.
+  auto fill = [&](int xa, int xb, int ya, int yb, const std::array<uint8_t, 3>& colour) {
+    xa = std::max(xa, x0), xb = std::min({xb, x0 + layout.panel_width, plate.width});
+    ya = std::max(ya, top), yb = std::min({yb, top + layout.ruler_height, plate.height});
+    for (int y = ya; y < yb; ++y) {
+      for (int x = xa; x < xb; ++x) {
+        std::copy(colour.begin(), colour.end(), &plate.rgb[(size_t(y) * plate.width + x) * 3]);
+      }
+    }
+  };
+  fill(x0, x0 + layout.panel_width, line_y, line_y + thickness, kPlateInk);
+  const std::vector<RulerTick> ticks = ruler_ticks(
+      scale, layout.panel_width, [&](const std::string& s) { return text.width(s, number_px); },
+      number_px / 2);
+  for (const RulerTick& tick : ticks) {
+    const int x = x0 + static_cast<int>(std::floor(tick.column)) - thickness / 2;
+    fill(x, x + thickness, line_y, line_y + (tick.major ? major_length : minor_length),
+         tick.major ? kPlateInk : kPlateTick);
+    if (tick.label.empty()) continue;
+    const int w = text.width(tick.label, number_px);
+    text.draw(plate, x0 + static_cast<int>(std::lround(tick.column - 0.5 * w)),
+              line_y + major_length + number_px, tick.label, number_px, kPlateInk);
+  }
 }
 
 }  // namespace walk::rt

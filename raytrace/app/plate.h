@@ -5,11 +5,14 @@
 #pragma once
 
 #include <array>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "raytrace/app/text_raster.h"
 #include "raytrace/image.h"
+#include "raytrace/scene_desc.h"
 
 namespace walk::rt {
 
@@ -24,7 +27,8 @@ struct PlateLayout {
   int columns = 0, rows = 0;
   int panel_width = 0, panel_height = 0;  // each panel's render, pixels
   int gutter = 0;                         // between panels and around them
-  int caption_height = 0;                 // under each panel
+  int caption_height = 0;                 // under each panel: the ruler, then the text
+  int ruler_height = 0;                   // the top of the caption's band
   int caption_px = 0;                     // the caption's font size, pixels to the em
   int width = 0, height = 0;              // the whole plate
 
@@ -50,8 +54,46 @@ void place_panel(Srgb8Image& plate, const std::vector<uint8_t>& panel_rgb,
 void draw_caption(Srgb8Image& plate, const TextRaster& text, const PlateLayout& layout, int i,
                   const Caption& caption);
 
+// How an orthographic side view maps the walk's axis onto a panel's columns: linearly, and
+// the same at every depth, so one ruler reads true for the whole panel.
+struct PanelScale {
+  double x_at_centre = 0.0;       // world x (m) at the panel's middle (the film's centre)
+  double pixels_per_metre = 0.0;  // negative where x grows to the left
+  double column(double x, int panel_width) const {
+    return 0.5 * panel_width + (x - x_at_centre) * pixels_per_metre;
+  }
+};
+
+// The scale of `camera` on a panel `panel_height` pixels tall: for an orthographic camera
+// whose film's horizontal runs along ±x (to 0.1°); empty for a perspective or an oblique
+// view, where x has no one scale.
+std::optional<PanelScale> side_scale(const CameraDesc& camera, int panel_height);
+
+// One mark of a ruler: its column in the panel, whether it is a major (every 0.5 m) or a
+// minor (every 0.1 m) tick, and its number ("1.5 m"), empty for most ticks.
+struct RulerTick {
+  double column;
+  bool major;
+  std::string label;
+};
+
+// The ruler's marks inside a panel `panel_width` wide: minor ticks when they stand at
+// least 4 pixels apart, majors when 3 apart, numbered every 0.5, 1, 2, 5, 10… m, the first
+// step at which no two numbers (each `label_width` wide, plus a gap of `gap` pixels) touch
+// and none crosses the panel's sides.
+std::vector<RulerTick> ruler_ticks(const PanelScale& scale, int panel_width,
+                                   const std::function<int(const std::string&)>& label_width,
+                                   int gap);
+
+// A metric ruler along the top of panel i's caption band: the walk's x in metres under
+// each column of the panel, so strides and feet can be read off the plate (Muybridge's
+// subjects walked before a numbered grid).
+void draw_ruler(Srgb8Image& plate, const TextRaster& text, const PlateLayout& layout, int i,
+                const PanelScale& scale);
+
 // The paper around the panels, sRGB.
 inline constexpr std::array<uint8_t, 3> kPlatePaper{246, 244, 238};
 inline constexpr std::array<uint8_t, 3> kPlateInk{24, 24, 28};
+inline constexpr std::array<uint8_t, 3> kPlateTick{120, 120, 124};  // the ruler's tenths
 
 }  // namespace walk::rt

@@ -417,7 +417,12 @@ bool Run::render_plate(const ImageJob& job, int position, ProgressBar& bar,
                                   [&](double f) { bar.update(position, (i + f) / n, label); });
     place_panel(linear, r.image, layout, i);
     place_panel(paper, to_srgb8(r.image, ToneSettings{options_.exposure}), layout, i);
-    if (text) draw_caption(paper, *text, layout, i, job.panels[size_t(i)].caption);
+    if (text) {
+      // A side view's ruler, then the caption under it (draw_caption keeps the band's top).
+      if (const std::optional<PanelScale> scale = side_scale(desc.camera, layout.panel_height))
+        draw_ruler(paper, *text, layout, i, *scale);
+      draw_caption(paper, *text, layout, i, job.panels[size_t(i)].caption);
+    }
     total.spp = std::max(total.spp, r.spp);
     total.seconds += r.seconds;
     total.partial = r.partial;

@@ -6,6 +6,7 @@
 #include <unistd.h>
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,7 @@
 #include "raytrace/app/plate.h"
 #include "raytrace/app/text_raster.h"
 #include "raytrace/app/walk_scene.h"
+#include "raytrace/camera.h"
 #include "solver/model/input_error.h"
 #include "solver/model/state_machine.h"
 
@@ -251,6 +253,112 @@ TEST_CASE("plate: captions are drawn in their band, and narrow ones shrink to fi
   }
   CHECK(inked > 50);
   CHECK(outside == 0);
+}
+
+TEST_CASE("plate ruler: an orthographic side view's scale, against the camera's own rays") {
+  // Film 2 m tall on 100 pixels: 50 pixels a metre; the film's centre on the eye, x = 1.
+  walk::rt::CameraDesc camera;
+  camera.eye = {1.0f, 1.0f, 5.0f};
+  camera.target = {1.0f, 1.0f, 0.0f};
+  camera.ortho_height = 2.0f;
+  const auto scale = walk::rt::side_scale(camera, 100);
+  REQUIRE(scale.has_value());
+  CHECK(scale->x_at_centre == Approx(1.0));
+  CHECK(scale->pixels_per_metre == Approx(50.0));
+  // Looking along -z, forward x up = +x: x = 1.6 m is 0.6 m right of the centre, column 80.
+  CHECK(scale->column(1.6, 100) == Approx(80.0));
+  const walk::rt::Camera rays(camera, 100, 100);
+  CHECK(rays.generate({80.0f, 50.0f}, {0.5f, 0.5f}, 0.5f).origin.x == Approx(1.6f));
+  // From the other side x grows to the left: the same column shows x = 0.4 m.
+  camera.eye.z = -5.0f;
+  const auto mirrored = walk::rt::side_scale(camera, 100);
+  REQUIRE(mirrored.has_value());
+  CHECK(mirrored->pixels_per_metre == Approx(-50.0));
+  CHECK(walk::rt::Camera(camera, 100, 100).generate({80.0f, 50.0f}, {0.5f, 0.5f}, 0.5f).origin.x ==
+        Approx(0.4f));
+  // No one scale: an oblique view (30 degrees round), or a perspective camera.
+  camera.eye = {1.0f + 5.0f * std::sin(0.5236f), 1.0f, 5.0f * std::cos(0.5236f)};
+  CHECK_FALSE(walk::rt::side_scale(camera, 100).has_value());
+  camera.eye = {1.0f, 1.0f, 5.0f};
+  camera.ortho_height = 0.0f;
+  CHECK_FALSE(walk::rt::side_scale(camera, 100).has_value());
+}
+
+TEST_CASE("plate ruler: tenths, majors every 0.5 m, numbers where they have room") {
+  // x from 0 to 2 m across 100 pixels: tenths 5 pixels apart.
+  const walk::rt::PanelScale scale{1.0, 50.0};
+  auto labels = [](const std::vector<walk::rt::RulerTick>& ticks) {
+    std::vector<std::string> out;
+    for (const auto& t : ticks)
+      if (!t.label.empty()) out.push_back(t.label);
+    return out;
+  };
+  const auto ticks = walk::rt::ruler_ticks(
+      scale, 100, [](const std::string&) { return 20; }, 4);
+  CHECK(ticks.size() == 21);  // 0.0, 0.1, … 2.0
+  CHECK(std::count_if(ticks.begin(), ticks.end(), [](const auto& t) { return t.major; }) == 5);
+  CHECK(ticks[7].column == Approx(35.0));  // 0.7 m
+  // 20 + 4 pixels fit in 0.5 m = 25: numbered every 0.5 m, but not at 0 and 2 m, whose
+  // numbers would cross the panel's sides.
+  CHECK(labels(ticks) == std::vector<std::string>{"0.5 m", "1 m", "1.5 m"});
+  // 30 + 4 do not: every metre.
+  CHECK(labels(walk::rt::ruler_ticks(
+            scale, 100, [](const std::string&) { return 30; }, 4)) ==
+        std::vector<std::string>{"1 m"});
+  // Tenths 3 pixels apart are too close: only the majors are left.
+  const auto coarse = walk::rt::ruler_ticks(
+      {1.0, 30.0}, 100, [](const std::string&) { return 10; }, 2);
+  CHECK(std::all_of(coarse.begin(), coarse.end(), [](const auto& t) { return t.major; }));
+  // At any scale, with the real font: the numbers stay inside and never touch.
+  const std::unique_ptr<walk::rt::TextRaster> text = walk::rt::TextRaster::load();
+  if (!text) return;
+  for (const double per_metre : {-400.0, 3.0, 8.0, 21.0, 57.0, 140.0, 900.0}) {
+    INFO(per_metre << " pixels a metre");
+    auto width = [&](const std::string& s) { return text->width(s, 12); };
+    double previous_right = -1e9;
+    for (const auto& t : walk::rt::ruler_ticks({-3.3, per_metre}, 260, width, 6)) {
+      if (t.label.empty()) continue;
+      const double left = t.column - 0.5 * width(t.label), right = t.column + 0.5 * width(t.label);
+      CHECK(left >= 0.0);
+      CHECK(right <= 260.0);
+      if (per_metre > 0.0) CHECK(left >= previous_right + 6.0);
+      previous_right = right;
+    }
+  }
+}
+
+TEST_CASE("plate ruler: drawn in the band under its panel, a tick at each metre's column") {
+  const std::unique_ptr<walk::rt::TextRaster> text = walk::rt::TextRaster::load();
+  if (!text) {
+    WARN("skipped: no font at " << walk::rt::kCaptionFont);
+    return;
+  }
+  const PlateLayout p = plate_layout(2, 600, 0);  // panels 293 x 366 pixels
+  walk::rt::Srgb8Image plate{p.width, p.height,
+                             std::vector<uint8_t>(size_t(p.width) * p.height * 3, 255)};
+  const double per_metre = p.panel_height / 2.4;  // a 2.4 m film
+  const walk::rt::PanelScale scale{0.25, per_metre};
+  walk::rt::draw_ruler(plate, *text, p, 1, scale);
+  const auto [x0, y0] = p.origin(1);
+  const int top = y0 + p.panel_height;
+  auto dark = [&](int x, int y) { return plate.rgb[(size_t(y) * p.width + x) * 3] < 128; };
+  int outside = 0;
+  for (int y = 0; y < p.height; ++y) {
+    for (int x = 0; x < p.width; ++x) {
+      const bool ruler = x >= x0 && x < x0 + p.panel_width && y >= top && y < top + p.ruler_height;
+      outside += dark(x, y) && !ruler;
+    }
+  }
+  CHECK(outside == 0);
+  // The major ticks at 0 and 1 m: inked a little under the line; halfway between two
+  // tenths there is paper at the same height.
+  const int y = top + static_cast<int>(std::lround(0.18 * p.caption_px)) + 2;
+  for (const double x : {0.0, 1.0}) {
+    const int column = x0 + static_cast<int>(std::floor(scale.column(x, p.panel_width)));
+    CHECK(dark(column, y));
+    const int between = x0 + static_cast<int>(std::floor(scale.column(x + 0.05, p.panel_width)));
+    CHECK_FALSE(dark(between, y));
+  }
 }
 
 TEST_CASE("walk-render strip: a plate of numbered, captioned panels and a contact sheet") {
