@@ -329,17 +329,21 @@ int run_bench(const RenderOptions& given) {
     }
     return true;
   };
-  std::optional<double> linear_time, display_time;
+  std::optional<Point> linear_time, display_time;  // the first rungs below 1%
   while ((!linear_time || !display_time) && extend_ladder()) {
-    if (!display_time && ladder.back().display < 0.01) display_time = ladder.back().seconds;
-    if (!linear_time && ladder.back().linear < 0.01) linear_time = ladder.back().seconds;
+    if (!display_time && ladder.back().display < 0.01) display_time = ladder.back();
+    if (!linear_time && ladder.back().linear < 0.01) linear_time = ladder.back();
   }
-  auto report = [&](const char* what, const std::optional<double>& t) {
-    if (t) {
-      appendf(
-          ladder_summary,
-          "  time to 1%% RMSE, %-7s %6.2f s at %dx%d = %.1f s scaled to 1280x720 (goal < 60 s)\n",
-          what, *t, width, height, *t * pixels_scale);
+  // The wall clock counts the time other programs held the cores; CPU time over the
+  // threads is what the same work takes on idle cores (the tracer scales to within a few
+  // per cent on 2).
+  auto report = [&](const char* what, const std::optional<Point>& p) {
+    if (p) {
+      appendf(ladder_summary,
+              "  time to 1%% RMSE, %-7s %6.2f s at %dx%d (%d spp; CPU %.2f s = %.2f s on %d idle "
+              "cores) = %.1f s scaled to 1280x720 (goal < 60 s)\n",
+              what, p->seconds, width, height, p->spp, p->cpu_seconds, p->cpu_seconds / threads,
+              threads, p->seconds * pixels_scale);
     } else {
       appendf(ladder_summary, "  time to 1%% RMSE, %-7s not reached below %d spp\n", what, max_spp);
     }
@@ -434,8 +438,9 @@ int run_bench(const RenderOptions& given) {
     appendf(
         adaptive_rows,
         "  time to 1%% RMSE, linear, adaptive (--noise %.4f, cap %d: %.1f mean spp, %.4f): %.2f s "
-        "= %.1f s scaled to 1280x720 (goal < 8 s)\n",
-        target, max_spp, p.samples, p.linear, wall, wall * pixels_scale);
+        "(CPU %.2f s = %.2f s on %d idle cores) = %.1f s scaled to 1280x720 (goal < 8 s)\n",
+        target, max_spp, p.samples, p.linear, wall, cpu, cpu / threads, threads,
+        wall * pixels_scale);
     const std::optional<double> plain_wall = at_error(0.01, &Point::seconds);
     const std::optional<double> plain_cpu = at_error(0.01, &Point::cpu_seconds);
     const std::optional<double> plain_rays = at_error(0.01, &Point::rays);
