@@ -65,19 +65,27 @@ void OffscreenTarget::show_in_window() const {
 }
 
 std::vector<std::uint8_t> OffscreenTarget::read_rgb() const {
+  std::vector<std::uint8_t> rgb;
+  read_rgb(rgb);
+  return rgb;
+}
+
+void OffscreenTarget::read_rgb(std::vector<std::uint8_t>& rgb) const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
   const size_t row = static_cast<size_t>(width_) * 3;
-  std::vector<std::uint8_t> bottom_up(row * height_), top_down(row * height_);
+  rgb.resize(row * height_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
+  glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  for (int y = 0; y < height_; ++y) {
-    std::memcpy(&top_down[y * row], &bottom_up[(height_ - 1 - y) * row], row);
+  // GL's rows run bottom up: swapped in place, the top row first.
+  for (int y = 0; y < height_ / 2; ++y) {
+    std::swap_ranges(rgb.begin() + static_cast<std::ptrdiff_t>(y * row),
+                     rgb.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
+                     rgb.begin() + static_cast<std::ptrdiff_t>((height_ - 1 - y) * row));
   }
-  return top_down;
 }
 
 void WindowFrame::begin(int width, int height, int samples) {

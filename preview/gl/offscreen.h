@@ -22,6 +22,9 @@ class OffscreenTarget {
   void bind() const;                           // draw into it
   void show_in_window() const;                 // copy to the window's back buffer
   std::vector<std::uint8_t> read_rgb() const;  // top row first
+  // The same into `rgb`, resized to fit: a film reads every frame into one buffer (a
+  // fresh 2.7 MB a frame at 1280x720 cost its page faults each time).
+  void read_rgb(std::vector<std::uint8_t>& rgb) const;
 
  private:
   int width_, height_, samples_;

@@ -141,12 +141,14 @@ int VideoOutput::write(const FrameDrawer& drawer, ViewState& state, Size size, i
   // end at the last).
   if (!state.player.playing()) state.player.toggle_play(timeline);
   bool piped = true;
+  std::vector<std::uint8_t> pixels;  // each frame's, read into one buffer
   for (int i = 0; i < frames && piped && !interrupt_.interrupted(); ++i) {
     state.player.seek(i);
     scroll_with_state(drawer, state, size);
     target.bind();
     drawer.draw(state, size.width, size.height);
-    piped = write_all(ffmpeg.input(), target.read_rgb(), interrupt_);
+    target.read_rgb(pixels);
+    piped = write_all(ffmpeg.input(), pixels, interrupt_);
     bar.update(i, 1.0, "frame " + std::to_string(i));
   }
   bar.finish();
