@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <optional>
 #include <sstream>
 
 #include "preview/gl/offscreen.h"
@@ -30,29 +31,45 @@ std::string video_frame_rate(double dt) {
   return "1000000/" + std::to_string(micros);
 }
 
+namespace {
+
+// ffmpeg reading the raw frames of `size` at `frame_rate` from stdin.
+std::vector<std::string> ffmpeg_reading_frames(Size size, const std::string& frame_rate) {
+  // -y: the output's temporary exists already (AtomicFile made it, empty and exclusively).
+  return {"ffmpeg",
+          "-hide_banner",
+          "-loglevel",
+          "error",
+          "-y",
+          "-f",
+          "rawvideo",
+          "-pix_fmt",
+          "rgb24",
+          "-video_size",
+          std::to_string(size.width) + "x" + std::to_string(size.height),
+          "-framerate",
+          frame_rate,
+          "-i",
+          "pipe:0"};
+}
+
+}  // namespace
+
+std::vector<std::string> ffmpeg_palette_args(Size size, const std::string& frame_rate,
+                                             const std::string& palette) {
+  std::vector<std::string> args = ffmpeg_reading_frames(size, frame_rate);
+  // stats_mode=full: the palette of every pixel of the film, not of the frames' changes.
+  args.insert(args.end(),
+              {"-vf", "palettegen=stats_mode=full", "-frames:v", "1", "-update", "1", palette});
+  return args;
+}
+
 std::vector<std::string> ffmpeg_video_args(Size size, const std::string& frame_rate,
-                                           const std::string& path, bool gif) {
-  // -y: the temporary exists already (AtomicFile made it, empty and exclusively).
-  std::vector<std::string> args = {"ffmpeg",
-                                   "-hide_banner",
-                                   "-loglevel",
-                                   "error",
-                                   "-y",
-                                   "-f",
-                                   "rawvideo",
-                                   "-pix_fmt",
-                                   "rgb24",
-                                   "-video_size",
-                                   std::to_string(size.width) + "x" + std::to_string(size.height),
-                                   "-framerate",
-                                   frame_rate,
-                                   "-i",
-                                   "pipe:0"};
-  if (gif) {
-    // One palette for the whole film (the figure's colours stay put from frame to frame);
-    // ffmpeg holds the frames until it is made.
-    args.insert(args.end(),
-                {"-vf", "split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse"});
+                                           const std::string& path, const std::string& palette) {
+  std::vector<std::string> args = ffmpeg_reading_frames(size, frame_rate);
+  if (!palette.empty()) {
+    // The film's palette, made by the first pass, maps each frame as it comes.
+    args.insert(args.end(), {"-i", palette, "-lavfi", "[0:v][1:v]paletteuse"});
   } else {
     args.insert(args.end(), {"-c:v", "libx264", "-preset", "veryfast", "-crf", "18", "-pix_fmt",
                              "yuv420p", "-movflags", "+faststart"});
@@ -129,42 +146,63 @@ VideoOutput::VideoOutput(const std::string& path)
 int VideoOutput::write(const FrameDrawer& drawer, ViewState& state, Size size, int samples) {
   const walk::Timeline& timeline = state.timeline();
   const int frames = static_cast<int>(timeline.frames.size());
+  const std::string rate = video_frame_rate(timeline.spec.params.dt);
   const OffscreenTarget target(size.width, size.height, samples);
-  const walk::ProcessLog log("walk-preview-ffmpeg");
   const IgnoredSigpipe sigpipe;
-  walk::ChildProcess ffmpeg = walk::ChildProcess::start(
-      ffmpeg_video_args(size, video_frame_rate(timeline.spec.params.dt), file_.path(), gif_),
-      {log.path()}, walk::ProcessInput::Pipe);
-  walk::ProgressBar bar("walk-preview", frames, false);
+  // A GIF is drawn twice: once for its palette, once through it. One pass with the
+  // palette made on the way held every frame in ffmpeg until the last had come (about
+  // 2 GB for 305 frames at 1280x720); two hold one frame at a time.
+  const int passes = gif_ ? 2 : 1;
+  walk::ProgressBar bar("walk-preview", passes * frames, false);
   // A film plays: its HUD says so, and since nobody can scroll it, a lesson's text scrolls
   // through each state as the state plays (from its top at the state's first frame to its
   // end at the last).
   if (!state.player.playing()) state.player.toggle_play(timeline);
-  bool piped = true;
   std::vector<std::uint8_t> pixels;  // each frame's, read into one buffer
-  for (int i = 0; i < frames && piped && !interrupt_.interrupted(); ++i) {
-    state.player.seek(i);
-    scroll_with_state(drawer, state, size);
-    target.bind();
-    drawer.draw(state, size.width, size.height);
-    target.read_rgb(pixels);
-    piped = write_all(ffmpeg.input(), pixels, interrupt_);
-    bar.update(i, 1.0, "frame " + std::to_string(i));
-  }
-  bar.finish();
-  const int status = ffmpeg.wait();
-  if (interrupt_.interrupted()) {
-    std::cerr << "walk-preview: interrupted; no video written\n";
-    return 130;  // the temporary goes with file_
-  }
-  if (status != 0 || !piped) {
-    const std::string why = log.last_line();
-    if (why.find(std::strerror(ENOSPC)) != std::string::npos) {
-      throw walk::InputError("no space left writing " + walk::quoted_text(file_.target()));
+  // Every frame of the walk into a new ffmpeg running `args`; its exit status, or nothing
+  // after Ctrl-C. Throws InputError when ffmpeg fails or stops reading.
+  auto pass = [&](const std::vector<std::string>& args, int pass_index) -> std::optional<int> {
+    const walk::ProcessLog log("walk-preview-ffmpeg");
+    walk::ChildProcess ffmpeg =
+        walk::ChildProcess::start(args, {log.path()}, walk::ProcessInput::Pipe);
+    bool piped = true;
+    const std::string label = passes > 1 && pass_index == 0 ? "palette, frame " : "frame ";
+    for (int i = 0; i < frames && piped && !interrupt_.interrupted(); ++i) {
+      state.player.seek(i);
+      scroll_with_state(drawer, state, size);
+      target.bind();
+      drawer.draw(state, size.width, size.height);
+      target.read_rgb(pixels);
+      piped = write_all(ffmpeg.input(), pixels, interrupt_);
+      bar.update(pass_index * frames + i, 1.0, label + std::to_string(i));
     }
-    throw walk::InputError("--video " + walk::quoted_text(file_.target()) +
-                           ": ffmpeg failed (exit status " + std::to_string(status) +
-                           (why.empty() ? "" : ": " + why) + ")");
+    const int status = ffmpeg.wait();
+    if (interrupt_.interrupted()) return std::nullopt;
+    if (status != 0 || !piped) {
+      const std::string why = log.last_line();
+      if (why.find(std::strerror(ENOSPC)) != std::string::npos) {
+        throw walk::InputError("no space left writing " + walk::quoted_text(file_.target()));
+      }
+      throw walk::InputError("--video " + walk::quoted_text(file_.target()) +
+                             ": ffmpeg failed (exit status " + std::to_string(status) +
+                             (why.empty() ? "" : ": " + why) + ")");
+    }
+    return status;
+  };
+  // The palette is a temporary of its own in TMPDIR, removed whatever happens.
+  std::optional<walk::AtomicFile> palette;
+  bool done = true;
+  if (gif_) {
+    palette.emplace((fs::temp_directory_path() / "walk-preview-palette.png").string());
+    done = pass(ffmpeg_palette_args(size, rate, palette->path()), 0).has_value();
+  }
+  done = done && pass(ffmpeg_video_args(size, rate, file_.path(), palette ? palette->path() : ""),
+                      passes - 1)
+                     .has_value();
+  bar.finish();
+  if (!done) {
+    std::cerr << "walk-preview: interrupted; no video written\n";
+    return 130;  // the temporaries go with file_ and palette
   }
   file_.commit();
   return 0;

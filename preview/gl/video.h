@@ -20,10 +20,14 @@ namespace preview {
 std::string video_frame_rate(double dt);
 
 // ffmpeg reading raw top-row-first RGB frames of `size` from stdin and writing `path`:
-// .gif through palettegen/paletteuse (one palette made for the whole film), else H.264
-// in yuv420p (plays everywhere; the sides must be even).
+// a GIF through `palette` (paletteuse) when one is given, else H.264 in yuv420p (plays
+// everywhere; the sides must be even).
 std::vector<std::string> ffmpeg_video_args(Size size, const std::string& frame_rate,
-                                           const std::string& path, bool gif);
+                                           const std::string& path, const std::string& palette);
+// The GIF's first pass: the same frames into one palette of the whole film (palettegen),
+// written to `palette` (a PNG).
+std::vector<std::string> ffmpeg_palette_args(Size size, const std::string& frame_rate,
+                                             const std::string& palette);
 
 // The video's file, checked before anything is drawn: ffmpeg on PATH, the folder there
 // and writable (AtomicFile makes its temporary there now). Throws InputError, one line.

@@ -2,6 +2,7 @@
 // frame per timeline frame (counted independently, as walk-solve's CSV rows), the walk's
 // 1/dt frame rate, the size asked; bad input is one line and exit 2 before anything is
 // drawn, and no run that fails or is interrupted leaves a file.
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -75,6 +76,25 @@ std::string probe(const fs::path& dir, const std::string& file) {
   return line;
 }
 
+// The largest resident set (KB) of any process of `command` run in `dir` (wait4's rusage
+// covers the child and every descendant it waited for: walk-preview, its ffmpeg, Xvfb).
+long max_rss_kb(const fs::path& dir, const std::string& command) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (chdir(dir.c_str()) != 0) _exit(127);
+    const std::string full = command + " >stdout.txt 2>stderr.txt";
+    execl("/bin/sh", "sh", "-c", full.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  if (pid < 0 || wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) ||
+      WEXITSTATUS(status) != 0) {
+    return -1;
+  }
+  return usage.ru_maxrss;
+}
+
 bool have_tools() {
   return std::system(
              "command -v ffmpeg >/dev/null && command -v ffprobe >/dev/null && "
@@ -113,6 +133,34 @@ TEST_CASE(
   std::vector<std::string> left = outputs(dir);
   std::sort(left.begin(), left.end());
   CHECK(left == std::vector<std::string>{"walk.gif", "walk.mp4"});
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a GIF's memory does not grow with its frames: the palette is a pass of its own") {
+  if (!have_tools()) {
+    WARN("skipped: ffmpeg, ffprobe or xvfb-run is not installed");
+    return;
+  }
+  const fs::path dir = scratch("gif-memory");
+  const std::string one = "--figure stick --steps 1", four = "--figure stick --steps 4";
+  const int extra = timeline_frames(dir, four) - timeline_frames(dir, one);
+  REQUIRE(extra > 200);
+  const std::string server = std::to_string(5200 + getpid() % 4000);
+  auto film = [&](const std::string& walk) {
+    return max_rss_kb(dir, "timeout 300 xvfb-run -a -n " + server +
+                               " -s '-screen 0 1280x1024x24 -noreset' " + kProgram + " " + walk +
+                               " --video walk.gif --size 480x270");
+  };
+  const long short_film = film(one), long_film = film(four);
+  INFO("max RSS " << short_film << " KB for 1 step, " << long_film << " KB for 4 steps");
+  REQUIRE(short_film > 0);
+  REQUIRE(long_film > 0);
+  // One palette made on the way held every frame in ffmpeg: 4 steps took 282 MB more than
+  // 1 at 640x360, over twice the extra frames' raw bytes. Two passes hold one frame.
+  const long extra_frames_kb = static_cast<long>(extra) * 480 * 270 * 3 / 1024;
+  CHECK(long_film - short_film < extra_frames_kb / 4);
+  // The film is whole: a GIF of every frame.
+  CHECK(probe(dir, "walk.gif").find("gif,480,270,") == 0);
   fs::remove_all(dir);
 }
 
@@ -173,5 +221,30 @@ TEST_CASE("Ctrl-C during --video exits 130 and leaves neither the video nor its 
   CHECK(run.out == "status 130\n");
   CHECK(run.err.find("interrupted; no video written") != std::string::npos);
   CHECK(outputs(dir).empty());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Ctrl-C during a GIF's palette pass leaves no GIF, no temporary and no palette") {
+  if (!have_tools()) {
+    WARN("skipped: ffmpeg, ffprobe or xvfb-run is not installed");
+    return;
+  }
+  const fs::path dir = scratch("interrupted-gif");
+  fs::create_directories(dir / "tmp");
+  const Run run =
+      under_xvfb(dir, "TMPDIR=\"$PWD/tmp\" " + kProgram +
+                          " --figure stick --steps 200 --video walk.gif --size 64x64 &\n"
+                          "pid=$!\n"
+                          "i=0; while [ -z \"$(ls -A tmp | grep palette)\" ] && [ $i -lt 600 ]; do "
+                          "sleep 0.1; i=$((i+1)); done\n"
+                          "sleep 1\n"
+                          "kill -INT $pid\n"
+                          "wait $pid; echo \"status $?\"\n");
+  INFO(run.err);
+  CHECK(run.out == "status 130\n");
+  CHECK(run.err.find("interrupted; no video written") != std::string::npos);
+  std::vector<std::string> left = outputs(dir);
+  CHECK(left == std::vector<std::string>{"tmp"});
+  CHECK(fs::is_empty(dir / "tmp"));
   fs::remove_all(dir);
 }
