@@ -152,6 +152,23 @@ std::string states_section(const Lesson& lesson, const Timeline& timeline, const
   return out;
 }
 
+// A number's text with its decimals grouped in threes ("0.341 811 793 895"), the way
+// ISO 80000 sets long numbers: a gap drawn by CSS, not a character, so a copied number
+// is whole, and a line-break opportunity (<wbr>) at each gap, so a narrow cell wraps a
+// long number between groups rather than anywhere.
+std::string grouped_number(const std::string& number) {
+  const size_t point = number.find('.');
+  if (point == std::string::npos) return number;
+  const size_t end = std::min(number.find_first_not_of("0123456789", point + 1), number.size());
+  // Each group but the last carries the gap on its right, so a wrapped line starts flush.
+  std::string out;
+  size_t from = 0;
+  for (size_t at = point + 4; at < end; from = at, at += 3) {
+    out += "<span class=\"g\">" + number.substr(from, at - from) + "</span><wbr>";
+  }
+  return out + number.substr(from);
+}
+
 std::string examples_section(const LessonReport& report) {
   std::string out =
       "<h2>Worked examples</h2>\n<p>Each number below was derived by hand (the derivation is "
@@ -168,9 +185,9 @@ std::string examples_section(const LessonReport& report) {
     if (inputs.empty()) inputs = "the lesson's walk";
     out += "<tr><td><b>" + xml_escape(e.title) + "</b><br><small>" + xml_escape(e.id) +
            "</small></td><td>" + xml_escape(inputs) + "</td><td><code>" + xml_escape(e.probe) +
-           "</code></td><td class=\"num\">" + full_number(e.expected) + unit + "<br>± " +
-           full_number(e.tolerance) + "</td><td class=\"num\">" +
-           (r.error.empty() ? full_number(r.actual) + unit : xml_escape(r.error)) +
+           "</code></td><td class=\"num\">" + grouped_number(full_number(e.expected)) + unit +
+           "<br>± " + grouped_number(full_number(e.tolerance)) + "</td><td class=\"num\">" +
+           (r.error.empty() ? grouped_number(full_number(r.actual)) + unit : xml_escape(r.error)) +
            "</td><td class=\"" + (r.passed ? "pass\">passed" : "fail\">FAILED") +
            (!r.passed && !e.solver_bug.empty() ? "<br><small>known bug</small>" : "") +
            "</td></tr>\n";

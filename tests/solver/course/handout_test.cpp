@@ -12,6 +12,7 @@
 #include "solver/course/handout.h"
 #include "solver/course/lesson.h"
 #include "solver/course/lesson_check.h"
+#include "solver/io/number_text.h"
 #include "solver/io/plot.h"
 #include "solver/model/state_machine.h"
 #include "tests/support/text_file.h"
@@ -107,6 +108,38 @@ TEST_CASE("the tag checker finds what it is for", "[handout]") {
   CHECK(unbalanced_tag("<div>") == "<div> is never closed");
   CHECK(unbalanced_tag("</i>") == "</i> closes nothing");
   CHECK_FALSE(unbalanced_tag("<p").empty());
+}
+
+TEST_CASE("the examples' numbers: decimals in threes, breakable between groups, whole when copied",
+          "[lessons][handout]") {
+  const walk::Lesson lesson =
+      walk::load_lesson((fs::path(WALK_SOURCE_DIR) / "lessons" / "03-step.toml").string());
+  const walk::LessonReport report = walk::check_lesson(lesson);
+  const fs::path dir = fs::temp_directory_path() / "walk-handout-numbers-test";
+  fs::remove_all(dir);
+  const std::string html = read_text(
+      walk::write_handout(lesson, report, walk::solve_walk(lesson.walk), dir.string(), ""));
+  // Lesson 3's cos 72° = (√5 − 1)/4 = 0.309016994375 (12 digits): three groups after the
+  // first three decimals, a break opportunity between each, the gap drawn by CSS.
+  CHECK(has(html,
+            "<td class=\"num\"><span class=\"g\">0.309</span><wbr><span class=\"g\">016</span>"
+            "<wbr><span class=\"g\">994</span><wbr>375 m<br>± 1e-09</td>"));
+  CHECK(has(html, "td.num span.g { margin-right: 0.2em; }"));
+  // Without the tags, each number is full_number's text, as CSV and JSON write it.
+  std::string text;
+  bool in_tag = false;
+  for (const char c : html) {
+    if (c == '<') in_tag = true;
+    if (!in_tag) text += c;
+    if (c == '>') in_tag = false;
+  }
+  CHECK(has(text, "0.309016994375 m"));
+  for (const walk::ExampleResult& r : report.results) {
+    INFO(r.example->id);
+    CHECK(has(text, walk::full_number(r.example->expected)));
+    if (r.error.empty()) CHECK(has(text, walk::full_number(r.actual)));
+  }
+  fs::remove_all(dir);
 }
 
 TEST_CASE("every lesson's handout is the whole template filled and its tags balanced",
