@@ -3,6 +3,7 @@
 #include <GL/gl.h>
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include "preview/keys.h"
@@ -142,8 +143,10 @@ void draw_param_panel(const TextRenderer& text, const ViewState& state,
     for (const auto& [x, sign] :
          {std::pair{panel.minus_x, "\u2212"}, std::pair{panel.plus_x, "+"}}) {
       draw_panel({x, top + 0.1 * px, panel.button_width, panel.row_height - 0.2 * px}, 0.95f);
-      text.draw(x + 0.5 * (panel.button_width - text.width(sign, px)), baseline, sign, px,
-                colours::kHeading);
+      // On whole pixels: the minus is a stroke a pixel or two thick, which a fractional
+      // baseline spread over two rows at half strength (it looked faint beside the +).
+      text.draw(std::round(x + 0.5 * (panel.button_width - text.width(sign, px))),
+                std::round(baseline), sign, px, colours::kHeading);
     }
   }
   // Rows above or below the window: say so, as the lesson panel does.
