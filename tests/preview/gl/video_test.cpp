@@ -95,6 +95,24 @@ long max_rss_kb(const fs::path& dir, const std::string& command) {
   return usage.ru_maxrss;
 }
 
+// A long walk's film started under Xvfb (`env` before the program, such as TMPDIR=…) and
+// interrupted once drawing has begun: when `ls -A folder | grep pattern` finds the
+// temporary (it exists from the check on, with Ctrl-C already caught), and a second more.
+// The script prints the program's exit status.
+Run interrupt_film(const fs::path& dir, const std::string& env, const std::string& video,
+                   const std::string& folder, const std::string& pattern) {
+  return under_xvfb(dir, env + kProgram + " --figure stick --steps 200 --video " + video +
+                             " --size 64x64 &\n"
+                             "pid=$!\n"
+                             "i=0; while [ -z \"$(ls -A " +
+                             folder + " | grep " + pattern +
+                             ")\" ] && [ $i -lt 600 ]; do "
+                             "sleep 0.1; i=$((i+1)); done\n"
+                             "sleep 1\n"
+                             "kill -INT $pid\n"
+                             "wait $pid; echo \"status $?\"\n");
+}
+
 bool have_tools() {
   return std::system(
              "command -v ffmpeg >/dev/null && command -v ffprobe >/dev/null && "
@@ -206,17 +224,7 @@ TEST_CASE("Ctrl-C during --video exits 130 and leaves neither the video nor its 
     return;
   }
   const fs::path dir = scratch("interrupted");
-  // A long walk, interrupted once drawing has begun (the temporary exists from the check
-  // on, with Ctrl-C already caught); the script prints the program's exit status.
-  const Run run = under_xvfb(
-      dir, kProgram +
-               " --figure stick --steps 200 --video walk.mp4 --size 64x64 &\n"
-               "pid=$!\n"
-               "i=0; while [ -z \"$(ls -A . | grep '^\\.walk')\" ] && [ $i -lt 600 ]; do "
-               "sleep 0.1; i=$((i+1)); done\n"
-               "sleep 1\n"
-               "kill -INT $pid\n"
-               "wait $pid; echo \"status $?\"\n");
+  const Run run = interrupt_film(dir, "", "walk.mp4", ".", "'^\\.walk'");
   INFO(run.err);
   CHECK(run.out == "status 130\n");
   CHECK(run.err.find("interrupted; no video written") != std::string::npos);
@@ -231,15 +239,7 @@ TEST_CASE("Ctrl-C during a GIF's palette pass leaves no GIF, no temporary and no
   }
   const fs::path dir = scratch("interrupted-gif");
   fs::create_directories(dir / "tmp");
-  const Run run =
-      under_xvfb(dir, "TMPDIR=\"$PWD/tmp\" " + kProgram +
-                          " --figure stick --steps 200 --video walk.gif --size 64x64 &\n"
-                          "pid=$!\n"
-                          "i=0; while [ -z \"$(ls -A tmp | grep palette)\" ] && [ $i -lt 600 ]; do "
-                          "sleep 0.1; i=$((i+1)); done\n"
-                          "sleep 1\n"
-                          "kill -INT $pid\n"
-                          "wait $pid; echo \"status $?\"\n");
+  const Run run = interrupt_film(dir, "TMPDIR=\"$PWD/tmp\" ", "walk.gif", "tmp", "palette");
   INFO(run.err);
   CHECK(run.out == "status 130\n");
   CHECK(run.err.find("interrupted; no video written") != std::string::npos);
