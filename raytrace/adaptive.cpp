@@ -46,6 +46,16 @@ void window_mean(std::span<const double> values, int width, int height, int radi
   }
 }
 
+double projected_error(std::span<const HalfBuffers> pixels, std::span<const double> relative_errors,
+                       std::span<const unsigned char> converged, int cap) {
+  double sum = 0.0;
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    const double falls = converged[i] ? 1.0 : std::min(1.0, pixels[i].samples() / double(cap));
+    sum += relative_errors[i] * falls;
+  }
+  return pixels.empty() ? 0.0 : sum / static_cast<double>(pixels.size());
+}
+
 size_t update_converged(std::span<const HalfBuffers> pixels, int width, int height,
                         const StoppingRule& rule, std::span<double> relative_errors,
                         std::span<double> window, std::span<unsigned char> converged) {
@@ -54,7 +64,12 @@ size_t update_converged(std::span<const HalfBuffers> pixels, int width, int heig
     relative_errors[i] = relative_squared_error(pixels[i], image_mean, rule.floor);
   }
   window_mean(relative_errors, width, height, rule.radius, window);
-  const double target_squared = rule.target * rule.target;
+  double target_squared = rule.target * rule.target;
+  if (rule.cap > 0 && rule.cap_share > 0.0) {
+    const double projected = projected_error(pixels, relative_errors, converged, rule.cap);
+    if (std::isfinite(projected))
+      target_squared = std::max(target_squared, rule.cap_share * projected);
+  }
   size_t count = 0;
   for (size_t i = 0; i < pixels.size(); ++i) {
     if (!converged[i] && pixels[i].samples() >= rule.min_samples && window[i] < target_squared) {

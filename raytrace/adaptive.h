@@ -82,10 +82,25 @@ struct StoppingRule {
   int min_samples = 8;   // never before this many samples
   int radius = 1;        // a 3×3 window
   double floor = 0.05;   // × the image's mean luminance: darker pixels count as this bright
+  // The sample cap (0: none) and the share of the image's mean squared relative error at
+  // the cap below which a window stops even above the target (see projected_error).
+  int cap = 0;
+  double cap_share = 2.0;
 };
 
+// The image's mean squared relative error at the cap, as the halves see it now: a pixel
+// still sampling is taken to fall as 1/n until the cap, a stopped one keeps its own.
+// +infinity while some pixel has no estimate yet. A low cap keeps the image's error above
+// a tight target: the figure's edges and highlights cannot reach it in 16 samples, and
+// they hold most of the error. A pixel already well below the error the image will have
+// gains it little by going on, so the rule stops a window once it is below
+// cap_share × this, even above the target (at high caps the target is the lower bound).
+double projected_error(std::span<const HalfBuffers> pixels, std::span<const double> relative_errors,
+                       std::span<const unsigned char> converged, int cap);
+
 // Marks converged[p] = 1 for every pixel whose window's RMS relative error is below the
-// rule's target and that has at least min_samples; a converged pixel stays converged.
+// rule's target (or below cap_share × projected_error) and that has at least min_samples;
+// a converged pixel stays converged.
 // `relative_errors` is scratch space (the pixels' own errors), `window` the windowed ones.
 // Returns how many pixels have converged.
 size_t update_converged(std::span<const HalfBuffers> pixels, int width, int height,

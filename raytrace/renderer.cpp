@@ -220,6 +220,7 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
   StoppingRule rule;  // its window and floor as adaptive.h has them
   rule.target = settings.noise_target;
   rule.min_samples = settings.min_spp;
+  rule.cap = settings.spp;
   const std::vector<uint32_t> order = tile_order(settings.width, settings.height);
   std::vector<uint32_t> active;  // the pass's pixels: those still sampling, in tile order
   const PassRenderer pass_renderer(scene, lights, camera, settings, pixels, adaptive);
@@ -288,7 +289,9 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
       break;
     }
     done += pass;
-    if (adaptive_on &&
+    // Before min_spp no pixel may stop, so the rule is not even evaluated there: its
+    // passes over the image are serial, and the other thread waits through them.
+    if (adaptive_on && done >= settings.min_spp &&
         update_converged(adaptive.halves, settings.width, settings.height, rule, adaptive.errors,
                          adaptive.window, adaptive.converged) == pixels.size()) {
       break;  // every pixel has stopped

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "raytrace/sampler.h"
@@ -156,4 +157,61 @@ TEST_CASE("the stopping rule stops quiet windows, not their noisy neighbours") {
   add(4);
   CHECK(update_converged(pixels, w, h, rule, errors, window, converged) >= 2 * h);
   CHECK(converged[0] == 1);
+}
+
+TEST_CASE("projected error: sampling pixels fall as 1/n to the cap, stopped ones stay") {
+  std::vector<HalfBuffers> pixels(3);
+  for (HalfBuffers& h : pixels) {
+    for (int i = 0; i < 16; ++i) h.add(1.0);
+  }
+  const std::vector<double> errors{0.04, 0.01, 0.0};
+  const std::vector<unsigned char> converged{0, 1, 0};
+  // (0.04 · 16/64 + 0.01 (stopped) + 0 · 16/64) / 3 = 0.02 / 3.
+  CHECK(projected_error(pixels, errors, converged, 64) == Approx(0.02 / 3.0));
+  // At or past the cap nothing falls any more: the mean of the errors themselves.
+  CHECK(projected_error(pixels, errors, converged, 16) == Approx(0.05 / 3.0));
+  CHECK(projected_error(pixels, errors, converged, 8) == Approx(0.05 / 3.0));
+  // A pixel without an estimate yet (+infinity) leaves the projection unknown.
+  const std::vector<double> unknown{std::numeric_limits<double>::infinity(), 0.01, 0.0};
+  CHECK(std::isinf(projected_error(pixels, unknown, converged, 64)));
+}
+
+TEST_CASE("the stopping rule stops below the image's error at a low cap, above the target") {
+  // 6×3 pixels at 4 samples: columns 0–2 quiet (1, 1, 1.04, 1.04: halves 1 and 1.04,
+  // squared error 0.04²/4 = 4e-4, mean 1.02), columns 3–5 noisy (0, 0, 2, 2: halves 0
+  // and 2, squared error 1, mean 1). Image mean M = 1.01, so the quiet pixels' relative
+  // squared error is 4e-4 / (1.02 · 1.01) = 3.88e-4 (RMS 0.0197, above the target 0.01)
+  // and the noisy ones' 1 / (1 · 1.01) = 0.990.
+  const int w = 6, h = 3;
+  std::vector<HalfBuffers> pixels(w * h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      for (const double v :
+           x < 3 ? std::vector{1.0, 1.0, 1.04, 1.04} : std::vector{0.0, 0.0, 2.0, 2.0})
+        pixels[y * w + x].add(v);
+    }
+  }
+  std::vector<double> errors(w * h), window(w * h);
+  StoppingRule rule;
+  rule.target = 0.01;
+  rule.min_samples = 4;
+  auto stopped = [&](int cap, double share) {
+    rule.cap = cap;
+    rule.cap_share = share;
+    std::vector<unsigned char> converged(w * h, 0);
+    update_converged(pixels, w, h, rule, errors, window, converged);
+    return converged;
+  };
+  // No cap, or no share: the target alone, which no window meets.
+  for (const unsigned char c : stopped(0, 2.0)) CHECK(c == 0);
+  for (const unsigned char c : stopped(64, 0.0)) CHECK(c == 0);
+  // Cap 64: the image's error there is (3.88e-4 + 0.990)/2 · 4/64 = 0.0310, twice that
+  // 0.062. Columns 0 and 1 (windows of quiet pixels, 3.88e-4) stop; column 2's window
+  // reaches the noisy column (3 of 9 pixels: 0.33), so it and the noisy ones go on.
+  const std::vector<unsigned char> capped = stopped(64, 2.0);
+  for (int y = 0; y < h; ++y) {
+    CHECK(capped[y * w + 0] == 1);
+    CHECK(capped[y * w + 1] == 1);
+    for (int x = 2; x < w; ++x) CHECK(capped[y * w + x] == 0);
+  }
 }
