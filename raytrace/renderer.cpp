@@ -289,9 +289,10 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
       break;
     }
     done += pass;
-    // Before min_spp no pixel may stop, so the rule is not even evaluated there: its
-    // passes over the image are serial, and the other thread waits through them.
-    if (adaptive_on && done >= settings.min_spp &&
+    // The rule is evaluated only where it can stop a pixel that has passes left: not
+    // before min_spp, not after the last pass. It is serial (1.4 ms at 320×180), and the
+    // other threads wait through it; at a 16 cap it ran 5 times where once will do.
+    if (adaptive_on && done >= settings.min_spp && done < settings.spp &&
         update_converged(adaptive.halves, settings.width, settings.height, rule, adaptive.errors,
                          adaptive.window, adaptive.converged) == pixels.size()) {
       break;  // every pixel has stopped

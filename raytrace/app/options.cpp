@@ -36,7 +36,10 @@ Adaptive sampling (--noise 0.01, --min-spp 8): at 8, 16, 32... samples, each pix
   the first and second half of its samples; their difference estimates its error, taken
   relative to sqrt(pixel x image mean) luminance (the relative error at the image's mean
   brightness, as sRGB shows it elsewhere) and averaged over the 3x3 pixels around it.
-  Below --noise, the pixel stops. --noise 0 takes --spp samples everywhere.
+  Below --noise, the pixel stops; so does one below twice the image's mean squared error
+  at the --spp cap (projected from the halves: at a low cap the figure's edges keep the
+  image's error above --noise, and a pixel far below it gains the image little).
+  --noise 0 takes --spp samples everywhere.
 Bias, on by default (both remove fireflies, both darken what they touch a little):
   --clamp 20 caps each camera sample's radiance at 20, and --regularize 0.3 makes glossy
   lobes after the first bounce at least GGX alpha 0.3 rough. --unbiased turns both off.
@@ -138,7 +141,8 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
           "--noise", o.noise_target,
           "adaptive sampling: from --min-spp on, at 8, 16, 32... samples stop a pixel once the "
           "3x3 window around it has this relative error (from its two "
-          "half-buffers, weighted as sRGB shows it), 0 = off"),
+          "half-buffers, weighted as sRGB shows it) or is below the image's at the --spp cap, "
+          "0 = off"),
       0, 1)
       ->capture_default_str();
   check_range(app.add_option("--min-spp", o.min_spp, "adaptive sampling's minimum samples"), 1,
