@@ -220,6 +220,7 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
   StoppingRule rule;  // its window and floor as adaptive.h has them
   rule.target = settings.noise_target;
   rule.min_samples = settings.min_spp;
+  rule.cap = settings.spp;
   const std::vector<uint32_t> order = tile_order(settings.width, settings.height);
   std::vector<uint32_t> active;  // the pass's pixels: those still sampling, in tile order
   const PassRenderer pass_renderer(scene, lights, camera, settings, pixels, adaptive);
@@ -288,7 +289,10 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
       break;
     }
     done += pass;
-    if (adaptive_on &&
+    // The rule is evaluated only where it can stop a pixel that has passes left: not
+    // before min_spp, not after the last pass. It is serial (1.4 ms at 320×180), and the
+    // other threads wait through it; at a 16 cap it ran 5 times where once will do.
+    if (adaptive_on && done >= settings.min_spp && done < settings.spp &&
         update_converged(adaptive.halves, settings.width, settings.height, rule, adaptive.errors,
                          adaptive.window, adaptive.converged) == pixels.size()) {
       break;  // every pixel has stopped
