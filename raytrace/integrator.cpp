@@ -1,6 +1,7 @@
 #include "raytrace/integrator.h"
 
 namespace walk::rt {
+constexpr bool kPairAllDepths = false;
 
 void Integrator::trace(bool camera, RayStats& stats, PathWorkspace& w) const {
   std::vector<Ray>& rays = w.rays;
@@ -49,7 +50,7 @@ void Integrator::shade(int depth, std::span<Color> radiance, std::span<FirstHit>
   }
 }
 
-void Integrator::sample_lights(std::span<Sampler> samplers, PathWorkspace& w) const {
+void Integrator::sample_lights(int depth, std::span<Sampler> samplers, PathWorkspace& w) const {
   const std::vector<PathVertex>& vertices = w.vertices;
   std::vector<ShadowTest>& tests = w.tests;
   std::vector<Ray>& shadow_rays = w.shadow_rays;
@@ -57,11 +58,25 @@ void Integrator::sample_lights(std::span<Sampler> samplers, PathWorkspace& w) co
   shadow_rays.clear();
   // Light by light, so each light's shadow rays (the sun's nearly parallel) share packets.
   for (int light = 0; light < lights_.count(); ++light) {
-    // Drawn for every light, so dimensions stay aligned; made points all at once.
+    // Drawn for every light, so dimensions stay aligned; made points all at once. The sun
+    // is drawn with the draw that found the vertex (the film offset at the first vertex, the
+    // BSDF direction after) as one 4-D point: whether a sample is lit depends on both where
+    // the vertex lands (a penumbra or a lit edge moves across it) and where on the disc it
+    // looks, and a 4-D net stratifies the pairs where two 2-D nets pair them at random.
+    const bool paired = light == lights_.sun_index() && (kPairAllDepths || depth == 0);
     w.draws.clear();
-    for (const PathVertex& vx : vertices) w.draws.push_back(samplers[vx.sample].draw_2d());
+    for (const PathVertex& vx : vertices) {
+      Sampler& sampler = samplers[vx.sample];
+      w.draws.push_back(paired ? sampler.draw_2d_with_previous() : sampler.draw_2d());
+    }
     w.points.resize(w.draws.size());
-    points_2d(w.draws, w.sequence, w.points);
+    if (paired && w.sequence == SampleSequence::Sobol) {
+      for (size_t v = 0; v < w.draws.size(); ++v) {
+        w.points[v] = scrambled_point_dimensions23(w.draws[v]);
+      }
+    } else {
+      points_2d(w.draws, w.sequence, w.points);
+    }
     for (size_t v = 0; v < vertices.size(); ++v) {
       const PathVertex& vx = vertices[v];
       const std::optional<LightSample> ls =
@@ -161,7 +176,7 @@ void Integrator::radiance(std::span<const Ray> camera_rays, std::span<Sampler> s
     trace(depth == 0, stats, w);
     shade(depth, radiance, first, w);
     w.shadow_rays.clear();
-    if (settings_.strategy != LightStrategy::BsdfOnly) sample_lights(samplers, w);
+    if (settings_.strategy != LightStrategy::BsdfOnly) sample_lights(depth, samplers, w);
     scatter(depth, samplers, w);
     if (!w.shadow_rays.empty()) add_unoccluded(stats, radiance, w);
     std::swap(w.paths, w.next);

@@ -135,7 +135,7 @@ class Integrator {
   void shade(int depth, std::span<Color> radiance, std::span<FirstHit> first,
              PathWorkspace& w) const;
   // Next-event estimation: a sample of each light at each vertex, and its shadow ray.
-  void sample_lights(std::span<Sampler> samplers, PathWorkspace& w) const;
+  void sample_lights(int depth, std::span<Sampler> samplers, PathWorkspace& w) const;
   // The light whose shadow rays got through, weighted by each path's throughput.
   void add_unoccluded(RayStats& stats, std::span<Color> radiance, PathWorkspace& w) const;
   // BSDF sampling and Russian roulette: the paths that go on.

@@ -13,6 +13,16 @@ float mis_weight(float light_pdf, float bsdf_pdf) {
 }
 }  // namespace
 
+Vec3f sample_cone_concentric(const Vec2f& u, float cos_max) {
+  const Vec2f d = sample_concentric_disk(u);
+  const float r2 = d.x * d.x + d.y * d.y;
+  if (!(r2 > 0.0f)) return {0.0f, 0.0f, 1.0f};
+  const float cos_theta = 1.0f - r2 * (1.0f - cos_max);
+  // sin θ / |d| = √((1 − cos θ)(1 + cos θ)) / |d| = √((1 − cos_max)(1 + cos θ)): no division.
+  const float scale = std::sqrt((1.0f - cos_max) * (1.0f + cos_theta));
+  return {d.x * scale, d.y * scale, cos_theta};
+}
+
 Color SunLight::radiance() const {
   const float s = std::sin(angular_radius);
   return irradiance / (kPiF * s * s);
@@ -36,7 +46,7 @@ std::optional<LightSample> Lights::sample(int light, const Vec3f& p, const Vec2f
                                           SkyDensity sky_density) const {
   if (!active_[light]) return std::nullopt;
   if (light == sun_index()) {
-    const Vec3f wi = sun_frame_.to_world(sample_uniform_cone(u, sun_cos_max_));
+    const Vec3f wi = sun_frame_.to_world(sample_cone_concentric(u, sun_cos_max_));
     return LightSample{wi, kInfinity, sun_radiance_, sun_pdf_};
   }
   if (light == sky_index()) {

@@ -22,6 +22,14 @@ struct SunLight {
   Color radiance() const;
 };
 
+// A direction within `cos_max` of +z, uniform in solid angle (pdf = 1 / (2π (1 − cos_max))),
+// through Shirley and Chiu's concentric disc: the unit disc's point d goes to the direction
+// at azimuth arg d with 1 − cos θ = |d|² (1 − cos_max), which keeps area to solid angle.
+// For the sun's small disc the map is nearly the concentric disc itself, so a stratified
+// square stays stratified with square-ish cells (the polar map, r = √u, φ = 2πv, makes
+// long thin wedges, which a straight shadow edge cuts through many of).
+Vec3f sample_cone_concentric(const Vec2f& u, float cos_max);
+
 struct RectLight {
   Vec3f corner, edge_u, edge_v;  // emits towards cross(edge_u, edge_v)
   Color radiance{1.0f};
@@ -70,12 +78,14 @@ class Lights {
   Color rect_hit(int index, const Vec3f& origin, const Vec3f& point, const Vec3f& direction,
                  float bsdf_pdf) const;
 
+  // The light `sample` takes for the sun (inactive without one).
+  int sun_index() const { return 0; }
+
   const Sky& sky() const { return sky_; }
   const std::optional<SunLight>& sun() const { return sun_; }
   const std::vector<RectLight>& rects() const { return rects_; }
 
  private:
-  int sun_index() const { return 0; }
   int sky_index() const { return 1; }
   int rect_index(int rect) const { return 2 + rect; }
 

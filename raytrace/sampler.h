@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 #include <span>
 
 #include "raytrace/math.h"
@@ -80,6 +81,42 @@ constexpr uint32_t scrambled_sobol1(uint32_t index, uint32_t seed) {
   return reverse_bits(laine_karras_permutation(sobol_dimension1_reversed(index), seed));
 }
 
+// Sobol' dimensions 2 and 3 (Joe and Kuo's direction numbers: x² + x + 1 with m = 1, 3, and
+// x³ + x + 1 with m = 1, 3, 1), for the draws stratified together with dimensions 0 and 1:
+// the four dimensions of one index are a 4-D net (t = 2 or 3 to 1,024 points), where two
+// independently shuffled 2-D draws are only two 2-D nets. v_k as 32-bit fractions, by the
+// recurrence v_k = v_{k−s} ⊕ (v_{k−s} >> s) ⊕ a_j v_{k−j} over the polynomial's inner terms.
+struct SobolMatrix {
+  uint32_t v[32];
+};
+constexpr SobolMatrix sobol_matrix(int degree, uint32_t inner, std::initializer_list<uint32_t> m) {
+  SobolMatrix matrix{};
+  int k = 0;
+  for (const uint32_t mk : m) {
+    matrix.v[k] = mk << (31 - k);
+    ++k;
+  }
+  for (; k < 32; ++k) {
+    uint32_t v = matrix.v[k - degree] ^ (matrix.v[k - degree] >> degree);
+    for (int j = 1; j < degree; ++j) {
+      if ((inner >> (degree - 1 - j)) & 1u) v ^= matrix.v[k - j];
+    }
+    matrix.v[k] = v;
+  }
+  return matrix;
+}
+inline constexpr SobolMatrix kSobolDimension2 = sobol_matrix(2, 1, {1, 3});
+inline constexpr SobolMatrix kSobolDimension3 = sobol_matrix(3, 1, {1, 3, 1});
+
+// The point of `index` in a dimension: the XOR of the columns of its set bits.
+constexpr uint32_t sobol_point(const SobolMatrix& matrix, uint32_t index) {
+  uint32_t x = 0;
+  for (int k = 0; index != 0; ++k, index >>= 1) {
+    if (index & 1u) x ^= matrix.v[k];
+  }
+  return x;
+}
+
 constexpr float to_unit_float(uint32_t bits) {
   // 24 bits: exactly representable, < 1 (and a signed int, which SIMD converts directly).
   return static_cast<float>(static_cast<int32_t>(bits >> 8)) * 0x1p-24f;
@@ -111,6 +148,19 @@ inline Vec2f scrambled_point(const Draw2D& d) {
               index, static_cast<uint32_t>((d.hash * 0xd1342543de82ef95ull) >> 32)))};
 }
 
+// Owen-scrambled Sobol' dimensions 2 and 3 at the draw's shuffled index, shuffled as
+// scrambled_point shuffles: a draw that shares another's shuffle (its hash's low half, see
+// Sampler::draw_2d_with_first) takes the same index, so the two points are one 4-D point.
+inline Vec2f scrambled_point_dimensions23(const Draw2D& d) {
+  const uint32_t index =
+      reverse_bits(laine_karras_permutation(d.reversed_index, static_cast<uint32_t>(d.hash)));
+  return {
+      to_unit_float(
+          owen_scramble(sobol_point(kSobolDimension2, index), static_cast<uint32_t>(d.hash >> 32))),
+      to_unit_float(owen_scramble(sobol_point(kSobolDimension3, index),
+                                  static_cast<uint32_t>((d.hash * 0xd1342543de82ef95ull) >> 32)))};
+}
+
 // Plain Monte Carlo: the hash's halves (it already depends on the sample index).
 inline Vec2f independent_point(const Draw2D& d) {
   return {to_unit_float(static_cast<uint32_t>(d.hash)),
@@ -137,10 +187,29 @@ class Sampler {
     return to_unit_float(scrambled_sobol0(shuffled_index(h), static_cast<uint32_t>(h >> 32)));
   }
   // The next 2-D draw, to make a point of later (points_2d), or now (next_2d).
-  Draw2D draw_2d() { return {next_hash(), reversed_index_}; }
+  Draw2D draw_2d() {
+    const uint64_t h = next_hash();
+    previous_shuffle_ = static_cast<uint32_t>(h);
+    return {h, reversed_index_};
+  }
   Vec2f next_2d() {
     const Draw2D d = draw_2d();
     return sequence_ == SampleSequence::Independent ? independent_point(d) : scrambled_point(d);
+  }
+  // A 2-D draw stratified jointly with the previous 2-D draw (for the sun: the film offset at
+  // the first vertex, the BSDF direction that found the vertex after): it takes that draw's
+  // shuffle, so scrambled_point_dimensions23 of it and scrambled_point of the previous draw
+  // are one 4-D Sobol' point. It takes its own dimension all the same, so the draws after it
+  // are those of a plain draw_2d. (Independent: a plain draw.)
+  Draw2D draw_2d_with_previous() {
+    const uint64_t h = next_hash();
+    if (sequence_ == SampleSequence::Independent) return {h, reversed_index_};
+    return {(h & ~0xffffffffull) | previous_shuffle_, reversed_index_};
+  }
+  Vec2f next_2d_with_previous() {
+    const Draw2D d = draw_2d_with_previous();
+    return sequence_ == SampleSequence::Independent ? independent_point(d)
+                                                    : scrambled_point_dimensions23(d);
   }
   SampleSequence sequence() const { return sequence_; }
 
@@ -155,6 +224,7 @@ class Sampler {
   uint32_t reversed_index_;
   SampleSequence sequence_;
   uint64_t dimension_ = 0;
+  uint32_t previous_shuffle_ = 0;  // the shuffle of the last draw_2d
 };
 
 }  // namespace walk::rt
