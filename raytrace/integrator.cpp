@@ -1,7 +1,6 @@
 #include "raytrace/integrator.h"
 
 namespace walk::rt {
-constexpr bool kPairAllDepths = false;
 
 void Integrator::trace(bool camera, RayStats& stats, PathWorkspace& w) const {
   std::vector<Ray>& rays = w.rays;
@@ -59,11 +58,13 @@ void Integrator::sample_lights(int depth, std::span<Sampler> samplers, PathWorks
   // Light by light, so each light's shadow rays (the sun's nearly parallel) share packets.
   for (int light = 0; light < lights_.count(); ++light) {
     // Drawn for every light, so dimensions stay aligned; made points all at once. The sun
-    // is drawn with the draw that found the vertex (the film offset at the first vertex, the
-    // BSDF direction after) as one 4-D point: whether a sample is lit depends on both where
-    // the vertex lands (a penumbra or a lit edge moves across it) and where on the disc it
-    // looks, and a 4-D net stratifies the pairs where two 2-D nets pair them at random.
-    const bool paired = light == lights_.sun_index() && (kPairAllDepths || depth == 0);
+    // seen from the first vertex is drawn with the camera's last 2-D draw (the film offset;
+    // the lens point with a thin lens) as one 4-D point: whether a sample is lit depends on
+    // both where it lands (a penumbra or a lit edge moves across the pixel) and where on
+    // the disc it looks, and a 4-D net stratifies the pairs that two 2-D nets pair at
+    // random. (Pairing the later vertices' sun with the BSDF direction that found them
+    // measured no gain, so they keep plain draws.)
+    const bool paired = depth == 0 && light == lights_.sun_index();
     w.draws.clear();
     for (const PathVertex& vx : vertices) {
       Sampler& sampler = samplers[vx.sample];
@@ -127,13 +128,15 @@ void Integrator::add_unoccluded(RayStats& stats, std::span<Color> radiance,
 }
 
 void Integrator::scatter(int depth, std::span<Sampler> samplers, PathWorkspace& w) const {
-  // Each path's lobe choice and direction draws, in its order; the points all at once.
+  // Each path's direction and lobe choice draws, in its order; the points all at once.
   w.lobes.clear();
   w.draws.clear();
   for (const PathVertex& vx : w.vertices) {
     Sampler& sampler = samplers[vx.sample];
-    w.lobes.push_back(vx.bsdf.has_two_lobes() ? sampler.next_1d() : 0.5f);
+    // The lobe is chosen after the direction's draw, from the same shuffled index (one 3-D
+    // Sobol' point), so each lobe's directions still cover the square evenly.
     w.draws.push_back(sampler.draw_2d());
+    w.lobes.push_back(vx.bsdf.has_two_lobes() ? sampler.next_1d_with_previous() : 0.5f);
   }
   w.points.resize(w.draws.size());
   points_2d(w.draws, w.sequence, w.points);

@@ -16,9 +16,11 @@
 namespace walk::rt {
 
 // Bumped whenever a change makes the same scene and settings render other pixels (2: the
-// adaptive sampler's half-buffer rule; 3: the sky sampled ∝ radiance × cos on the ground),
+// adaptive sampler's half-buffer rule; 3: the sky sampled ∝ radiance × cos on the ground;
+// 4: the sun's disc through the concentric map, its first draw and the BSDF's lobe choice
+// stratified with the draw before them),
 // so frames rendered before are not kept by --resume.
-inline constexpr int kRendererRevision = 3;
+inline constexpr int kRendererRevision = 4;
 
 struct RenderSettings {
   int width = 640, height = 360;

@@ -206,6 +206,18 @@ class Sampler {
     if (sequence_ == SampleSequence::Independent) return {h, reversed_index_};
     return {(h & ~0xffffffffull) | previous_shuffle_, reversed_index_};
   }
+  // A 1-D draw stratified jointly with the previous 2-D draw: Sobol' dimension 2 at that
+  // draw's shuffled index, so (previous point, this) is one 3-D Sobol' point. (A BSDF's lobe
+  // choice: the directions of either lobe are then still spread over the square, where an
+  // independent choice keeps a random subset of the net.)
+  float next_1d_with_previous() {
+    const uint64_t h = next_hash();
+    if (sequence_ == SampleSequence::Independent) return to_unit_float(static_cast<uint32_t>(h));
+    const uint32_t index =
+        reverse_bits(laine_karras_permutation(reversed_index_, previous_shuffle_));
+    return to_unit_float(
+        owen_scramble(sobol_point(kSobolDimension2, index), static_cast<uint32_t>(h >> 32)));
+  }
   Vec2f next_2d_with_previous() {
     const Draw2D d = draw_2d_with_previous();
     return sequence_ == SampleSequence::Independent ? independent_point(d)

@@ -5,6 +5,8 @@
 // well below plain Monte Carlo's on a smooth integrand.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -214,4 +216,113 @@ TEST_CASE("the even samples are not a net: the half-buffers must not split by pa
     not_nets += boxes.size() < 32;
   }
   CHECK(not_nets >= 15);
+}
+
+namespace {
+
+// Sobol' dimensions 2 and 3 by their definition (Joe and Kuo: x² + x + 1 with m = 1, 3;
+// x³ + x + 1 with m = 1, 3, 1), m_k = 2 a₁ m_{k−1} ⊕ … ⊕ 2^s m_{k−s} ⊕ m_{k−s}, one bit of
+// the index at a time, v_k = m_k / 2^k.
+uint32_t sobol_by_definition(int degree, uint32_t inner, std::vector<uint32_t> m, uint32_t index) {
+  for (int k = degree; k < 32; ++k) {
+    uint32_t mk = m[k - degree] ^ (m[k - degree] << degree);
+    for (int j = 1; j < degree; ++j) {
+      if ((inner >> (degree - 1 - j)) & 1u) mk ^= m[k - j] << j;
+    }
+    m.push_back(mk);
+  }
+  uint32_t result = 0;
+  for (int k = 0; index != 0; ++k, index >>= 1) {
+    if (index & 1u) result ^= m[k] << (31 - k);
+  }
+  return result;
+}
+
+// Whether `points` (each in [0,1)^d) is a (t, k, d)-net in base 2: every elementary box of
+// volume 2^(t−k) holds exactly 2^t of the 2^k points.
+bool is_net(const std::vector<std::vector<float>>& points, int k, int t) {
+  const int d = static_cast<int>(points.front().size());
+  std::vector<int> split(d, 0);  // bits of each axis; they sum to k − t
+  const int q = k - t;
+  bool all = true;
+  std::function<void(int, int)> visit = [&](int axis, int left) {
+    if (axis == d - 1) {
+      split[axis] = left;
+      std::map<uint64_t, int> boxes;
+      for (const std::vector<float>& p : points) {
+        uint64_t key = 0;
+        for (int a = 0; a < d; ++a) {
+          key = (key << split[a]) | static_cast<uint64_t>(p[a] * float(1 << split[a]));
+        }
+        ++boxes[key];
+      }
+      all = all && boxes.size() == (1ull << q);
+      for (const auto& [box, count] : boxes) all = all && count == (1 << t);
+      return;
+    }
+    for (int bits = 0; bits <= left; ++bits) {
+      split[axis] = bits;
+      visit(axis + 1, left - bits);
+    }
+  };
+  visit(0, q);
+  return all;
+}
+
+}  // namespace
+
+TEST_CASE("Sobol' dimensions 2 and 3 equal their definition") {
+  for (uint32_t index = 0; index < 4096; ++index) {
+    REQUIRE(sobol_point(kSobolDimension2, index) == sobol_by_definition(2, 1, {1, 3}, index));
+    REQUIRE(sobol_point(kSobolDimension3, index) == sobol_by_definition(3, 1, {1, 3, 1}, index));
+  }
+  // The first points, from the m's: dimension 2 goes 0, 1/2, 3/4 (m₂ = 3), 1/4; dimension 3
+  // takes 1/8 at index 4 (m₃ = 1).
+  CHECK(sobol_point(kSobolDimension2, 1) == 0x80000000u);
+  CHECK(sobol_point(kSobolDimension2, 2) == 0xc0000000u);
+  CHECK(sobol_point(kSobolDimension2, 3) == 0x40000000u);
+  CHECK(sobol_point(kSobolDimension3, 4) == 0x20000000u);
+}
+
+TEST_CASE("a draw taken with the previous one makes a 4-D net with it; two plain draws do not") {
+  // Sobol's t-value over its first s dimensions is at most Σ (degree − 1) of their
+  // polynomials: x, x + 1, x² + x + 1, x³ + x + 1 give t ≤ 0 + 0 + 1 + 2 = 3. The scramble
+  // and the shared shuffle keep nets nets.
+  for (int k : {4, 6, 8}) {
+    const int n = 1 << k;
+    for (uint64_t pixel : {0ull, 99ull}) {
+      std::vector<std::vector<float>> paired, plain, lobe;
+      for (int i = 0; i < n; ++i) {
+        Sampler s(5, pixel, static_cast<uint32_t>(i));
+        const Vec2f film = s.next_2d();
+        const Vec2f sun = s.next_2d_with_previous();
+        paired.push_back({film.x, film.y, sun.x, sun.y});
+        const Vec2f direction = s.next_2d();
+        lobe.push_back({direction.x, direction.y, s.next_1d_with_previous()});
+        Sampler t(5, pixel, static_cast<uint32_t>(i));
+        const Vec2f a = t.next_2d(), b = t.next_2d();
+        plain.push_back({a.x, a.y, b.x, b.y});
+      }
+      INFO("k " << k << " pixel " << pixel);
+      CHECK(is_net(paired, k, 3));
+      // (At 16 points every box of volume ½ splits one axis, which each draw stratifies alone.)
+      if (k > 4) CHECK(!is_net(plain, k, 3));
+      // Dimensions 0, 1, 2: t ≤ 0 + 0 + 1.
+      CHECK(is_net(lobe, k, 1));
+      // The sun's own square is still a net (dimensions 2, 3: t ≤ 1 + 2).
+      std::vector<std::vector<float>> sun;
+      for (const std::vector<float>& p : paired) sun.push_back({p[2], p[3]});
+      CHECK(is_net(sun, k, 3));
+    }
+  }
+}
+
+TEST_CASE("draws taken with the previous one leave the next draws as plain draws leave them") {
+  for (uint32_t i = 0; i < 64; ++i) {
+    Sampler a(7, 3, i), b(7, 3, i);
+    a.next_2d(), b.next_2d();
+    a.next_2d_with_previous(), b.next_2d();
+    a.next_1d_with_previous(), b.next_1d();
+    CHECK(a.next_2d() == b.next_2d());
+  }
 }
