@@ -105,16 +105,31 @@ constexpr SobolMatrix sobol_matrix(int degree, uint32_t inner, std::initializer_
   }
   return matrix;
 }
-inline constexpr SobolMatrix kSobolDimension2 = sobol_matrix(2, 1, {1, 3});
-inline constexpr SobolMatrix kSobolDimension3 = sobol_matrix(3, 1, {1, 3, 1});
-
-// The point of `index` in a dimension: the XOR of the columns of its set bits.
-constexpr uint32_t sobol_point(const SobolMatrix& matrix, uint32_t index) {
-  uint32_t x = 0;
-  for (int k = 0; index != 0; ++k, index >>= 1) {
-    if (index & 1u) x ^= matrix.v[k];
+// The point of an index is the XOR of the columns of its set bits. The shuffled index has all
+// 32 bits random, so a loop over them would take 32 steps and as many mispredicted branches;
+// instead a table per byte of the index holds the XOR for each of its 256 values.
+struct SobolTables {
+  uint32_t byte[4][256];
+};
+constexpr SobolTables sobol_tables(const SobolMatrix& matrix) {
+  SobolTables tables{};
+  for (int b = 0; b < 4; ++b) {
+    for (uint32_t value = 0; value < 256; ++value) {
+      uint32_t x = 0;
+      for (int k = 0; k < 8; ++k) {
+        if ((value >> k) & 1u) x ^= matrix.v[8 * b + k];
+      }
+      tables.byte[b][value] = x;
+    }
   }
-  return x;
+  return tables;
+}
+inline constexpr SobolTables kSobolDimension2 = sobol_tables(sobol_matrix(2, 1, {1, 3}));
+inline constexpr SobolTables kSobolDimension3 = sobol_tables(sobol_matrix(3, 1, {1, 3, 1}));
+
+constexpr uint32_t sobol_point(const SobolTables& tables, uint32_t index) {
+  return tables.byte[0][index & 0xffu] ^ tables.byte[1][(index >> 8) & 0xffu] ^
+         tables.byte[2][(index >> 16) & 0xffu] ^ tables.byte[3][index >> 24];
 }
 
 constexpr float to_unit_float(uint32_t bits) {

@@ -272,6 +272,12 @@ bool is_net(const std::vector<std::vector<float>>& points, int k, int t) {
 }  // namespace
 
 TEST_CASE("Sobol' dimensions 2 and 3 equal their definition") {
+  uint64_t state = 3;
+  for (int i = 0; i < 10000; ++i) {  // the shuffled indices have all 32 bits set at random
+    const auto index = static_cast<uint32_t>(mix64(++state));
+    REQUIRE(sobol_point(kSobolDimension2, index) == sobol_by_definition(2, 1, {1, 3}, index));
+    REQUIRE(sobol_point(kSobolDimension3, index) == sobol_by_definition(3, 1, {1, 3, 1}, index));
+  }
   for (uint32_t index = 0; index < 4096; ++index) {
     REQUIRE(sobol_point(kSobolDimension2, index) == sobol_by_definition(2, 1, {1, 3}, index));
     REQUIRE(sobol_point(kSobolDimension3, index) == sobol_by_definition(3, 1, {1, 3, 1}, index));
