@@ -91,7 +91,7 @@ TEST_CASE("1-D draws put one of 2^k samples in each interval of width 2^-k") {
 
 TEST_CASE("dimensions and pixels are uncorrelated") {
   const int n = 4096;
-  auto correlation = [n](const std::vector<float>& a, const std::vector<float>& b) {
+  auto correlation = [](const std::vector<float>& a, const std::vector<float>& b) {
     double sa = 0, sb = 0, sab = 0, saa = 0, sbb = 0;
     for (int i = 0; i < n; ++i) {
       sa += a[i], sb += b[i], sab += a[i] * b[i], saa += a[i] * a[i], sbb += b[i] * b[i];
