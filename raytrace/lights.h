@@ -25,9 +25,10 @@ struct SunLight {
 // A direction within `cos_max` of +z, uniform in solid angle (pdf = 1 / (2π (1 − cos_max))),
 // through Shirley and Chiu's concentric disc: the unit disc's point d goes to the direction
 // at azimuth arg d with 1 − cos θ = |d|² (1 − cos_max), which keeps area to solid angle.
-// For the sun's small disc the map is nearly the concentric disc itself, so a stratified
-// square stays stratified with square-ish cells (the polar map, r = √u, φ = 2πv, makes
-// long thin wedges, which a straight shadow edge cuts through many of).
+// For the sun's small disc the map is nearly the concentric disc itself, whose cells stay
+// about square where the polar map's (r = √u, φ = 2πv) are wedges and rings. On the default
+// still it left 7 % less of the direct sun's variance than the polar map (docs/render.md),
+// though on a straight shadow edge alone the polar map does better: measured, not derived.
 Vec3f sample_cone_concentric(const Vec2f& u, float cos_max);
 
 struct RectLight {

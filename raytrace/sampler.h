@@ -4,7 +4,11 @@
 // which form a (0,2)-sequence: any 2^k consecutive samples of a pixel put exactly one
 // point in each of 2^k equal boxes of the square. A hash of (seed, pixel, dimension)
 // shuffles the sample order and scrambles the digits, so dimensions and pixels are
-// independent of one another, and the error is noise rather than structure.
+// independent of one another, and the error is noise rather than structure. Where two draws
+// gain from being stratified together (the film offset and the sun's disc at the first
+// vertex; a BSDF's direction and its lobe choice), the second takes the first's shuffle and
+// Sobol' dimensions 2 (and 3), so the pair is one 3- or 4-D Sobol' point (the *_with_previous
+// draws).
 //
 // Every number is a function of (seed, pixel, sample index, dimension) alone: no state
 // crosses pixels, so an image is bit-identical for any tiling, thread count, or split into
@@ -165,7 +169,7 @@ inline Vec2f scrambled_point(const Draw2D& d) {
 
 // Owen-scrambled Sobol' dimensions 2 and 3 at the draw's shuffled index, shuffled as
 // scrambled_point shuffles: a draw that shares another's shuffle (its hash's low half, see
-// Sampler::draw_2d_with_first) takes the same index, so the two points are one 4-D point.
+// Sampler::draw_2d_with_previous) takes the same index, so the two points are one 4-D point.
 inline Vec2f scrambled_point_dimensions23(const Draw2D& d) {
   const uint32_t index =
       reverse_bits(laine_karras_permutation(d.reversed_index, static_cast<uint32_t>(d.hash)));
@@ -211,11 +215,11 @@ class Sampler {
     const Draw2D d = draw_2d();
     return sequence_ == SampleSequence::Independent ? independent_point(d) : scrambled_point(d);
   }
-  // A 2-D draw stratified jointly with the previous 2-D draw (for the sun: the film offset at
-  // the first vertex, the BSDF direction that found the vertex after): it takes that draw's
-  // shuffle, so scrambled_point_dimensions23 of it and scrambled_point of the previous draw
-  // are one 4-D Sobol' point. It takes its own dimension all the same, so the draws after it
-  // are those of a plain draw_2d. (Independent: a plain draw.)
+  // A 2-D draw stratified jointly with the previous 2-D draw (the sun's at the first vertex,
+  // with the camera's film offset or lens point): it takes that draw's shuffle, so
+  // scrambled_point_dimensions23 of it and scrambled_point of the previous draw are one 4-D Sobol'
+  // point. It takes its own dimension all the same, so the draws after it are those of a plain
+  // draw_2d. (Independent: a plain draw.)
   Draw2D draw_2d_with_previous() {
     const uint64_t h = next_hash();
     if (sequence_ == SampleSequence::Independent) return {h, reversed_index_};
