@@ -49,7 +49,7 @@ void Integrator::shade(int depth, std::span<Color> radiance, std::span<FirstHit>
   }
 }
 
-void Integrator::sample_lights(std::span<Sampler> samplers, PathWorkspace& w) const {
+void Integrator::sample_lights(int depth, std::span<Sampler> samplers, PathWorkspace& w) const {
   const std::vector<PathVertex>& vertices = w.vertices;
   std::vector<ShadowTest>& tests = w.tests;
   std::vector<Ray>& shadow_rays = w.shadow_rays;
@@ -57,11 +57,27 @@ void Integrator::sample_lights(std::span<Sampler> samplers, PathWorkspace& w) co
   shadow_rays.clear();
   // Light by light, so each light's shadow rays (the sun's nearly parallel) share packets.
   for (int light = 0; light < lights_.count(); ++light) {
-    // Drawn for every light, so dimensions stay aligned; made points all at once.
+    // Drawn for every light, so dimensions stay aligned; made points all at once. The sun
+    // seen from the first vertex is drawn with the camera's last 2-D draw (the film offset;
+    // the lens point with a thin lens) as one 4-D point: whether a sample is lit depends on
+    // both where it lands (a penumbra or a lit edge moves across the pixel) and where on
+    // the disc it looks, and a 4-D net stratifies the pairs that two 2-D nets pair at
+    // random. (Pairing the later vertices' sun with the BSDF direction that found them
+    // measured no gain, so they keep plain draws.)
+    const bool paired = depth == 0 && light == lights_.sun_index();
     w.draws.clear();
-    for (const PathVertex& vx : vertices) w.draws.push_back(samplers[vx.sample].draw_2d());
+    for (const PathVertex& vx : vertices) {
+      Sampler& sampler = samplers[vx.sample];
+      w.draws.push_back(paired ? sampler.draw_2d_with_previous() : sampler.draw_2d());
+    }
     w.points.resize(w.draws.size());
-    points_2d(w.draws, w.sequence, w.points);
+    if (paired && w.sequence == SampleSequence::Sobol) {
+      for (size_t v = 0; v < w.draws.size(); ++v) {
+        w.points[v] = scrambled_point_dimensions23(w.draws[v]);
+      }
+    } else {
+      points_2d(w.draws, w.sequence, w.points);
+    }
     for (size_t v = 0; v < vertices.size(); ++v) {
       const PathVertex& vx = vertices[v];
       const std::optional<LightSample> ls =
@@ -112,13 +128,15 @@ void Integrator::add_unoccluded(RayStats& stats, std::span<Color> radiance,
 }
 
 void Integrator::scatter(int depth, std::span<Sampler> samplers, PathWorkspace& w) const {
-  // Each path's lobe choice and direction draws, in its order; the points all at once.
+  // Each path's direction and lobe choice draws, in its order; the points all at once.
   w.lobes.clear();
   w.draws.clear();
   for (const PathVertex& vx : w.vertices) {
     Sampler& sampler = samplers[vx.sample];
-    w.lobes.push_back(vx.bsdf.has_two_lobes() ? sampler.next_1d() : 0.5f);
+    // The lobe is chosen after the direction's draw, from the same shuffled index (one 3-D
+    // Sobol' point), so each lobe's directions still cover the square evenly.
     w.draws.push_back(sampler.draw_2d());
+    w.lobes.push_back(vx.bsdf.has_two_lobes() ? sampler.next_1d_with_previous() : 0.5f);
   }
   w.points.resize(w.draws.size());
   points_2d(w.draws, w.sequence, w.points);
@@ -161,7 +179,7 @@ void Integrator::radiance(std::span<const Ray> camera_rays, std::span<Sampler> s
     trace(depth == 0, stats, w);
     shade(depth, radiance, first, w);
     w.shadow_rays.clear();
-    if (settings_.strategy != LightStrategy::BsdfOnly) sample_lights(samplers, w);
+    if (settings_.strategy != LightStrategy::BsdfOnly) sample_lights(depth, samplers, w);
     scatter(depth, samplers, w);
     if (!w.shadow_rays.empty()) add_unoccluded(stats, radiance, w);
     std::swap(w.paths, w.next);
