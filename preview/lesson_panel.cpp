@@ -16,9 +16,11 @@ LessonPanel LessonPanel::load(const std::string& path) {
   }
   LessonPanel panel;
   panel.title_ = root["title"].value_or(std::string{});
-  for (walk::StateKind state : {walk::StateKind::Rest, walk::StateKind::Lift, walk::StateKind::Step,
-                                walk::StateKind::Pullup}) {
-    const auto entry = root["states"][walk::state_name(state)];
+  // Every state the timeline can show, the natural gait's double and single support too
+  // (lesson 9's [states.double]: read only the seed's four, the panel indexed past its
+  // arrays there and the class view crashed as the walk left its first rest).
+  for (const auto& [state, name] : walk::kStateNames) {
+    const auto entry = root["states"][name];
     panel.narratives_[static_cast<size_t>(state)] = entry["narrative"].value_or(std::string{});
     panel.equations_[static_cast<size_t>(state)] = entry["equation"].value_or(std::string{});
   }

@@ -27,7 +27,7 @@ class LessonPanel {
 
  private:
   std::string title_;
-  std::array<std::string, 4> narratives_, equations_;
+  std::array<std::string, walk::kStateCount> narratives_, equations_;
 };
 
 }  // namespace preview
