@@ -16,6 +16,11 @@ constexpr double kHudShare = 0.34;        // of the window's width
 constexpr double kNarrativeShare = 0.36;  // of the window's height, when a lesson is loaded
 constexpr int kParamColumns = 27;         // "→ body_mass    1000 deg/s^2" and its buttons
 constexpr double kPlotShare = 0.34;       // of the window's height, when the plot is shown
+// With a lesson and the plot both under them, the views still keep this share of the height
+// (both at their own shares left the figure 80 px tall at 720p, under its own labels): the
+// plot gives way first, down to kMinPlotShare, then the lesson.
+constexpr double kMinViewShare = 0.36;
+constexpr double kMinPlotShare = 0.24;
 // The side view's ground marks under the ground line, in marks_px font sizes: two lanes of
 // footprints, the ruler's ticks and its numbers (side_marks.cpp), and a little air.
 constexpr double kGroundMarks = 4.6;
@@ -142,6 +147,7 @@ Layout layout_for(const ViewState& state, int width, int height, const SizedMeas
   // The notice band: every line of the notice (at least one line is always kept free, so
   // a short notice moves nothing), then the seed | exact titles. The views start under it.
   double band = 0;
+  double kept_band = 0;  // the band with its one line always kept
   if (!state.flat) {
     TextPanel& notice = layout.notice;
     const double notice_px = 0.9 * px;
@@ -157,28 +163,38 @@ Layout layout_for(const ViewState& state, int width, int height, const SizedMeas
     notice.rect = {scene.x + notice.margin, notice.margin, scene.width - 2 * notice.margin,
                    lines.empty() ? 0.0 : notice_height};
     band = notice.margin + notice_height;
+    kept_band = notice.margin + notice_px * kLineSpacing + 2 * notice.margin;
     layout.title_px = 0.75 * px;
     layout.title_y = band;
   }
 
-  // The lesson's panel gets the bottom of the scene, so it never hides the feet.
-  const int narrative_height =
-      state.lesson && !state.flat ? static_cast<int>(kNarrativeShare * height) : 0;
+  // Under the views: the lesson's panel at the bottom of the scene, so it never hides the
+  // feet, and the angle plot above it; together they leave the views kMinViewShare.
+  double lesson_share = state.lesson && !state.flat ? kNarrativeShare : 0.0;
+  double plot_share = state.plot && !state.flat ? kPlotShare : 0.0;
+  const double under_room = std::max(0.0, 1 - kMinViewShare - kept_band / height);
+  if (lesson_share + plot_share > under_room) {
+    if (plot_share > 0) plot_share = std::max(kMinPlotShare, under_room - lesson_share);
+    lesson_share = std::max(0.0, std::min(lesson_share, under_room - plot_share));
+  }
+  const int narrative_height = static_cast<int>(lesson_share * height);
   layout.lesson_area = {scene.x, double(height - narrative_height), scene.width,
                         double(narrative_height)};
   if (narrative_height > 0) layout.lesson = lesson_panel(state, layout.lesson_area, px, measure);
 
   // The angle plot sits under the views, above the lesson: it never covers the figure,
   // the views shrink instead (and the camera frames the walk in what is left).
-  const int plot_height = state.plot && !state.flat ? static_cast<int>(kPlotShare * height) : 0;
+  const int plot_height = static_cast<int>(plot_share * height);
   const int under = narrative_height + plot_height;
 
   // The parameter panel stands right of the views, from the band down to the lesson.
   layout.params = param_panel(state, scene.x + scene.width, band, height - under, px, measure);
   const double views_width = scene.width - layout.params.rect.width;
   if (plot_height > 0) {
+    // The scene's whole width: the parameter panel ends above the plot (squeezed beside it,
+    // the plot was 140 px wide at 640x480 and its legend ran into the HUD).
     const double margin = 0.3 * px;
-    layout.plot_rect = {scene.x + margin, double(height - under) + margin, views_width - 2 * margin,
+    layout.plot_rect = {scene.x + margin, double(height - under) + margin, scene.width - 2 * margin,
                         double(plot_height) - 2 * margin};
     const PixelRect& r = layout.plot_rect;
     layout.plot = angle_plot(state.timeline(), state.player.frame(), r.x, r.y, r.width, r.height,

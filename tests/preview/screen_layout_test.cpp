@@ -134,3 +134,59 @@ TEST_CASE("with --steps 10 the camera follows the figure, which keeps its size",
   CHECK(figure_height(10, 0.55) > 0.9 * two);
   CHECK(figure_height(10, 1.0) > 0.9 * two);
 }
+
+TEST_CASE("with a lesson and the plot the views keep room: the figure stays large and whole",
+          "[layout]") {
+  for (const auto& [width, height] : {std::pair{640, 480}, {1280, 720}, {1920, 1080}}) {
+    INFO(width << "x" << height);
+    ViewState state = lesson_state("03-step.toml");
+    go_to_state(state, walk::StateKind::Step);
+    state.plot = true;
+    const Layout layout = layout_for(state, width, height, kMono);
+    const SceneView& view = layout.views.front();
+    CHECK(view.area.height >= 0.36 * height - 1);
+    // Stacked top to bottom: the views, the plot, the lesson; all inside the window.
+    CHECK(layout.plot_rect.y >= view.area.bottom());
+    CHECK(layout.plot_rect.height >= 0.24 * height - 2 * layout.px);
+    CHECK(layout.lesson.rect.y >= layout.plot_rect.bottom());
+    CHECK(layout.lesson.rect.bottom() <= height);
+    CHECK(layout.lesson.scroll.shown >= 2);
+    // The monster's joints, foot to shoulder, span more than 0.15 of the window's height
+    // (0.18 now; 0.07 with the lesson and the plot at their own shares).
+    double top = 1e9, bottom = -1e9;
+    for (const auto& [name, pixel] : joint_pixels(state, layout, height)) {
+      INFO(name);
+      CHECK(pixel.y > view.area.y);
+      CHECK(pixel.y < view.area.bottom());
+      top = std::min(top, pixel.y);
+      bottom = std::max(bottom, pixel.y);
+    }
+    CHECK(bottom - top > 0.15 * height);
+  }
+}
+
+TEST_CASE("the plot keeps the scene's width with the parameter panel open", "[layout][plot]") {
+  walk::WalkOptions options;
+  options.figure = "stick";
+  options.gait = "natural";
+  for (const auto& [width, height] : {std::pair{640, 480}, {1280, 720}}) {
+    INFO(width << "x" << height);
+    ViewState state{Session(walk::make_walk_spec(options))};
+    state.plot = true;
+    state.params.open = true;
+    const Layout layout = layout_for(state, width, height, kMono);
+    REQUIRE(layout.params.rect.width > 0);
+    CHECK(layout.params.rect.bottom() <= layout.plot_rect.y);  // the panel ends above it
+    CHECK(layout.plot_rect.width >= layout.scene.width - layout.px);
+    // Every text of the plot (its legend too) inside the plot, none over the HUD.
+    for (const ScreenText& t : layout.plot.drawing.texts) {
+      const double tw = kMono(t.text, t.px);
+      const double x0 = t.anchor == Anchor::Start    ? t.at.x
+                        : t.anchor == Anchor::Middle ? t.at.x - tw / 2
+                                                     : t.at.x - tw;
+      INFO(t.text);
+      CHECK(x0 >= layout.plot_rect.x - 1e-9);
+      CHECK(x0 + tw <= layout.plot_rect.x + layout.plot_rect.width + 1e-9);
+    }
+  }
+}
