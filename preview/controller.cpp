@@ -27,14 +27,21 @@ void change_walk(ViewState& state, const std::function<void(walk::WalkSpec&)>& e
   state.notice = refused ? "refused: " + *refused : what;
 }
 
+// A change of one parameter (or the fall model): said so, and when the walk's gait does
+// not read it, that too, since nothing on screen moves.
+void change_param(ViewState& state, std::string_view name,
+                  const std::function<void(walk::WalkSpec&)>& edit, const std::string& what) {
+  change_walk(state, edit, what + unused_note(name, state.session.spec().gait));
+}
+
 // A parameter moved by `delta` in its written unit (degrees, metres, frames), checked
 // by the solver's own table so the reason names the allowed range.
 void nudge_param(ViewState& state, const char* name, const char* label, double delta) {
   const walk::ParamSpec* spec = walk::find_param(name);
   const double value = walk::written_value(*spec, state.session.spec().params) + delta;
   const bool angle = spec->angle;
-  change_walk(
-      state, [&](walk::WalkSpec& s) { walk::set_param(s.params, name, value, "key"); },
+  change_param(
+      state, name, [&](walk::WalkSpec& s) { walk::set_param(s.params, name, value, "key"); },
       std::string(label) + " = " + walk::format_number(value) +
           (angle ? "\u00b0" : std::string(" ") + spec->unit));
 }
@@ -47,8 +54,8 @@ void change_frames(ViewState& state, int delta) {
   const int frames = p.N + delta;
   const double duration = p.N * p.dt;
   const double dt = duration / frames;
-  change_walk(
-      state,
+  change_param(
+      state, "N",
       [&](walk::WalkSpec& s) {
         walk::set_param(s.params, "N", frames, "key");
         walk::set_param(s.params, "dt", dt, "key");
@@ -122,16 +129,18 @@ void step_param(ViewState& state, int index, int direction) {
   }
   const double value =
       walk::written_value(spec, state.session.spec().params) + direction * nudge_step(spec);
-  change_walk(
-      state, [&](walk::WalkSpec& s) { walk::set_param(s.params, spec.name, value, "panel"); },
+  change_param(
+      state, spec.name,
+      [&](walk::WalkSpec& s) { walk::set_param(s.params, spec.name, value, "panel"); },
       param_label(spec, value));
 }
 
 void set_param_text(ViewState& state, int index, const std::string& text) {
   state.params.select(index);
   const walk::ParamSpec& spec = state.params.spec();
-  change_walk(
-      state, [&](walk::WalkSpec& s) { walk::set_param(s.params, spec.name, text, "typed"); },
+  change_param(
+      state, spec.name,
+      [&](walk::WalkSpec& s) { walk::set_param(s.params, spec.name, text, "typed"); },
       std::string(spec.name) + " = " + text + " " + spec.unit);
 }
 
@@ -315,8 +324,8 @@ void apply(ViewState& state, Action action) {
     case Action::ToggleFall: {
       const bool quadratic = state.session.spec().fall == walk::FallModel::Quadratic;
       const auto next = quadratic ? walk::FallModel::Pendulum : walk::FallModel::Quadratic;
-      change_walk(
-          state, [next](walk::WalkSpec& s) { s.fall = next; },
+      change_param(
+          state, "fall", [next](walk::WalkSpec& s) { s.fall = next; },
           std::string("fall ") + walk::fall_model_name(next));
       break;
     }

@@ -1,8 +1,11 @@
 #include "preview/param_panel.h"
 
+#include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstring>
+#include <span>
 
 #include <fmt/format.h>
 
@@ -29,6 +32,25 @@ std::string param_row(const ParamEditor& editor, int index, const walk::Params& 
                                 ? *editor.typing + "_"
                                 : walk::format_number(walk::written_value(spec, params), 4);
   return fmt::format("{}{:<9}{:>8} {}", here ? "\u2192 " : "  ", spec.name, value, spec.unit);
+}
+
+bool gait_uses(std::string_view name, walk::Gait gait) {
+  static constexpr std::array<std::string_view, 10> kSeedOnly = {
+      "theta1", "s", "N", "c1", "c2", "dtheta4", "clearance", "body_mass", "leg_mass", "fall"};
+  static constexpr std::array<std::string_view, 4> kNaturalOnly = {"froude", "speed", "duty",
+                                                                   "knee_swing"};
+  const auto& others = gait == walk::Gait::Natural
+                           ? std::span<const std::string_view>(kSeedOnly)
+                           : std::span<const std::string_view>(kNaturalOnly);
+  return std::find(others.begin(), others.end(), name) == others.end();
+}
+
+std::string unused_note(std::string_view name, walk::Gait gait) {
+  if (gait_uses(name, gait)) return "";
+  return gait == walk::Gait::Natural
+             ? " (a natural walk does not use it: froude, duty and knee_swing set its pace and "
+               "stride; g: the seed's gait)"
+             : " (the seed's walk does not use it: only a natural walk does, g)";
 }
 
 bool is_value_character(std::string_view key) {

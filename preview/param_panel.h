@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "solver/model/params.h"
+#include "solver/model/timeline.h"
 
 namespace preview {
 
@@ -28,6 +29,14 @@ double nudge_step(const walk::ParamSpec& spec);
 
 // The row's text, "c1      -30 deg/s"; while typing, the typed text and a cursor.
 std::string param_row(const ParamEditor& editor, int index, const walk::Params& params);
+
+// Whether the walk's gait reads this parameter (or "fall", the fall model): the seed's state
+// machine ignores the natural gait's pace, duty and swing knee, and a natural walk the seed's
+// θ₁, s, N, fall and pull-up (solved with another value, the frames are the same; the test
+// checks each). F2 in a natural walk said "θ₁ = 45°" and nothing moved.
+bool gait_uses(std::string_view name, walk::Gait gait);
+// What a change of such a parameter adds to its notice ("" when the gait uses it).
+std::string unused_note(std::string_view name, walk::Gait gait);
 
 // A key typed into a value: digits, '.', '-', '+', 'e'. Other keys end or edit the typing.
 bool is_value_character(std::string_view key);

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "preview/keys.h"
+#include "preview/param_panel.h"
 
 namespace preview {
 
@@ -138,8 +139,13 @@ void draw_param_panel(const TextRenderer& text, const ViewState& state,
       glEnd();
     }
     const double baseline = top + panel.row_height - 0.35 * px;
+    // A parameter this gait does not read is dim: stepping it moves nothing.
+    const bool used =
+        gait_uses(walk::param_specs()[static_cast<size_t>(index)].name, state.session.spec().gait);
     text.draw(panel.rect.x + panel.margin, baseline, param_row(state.params, index, params), px,
-              selected ? colours::kHeading : colours::kText);
+              selected ? colours::kHeading
+              : used   ? colours::kText
+                       : colours::kTextDim);
     for (const auto& [x, sign] :
          {std::pair{panel.minus_x, "\u2212"}, std::pair{panel.plus_x, "+"}}) {
       draw_panel({x, top + 0.1 * px, panel.button_width, panel.row_height - 0.2 * px}, 0.95f);

@@ -7,6 +7,7 @@
 
 #include "preview/controller.h"
 #include "solver/cli/walk_options.h"
+#include "solver/model/state_machine.h"
 
 using namespace preview;
 
@@ -81,4 +82,71 @@ TEST_CASE("N from the panel keeps N·dt, as F5/F6 do", "[params]") {
   press(state, "+");
   CHECK(state.session.spec().params.N == 30);
   CHECK(state.session.spec().params.N * state.session.spec().params.dt == Approx(duration));
+}
+
+namespace {
+// The stick person's walk in this gait with one parameter (or the fall model) changed.
+walk::Timeline changed_walk(walk::Gait gait, const walk::ParamSpec* spec) {
+  walk::WalkSpec spec_of_walk;
+  spec_of_walk.figure = walk::FigureKind::Stick;
+  spec_of_walk.params = walk::default_params(spec_of_walk.figure);
+  spec_of_walk.gait = gait;
+  spec_of_walk.steps = 2;
+  if (spec == nullptr) {
+    spec_of_walk.fall = walk::FallModel::Pendulum;
+  } else if (std::string_view(spec->name) != "c0") {  // c0 is exactly 90°: nothing to change
+    // One step of the panel, down where the range allows (c2 + 50°/s² tips the fall back).
+    const double value = walk::written_value(*spec, spec_of_walk.params);
+    const double step = nudge_step(*spec);
+    walk::set_param(spec_of_walk.params, spec->name,
+                    value - step >= spec->lo ? value - step : value + step, "test");
+  }
+  return walk::solve_walk(spec_of_walk);
+}
+
+bool same_frames(const walk::Timeline& a, const walk::Timeline& b) {
+  if (a.frames.size() != b.frames.size()) return false;
+  for (size_t i = 0; i < a.frames.size(); ++i) {
+    for (int j = 0; j < walk::kJointCount; ++j) {
+      const auto joint = static_cast<walk::Joint>(j);
+      if (walk::at(a.frames[i].joints, joint) != walk::at(b.frames[i].joints, joint)) return false;
+    }
+  }
+  return true;
+}
+}  // namespace
+
+TEST_CASE("a parameter the gait does not use changes nothing, and the notice says so", "[params]") {
+  for (const walk::Gait gait : {walk::Gait::Seed, walk::Gait::Natural}) {
+    const walk::Timeline standard = changed_walk(gait, walk::find_param("c0"));
+    int unused = 0;
+    for (const walk::ParamSpec& spec : walk::param_specs()) {
+      if (gait_uses(spec.name, gait)) continue;
+      INFO(walk::gait_name(gait) << ": " << spec.name);
+      CHECK(same_frames(changed_walk(gait, &spec), standard));
+      ++unused;
+    }
+    if (!gait_uses("fall", gait)) CHECK(same_frames(changed_walk(gait, nullptr), standard));
+    CHECK(unused >= 4);
+  }
+  // And those it does use move the figure (θ₁ in the seed's walk, the pace in a natural one).
+  CHECK_FALSE(same_frames(changed_walk(walk::Gait::Seed, walk::find_param("theta1")),
+                          changed_walk(walk::Gait::Seed, walk::find_param("c0"))));
+  CHECK_FALSE(same_frames(changed_walk(walk::Gait::Natural, walk::find_param("froude")),
+                          changed_walk(walk::Gait::Natural, walk::find_param("c0"))));
+
+  // F2 in a natural walk: θ₁ is the seed's, so the notice says the walk does not use it.
+  ViewState state = stick();
+  apply(state, Action::ToggleGait);
+  REQUIRE(state.session.spec().gait == walk::Gait::Natural);
+  apply(state, Action::Theta1Up);
+  CHECK(state.notice.find("does not use it") != std::string::npos);
+  CHECK(state.notice.find("froude") != std::string::npos);
+  apply(state, Action::ToggleFall);
+  CHECK(state.notice.find("does not use it") != std::string::npos);
+  // Its own parameters say nothing more.
+  select(state, "froude");
+  apply(state, Action::ZoomIn);
+  CHECK(state.notice.find("does not use") == std::string::npos);
+  CHECK(state.notice.rfind("froude = ", 0) == 0);
 }
