@@ -10,6 +10,20 @@ namespace preview {
 
 namespace {
 
+// Why b has nothing to show beside a natural walk.
+std::string companion_refusal(const Session& session) {
+  return "the seed's walk cannot walk with these parameters (" + session.companion_refused() + ")";
+}
+
+// After a change: a natural walk the seed's cannot be drawn beside leaves b's side by side
+// with nothing to compare, so it closes, and the notice says why (not a copy labelled as
+// the seed's walk).
+void drop_lone_compare(ViewState& state) {
+  if (!state.compare || state.session.companion_refused().empty()) return;
+  state.compare = false;
+  state.notice += "; b off: " + companion_refusal(state.session);
+}
+
 // A change of the walk: solve and keep the player at the same place in it; or, when the
 // solver refuses, its reason (the last good walk stays).
 std::optional<std::string> try_change(ViewState& state,
@@ -25,6 +39,7 @@ void change_walk(ViewState& state, const std::function<void(walk::WalkSpec&)>& e
                  const std::string& what) {
   const auto refused = try_change(state, edit);
   state.notice = refused ? "refused: " + *refused : what;
+  if (!refused) drop_lone_compare(state);
 }
 
 // A change of one parameter (or the fall model): said so, and when the walk's gait does
@@ -99,6 +114,7 @@ void switch_figure(ViewState& state, walk::FigureKind figure) {
     });
     if (!refused) {
       state.notice = what + ", keeping " + carried.names;
+      drop_lone_compare(state);
       return;
     }
     refusal = *refused;
@@ -229,6 +245,10 @@ void apply(ViewState& state, Action action) {
       break;
     }
     case Action::ToggleCompare:
+      if (!state.compare && !state.session.companion_refused().empty()) {
+        state.notice = "b: " + companion_refusal(state.session);
+        break;
+      }
       state.compare = !state.compare;
       break;
     case Action::ToggleGait: {

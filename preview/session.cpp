@@ -8,19 +8,30 @@ namespace preview {
 namespace {
 struct Solved {
   walk::Timeline exact, seed;
+  std::string companion_refused;
 };
 
 // The walk and what it is shown beside: the seed's walk in exact and in seed IK; a natural
 // walk (which needs exact IK) beside the seed's walk of the same figure and parameters.
+// The seed's walk beside a natural one may be refused where the natural walk is not (its
+// fall with dt = 0.04 s overshoots the step): then the natural walk alone is the walk, as
+// walk-solve solves it, and the seed's slot holds it too until the parameters suit both.
 Solved solve_both(const walk::WalkSpec& spec) {
   walk::WalkSpec exact = spec, seed = spec;
   exact.ik = walk::IkMode::Exact;
   seed.ik = walk::IkMode::Seed;
-  if (spec.gait == walk::Gait::Natural) {
-    seed.ik = walk::IkMode::Exact;
-    seed.gait = walk::Gait::Seed;
+  if (spec.gait != walk::Gait::Natural)
+    return {walk::solve_walk(exact), walk::solve_walk(seed), ""};
+  seed.ik = walk::IkMode::Exact;
+  seed.gait = walk::Gait::Seed;
+  Solved solved{walk::solve_walk(exact), {}, ""};
+  try {
+    solved.seed = walk::solve_walk(seed);
+  } catch (const walk::InputError& error) {
+    solved.seed = solved.exact;
+    solved.companion_refused = error.what();
   }
-  return {walk::solve_walk(exact), walk::solve_walk(seed)};
+  return solved;
 }
 // Two steps and the margin of half a step either side: the camera follows a longer walk.
 double follow_width_of(const walk::Timeline& timeline) {
@@ -48,6 +59,7 @@ Session::Session(const walk::WalkSpec& spec) : spec_(spec) {
   Solved solved = solve_both(spec_);
   exact_ = std::move(solved.exact);
   seed_ = std::move(solved.seed);
+  companion_refused_ = std::move(solved.companion_refused);
   box_ = scene_box_of(exact_);
   follow_width_ = follow_width_of(exact_);
 }
@@ -63,6 +75,7 @@ std::optional<std::string> Session::change(const std::function<void(walk::WalkSp
     Solved solved = solve_both(next);
     exact_ = std::move(solved.exact);
     seed_ = std::move(solved.seed);
+    companion_refused_ = std::move(solved.companion_refused);
   } catch (const walk::InputError& error) {
     return std::string(error.what());
   }

@@ -43,12 +43,17 @@ class Session {
   // and the reason is returned.
   std::optional<std::string> change(const std::function<void(walk::WalkSpec&)>& edit);
 
+  // Why the seed's walk cannot be drawn beside this natural walk ("" when it can): b then
+  // has nothing to compare, and timeline(Seed) is the natural walk.
+  const std::string& companion_refused() const { return companion_refused_; }
+
   // The IK mode picks one of the timelines already solved: no re-solve.
   void set_ik_mode(walk::IkMode mode) { spec_.ik = mode; }
 
  private:
   walk::WalkSpec spec_;
   walk::Timeline exact_, seed_;
+  std::string companion_refused_;
   SceneBox box_;
   double follow_width_ = 0;
 };

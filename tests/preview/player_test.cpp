@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "preview/controller.h"
+#include "solver/cli/walk_options.h"
+#include "solver/model/input_error.h"
 #include "solver/model/state_machine.h"
 
 using namespace preview;
@@ -143,4 +145,37 @@ TEST_CASE("fewer or more frames keep the time a state takes, at every figure's d
     }
     CHECK(state.session.spec().params.N == spec.params.N - 5);
   }
+}
+
+TEST_CASE("a natural walk the seed's walk cannot match is still shown, without b's companion",
+          "[controller]") {
+  // dt = 0.04 s: the natural walk is fine (walk-solve solves it), the seed's fall over
+  // N·dt = 1 s reaches α₁ = 48° and overshoots its 0.5 m step, so the seed's walk is refused.
+  walk::WalkOptions options;
+  options.figure = "stick";
+  options.gait = "natural";
+  options.sets = {"dt=0.04"};
+  const walk::WalkSpec spec = walk::make_walk_spec(options);
+  const walk::Timeline alone = walk::solve_walk(spec);
+  walk::WalkSpec seed_walk = spec;
+  seed_walk.gait = walk::Gait::Seed;
+  REQUIRE_THROWS_AS(walk::solve_walk(seed_walk), walk::InputError);
+
+  ViewState state{Session(spec)};
+  CHECK(state.timeline().frames.size() == alone.frames.size());
+  CHECK_FALSE(state.session.companion_refused().empty());
+  apply(state, Action::ToggleCompare);
+  CHECK_FALSE(state.compare);  // nothing to compare it with: said, not drawn
+  CHECK(state.notice.find("seed's walk cannot walk") != std::string::npos);
+
+  // From a walk both can do, b on, then dt = 0.04 s typed: the walk changes, b closes.
+  options.sets.clear();
+  ViewState both{Session(walk::make_walk_spec(options))};
+  apply(both, Action::ToggleCompare);
+  REQUIRE(both.compare);
+  while (std::string(both.params.spec().name) != "dt") apply(both, Action::NextParam);
+  set_param_text(both, both.params.selected, "0.04");
+  CHECK(both.session.spec().params.dt == 0.04);
+  CHECK_FALSE(both.compare);
+  CHECK(both.notice.find("b off") != std::string::npos);
 }
