@@ -31,6 +31,10 @@ std::string ik_line(const walk::Timeline& timeline, const walk::Frame& frame) {
 
 }  // namespace
 
+walk::Side alpha_side(const walk::Frame& frame) {
+  return frame.state == walk::StateKind::Pullup ? frame.swing : walk::other(frame.swing);
+}
+
 std::vector<HudLine> hud_lines(const walk::Timeline& timeline, const walk::Frame& frame) {
   using walk::degrees;
   const walk::WalkSpec& spec = timeline.spec;

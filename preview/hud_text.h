@@ -20,6 +20,12 @@ struct HudLine {
 
 std::vector<HudLine> hud_lines(const walk::Timeline& timeline, const walk::Frame& frame);
 
+// The leg whose angle with the ground α is, where the overlay draws α's fan: the stance leg
+// (the swing leg's other) in the lift and the step and in a natural walk, but in the pull-up
+// the leg that has just stepped and is planted (docs/conventions.md; the fan was drawn at
+// the trailing foot there, a 101° fan on a leg at 60°).
+walk::Side alpha_side(const walk::Frame& frame);
+
 // printf-style formatting for the panels preview/gl draws (through fmt, so no buffer
 // limits the text); new code writes fmt::format, whose format strings are checked when
 // the program is compiled.

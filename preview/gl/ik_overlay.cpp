@@ -108,8 +108,8 @@ std::vector<SceneLabel> draw_ik_overlay(const walk::Timeline& timeline, const wa
     fan(knee, 0.45 * p.L, thigh, thigh - p.zeta_max, colours::kKneeRange);
   }
 
-  // α at the stance foot, from the ground ahead up to the stance leg.
-  const walk::Vec3 foot = walk::at(frame.joints, foot_of(walk::other(frame.swing)));
+  // α at the support foot, from the ground ahead up to the support leg.
+  const walk::Vec3 foot = walk::at(frame.joints, foot_of(alpha_side(frame)));
   const double radius = 0.55 * p.L;
   fan(foot, radius, walk::kPi / 2, walk::kPi / 2 + frame.alpha, colours::kAlpha);
   const walk::Vec2 mid = walk::down_rotated(walk::kPi / 2 + frame.alpha / 2) * radius * 1.25;

@@ -1,6 +1,7 @@
 // The class view's text panel: what the HUD says about a frame.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <string>
 
 #include "preview/hud_text.h"
@@ -48,4 +49,33 @@ TEST_CASE("the HUD counts steps from 0, as --at STATE:FRACTION:STEP does", "[hud
   INFO(text);
   CHECK(text.find("step 1 of 0\u20131") != std::string::npos);
   CHECK(text.find("step 2") == std::string::npos);
+}
+
+TEST_CASE("α's fan is at the foot whose line to the hip makes α with the ground", "[hud]") {
+  // α is the support leg's angle with the ground ahead of its foot: the direction from that
+  // foot to the hip, in every frame of every state (the pull-up's is the leg just planted).
+  for (const walk::FigureKind figure :
+       {walk::FigureKind::Monster, walk::FigureKind::Monster2, walk::FigureKind::Stick}) {
+    for (const walk::Gait gait : {walk::Gait::Seed, walk::Gait::Natural}) {
+      if (figure == walk::FigureKind::Monster && gait == walk::Gait::Natural) continue;
+      walk::WalkSpec spec;
+      spec.figure = figure;
+      spec.params = walk::default_params(figure);
+      spec.gait = gait;
+      spec.steps = 2;
+      const walk::Timeline tl = walk::solve_walk(spec);
+      int pullups = 0;
+      for (const walk::Frame& f : tl.frames) {
+        INFO(walk::figure_name(figure) << " " << walk::gait_name(gait) << " frame " << f.index
+                                       << " " << walk::state_name(f.state));
+        const walk::Side side = preview::alpha_side(f);
+        const walk::Vec3 foot =
+            walk::at(f.joints, side == walk::Side::Right ? walk::Joint::FootR : walk::Joint::FootL);
+        const walk::Vec3 hip = walk::at(f.joints, walk::Joint::Hip);
+        CHECK(std::atan2(hip.y() - foot.y(), hip.x() - foot.x()) == Approx(f.alpha).margin(1e-9));
+        pullups += f.state == walk::StateKind::Pullup;
+      }
+      if (gait == walk::Gait::Seed) CHECK(pullups > 0);
+    }
+  }
 }
