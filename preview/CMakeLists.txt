@@ -23,6 +23,7 @@ add_library(walk_preview_logic STATIC
   angle_plot.cpp
   side_marks.cpp
   onion.cpp
+  overlay_labels.cpp
 )
 walk_layer(walk_preview_logic preview)
 target_link_libraries(walk_preview_logic PUBLIC walk_cli glm::glm fmt::fmt)

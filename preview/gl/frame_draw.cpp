@@ -125,23 +125,9 @@ void FrameDrawer::draw_screen_text(
     }
   }
   if (layout.plot_rect.height > 0) draw_screen_drawing(*text_, layout.plot.drawing);
-  std::vector<PixelRect> placed;
-  for (const auto& [label, at] : labels) {
-    // The target's label sits above its point, so the point itself stays visible; a label
-    // that would overlap one already placed moves up until it does not.
-    const bool target = label.text == "target";
-    const double size = 0.8 * px;
-    const double w = text_->width(label.text, size) + 0.5 * size, h = 1.15 * size;
-    double y = target ? at.y - 1.2 * px : at.y;
-    const double x = at.x;  // a lambda may not capture a structured binding (clang)
-    const auto overlaps = [&](double cy) {
-      return std::any_of(placed.begin(), placed.end(), [&](const PixelRect& r) {
-        return std::abs(r.x + r.width / 2 - x) < 0.5 * (r.width + w) && std::abs(r.y - cy) < h;
-      });
-    };
-    for (int tries = 0; tries < 8 && overlaps(y); ++tries) y -= h;
-    placed.push_back({at.x - w / 2, y, w, h});
-    draw_label(*text_, label.text, at.x, y, size, target ? colours::kTarget : colours::kAlpha);
+  for (const PlacedLabel& label : place_labels(labels, px, measure)) {
+    draw_label(*text_, label.text, label.x, label.y, 0.8 * px,
+               label.target ? colours::kTarget : colours::kAlpha);
   }
   const walk::Frame& frame = state.frame();
   std::vector<HudLine> lines = hud_lines(state.timeline(), frame);

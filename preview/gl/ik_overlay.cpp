@@ -85,7 +85,6 @@ void fan(const walk::Vec3& center, double radius, double from, double to, const 
 
 std::vector<SceneLabel> draw_ik_overlay(const walk::Timeline& timeline, const walk::Frame& frame) {
   const walk::Params& p = timeline.spec.params;
-  std::vector<SceneLabel> labels;
   glDisable(GL_DEPTH_TEST);  // the overlay shows through the figure
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -95,7 +94,6 @@ std::vector<SceneLabel> draw_ik_overlay(const walk::Timeline& timeline, const wa
   draw_trail(timeline, frame);
   if (frame.state != walk::StateKind::Rest) {
     draw_targets(timeline, frame);
-    labels.push_back({in_swing_plane(frame, frame.ik.target), "target"});
   }
 
   // The knee's range [0, ζmax]: the shin may point anywhere from the thigh's line back
@@ -105,20 +103,16 @@ std::vector<SceneLabel> draw_ik_overlay(const walk::Timeline& timeline, const wa
     const walk::LegAngles& leg = right ? frame.pose.right : frame.pose.left;
     const walk::Vec3 knee = walk::at(frame.joints, right ? Joint::KneeR : Joint::KneeL);
     const double thigh = leg.theta - frame.pose.pitch;
-    fan(knee, 0.45 * p.L, thigh, thigh - p.zeta_max, colours::kKneeRange);
+    fan(knee, kKneeFanRadius * p.L, thigh, thigh - p.zeta_max, colours::kKneeRange);
   }
 
   // α at the support foot, from the ground ahead up to the support leg.
   const walk::Vec3 foot = walk::at(frame.joints, foot_of(alpha_side(frame)));
-  const double radius = 0.55 * p.L;
-  fan(foot, radius, walk::kPi / 2, walk::kPi / 2 + frame.alpha, colours::kAlpha);
-  const walk::Vec2 mid = walk::down_rotated(walk::kPi / 2 + frame.alpha / 2) * radius * 1.25;
-  labels.push_back({foot + walk::Vec3(mid.x(), mid.y(), 0),
-                    printf_string("\u03b1 %.0f\u00b0", walk::degrees(frame.alpha))});
+  fan(foot, kAlphaFanRadius * p.L, walk::kPi / 2, walk::kPi / 2 + frame.alpha, colours::kAlpha);
 
   glDisable(GL_BLEND);
   glEnable(GL_DEPTH_TEST);
-  return labels;
+  return overlay_labels(timeline, frame);
 }
 
 }  // namespace preview

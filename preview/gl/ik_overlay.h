@@ -6,17 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "preview/overlay_labels.h"
 #include "solver/model/timeline.h"
 
 namespace preview {
 
-// A few words to be written next to a point of the scene.
-struct SceneLabel {
-  walk::Vec3 at;
-  std::string text;
-};
-
-// Draws with the view's matrices loaded; returns the labels for the 2-D pass.
+// Draws with the view's matrices loaded; returns the labels for the 2-D pass
+// (overlay_labels).
 std::vector<SceneLabel> draw_ik_overlay(const walk::Timeline& timeline, const walk::Frame& frame);
 
 }  // namespace preview
