@@ -201,20 +201,29 @@ Layout layout_for(const ViewState& state, int width, int height, const SizedMeas
                              marks_px(px), measure);
   }
 
+  // The seed | exact titles: one line where it fits, else the name over the residual, in a
+  // smaller font where even those do not fit (wrapped to a narrow view, they broke inside
+  // words into a column of syllables that pushed the figure out of the view).
   std::vector<std::vector<std::string>> titles(static_cast<size_t>(count));
-  size_t title_rows = 0;
+  std::vector<double> title_sizes(static_cast<size_t>(count), layout.title_px);
+  double title_height = 0;
   if (state.compare && !state.flat) {
     for (int i = 0; i < count; ++i) {
       const walk::IkMode mode = i == 0 ? walk::IkMode::Seed : walk::IkMode::Exact;
       const walk::Frame& f = state.session.frame_at(mode, state.player.frame());
-      const std::string title = std::string(compare_title(mode, state.session.spec().gait)) +
-                                fmt::format("   residual {:.1e} m", f.ik.residual);
-      const double room = views_width / count - 2 * px;
-      titles[i] =
-          wrap_words(title, room, [&](std::string_view t) { return measure(t, layout.title_px); });
-      title_rows = std::max(title_rows, titles[i].size());
+      const std::string name = compare_title(mode, state.session.spec().gait);
+      const std::string residual = fmt::format("residual {:.1e} m", f.ik.residual);
+      const double room = std::max(1.0, views_width / count - 2 * px);
+      std::vector<std::string>& lines = titles[static_cast<size_t>(i)];
+      double& size = title_sizes[static_cast<size_t>(i)];
+      lines = {name + "   " + residual};
+      if (measure(lines.front(), size) > room) lines = {name, residual};
+      double widest = 0;
+      for (const std::string& line : lines) widest = std::max(widest, measure(line, size));
+      if (widest > room) size *= room / widest;
+      title_height = std::max(title_height, double(lines.size()) * size * kLineSpacing + 0.5 * px);
     }
-    band += double(title_rows) * layout.title_px * kLineSpacing + 0.5 * px;
+    band += title_height;
   }
   const int top = static_cast<int>(std::ceil(band));
   const int view_height = std::max(1, height - under - top);
@@ -230,6 +239,7 @@ Layout layout_for(const ViewState& state, int width, int height, const SizedMeas
                             {double(x0), double(top), double(x1 - x0), double(view_height)},
                             mode,
                             std::move(titles[static_cast<size_t>(i)]),
+                            title_sizes[static_cast<size_t>(i)],
                             ground_room});
   }
   return layout;

@@ -53,6 +53,7 @@ struct SceneView {
   PixelRect area;     // the same, origin top-left
   walk::IkMode mode;
   std::vector<std::string> title;  // seed | exact: what this view is, in the notice band
+  double title_px = 0;             // its font size (smaller where the view is narrow)
   double ground_room = 0;          // the side view's share of the height kept for its ground marks
 };
 

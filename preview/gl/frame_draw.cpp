@@ -146,8 +146,8 @@ void FrameDrawer::draw_screen_text(
   for (const SceneView& view : layout.views) {
     double y = layout.title_y;
     for (const std::string& title : view.title) {
-      y += layout.title_px * kLineSpacing;
-      text_->draw(view.area.x + px, y - 0.3 * layout.title_px, title, layout.title_px,
+      y += view.title_px * kLineSpacing;
+      text_->draw(view.area.x + px, y - 0.3 * view.title_px, title, view.title_px,
                   colours::kTextDim);
     }
   }

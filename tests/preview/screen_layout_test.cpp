@@ -190,3 +190,35 @@ TEST_CASE("the plot keeps the scene's width with the parameter panel open", "[la
     }
   }
 }
+
+TEST_CASE("seed | exact titles fit their views whole words at a time, even narrow ones",
+          "[layout]") {
+  walk::WalkOptions options;
+  options.figure = "stick";
+  options.gait = "natural";
+  for (const bool panel : {false, true}) {
+    for (const auto& [width, height] : {std::pair{640, 480}, {1280, 720}, {1920, 1080}}) {
+      INFO(width << "x" << height << (panel ? " with the parameter panel" : ""));
+      ViewState state{Session(walk::make_walk_spec(options))};
+      apply(state, Action::NextState);
+      state.compare = true;
+      state.params.open = panel;
+      const Layout layout = layout_for(state, width, height, kMono);
+      REQUIRE(layout.views.size() == 2);
+      for (const SceneView& view : layout.views) {
+        REQUIRE_FALSE(view.title.empty());
+        CHECK(view.title.size() <= 2);  // the name and the residual at most
+        CHECK(view.title.back().find("residual ") != std::string::npos);  // not split
+        // Full size where the view has room for it (the panel beside two views at 640x480
+        // leaves them 70 px: the titles shrink to fit, never break inside a word).
+        if (view.area.width >= 300) CHECK(view.title_px >= 0.6 * layout.title_px);
+        for (const std::string& line : view.title) {
+          INFO(line);
+          CHECK(kMono(line, view.title_px) <= view.area.width + 1 - 2 * layout.px);
+        }
+        // The titles leave the view most of the height above the plot and lesson.
+        CHECK(view.area.height >= 0.6 * height);
+      }
+    }
+  }
+}
