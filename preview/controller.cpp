@@ -239,6 +239,14 @@ void apply(ViewState& state, Action action) {
       switch_figure(state, walk::FigureKind::Stick);
       break;
     case Action::ToggleIkMode: {
+      // A natural walk has no seed mode (walk-solve refuses it): its "seed" timeline is the
+      // seed's walk shown beside it by b, which m put in its place under "IK mode seed".
+      if (state.session.spec().gait == walk::Gait::Natural) {
+        state.notice =
+            "m: a natural walk solves its feet exactly, a planted foot must not slide (b: the "
+            "seed's walk beside it)";
+        break;
+      }
       const bool exact = state.session.spec().ik == walk::IkMode::Exact;
       state.session.set_ik_mode(exact ? walk::IkMode::Seed : walk::IkMode::Exact);
       state.notice = std::string("IK mode ") + walk::ik_mode_name(state.session.spec().ik);

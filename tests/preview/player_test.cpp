@@ -179,3 +179,17 @@ TEST_CASE("a natural walk the seed's walk cannot match is still shown, without b
   CHECK_FALSE(both.compare);
   CHECK(both.notice.find("b off") != std::string::npos);
 }
+
+TEST_CASE("m leaves a natural walk exact, and says why", "[controller]") {
+  walk::WalkOptions options;
+  options.figure = "stick";
+  options.gait = "natural";
+  ViewState state{Session(walk::make_walk_spec(options))};
+  const size_t frames = state.timeline().frames.size();
+  apply(state, Action::ToggleIkMode);
+  // Still the natural walk (the seed's walk beside it has other frames), still exact.
+  CHECK(state.timeline().spec.gait == walk::Gait::Natural);
+  CHECK(state.timeline().frames.size() == frames);
+  CHECK(state.session.spec().ik == walk::IkMode::Exact);
+  CHECK(state.notice.find("exactly") != std::string::npos);
+}
