@@ -10,14 +10,14 @@ namespace preview {
 
 namespace {
 
-// Why b has nothing to show beside a natural walk.
+// Why b has nothing to show beside the walk, nor m another mode to switch to.
 std::string companion_refusal(const Session& session) {
-  return "the seed's walk cannot walk with these parameters (" + session.companion_refused() + ")";
+  return session.companion_name() + " cannot walk with these parameters (" +
+         session.companion_refused() + ")";
 }
 
-// After a change: a natural walk the seed's cannot be drawn beside leaves b's side by side
-// with nothing to compare, so it closes, and the notice says why (not a copy labelled as
-// the seed's walk).
+// After a change: a walk nothing can be drawn beside leaves b's side by side with nothing
+// to compare, so it closes, and the notice says why (not a copy under the other's title).
 void drop_lone_compare(ViewState& state) {
   if (!state.compare || state.session.companion_refused().empty()) return;
   state.compare = false;
@@ -245,6 +245,10 @@ void apply(ViewState& state, Action action) {
         state.notice =
             "m: a natural walk solves its feet exactly, a planted foot must not slide (b: the "
             "seed's walk beside it)";
+        break;
+      }
+      if (!state.session.companion_refused().empty()) {
+        state.notice = "m: " + companion_refusal(state.session);
         break;
       }
       const bool exact = state.session.spec().ik == walk::IkMode::Exact;

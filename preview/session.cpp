@@ -13,22 +13,27 @@ struct Solved {
 
 // The walk and what it is shown beside: the seed's walk in exact and in seed IK; a natural
 // walk (which needs exact IK) beside the seed's walk of the same figure and parameters.
-// The seed's walk beside a natural one may be refused where the natural walk is not (its
-// fall with dt = 0.04 s overshoots the step): then the natural walk alone is the walk, as
-// walk-solve solves it, and the seed's slot holds it too until the parameters suit both.
+// Only the walk asked for must solve, as walk-solve would solve it: the one beside it may be
+// refused where it is not (seed IK with damping = 1 misses its touch-down, the seed's walk
+// beside a natural one with dt = 0.04 s overshoots its step). Then its slot holds the walk
+// itself, and the reason is kept for m and b to say.
 Solved solve_both(const walk::WalkSpec& spec) {
   walk::WalkSpec exact = spec, seed = spec;
   exact.ik = walk::IkMode::Exact;
   seed.ik = walk::IkMode::Seed;
-  if (spec.gait != walk::Gait::Natural)
-    return {walk::solve_walk(exact), walk::solve_walk(seed), ""};
-  seed.ik = walk::IkMode::Exact;
-  seed.gait = walk::Gait::Seed;
-  Solved solved{walk::solve_walk(exact), {}, ""};
+  if (spec.gait == walk::Gait::Natural) {
+    seed.ik = walk::IkMode::Exact;
+    seed.gait = walk::Gait::Seed;
+  }
+  const bool exact_asked = spec.gait == walk::Gait::Natural || spec.ik == walk::IkMode::Exact;
+  Solved solved;
+  walk::Timeline& asked = exact_asked ? solved.exact : solved.seed;
+  walk::Timeline& beside = exact_asked ? solved.seed : solved.exact;
+  asked = walk::solve_walk(exact_asked ? exact : seed);
   try {
-    solved.seed = walk::solve_walk(seed);
+    beside = walk::solve_walk(exact_asked ? seed : exact);
   } catch (const walk::InputError& error) {
-    solved.seed = solved.exact;
+    beside = asked;
     solved.companion_refused = error.what();
   }
   return solved;
@@ -62,6 +67,11 @@ Session::Session(const walk::WalkSpec& spec) : spec_(spec) {
   companion_refused_ = std::move(solved.companion_refused);
   box_ = scene_box_of(exact_);
   follow_width_ = follow_width_of(exact_);
+}
+
+std::string Session::companion_name() const {
+  if (spec_.gait == walk::Gait::Natural) return "the seed's walk";
+  return spec_.ik == walk::IkMode::Exact ? "seed IK" : "exact IK";
 }
 
 const walk::Timeline& Session::timeline(walk::IkMode mode) const {

@@ -43,9 +43,12 @@ class Session {
   // and the reason is returned.
   std::optional<std::string> change(const std::function<void(walk::WalkSpec&)>& edit);
 
-  // Why the seed's walk cannot be drawn beside this natural walk ("" when it can): b then
-  // has nothing to compare, and timeline(Seed) is the natural walk.
+  // Why the walk b shows beside this one (the other IK mode; the seed's walk beside a
+  // natural one) cannot walk with its parameters, "" when it can: m and b then have nothing
+  // to switch to or compare, and both timelines are this walk.
   const std::string& companion_refused() const { return companion_refused_; }
+  // What that walk is: "seed IK", "exact IK" or "the seed's walk".
+  std::string companion_name() const;
 
   // The IK mode picks one of the timelines already solved: no re-solve.
   void set_ik_mode(walk::IkMode mode) { spec_.ik = mode; }

@@ -193,3 +193,22 @@ TEST_CASE("m leaves a natural walk exact, and says why", "[controller]") {
   CHECK(state.session.spec().ik == walk::IkMode::Exact);
   CHECK(state.notice.find("exactly") != std::string::npos);
 }
+
+TEST_CASE("an exact walk that seed IK cannot do is shown; m and b say why", "[controller]") {
+  // damping = 1 m: exact IK walks (walk-solve solves it), one damped step a frame (seed IK)
+  // misses its touch-down, so the walk beside it is refused.
+  walk::WalkOptions options;
+  options.figure = "stick";
+  options.sets = {"damping=1"};
+  const walk::WalkSpec spec = walk::make_walk_spec(options);
+  walk::WalkSpec seed_ik = spec;
+  seed_ik.ik = walk::IkMode::Seed;
+  REQUIRE_THROWS_AS(walk::solve_walk(seed_ik), walk::InputError);
+  ViewState state{Session(spec)};
+  CHECK(state.timeline().frames.size() == walk::solve_walk(spec).frames.size());
+  apply(state, Action::ToggleIkMode);
+  CHECK(state.session.spec().ik == walk::IkMode::Exact);
+  CHECK(state.notice.find("seed IK cannot walk") != std::string::npos);
+  apply(state, Action::ToggleCompare);
+  CHECK_FALSE(state.compare);
+}
