@@ -65,6 +65,14 @@ void nudge_param(ViewState& state, const char* name, const char* label, double d
 // α₁ and every step stays within reach — only the resolution changes (a bare N − 5 at the
 // defaults shortened the fall to 0.4 s and was refused as out of reach, for every figure).
 void change_frames(ViewState& state, int delta) {
+  // A natural walk has no N frames a state (its phases last what its pace makes them), so
+  // "the same 0.5 s a state" would not be true of it, and its dt alone would change: said
+  // instead of done.
+  if (state.session.spec().gait == walk::Gait::Natural) {
+    state.notice =
+        "F5 F6: N is the seed's frames a state; a natural walk's frames are dt apart (e: dt)";
+    return;
+  }
   const walk::Params& p = state.session.spec().params;
   const int frames = p.N + delta;
   const double duration = p.N * p.dt;

@@ -212,3 +212,19 @@ TEST_CASE("an exact walk that seed IK cannot do is shown; m and b say why", "[co
   apply(state, Action::ToggleCompare);
   CHECK_FALSE(state.compare);
 }
+
+TEST_CASE("F5 and F6 leave a natural walk as it is, and say what sets its frames", "[controller]") {
+  walk::WalkOptions options;
+  options.figure = "stick";
+  options.gait = "natural";
+  ViewState state{Session(walk::make_walk_spec(options))};
+  const walk::Params before = state.session.spec().params;
+  const size_t frames = state.timeline().frames.size();
+  for (const Action action : {Action::FramesDown, Action::FramesUp}) {
+    apply(state, action);
+    CHECK(state.session.spec().params.N == before.N);
+    CHECK(state.session.spec().params.dt == before.dt);  // F5 had made it 0.025 s
+    CHECK(state.timeline().frames.size() == frames);
+    CHECK(state.notice.find("dt apart") != std::string::npos);
+  }
+}
