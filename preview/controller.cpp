@@ -10,6 +10,20 @@ namespace preview {
 
 namespace {
 
+// Why b has nothing to show beside the walk, nor m another mode to switch to.
+std::string companion_refusal(const Session& session) {
+  return session.companion_name() + " cannot walk with these parameters (" +
+         session.companion_refused() + ")";
+}
+
+// After a change: a walk nothing can be drawn beside leaves b's side by side with nothing
+// to compare, so it closes, and the notice says why (not a copy under the other's title).
+void drop_lone_compare(ViewState& state) {
+  if (!state.compare || state.session.companion_refused().empty()) return;
+  state.compare = false;
+  state.notice += "; b off: " + companion_refusal(state.session);
+}
+
 // A change of the walk: solve and keep the player at the same place in it; or, when the
 // solver refuses, its reason (the last good walk stays).
 std::optional<std::string> try_change(ViewState& state,
@@ -25,6 +39,14 @@ void change_walk(ViewState& state, const std::function<void(walk::WalkSpec&)>& e
                  const std::string& what) {
   const auto refused = try_change(state, edit);
   state.notice = refused ? "refused: " + *refused : what;
+  if (!refused) drop_lone_compare(state);
+}
+
+// A change of one parameter (or the fall model): said so, and when the walk's gait does
+// not read it, that too, since nothing on screen moves.
+void change_param(ViewState& state, std::string_view name,
+                  const std::function<void(walk::WalkSpec&)>& edit, const std::string& what) {
+  change_walk(state, edit, what + unused_note(name, state.session.spec().gait));
 }
 
 // A parameter moved by `delta` in its written unit (degrees, metres, frames), checked
@@ -33,8 +55,8 @@ void nudge_param(ViewState& state, const char* name, const char* label, double d
   const walk::ParamSpec* spec = walk::find_param(name);
   const double value = walk::written_value(*spec, state.session.spec().params) + delta;
   const bool angle = spec->angle;
-  change_walk(
-      state, [&](walk::WalkSpec& s) { walk::set_param(s.params, name, value, "key"); },
+  change_param(
+      state, name, [&](walk::WalkSpec& s) { walk::set_param(s.params, name, value, "key"); },
       std::string(label) + " = " + walk::format_number(value) +
           (angle ? "\u00b0" : std::string(" ") + spec->unit));
 }
@@ -43,12 +65,20 @@ void nudge_param(ViewState& state, const char* name, const char* label, double d
 // α₁ and every step stays within reach — only the resolution changes (a bare N − 5 at the
 // defaults shortened the fall to 0.4 s and was refused as out of reach, for every figure).
 void change_frames(ViewState& state, int delta) {
+  // A natural walk has no N frames a state (its phases last what its pace makes them), so
+  // "the same 0.5 s a state" would not be true of it, and its dt alone would change: said
+  // instead of done.
+  if (state.session.spec().gait == walk::Gait::Natural) {
+    state.notice =
+        "F5 F6: N is the seed's frames a state; a natural walk's frames are dt apart (e: dt)";
+    return;
+  }
   const walk::Params& p = state.session.spec().params;
   const int frames = p.N + delta;
   const double duration = p.N * p.dt;
   const double dt = duration / frames;
-  change_walk(
-      state,
+  change_param(
+      state, "N",
       [&](walk::WalkSpec& s) {
         walk::set_param(s.params, "N", frames, "key");
         walk::set_param(s.params, "dt", dt, "key");
@@ -92,6 +122,7 @@ void switch_figure(ViewState& state, walk::FigureKind figure) {
     });
     if (!refused) {
       state.notice = what + ", keeping " + carried.names;
+      drop_lone_compare(state);
       return;
     }
     refusal = *refused;
@@ -122,16 +153,18 @@ void step_param(ViewState& state, int index, int direction) {
   }
   const double value =
       walk::written_value(spec, state.session.spec().params) + direction * nudge_step(spec);
-  change_walk(
-      state, [&](walk::WalkSpec& s) { walk::set_param(s.params, spec.name, value, "panel"); },
+  change_param(
+      state, spec.name,
+      [&](walk::WalkSpec& s) { walk::set_param(s.params, spec.name, value, "panel"); },
       param_label(spec, value));
 }
 
 void set_param_text(ViewState& state, int index, const std::string& text) {
   state.params.select(index);
   const walk::ParamSpec& spec = state.params.spec();
-  change_walk(
-      state, [&](walk::WalkSpec& s) { walk::set_param(s.params, spec.name, text, "typed"); },
+  change_param(
+      state, spec.name,
+      [&](walk::WalkSpec& s) { walk::set_param(s.params, spec.name, text, "typed"); },
       std::string(spec.name) + " = " + text + " " + spec.unit);
 }
 
@@ -214,12 +247,28 @@ void apply(ViewState& state, Action action) {
       switch_figure(state, walk::FigureKind::Stick);
       break;
     case Action::ToggleIkMode: {
+      // A natural walk has no seed mode (walk-solve refuses it): its "seed" timeline is the
+      // seed's walk shown beside it by b, which m put in its place under "IK mode seed".
+      if (state.session.spec().gait == walk::Gait::Natural) {
+        state.notice =
+            "m: a natural walk solves its feet exactly, a planted foot must not slide (b: the "
+            "seed's walk beside it)";
+        break;
+      }
+      if (!state.session.companion_refused().empty()) {
+        state.notice = "m: " + companion_refusal(state.session);
+        break;
+      }
       const bool exact = state.session.spec().ik == walk::IkMode::Exact;
       state.session.set_ik_mode(exact ? walk::IkMode::Seed : walk::IkMode::Exact);
       state.notice = std::string("IK mode ") + walk::ik_mode_name(state.session.spec().ik);
       break;
     }
     case Action::ToggleCompare:
+      if (!state.compare && !state.session.companion_refused().empty()) {
+        state.notice = "b: " + companion_refusal(state.session);
+        break;
+      }
       state.compare = !state.compare;
       break;
     case Action::ToggleGait: {
@@ -315,8 +364,8 @@ void apply(ViewState& state, Action action) {
     case Action::ToggleFall: {
       const bool quadratic = state.session.spec().fall == walk::FallModel::Quadratic;
       const auto next = quadratic ? walk::FallModel::Pendulum : walk::FallModel::Quadratic;
-      change_walk(
-          state, [next](walk::WalkSpec& s) { s.fall = next; },
+      change_param(
+          state, "fall", [next](walk::WalkSpec& s) { s.fall = next; },
           std::string("fall ") + walk::fall_model_name(next));
       break;
     }

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "preview/controller.h"
+#include "solver/cli/walk_options.h"
+#include "solver/model/input_error.h"
 #include "solver/model/state_machine.h"
 
 using namespace preview;
@@ -142,5 +144,87 @@ TEST_CASE("fewer or more frames keep the time a state takes, at every figure's d
       CHECK(p.N * p.dt == Approx(duration).epsilon(1e-12));
     }
     CHECK(state.session.spec().params.N == spec.params.N - 5);
+  }
+}
+
+TEST_CASE("a natural walk the seed's walk cannot match is still shown, without b's companion",
+          "[controller]") {
+  // dt = 0.04 s: the natural walk is fine (walk-solve solves it), the seed's fall over
+  // N·dt = 1 s reaches α₁ = 48° and overshoots its 0.5 m step, so the seed's walk is refused.
+  walk::WalkOptions options;
+  options.figure = "stick";
+  options.gait = "natural";
+  options.sets = {"dt=0.04"};
+  const walk::WalkSpec spec = walk::make_walk_spec(options);
+  const walk::Timeline alone = walk::solve_walk(spec);
+  walk::WalkSpec seed_walk = spec;
+  seed_walk.gait = walk::Gait::Seed;
+  REQUIRE_THROWS_AS(walk::solve_walk(seed_walk), walk::InputError);
+
+  ViewState state{Session(spec)};
+  CHECK(state.timeline().frames.size() == alone.frames.size());
+  CHECK_FALSE(state.session.companion_refused().empty());
+  apply(state, Action::ToggleCompare);
+  CHECK_FALSE(state.compare);  // nothing to compare it with: said, not drawn
+  CHECK(state.notice.find("seed's walk cannot walk") != std::string::npos);
+
+  // From a walk both can do, b on, then dt = 0.04 s typed: the walk changes, b closes.
+  options.sets.clear();
+  ViewState both{Session(walk::make_walk_spec(options))};
+  apply(both, Action::ToggleCompare);
+  REQUIRE(both.compare);
+  while (std::string(both.params.spec().name) != "dt") apply(both, Action::NextParam);
+  set_param_text(both, both.params.selected, "0.04");
+  CHECK(both.session.spec().params.dt == 0.04);
+  CHECK_FALSE(both.compare);
+  CHECK(both.notice.find("b off") != std::string::npos);
+}
+
+TEST_CASE("m leaves a natural walk exact, and says why", "[controller]") {
+  walk::WalkOptions options;
+  options.figure = "stick";
+  options.gait = "natural";
+  ViewState state{Session(walk::make_walk_spec(options))};
+  const size_t frames = state.timeline().frames.size();
+  apply(state, Action::ToggleIkMode);
+  // Still the natural walk (the seed's walk beside it has other frames), still exact.
+  CHECK(state.timeline().spec.gait == walk::Gait::Natural);
+  CHECK(state.timeline().frames.size() == frames);
+  CHECK(state.session.spec().ik == walk::IkMode::Exact);
+  CHECK(state.notice.find("exactly") != std::string::npos);
+}
+
+TEST_CASE("an exact walk that seed IK cannot do is shown; m and b say why", "[controller]") {
+  // damping = 1 m: exact IK walks (walk-solve solves it), one damped step a frame (seed IK)
+  // misses its touch-down, so the walk beside it is refused.
+  walk::WalkOptions options;
+  options.figure = "stick";
+  options.sets = {"damping=1"};
+  const walk::WalkSpec spec = walk::make_walk_spec(options);
+  walk::WalkSpec seed_ik = spec;
+  seed_ik.ik = walk::IkMode::Seed;
+  REQUIRE_THROWS_AS(walk::solve_walk(seed_ik), walk::InputError);
+  ViewState state{Session(spec)};
+  CHECK(state.timeline().frames.size() == walk::solve_walk(spec).frames.size());
+  apply(state, Action::ToggleIkMode);
+  CHECK(state.session.spec().ik == walk::IkMode::Exact);
+  CHECK(state.notice.find("seed IK cannot walk") != std::string::npos);
+  apply(state, Action::ToggleCompare);
+  CHECK_FALSE(state.compare);
+}
+
+TEST_CASE("F5 and F6 leave a natural walk as it is, and say what sets its frames", "[controller]") {
+  walk::WalkOptions options;
+  options.figure = "stick";
+  options.gait = "natural";
+  ViewState state{Session(walk::make_walk_spec(options))};
+  const walk::Params before = state.session.spec().params;
+  const size_t frames = state.timeline().frames.size();
+  for (const Action action : {Action::FramesDown, Action::FramesUp}) {
+    apply(state, action);
+    CHECK(state.session.spec().params.N == before.N);
+    CHECK(state.session.spec().params.dt == before.dt);  // F5 had made it 0.025 s
+    CHECK(state.timeline().frames.size() == frames);
+    CHECK(state.notice.find("dt apart") != std::string::npos);
   }
 }
