@@ -154,7 +154,11 @@ void Integrator::radiance(std::span<const Ray> camera_rays, std::span<Sampler> s
   w.sequence = samplers.empty() ? SampleSequence::Sobol : samplers.front().sequence();
   w.paths.clear();
   for (size_t i = 0; i < camera_rays.size(); ++i) {
-    w.paths.push_back({static_cast<int>(i), camera_rays[i]});
+    // Filled in place: a PathState built on the stack and copied in is read back in wider
+    // pieces than it was written, and stalls on store forwarding (3 % of a still's CPU).
+    PathState& path = w.paths.emplace_back();
+    path.sample = static_cast<int>(i);
+    path.ray = camera_rays[i];
     radiance[i] = Color(0.0f);
   }
   for (int depth = 0; !w.paths.empty(); ++depth) {
