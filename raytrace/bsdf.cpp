@@ -24,22 +24,6 @@ Color Bsdf::specular(const Vec3f& wo, const Vec3f& wi) const {
   return fresnel * (ggx_.d(h) * ggx_.g(wo, wi) / (4.0f * wo.z * wi.z));
 }
 
-float Bsdf::specular_probability(const Vec3f& wo) const {
-  switch (kind_) {
-    case BsdfKind::Diffuse:
-      return 0.0f;
-    case BsdfKind::Metal:
-      return 1.0f;
-    case BsdfKind::Plastic: {
-      // Sample the coat about as often as it reflects, but never starve either lobe.
-      const float fs = fresnel_schlick(Color(f0_dielectric_), wo.z).r;
-      const float fd = (1.0f - fs) * luminance(color_);
-      return std::clamp(fs / std::max(fs + fd, 1e-6f), 0.1f, 0.9f);
-    }
-  }
-  return 0.0f;
-}
-
 Color Bsdf::eval(const Vec3f& wo, const Vec3f& wi) const {
   if (wo.z <= 0.0f || wi.z <= 0.0f) return Color(0.0f);
   switch (kind_) {
@@ -68,13 +52,7 @@ float Bsdf::pdf(const Vec3f& wo, const Vec3f& wi) const {
   return pdf;
 }
 
-Color Bsdf::eval_pdf(const Vec3f& wo, const Vec3f& wi, float* pdf) const {
-  *pdf = 0.0f;
-  if (wo.z <= 0.0f || wi.z <= 0.0f) return Color(0.0f);
-  if (kind_ == BsdfKind::Diffuse) {
-    *pdf = wi.z * kInvPiF;
-    return color_ * kInvPiF;
-  }
+Color Bsdf::eval_pdf_glossy(const Vec3f& wo, const Vec3f& wi, float* pdf) const {
   // wo and wi are both above the surface, so h is too and wo·h = wi·h > 0.
   const Vec3f h = glm::normalize(wo + wi);
   const float d = ggx_.d(h);
@@ -100,20 +78,9 @@ Color Bsdf::eval_pdf(const Vec3f& wo, const Vec3f& wi, float* pdf) const {
   return fresnel_schlick(f0, glm::dot(wi, h)) * spec_scale + color_ * (kInvPiF * t_in * t_out);
 }
 
-std::optional<BsdfSample> Bsdf::sample(const Vec3f& wo, float u_lobe, const Vec2f& u) const {
-  if (wo.z <= 0.0f) return std::nullopt;
-  Vec3f wi;
-  if (u_lobe < specular_probability(wo)) {
-    const Vec3f h = ggx_.sample_visible(wo, u);
-    wi = 2.0f * glm::dot(wo, h) * h - wo;
-  } else {
-    wi = sample_cosine_hemisphere(u);
-  }
-  if (wi.z <= 0.0f) return std::nullopt;
-  float density;
-  const Color f = eval_pdf(wo, wi, &density);
-  if (!(density > 0.0f)) return std::nullopt;
-  return BsdfSample{wi, f, density};
+Vec3f Bsdf::sample_specular(const Vec3f& wo, const Vec2f& u) const {
+  const Vec3f h = ggx_.sample_visible(wo, u);
+  return 2.0f * glm::dot(wo, h) * h - wo;
 }
 
 }  // namespace walk::rt

@@ -27,10 +27,30 @@ class Bsdf {
 
   Color eval(const Vec3f& wo, const Vec3f& wi) const;
   float pdf(const Vec3f& wo, const Vec3f& wi) const;
-  // Both at once, sharing the half vector, Fresnel and masking terms.
-  Color eval_pdf(const Vec3f& wo, const Vec3f& wi, float* pdf) const;
+  // Both at once, sharing the half vector, Fresnel and masking terms. Inline, as is
+  // sample(): the integrator calls them for every light sample and bounce, and most
+  // vertices are the diffuse ground, whose answer is a few multiplies; out of line, the
+  // call and its result passed through memory cost more than that.
+  Color eval_pdf(const Vec3f& wo, const Vec3f& wi, float* pdf) const {
+    *pdf = 0.0f;
+    if (wo.z <= 0.0f || wi.z <= 0.0f) return Color(0.0f);
+    if (kind_ == BsdfKind::Diffuse) {
+      *pdf = wi.z * kInvPiF;
+      return color_ * kInvPiF;
+    }
+    return eval_pdf_glossy(wo, wi, pdf);
+  }
   // `u_lobe` picks the coat or the base of a plastic (others ignore it).
-  std::optional<BsdfSample> sample(const Vec3f& wo, float u_lobe, const Vec2f& u) const;
+  std::optional<BsdfSample> sample(const Vec3f& wo, float u_lobe, const Vec2f& u) const {
+    if (wo.z <= 0.0f) return std::nullopt;
+    const Vec3f wi =
+        u_lobe < specular_probability(wo) ? sample_specular(wo, u) : sample_cosine_hemisphere(u);
+    if (wi.z <= 0.0f) return std::nullopt;
+    float density;
+    const Color f = eval_pdf(wo, wi, &density);
+    if (!(density > 0.0f)) return std::nullopt;
+    return BsdfSample{wi, f, density};
+  }
   // The same surface with its microfacets at least `min_alpha` rough. Paths that have
   // already bounced once use it (path regularisation, as Cycles' "filter glossy"): a
   // glossy joint reflecting the small sun onto the ground is a caustic that unidirectional
@@ -41,8 +61,26 @@ class Bsdf {
   Color albedo() const { return color_; }
 
  private:
-  float specular_probability(const Vec3f& wo) const;
+  float specular_probability(const Vec3f& wo) const {
+    switch (kind_) {
+      case BsdfKind::Diffuse:
+        return 0.0f;
+      case BsdfKind::Metal:
+        return 1.0f;
+      case BsdfKind::Plastic: {
+        // Sample the coat about as often as it reflects, but never starve either lobe.
+        const float fs = fresnel_schlick(Color(f0_dielectric_), wo.z).r;
+        const float fd = (1.0f - fs) * luminance(color_);
+        return std::clamp(fs / std::max(fs + fd, 1e-6f), 0.1f, 0.9f);
+      }
+    }
+    return 0.0f;
+  }
   Color specular(const Vec3f& wo, const Vec3f& wi) const;
+  // eval_pdf of the metal and the plastic (both above the surface).
+  Color eval_pdf_glossy(const Vec3f& wo, const Vec3f& wi, float* pdf) const;
+  // A direction mirrored about a visible microfacet normal.
+  Vec3f sample_specular(const Vec3f& wo, const Vec2f& u) const;
 
   BsdfKind kind_;
   Color color_;

@@ -442,10 +442,4 @@ void Scene::occluded(std::span<const Ray> rays, std::span<uint8_t> blocked) cons
   }
 }
 
-Vec3f Scene::offset_origin(const Vec3f& p, const Vec3f& normal, const Vec3f& direction) {
-  const float scale = std::max({1.0f, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-  const float epsilon = 1e-4f * scale;
-  return p + (glm::dot(direction, normal) >= 0.0f ? epsilon : -epsilon) * normal;
-}
-
 }  // namespace walk::rt

@@ -73,8 +73,13 @@ class Scene {
   RTCScene handle() const { return scene_; }  // for the raw-Embree benchmark
 
   // A point just off the surface on the side `direction` leaves into: secondary rays
-  // start here, so they cannot hit the surface they leave.
-  static Vec3f offset_origin(const Vec3f& p, const Vec3f& normal, const Vec3f& direction);
+  // start here, so they cannot hit the surface they leave. Inline: every shadow and
+  // bounce ray takes one, and a call per ray cost more than the arithmetic.
+  static Vec3f offset_origin(const Vec3f& p, const Vec3f& normal, const Vec3f& direction) {
+    const float scale = std::max({1.0f, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    const float epsilon = 1e-4f * scale;
+    return p + (glm::dot(direction, normal) >= 0.0f ? epsilon : -epsilon) * normal;
+  }
 
  private:
   enum class GeometryRole { Spheres, Capsules, SphereInstance, CapsuleInstance, Ground, Light };
