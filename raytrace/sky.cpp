@@ -1,5 +1,6 @@
 #include "raytrace/sky.h"
 
+#include <cstring>
 #include <vector>
 
 namespace walk::rt {
@@ -26,6 +27,21 @@ Vec2f clamp_to_disc(const Vec2f& p) {
 float perez(const float c[5], float cos_theta, float gamma, float cos_gamma) {
   return (1.0f + c[0] * std::exp(c[1] / std::max(cos_theta, 1e-2f))) *
          (1.0f + c[2] * std::exp(c[3] * gamma) + c[4] * cos_gamma * cos_gamma);
+}
+
+// Four floats in one register (GCC's and Clang's vector extension: SSE on x86-64, NEON
+// on ARM), for the table's bilinear lookup.
+using Float4 = float __attribute__((vector_size(16)));
+
+// A colour and the next float after it (the table is padded so that one always exists).
+Float4 load_color(const Color* c) {
+  Float4 v;
+  std::memcpy(&v, c, sizeof v);
+  return v;
+}
+
+Float4 mix(Float4 a, Float4 b, float t) {
+  return a * (1.0f - t) + b * t;
 }
 
 Color xyY_to_linear_srgb(float x, float y, float Y) {
@@ -73,7 +89,9 @@ Sky::Sky(const SkySettings& settings, bool ground_below) : settings_(settings) {
   if (settings_.kind == SkyKind::Daylight) {
     // Nodes at the cell corners, (kTable + 1)² per disc, upper disc first.
     const int nodes = kTable + 1;
-    table_.resize(size_t(2) * nodes * nodes);
+    // One entry more than the nodes: table_lookup reads each node as four floats, and the
+    // last node's fourth is this padding.
+    table_.resize(size_t(2) * nodes * nodes + 1, Color(0.0f));
     for (int half = 0; half < 2; ++half) {
       for (int j = 0; j < nodes; ++j) {
         for (int i = 0; i < nodes; ++i) {
@@ -172,7 +190,12 @@ Color Sky::table_lookup(const Vec2f& p, bool lower) const {
   const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
   const float tx = fx - static_cast<float>(x0), ty = fy - static_cast<float>(y0);
   const Color* row = &table_[(size_t(lower) * nodes + y0) * nodes + x0];
-  return glm::mix(glm::mix(row[0], row[1], tx), glm::mix(row[nodes], row[nodes + 1], tx), ty);
+  // glm::mix's a·(1 − t) + b·t, the three channels in one register: the same bits in a
+  // third of the instructions (every sky sample and every escaping ray looks up here).
+  const Float4 top = mix(load_color(&row[0]), load_color(&row[1]), tx);
+  const Float4 bottom = mix(load_color(&row[nodes]), load_color(&row[nodes + 1]), tx);
+  const Float4 c = mix(top, bottom, ty);
+  return {c[0], c[1], c[2]};
 }
 
 Color Sky::evaluate(const Vec3f& d) const {
