@@ -40,16 +40,17 @@ class Bsdf {
     }
     return eval_pdf_glossy(wo, wi, pdf);
   }
-  // `u_lobe` picks the coat or the base of a plastic (others ignore it).
-  std::optional<BsdfSample> sample(const Vec3f& wo, float u_lobe, const Vec2f& u) const {
-    if (wo.z <= 0.0f) return std::nullopt;
-    const Vec3f wi =
+  // `u_lobe` picks the coat or the base of a plastic (others ignore it). False: no sample
+  // (`out` then holds nothing of use). Filled in place rather than returned as an optional:
+  // an optional built in pieces and copied whole stalled on store forwarding (4 % of a
+  // still's CPU).
+  bool sample(const Vec3f& wo, float u_lobe, const Vec2f& u, BsdfSample& out) const {
+    if (wo.z <= 0.0f) return false;
+    out.wi =
         u_lobe < specular_probability(wo) ? sample_specular(wo, u) : sample_cosine_hemisphere(u);
-    if (wi.z <= 0.0f) return std::nullopt;
-    float density;
-    const Color f = eval_pdf(wo, wi, &density);
-    if (!(density > 0.0f)) return std::nullopt;
-    return BsdfSample{wi, f, density};
+    if (out.wi.z <= 0.0f) return false;
+    out.f = eval_pdf(wo, out.wi, &out.pdf);
+    return out.pdf > 0.0f;
   }
   // The same surface with its microfacets at least `min_alpha` rough. Paths that have
   // already bounced once use it (path regularisation, as Cycles' "filter glossy"): a

@@ -126,16 +126,16 @@ void Integrator::scatter(int depth, std::span<Sampler> samplers, PathWorkspace& 
   next.clear();
   for (size_t v = 0; v < w.vertices.size(); ++v) {
     const PathVertex& vx = w.vertices[v];
-    const std::optional<BsdfSample> bs = vx.bsdf.sample(vx.wo, w.lobes[v], w.points[v]);
-    if (!bs) continue;
-    Color throughput = vx.throughput * (bs->f * (bs->wi.z / bs->pdf));
+    BsdfSample bs;
+    if (!vx.bsdf.sample(vx.wo, w.lobes[v], w.points[v], bs)) continue;
+    Color throughput = vx.throughput * (bs.f * (bs.wi.z / bs.pdf));
     if (depth + 1 >= settings_.roulette_depth) {
       // Survive in proportion to what the path still carries; reweight survivors.
       const float survive = std::min(0.95f, max_component(throughput));
       if (samplers[vx.sample].next_1d() >= survive) continue;
       throughput /= survive;
     }
-    const Vec3f wi = vx.frame.to_world(bs->wi);
+    const Vec3f wi = vx.frame.to_world(bs.wi);
     PathState& path = next.emplace_back();
     path.sample = vx.sample;
     path.ray.origin = Scene::offset_origin(vx.hit.position, vx.hit.normal, wi);
@@ -143,7 +143,7 @@ void Integrator::scatter(int depth, std::span<Sampler> samplers, PathWorkspace& 
     path.ray.t_max = std::numeric_limits<float>::infinity();
     path.ray.time = vx.time;
     path.throughput = throughput;
-    path.bsdf_pdf = bs->pdf;
+    path.bsdf_pdf = bs.pdf;
     path.sky_density = vx.sky_density;
   }
 }

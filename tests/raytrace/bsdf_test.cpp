@@ -48,8 +48,8 @@ Sampled sample_bins(const Bsdf& bsdf, const Vec3f& wo, const SphereBins& bins, i
   for (int k = 0; k < n; ++k) {
     const float u_lobe = uniform(rng);
     const Vec2f u(uniform(rng), uniform(rng));
-    if (const auto sample = bsdf.sample(wo, u_lobe, u)) {
-      s.counts[bins.bin_of(sample->wi)] += 1.0;
+    if (BsdfSample sample; bsdf.sample(wo, u_lobe, u, sample)) {
+      s.counts[bins.bin_of(sample.wi)] += 1.0;
       ++s.kept;
     }
   }
@@ -139,13 +139,13 @@ TEST_CASE("bsdf: the sampler's estimate f cos / pdf agrees with the quadrature a
       for (int k = 0; k < kSamples; ++k) {
         const float u_lobe = uniform(rng);
         const Vec2f u(uniform(rng), uniform(rng));
-        const auto s = c.bsdf.sample(wo, u_lobe, u);
-        if (!s) continue;
+        BsdfSample s;
+        if (!c.bsdf.sample(wo, u_lobe, u, s)) continue;
         if (k < 200) {  // per-sample checks are slow in Catch2; the first ones will do
-          CHECK(s->pdf == Approx(c.bsdf.pdf(wo, s->wi)).epsilon(1e-3));
-          CHECK(s->f.r == Approx(c.bsdf.eval(wo, s->wi).r).epsilon(1e-3));
+          CHECK(s.pdf == Approx(c.bsdf.pdf(wo, s.wi)).epsilon(1e-3));
+          CHECK(s.f.r == Approx(c.bsdf.eval(wo, s.wi).r).epsilon(1e-3));
         }
-        sum += s->f.r * s->wi.z / s->pdf;
+        sum += s.f.r * s.wi.z / s.pdf;
       }
       CHECK(sum / kSamples == Approx(albedo).epsilon(0.01));
     }
