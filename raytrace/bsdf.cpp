@@ -8,13 +8,6 @@ Bsdf::Bsdf(BsdfKind kind, const Color& color, float roughness, float ior)
       ggx_(std::max(roughness * roughness, 2e-3f)),
       f0_dielectric_(((ior - 1.0f) / (ior + 1.0f)) * ((ior - 1.0f) / (ior + 1.0f))) {}
 
-Bsdf Bsdf::regularized(float min_alpha) const {
-  Bsdf rougher = *this;
-  if (kind_ != BsdfKind::Diffuse && ggx_.alpha() < min_alpha)
-    rougher.ggx_ = GgxDistribution(min_alpha);
-  return rougher;
-}
-
 Color Bsdf::specular(const Vec3f& wo, const Vec3f& wi) const {
   Vec3f h = wo + wi;
   if (h.x == 0.0f && h.y == 0.0f && h.z == 0.0f) return Color(0.0f);

@@ -56,7 +56,12 @@ class Bsdf {
   // already bounced once use it (path regularisation, as Cycles' "filter glossy"): a
   // glossy joint reflecting the small sun onto the ground is a caustic that unidirectional
   // tracing finds only by luck, as fireflies; blurred, it is found every time.
-  Bsdf regularized(float min_alpha) const;
+  Bsdf regularized(float min_alpha) const {
+    Bsdf rougher = *this;
+    if (kind_ != BsdfKind::Diffuse && ggx_.alpha() < min_alpha)
+      rougher.ggx_ = GgxDistribution(min_alpha);
+    return rougher;
+  }
   bool has_two_lobes() const { return kind_ == BsdfKind::Plastic; }
   // The colour a denoiser wants as "albedo": what the surface reflects at best.
   Color albedo() const { return color_; }

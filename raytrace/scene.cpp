@@ -247,16 +247,15 @@ void Scene::shade_ground(const Ray& ray, SurfaceHit& hit) const {
   hit.blend = filtered_checker(p.x / g.checker_size, p.z / g.checker_size, width);
 }
 
-Bsdf Scene::bsdf(const SurfaceHit& hit) const {
-  if (hit.kind != SurfaceKind::Ground || hit.blend <= 0.0f) return bsdfs_[hit.index];
+Bsdf Scene::checker_bsdf(float blend) const {
   const GroundDesc& g = desc_.ground;
   const MaterialDesc& a = desc_.materials[g.material_a];
   const MaterialDesc& b = desc_.materials[g.material_b];
-  if (hit.blend >= 1.0f) return bsdfs_[g.material_b];
+  if (blend >= 1.0f) return bsdfs_[g.material_b];
   if (a.kind == BsdfKind::Diffuse && b.kind == BsdfKind::Diffuse) {
-    return Bsdf(BsdfKind::Diffuse, glm::mix(a.color, b.color, hit.blend), 1.0f);
+    return Bsdf(BsdfKind::Diffuse, glm::mix(a.color, b.color, blend), 1.0f);
   }
-  return bsdfs_[hit.blend < 0.5f ? g.material_a : g.material_b];
+  return bsdfs_[blend < 0.5f ? g.material_a : g.material_b];
 }
 
 int Scene::material_of(const RTCHit& hit) const {

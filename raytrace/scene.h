@@ -68,7 +68,12 @@ class Scene {
 
   // The surface at a hit: a figure's material, or the ground's checker filtered over the
   // ray's footprint (far squares average to grey instead of flickering between samples).
-  Bsdf bsdf(const SurfaceHit& hit) const;
+  // Inline for the common case, a material as it is (the call and its result passed back
+  // through memory stalled every hit on store forwarding).
+  Bsdf bsdf(const SurfaceHit& hit) const {
+    if (hit.kind != SurfaceKind::Ground || hit.blend <= 0.0f) return bsdfs_[hit.index];
+    return checker_bsdf(hit.blend);
+  }
   const SceneDesc& desc() const { return desc_; }
   RTCScene handle() const { return scene_; }  // for the raw-Embree benchmark
 
@@ -103,6 +108,8 @@ class Scene {
   template <int N>
   void occluded_packets(std::span<const Ray> rays, std::span<uint8_t> blocked) const;
   void shade_ground(const Ray& ray, SurfaceHit& hit) const;
+  // The ground's two materials mixed, `blend` of material_b (0 < blend).
+  Bsdf checker_bsdf(float blend) const;
 
   SceneDesc desc_;
   RTCDevice device_;
