@@ -46,28 +46,6 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
   }
 }
 
-Ray Camera::generate(const Vec2f& film, const Vec2f& lens, float time) const {
-  if (ortho_height_ > 0.0f) {
-    Vec3f origin = eye_ + corner_ + film.x * per_x_ + film.y * per_y_;
-    if (!travel_.empty()) origin += travel_at(time);
-    return {origin, forward_, std::numeric_limits<float>::infinity(), time, spread_};
-  }
-  // forward + sx right + sy up with sx = (2x/w − 1) tan_h, sy = (1 − 2y/h) tan_v, expanded.
-  Vec3f direction = glm::normalize(corner_ + film.x * per_x_ + film.y * per_y_);
-  Vec3f origin = eye_;
-  if (aperture_ > 0.0f) {
-    // Thin lens: every ray through the lens meets the pinhole ray on the focal plane.
-    const float t_focus = focus_ / glm::dot(direction, forward_);
-    const Vec3f focus_point = eye_ + t_focus * direction;
-    const Vec2f disk = aperture_ * sample_concentric_disk(lens);
-    origin = eye_ + disk.x * right_ + disk.y * up_;
-    direction = glm::normalize(focus_point - origin);
-  }
-  // A translation moves the whole camera, lens and focal plane with it.
-  if (!travel_.empty()) origin += travel_at(time);
-  return {origin, direction, std::numeric_limits<float>::infinity(), time, spread_};
-}
-
 Vec3f Camera::travel_at(float time) const {
   if (travel_.empty()) return Vec3f(0.0f);
   if (travel_.size() == 1) return travel_.front();

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "raytrace/scene.h"
@@ -16,7 +17,29 @@ class Camera {
  public:
   Camera(const CameraDesc& desc, int width, int height);
   // A ray through film position `film` (pixels, continuous, y down) and lens sample `lens`.
-  Ray generate(const Vec2f& film, const Vec2f& lens, float time) const;
+  // Inline: one per camera sample, and a Ray returned through memory and copied into the
+  // caller's vector stalled on store forwarding.
+  Ray generate(const Vec2f& film, const Vec2f& lens, float time) const {
+    if (ortho_height_ > 0.0f) {
+      Vec3f origin = eye_ + corner_ + film.x * per_x_ + film.y * per_y_;
+      if (!travel_.empty()) origin += travel_at(time);
+      return {origin, forward_, std::numeric_limits<float>::infinity(), time, spread_};
+    }
+    // forward + sx right + sy up with sx = (2x/w − 1) tan_h, sy = (1 − 2y/h) tan_v, expanded.
+    Vec3f direction = glm::normalize(corner_ + film.x * per_x_ + film.y * per_y_);
+    Vec3f origin = eye_;
+    if (aperture_ > 0.0f) {
+      // Thin lens: every ray through the lens meets the pinhole ray on the focal plane.
+      const float t_focus = focus_ / glm::dot(direction, forward_);
+      const Vec3f focus_point = eye_ + t_focus * direction;
+      const Vec2f disk = aperture_ * sample_concentric_disk(lens);
+      origin = eye_ + disk.x * right_ + disk.y * up_;
+      direction = glm::normalize(focus_point - origin);
+    }
+    // A translation moves the whole camera, lens and focal plane with it.
+    if (!travel_.empty()) origin += travel_at(time);
+    return {origin, direction, std::numeric_limits<float>::infinity(), time, spread_};
+  }
   // A pinhole or an orthographic camera ignores its lens sample.
   bool has_lens() const { return aperture_ > 0.0f && ortho_height_ <= 0.0f; }
   // CameraDesc::travel at `time` in [0, 1], piecewise linear between its steps.
