@@ -22,6 +22,15 @@ struct SunLight {
   Color radiance() const;
 };
 
+// A direction within `cos_max` of +z, uniform in solid angle (pdf = 1 / (2π (1 − cos_max))),
+// through Shirley and Chiu's concentric disc: the unit disc's point d goes to the direction
+// at azimuth arg d with 1 − cos θ = |d|² (1 − cos_max), which keeps area to solid angle.
+// For the sun's small disc the map is nearly the concentric disc itself, whose cells stay
+// about square where the polar map's (r = √u, φ = 2πv) are wedges and rings. On the default
+// still it left 7 % less of the direct sun's variance than the polar map (docs/render.md),
+// though on a straight shadow edge alone the polar map does better: measured, not derived.
+Vec3f sample_cone_concentric(const Vec2f& u, float cos_max);
+
 struct RectLight {
   Vec3f corner, edge_u, edge_v;  // emits towards cross(edge_u, edge_v)
   Color radiance{1.0f};
@@ -70,12 +79,14 @@ class Lights {
   Color rect_hit(int index, const Vec3f& origin, const Vec3f& point, const Vec3f& direction,
                  float bsdf_pdf) const;
 
+  // The light `sample` takes for the sun (inactive without one).
+  int sun_index() const { return 0; }
+
   const Sky& sky() const { return sky_; }
   const std::optional<SunLight>& sun() const { return sun_; }
   const std::vector<RectLight>& rects() const { return rects_; }
 
  private:
-  int sun_index() const { return 0; }
   int sky_index() const { return 1; }
   int rect_index(int rect) const { return 2 + rect; }
 
