@@ -144,16 +144,16 @@ void Integrator::scatter(int depth, std::span<Sampler> samplers, PathWorkspace& 
   next.clear();
   for (size_t v = 0; v < w.vertices.size(); ++v) {
     const PathVertex& vx = w.vertices[v];
-    const std::optional<BsdfSample> bs = vx.bsdf.sample(vx.wo, w.lobes[v], w.points[v]);
-    if (!bs) continue;
-    Color throughput = vx.throughput * (bs->f * (bs->wi.z / bs->pdf));
+    BsdfSample bs;
+    if (!vx.bsdf.sample(vx.wo, w.lobes[v], w.points[v], bs)) continue;
+    Color throughput = vx.throughput * (bs.f * (bs.wi.z / bs.pdf));
     if (depth + 1 >= settings_.roulette_depth) {
       // Survive in proportion to what the path still carries; reweight survivors.
       const float survive = std::min(0.95f, max_component(throughput));
       if (samplers[vx.sample].next_1d() >= survive) continue;
       throughput /= survive;
     }
-    const Vec3f wi = vx.frame.to_world(bs->wi);
+    const Vec3f wi = vx.frame.to_world(bs.wi);
     PathState& path = next.emplace_back();
     path.sample = vx.sample;
     path.ray.origin = Scene::offset_origin(vx.hit.position, vx.hit.normal, wi);
@@ -161,7 +161,7 @@ void Integrator::scatter(int depth, std::span<Sampler> samplers, PathWorkspace& 
     path.ray.t_max = std::numeric_limits<float>::infinity();
     path.ray.time = vx.time;
     path.throughput = throughput;
-    path.bsdf_pdf = bs->pdf;
+    path.bsdf_pdf = bs.pdf;
     path.sky_density = vx.sky_density;
   }
 }
@@ -172,7 +172,11 @@ void Integrator::radiance(std::span<const Ray> camera_rays, std::span<Sampler> s
   w.sequence = samplers.empty() ? SampleSequence::Sobol : samplers.front().sequence();
   w.paths.clear();
   for (size_t i = 0; i < camera_rays.size(); ++i) {
-    w.paths.push_back({static_cast<int>(i), camera_rays[i]});
+    // Filled in place: a PathState built on the stack and copied in is read back in wider
+    // pieces than it was written, and stalls on store forwarding (3 % of a still's CPU).
+    PathState& path = w.paths.emplace_back();
+    path.sample = static_cast<int>(i);
+    path.ray = camera_rays[i];
     radiance[i] = Color(0.0f);
   }
   for (int depth = 0; !w.paths.empty(); ++depth) {

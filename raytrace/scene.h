@@ -68,13 +68,23 @@ class Scene {
 
   // The surface at a hit: a figure's material, or the ground's checker filtered over the
   // ray's footprint (far squares average to grey instead of flickering between samples).
-  Bsdf bsdf(const SurfaceHit& hit) const;
+  // Inline for the common case, a material as it is (the call and its result passed back
+  // through memory stalled every hit on store forwarding).
+  Bsdf bsdf(const SurfaceHit& hit) const {
+    if (hit.kind != SurfaceKind::Ground || hit.blend <= 0.0f) return bsdfs_[hit.index];
+    return checker_bsdf(hit.blend);
+  }
   const SceneDesc& desc() const { return desc_; }
   RTCScene handle() const { return scene_; }  // for the raw-Embree benchmark
 
   // A point just off the surface on the side `direction` leaves into: secondary rays
-  // start here, so they cannot hit the surface they leave.
-  static Vec3f offset_origin(const Vec3f& p, const Vec3f& normal, const Vec3f& direction);
+  // start here, so they cannot hit the surface they leave. Inline: every shadow and
+  // bounce ray takes one, and a call per ray cost more than the arithmetic.
+  static Vec3f offset_origin(const Vec3f& p, const Vec3f& normal, const Vec3f& direction) {
+    const float scale = std::max({1.0f, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    const float epsilon = 1e-4f * scale;
+    return p + (glm::dot(direction, normal) >= 0.0f ? epsilon : -epsilon) * normal;
+  }
 
  private:
   enum class GeometryRole { Spheres, Capsules, SphereInstance, CapsuleInstance, Ground, Light };
@@ -98,6 +108,8 @@ class Scene {
   template <int N>
   void occluded_packets(std::span<const Ray> rays, std::span<uint8_t> blocked) const;
   void shade_ground(const Ray& ray, SurfaceHit& hit) const;
+  // The ground's two materials mixed, `blend` of material_b (0 < blend).
+  Bsdf checker_bsdf(float blend) const;
 
   SceneDesc desc_;
   RTCDevice device_;
