@@ -166,7 +166,7 @@ class PassRenderer {
       Color c = colors[i];
       if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b)) c = Color(0.0f);
       p.color += glm::dvec3(c);
-      adaptive_.halves[pixel].add(luminance(c));
+      if (!adaptive_.halves.empty()) adaptive_.halves[pixel].add(luminance(c));
       p.albedo += glm::dvec3(firsts[i].albedo);
       p.normal += glm::dvec3(firsts[i].normal);
       if (firsts[i].depth > 0.0f) {
@@ -215,8 +215,9 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
 
   std::vector<PixelSums> pixels(size_t(settings.width) * settings.height);
-  AdaptiveState adaptive(pixels.size());
   const bool adaptive_on = settings.noise_target > 0.0f;
+  // Only an adaptive render keeps the halves (about 60 MB at 1280x720 with their scratch).
+  AdaptiveState adaptive(adaptive_on ? pixels.size() : 0);
   StoppingRule rule;  // its window and floor as adaptive.h has them
   rule.target = settings.noise_target;
   rule.min_samples = settings.min_spp;
@@ -244,7 +245,7 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
     }
     active.clear();
     for (const uint32_t pixel : order) {
-      if (!adaptive.converged[pixel]) active.push_back(pixel);
+      if (!adaptive_on || !adaptive.converged[pixel]) active.push_back(pixel);
     }
     const std::vector<WorkUnit> units = make_units(active.size(), pass);
     std::atomic<bool> cancelled{false};

@@ -28,7 +28,9 @@ constexpr const char* kDrivers = R"(Drivers:
              image size; --size, --spp, --seed, -o ... still apply) instead of a walk.
   --bench    traces the default still (--size, default 320x180, 8 spp) and prints rays/s
              beside raw Embree on the same kind of rays, one at a time (rtcIntersect1) and
-             in the tracer's packets (rtcIntersect8/16); camera samples/s; and the time to
+             in the tracer's packets (rtcIntersect8/16), the tracer's rate also from a
+             16-spp render less the 8-spp one (its per-pixel set-up cancelled, as the
+             replays have none); camera samples/s; and the time to
              reach 1% relative RMSE, with and without adaptive sampling (--noise; the
              rays, time and samples it saves at equal error). It records the rays of 1 spp
              only (~130 MB at 1280x720) and replays them 8 times.
