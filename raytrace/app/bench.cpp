@@ -440,6 +440,7 @@ int run_bench(const RenderOptions& given) {
   adaptive.spp = max_spp;
   adaptive.min_spp = std::min(options.min_spp, max_spp);
   std::optional<Point> above;
+  std::optional<double> adaptive_cpu_at_1;
   for (double target = 0.04; target > 0.002; target /= std::sqrt(2.0)) {
     adaptive.noise_target = static_cast<float>(target);
     const Point p = measure(adaptive).first;
@@ -455,6 +456,7 @@ int run_bench(const RenderOptions& given) {
     };
     const double wall = at_1(&Point::seconds), cpu = at_1(&Point::cpu_seconds),
                  ray_count = at_1(&Point::rays);
+    adaptive_cpu_at_1 = cpu;
     appendf(
         adaptive_rows,
         "  time to 1%% RMSE, linear, adaptive (--noise %.4f, cap %d: %.1f mean spp, %.4f): %.2f s "
@@ -474,6 +476,41 @@ int run_bench(const RenderOptions& given) {
               1e9 * *plain_cpu / *plain_rays, (cpu / ray_count) / (*plain_cpu / *plain_rays));
     }
     break;
+  }
+
+  // And with independent uniforms in place of the Owen-scrambled Sobol' points (plain
+  // Monte Carlo, --sampler independent): what the sampler buys, in the same run. Powers of
+  // two until 1%, interpolated in log-log between the last two (extrapolated past the
+  // ladder's top, where the error of plain Monte Carlo falls as 1/√n).
+  if (s.sequence == SampleSequence::Sobol) {
+    RenderSettings plain = s;
+    plain.sequence = SampleSequence::Independent;
+    std::vector<Point> rungs;
+    for (plain.spp = 8; plain.spp <= max_spp; plain.spp *= 2) {
+      rungs.push_back(measure(plain).first);
+      if (rungs.back().linear < 0.01) break;
+    }
+    const std::optional<double> sobol_cpu = at_error(0.01, &Point::cpu_seconds);
+    if (rungs.size() >= 2 && sobol_cpu) {
+      const Point& lo = rungs[rungs.size() - 2];
+      const Point& hi = rungs.back();
+      const double f = std::log(lo.linear / 0.01) / std::log(lo.linear / hi.linear);
+      auto at_1 = [&](double Point::*cost) {
+        return std::exp(std::log(lo.*cost) + f * (std::log(hi.*cost) - std::log(lo.*cost)));
+      };
+      appendf(
+          adaptive_rows,
+          "  time to 1%% RMSE, linear, independent samples (--sampler independent --noise 0%s): "
+          "CPU %.2f s, %.3g rays; Owen-scrambled Sobol' gets there x%.2f sooner by CPU at "
+          "--noise 0 (%.2f s)",
+          hi.linear < 0.01 ? "" : ", extrapolated", at_1(&Point::cpu_seconds), at_1(&Point::rays),
+          at_1(&Point::cpu_seconds) / *sobol_cpu, *sobol_cpu);
+      if (adaptive_cpu_at_1) {
+        appendf(adaptive_rows, ", x%.2f adaptively (%.2f s)",
+                at_1(&Point::cpu_seconds) / *adaptive_cpu_at_1, *adaptive_cpu_at_1);
+      }
+      appendf(adaptive_rows, "\n");
+    }
   }
 
   std::fputs(ladder_rows.c_str(), stdout);
