@@ -141,11 +141,14 @@ std::vector<RulerTick> ruler_ticks(const PanelScale& scale, int panel_width,
     return std::string(s);
   };
   // Numbered every `step` tenths (0.5, 1, 2, 5, 10, 20… m): the first at which the widest
-  // number and a gap fit between two numbered ticks.
+  // number in the panel and a gap fit between two numbered ticks. Each is measured as if
+  // it were negative, so that every panel of a plate (one scale) is numbered at the same
+  // step whether or not it shows the walk's start.
   auto numbers_fit = [&](long step) {
     int widest = 0;
-    for (long t = first - (first % step) - step; t <= last + step; t += step)
-      widest = std::max(widest, label_width(name(t)));
+    for (long t = first - (first % step); t <= last; t += step) {
+      if (t >= first) widest = std::max(widest, label_width(name(t == 0 ? 0 : -std::abs(t))));
+    }
     return widest + gap <= static_cast<double>(step) * 0.1 * spacing;
   };
   long step = 5;

@@ -80,7 +80,8 @@ struct RulerTick {
 // The ruler's marks inside a panel `panel_width` wide: minor ticks when they stand at
 // least 4 pixels apart, majors when 3 apart, numbered every 0.5, 1, 2, 5, 10… m, the first
 // step at which no two numbers (each `label_width` wide, plus a gap of `gap` pixels) touch
-// and none crosses the panel's sides.
+// and none crosses the panel's sides. Each number's room is that of its negative, so the
+// panels of one plate (one scale) are numbered at one step.
 std::vector<RulerTick> ruler_ticks(const PanelScale& scale, int panel_width,
                                    const std::function<int(const std::string&)>& label_width,
                                    int gap);

@@ -309,7 +309,21 @@ TEST_CASE("plate ruler: tenths, majors every 0.5 m, numbers where they have room
   const auto coarse = walk::rt::ruler_ticks(
       {1.0, 30.0}, 100, [](const std::string&) { return 10; }, 2);
   CHECK(std::all_of(coarse.begin(), coarse.end(), [](const auto& t) { return t.major; }));
-  // At any scale, with the real font: the numbers stay inside and never touch.
+  // At any scale, with the real font: the numbers stay inside and never touch, and a panel
+  // far from the walk's start (no minus signs) is numbered at the step of one showing it.
+  const std::unique_ptr<walk::rt::TextRaster> font = walk::rt::TextRaster::load();
+  if (font) {
+    auto step = [&](double centre) {
+      std::vector<double> numbered;
+      for (const auto& t : walk::rt::ruler_ticks(
+               {centre, 100.0}, 310, [&](const std::string& s) { return font->width(s, 14); }, 7))
+        if (!t.label.empty()) numbered.push_back(t.column);
+      REQUIRE(numbered.size() >= 2);
+      return (numbered[1] - numbered[0]) / 100.0;
+    };
+    CHECK(step(0.0) == Approx(step(2.4)));
+  }
+
   const std::unique_ptr<walk::rt::TextRaster> text = walk::rt::TextRaster::load();
   if (!text) return;
   for (const double per_metre : {-400.0, 3.0, 8.0, 21.0, 57.0, 140.0, 900.0}) {
