@@ -177,7 +177,8 @@ void draw_help(const TextRenderer& text, int width, int height) {
   // large as the window's height and width allow: no text runs into the next column.
   double help_columns = 26;
   for (const KeyBinding* row : rows) {
-    help_columns = std::max(help_columns, text.width(row->help, 1) / text.width("M", 1) + 1);
+    // Two widths of "M" to spare: with one, the longest text ran up to the next column's key.
+    help_columns = std::max(help_columns, text.width(row->help, 1) / text.width("M", 1) + 2);
   }
   const double columns_px = (2 * (10 + help_columns) + 2) * text.width("M", 1);
   const double px =
@@ -188,7 +189,8 @@ void draw_help(const TextRenderer& text, int width, int height) {
   const PixelRect panel{(width - 2 * column_width - 2 * px) / 2,
                         (height - (per_column + 2) * px * kLineSpacing) / 2,
                         2 * column_width + 2 * px, (per_column + 2) * px * kLineSpacing};
-  draw_panel(panel, 0.9f);
+  // Nearly opaque: at 0.9 the HUD's text showed through between the help's lines.
+  draw_panel(panel, 0.97f);
   text.draw(panel.x + px, panel.y + px * 1.1, "keys (h closes)", px, colours::kHeading);
   for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
     const double x = panel.x + px + (i / per_column) * column_width;
