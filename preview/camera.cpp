@@ -46,13 +46,20 @@ ViewMatrices view_matrices(const Camera& camera, const SceneBox& box, double asp
   const bool side = camera.mode == ViewMode::Side;
   const double across = side ? half.x() : half.z();
   const double room = side ? std::clamp(ground_room, 0.0, 0.5) : 0.0;
-  const double half_height =
-      std::max(half.y() / (1 - room), across / aspect) * kMargin / camera.zoom;
+  const double fitted = std::max(half.y() / (1 - room), across / aspect) * kMargin;
+  const double half_height = fitted / camera.zoom;
   const double depth = box.radius() * 4 + 1;
   const glm::dvec3 direction = side ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0);
-  // Looking at a point `room` half-heights under the box's centre keeps room·height free
-  // under the box.
-  const glm::dvec3 look_at = center - glm::dvec3(0, room * half_height, 0);
+  // Unzoomed, the view looks at a point `room` half-heights under the box's centre, which
+  // keeps room·height free under the box. Zoomed, the side view keeps the box's floor (the
+  // ground the feet stand on, with the ruler and footprints under it) where it was on the
+  // screen and grows the figure upward: centred on the box, four presses put the feet
+  // under the window's edge.
+  glm::dvec3 look_at = center - glm::dvec3(0, room * fitted, 0);
+  if (side) {
+    const double floor_from_bottom = (box.min.y() - (look_at.y - fitted)) / (2 * fitted);
+    look_at.y = box.min.y() + half_height - 2 * floor_from_bottom * half_height;
+  }
   m.view = glm::lookAt(look_at + depth * direction, look_at, up);
   m.projection = glm::ortho(-half_height * aspect, half_height * aspect, -half_height, half_height,
                             0.01, 2 * depth);
