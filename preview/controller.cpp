@@ -70,7 +70,7 @@ void change_frames(ViewState& state, int delta) {
   // instead of done.
   if (state.session.spec().gait == walk::Gait::Natural) {
     state.notice =
-        "F5 F6: N is the seed's frames a state; a natural walk's frames are dt apart (e: dt)";
+        "N is the seed's frames a state; a natural walk's frames are dt apart (e: dt)";
     return;
   }
   const walk::Params& p = state.session.spec().params;

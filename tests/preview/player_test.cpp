@@ -5,6 +5,7 @@
 #include "preview/controller.h"
 #include "solver/cli/walk_options.h"
 #include "solver/model/input_error.h"
+#include "solver/model/params.h"
 #include "solver/model/state_machine.h"
 
 using namespace preview;
@@ -227,4 +228,12 @@ TEST_CASE("F5 and F6 leave a natural walk as it is, and say what sets its frames
     CHECK(state.timeline().frames.size() == frames);
     CHECK(state.notice.find("dt apart") != std::string::npos);
   }
+  // The parameter panel's N steps the same way, and its notice names no key it did not use.
+  state.notice.clear();
+  state.params.open = true;
+  const int n_row = static_cast<int>(walk::find_param("N") - walk::param_specs().data());
+  preview::step_param(state, n_row, +1);
+  CHECK(state.session.spec().params.N == before.N);
+  CHECK(state.notice.find("dt apart") != std::string::npos);
+  CHECK(state.notice.find("F5") == std::string::npos);
 }
