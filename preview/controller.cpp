@@ -69,8 +69,7 @@ void change_frames(ViewState& state, int delta) {
   // "the same 0.5 s a state" would not be true of it, and its dt alone would change: said
   // instead of done.
   if (state.session.spec().gait == walk::Gait::Natural) {
-    state.notice =
-        "N is the seed's frames a state; a natural walk's frames are dt apart (e: dt)";
+    state.notice = "N is the seed's frames a state; a natural walk's frames are dt apart (e: dt)";
     return;
   }
   const walk::Params& p = state.session.spec().params;
