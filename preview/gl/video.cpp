@@ -159,9 +159,11 @@ int VideoOutput::write(const FrameDrawer& drawer, ViewState& state, Size size, i
   // end at the last).
   if (!state.player.playing()) state.player.toggle_play(timeline);
   std::vector<std::uint8_t> pixels;  // each frame's, read into one buffer
-  // Every frame of the walk into a new ffmpeg running `args`; its exit status, or nothing
-  // after Ctrl-C. Throws InputError when ffmpeg fails or stops reading.
-  auto pass = [&](const std::vector<std::string>& args, int pass_index) -> std::optional<int> {
+  // Every frame of the walk into a new ffmpeg running `args`, which writes `written`; false
+  // after Ctrl-C. Throws InputError when ffmpeg fails or stops reading (a full disk named
+  // as the file it was writing: the palette's is TMPDIR's).
+  auto pass = [&](const std::vector<std::string>& args, int pass_index,
+                  const std::string& written) {
     const walk::ProcessLog log("walk-preview-ffmpeg");
     walk::ChildProcess ffmpeg =
         walk::ChildProcess::start(args, {log.path()}, walk::ProcessInput::Pipe);
@@ -177,28 +179,27 @@ int VideoOutput::write(const FrameDrawer& drawer, ViewState& state, Size size, i
       bar.update(pass_index * frames + i, 1.0, label + std::to_string(i));
     }
     const int status = ffmpeg.wait();
-    if (interrupt_.interrupted()) return std::nullopt;
+    if (interrupt_.interrupted()) return false;
     if (status != 0 || !piped) {
       const std::string why = log.last_line();
       if (why.find(std::strerror(ENOSPC)) != std::string::npos) {
-        throw walk::InputError("no space left writing " + walk::quoted_text(file_.target()));
+        throw walk::InputError("no space left writing " + walk::quoted_text(written));
       }
       throw walk::InputError("--video " + walk::quoted_text(file_.target()) +
                              ": ffmpeg failed (exit status " + std::to_string(status) +
                              (why.empty() ? "" : ": " + why) + ")");
     }
-    return status;
+    return true;
   };
   // The palette is a temporary of its own in TMPDIR, removed whatever happens.
   std::optional<walk::AtomicFile> palette;
   bool done = true;
   if (gif_) {
     palette.emplace((fs::temp_directory_path() / "walk-preview-palette.png").string());
-    done = pass(ffmpeg_palette_args(size, rate, palette->path()), 0).has_value();
+    done = pass(ffmpeg_palette_args(size, rate, palette->path()), 0, palette->path());
   }
   done = done && pass(ffmpeg_video_args(size, rate, file_.path(), palette ? palette->path() : ""),
-                      passes - 1)
-                     .has_value();
+                      passes - 1, file_.target());
   bar.finish();
   if (!done) {
     std::cerr << "walk-preview: interrupted; no video written\n";

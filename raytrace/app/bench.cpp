@@ -140,6 +140,24 @@ double worst_share(const Image& image, const Image& reference, double fraction) 
   return total > 0.0 ? std::accumulate(errors.begin(), errors.begin() + worst, 0.0) / total : 0.0;
 }
 
+// A render's error against the reference, and what it cost.
+// CPU seconds beside wall seconds: on a shared machine the wall clock also counts the
+// time other programs held the cores, the CPU clock much less of it.
+// And the rays traced: the work done, which no other load changes and which, unlike the
+// camera samples, counts a sample of the figure (bounces, shadow rays) above one of sky.
+struct Point {
+  int spp;
+  double seconds, cpu_seconds, samples, rays, linear, display;
+};
+
+// The cost at which the error (`metric`) reaches `error`, interpolated in log-log between
+// two measured points (error ~ cost^-slope between them; beyond them, extrapolated).
+double cost_at_error(double error, const Point& lo, const Point& hi, double Point::*cost,
+                     double Point::*metric = &Point::linear) {
+  const double f = std::log(lo.*metric / error) / std::log(lo.*metric / hi.*metric);
+  return std::exp(std::log(lo.*cost) + f * (std::log(hi.*cost) - std::log(lo.*cost)));
+}
+
 // printf onto the end of a string.
 [[gnu::format(printf, 2, 3)]] void appendf(std::string& out, const char* format, ...) {
   va_list args;
@@ -301,15 +319,7 @@ int run_bench(const RenderOptions& given) {
   const double pixel_count = static_cast<double>(width) * height;
   const int max_spp = half.spp / 2;
 
-  // A render's error against the reference, and what it cost.
-  // CPU seconds beside wall seconds: on a shared machine the wall clock also counts the
-  // time other programs held the cores, the CPU clock much less of it.
-  // And the rays traced: the work done, which no other load changes and which, unlike the
-  // camera samples, counts a sample of the figure (bounces, shadow rays) above one of sky.
-  struct Point {
-    int spp;
-    double seconds, cpu_seconds, samples, rays, linear, display;
-  };
+  // A render's error against the reference, and what it cost (Point).
   auto measure = [&](const RenderSettings& settings) {
     const double cpu_start = cpu_seconds();
     const RenderResult r = render(scene, lights, camera, settings);
@@ -390,11 +400,7 @@ int run_bench(const RenderOptions& given) {
     const std::vector<Point> r = rungs();
     for (size_t i = 0; i < r.size(); ++i) {
       if (r[i].*metric > error) continue;
-      if (i == 0) return r[0].*cost;
-      const Point& lo = r[i - 1];
-      const Point& hi = r[i];
-      const double f = std::log(lo.*metric / error) / std::log(lo.*metric / hi.*metric);
-      return std::exp(std::log(lo.*cost) + f * (std::log(hi.*cost) - std::log(lo.*cost)));
+      return i == 0 ? r[0].*cost : cost_at_error(error, r[i - 1], r[i], cost, metric);
     }
     return std::nullopt;
   };
@@ -449,10 +455,7 @@ int run_bench(const RenderOptions& given) {
       continue;
     }
     auto at_1 = [&](double Point::*cost) {
-      if (!above) return p.*cost;
-      const double f = std::log(above->linear / 0.01) / std::log(above->linear / p.linear);
-      return std::exp(std::log((*above).*cost) +
-                      f * (std::log(p.*cost) - std::log((*above).*cost)));
+      return above ? cost_at_error(0.01, *above, p, cost) : p.*cost;
     };
     const double wall = at_1(&Point::seconds), cpu = at_1(&Point::cpu_seconds),
                  ray_count = at_1(&Point::rays);
@@ -494,10 +497,7 @@ int run_bench(const RenderOptions& given) {
     if (rungs.size() >= 2 && sobol_cpu) {
       const Point& lo = rungs[rungs.size() - 2];
       const Point& hi = rungs.back();
-      const double f = std::log(lo.linear / 0.01) / std::log(lo.linear / hi.linear);
-      auto at_1 = [&](double Point::*cost) {
-        return std::exp(std::log(lo.*cost) + f * (std::log(hi.*cost) - std::log(lo.*cost)));
-      };
+      auto at_1 = [&](double Point::*cost) { return cost_at_error(0.01, lo, hi, cost); };
       appendf(
           adaptive_rows,
           "  time to 1%% RMSE, linear, independent samples (--sampler independent --noise 0%s): "

@@ -10,7 +10,12 @@
 using namespace walk::rt;
 using namespace walk::rt::test;
 
-TEST_CASE("renderer: depth is the distance to the first hit, +infinity for the sky") {
+namespace {
+
+// A grey diffuse sphere of radius 0.5 at the origin under a uniform sky of 1, no ground,
+// seen from 3 m along +z through a 20° lens: the middle pixels see the sphere, the
+// corners only sky.
+SceneDesc sphere_under_sky() {
   SceneDesc desc;
   PoseDesc pose;
   pose.spheres.push_back({{0.0f, 0.0f, 0.0f}, 0.5f, 0, 0});
@@ -19,6 +24,13 @@ TEST_CASE("renderer: depth is the distance to the first hit, +infinity for the s
   desc.ground.enabled = false;
   desc.sky = uniform_sky(1.0f);
   desc.camera = looking_at({0.0f, 0.0f, 3.0f}, {0.0f, 0.0f, 0.0f}, 20.0f);
+  return desc;
+}
+
+}  // namespace
+
+TEST_CASE("renderer: depth is the distance to the first hit, +infinity for the sky") {
+  const SceneDesc desc = sphere_under_sky();
   const EmbreeDevice device;
   const RenderResult result = render_scene(device, desc, tiny(8));
   const Image& image = result.image;
@@ -41,14 +53,7 @@ TEST_CASE("renderer: adaptive sampling stops the sky at --min-spp and samples th
   // so its halves agree and it stops at min_spp; the sphere's pixels gather the sky over
   // a hemisphere, noisy at any count, and with a tiny target the noisiest of them run to
   // the cap (the quieter ones may stop before it, below the image's error at the cap).
-  SceneDesc desc;
-  PoseDesc pose;
-  pose.spheres.push_back({{0.0f, 0.0f, 0.0f}, 0.5f, 0, 0});
-  desc.poses = {pose};
-  desc.materials = {diffuse(Color(0.5f))};
-  desc.ground.enabled = false;
-  desc.sky = uniform_sky(1.0f);
-  desc.camera = looking_at({0.0f, 0.0f, 3.0f}, {0.0f, 0.0f, 0.0f}, 20.0f);
+  const SceneDesc desc = sphere_under_sky();
   const EmbreeDevice device;
   RenderSettings settings = tiny(64);
   settings.noise_target = 1e-4f;

@@ -32,12 +32,17 @@ fs::path scratch(const std::string& name) {
   return walk::testing::scratch_folder("walk-video-test", name);
 }
 
+// `command` under its own Xvfb server, as a shell command line.
+std::string under_xvfb_command(const std::string& command) {
+  const std::string server = std::to_string(5200 + getpid() % 4000);
+  return "timeout 300 xvfb-run -a -n " + server + " -s '-screen 0 1280x1024x24 -noreset' " +
+         command;
+}
+
 // A shell script run under its own Xvfb server.
 Run under_xvfb(const fs::path& dir, const std::string& script_text) {
   std::ofstream(dir / "script.sh") << script_text;
-  const std::string server = std::to_string(5200 + getpid() % 4000);
-  return run_in(dir, "timeout 300 xvfb-run -a -n " + server +
-                         " -s '-screen 0 1280x1024x24 -noreset' sh ./script.sh");
+  return run_in(dir, under_xvfb_command("sh ./script.sh"));
 }
 
 // The files a run left in `dir`, apart from the test's own.
@@ -98,19 +103,22 @@ long max_rss_kb(const fs::path& dir, const std::string& command) {
 // A long walk's film started under Xvfb (`env` before the program, such as TMPDIR=…) and
 // interrupted once drawing has begun: when `ls -A folder | grep pattern` finds the
 // temporary (it exists from the check on, with Ctrl-C already caught), and a second more.
-// The script prints the program's exit status.
-Run interrupt_film(const fs::path& dir, const std::string& env, const std::string& video,
-                   const std::string& folder, const std::string& pattern) {
-  return under_xvfb(dir, env + kProgram + " --figure stick --steps 200 --video " + video +
-                             " --size 64x64 &\n"
-                             "pid=$!\n"
-                             "i=0; while [ -z \"$(ls -A " +
-                             folder + " | grep " + pattern +
-                             ")\" ] && [ $i -lt 600 ]; do "
-                             "sleep 0.1; i=$((i+1)); done\n"
-                             "sleep 1\n"
-                             "kill -INT $pid\n"
-                             "wait $pid; echo \"status $?\"\n");
+// It must exit 130 and say so.
+void check_interrupted_film(const fs::path& dir, const std::string& env, const std::string& video,
+                            const std::string& folder, const std::string& pattern) {
+  const Run run = under_xvfb(dir, env + kProgram + " --figure stick --steps 200 --video " + video +
+                                      " --size 64x64 &\n"
+                                      "pid=$!\n"
+                                      "i=0; while [ -z \"$(ls -A " +
+                                      folder + " | grep " + pattern +
+                                      ")\" ] && [ $i -lt 600 ]; do "
+                                      "sleep 0.1; i=$((i+1)); done\n"
+                                      "sleep 1\n"
+                                      "kill -INT $pid\n"
+                                      "wait $pid; echo \"status $?\"\n");
+  INFO(run.err);
+  CHECK(run.out == "status 130\n");
+  CHECK(run.err.find("interrupted; no video written") != std::string::npos);
 }
 
 bool have_tools() {
@@ -163,11 +171,9 @@ TEST_CASE("a GIF's memory does not grow with its frames: the palette is a pass o
   const std::string one = "--figure stick --steps 1", four = "--figure stick --steps 4";
   const int extra = timeline_frames(dir, four) - timeline_frames(dir, one);
   REQUIRE(extra > 200);
-  const std::string server = std::to_string(5200 + getpid() % 4000);
   auto film = [&](const std::string& walk) {
-    return max_rss_kb(dir, "timeout 300 xvfb-run -a -n " + server +
-                               " -s '-screen 0 1280x1024x24 -noreset' " + kProgram + " " + walk +
-                               " --video walk.gif --size 480x270");
+    return max_rss_kb(
+        dir, under_xvfb_command(kProgram + " " + walk + " --video walk.gif --size 480x270"));
   };
   const long short_film = film(one), long_film = film(four);
   INFO("max RSS " << short_film << " KB for 1 step, " << long_film << " KB for 4 steps");
@@ -224,10 +230,7 @@ TEST_CASE("Ctrl-C during --video exits 130 and leaves neither the video nor its 
     return;
   }
   const fs::path dir = scratch("interrupted");
-  const Run run = interrupt_film(dir, "", "walk.mp4", ".", "'^\\.walk'");
-  INFO(run.err);
-  CHECK(run.out == "status 130\n");
-  CHECK(run.err.find("interrupted; no video written") != std::string::npos);
+  check_interrupted_film(dir, "", "walk.mp4", ".", "'^\\.walk'");
   CHECK(outputs(dir).empty());
   fs::remove_all(dir);
 }
@@ -239,10 +242,7 @@ TEST_CASE("Ctrl-C during a GIF's palette pass leaves no GIF, no temporary and no
   }
   const fs::path dir = scratch("interrupted-gif");
   fs::create_directories(dir / "tmp");
-  const Run run = interrupt_film(dir, "TMPDIR=\"$PWD/tmp\" ", "walk.gif", "tmp", "palette");
-  INFO(run.err);
-  CHECK(run.out == "status 130\n");
-  CHECK(run.err.find("interrupted; no video written") != std::string::npos);
+  check_interrupted_film(dir, "TMPDIR=\"$PWD/tmp\" ", "walk.gif", "tmp", "palette");
   std::vector<std::string> left = outputs(dir);
   CHECK(left == std::vector<std::string>{"tmp"});
   CHECK(fs::is_empty(dir / "tmp"));
