@@ -80,27 +80,29 @@ void Integrator::sample_lights(int depth, std::span<Sampler> samplers, PathWorks
     }
     for (size_t v = 0; v < vertices.size(); ++v) {
       const PathVertex& vx = vertices[v];
-      const std::optional<LightSample> ls =
-          lights_.sample(light, vx.hit.position, w.points[v], vx.sky_density);
-      if (!ls || is_black(ls->radiance)) continue;
-      const Vec3f wi_local = vx.frame.to_local(ls->wi);
+      LightSample ls;
+      if (!lights_.sample(light, vx.hit.position, w.points[v], ls, vx.sky_density) ||
+          is_black(ls.radiance)) {
+        continue;
+      }
+      const Vec3f wi_local = vx.frame.to_local(ls.wi);
       float bsdf_pdf;
       const Color f = vx.bsdf.eval_pdf(vx.wo, wi_local, &bsdf_pdf);
       if (is_black(f)) continue;
       // The power heuristic's weight over the light's density, w/p = p / (p² + p_bsdf²):
       // one division where w and then /p would take two.
       const float weight_over_pdf = settings_.strategy == LightStrategy::Mis
-                                        ? ls->pdf / (ls->pdf * ls->pdf + bsdf_pdf * bsdf_pdf)
-                                        : 1.0f / ls->pdf;
+                                        ? ls.pdf / (ls.pdf * ls.pdf + bsdf_pdf * bsdf_pdf)
+                                        : 1.0f / ls.pdf;
       // Filled in place: a temporary copied in would stall on store forwarding.
       ShadowTest& test = tests.emplace_back();
       test.vertex = static_cast<int>(v);
-      test.contribution = f * ls->radiance * (wi_local.z * weight_over_pdf);
+      test.contribution = f * ls.radiance * (wi_local.z * weight_over_pdf);
       Ray& ray = shadow_rays.emplace_back();
-      ray.origin = Scene::offset_origin(vx.hit.position, vx.hit.normal, ls->wi);
-      ray.direction = ls->wi;
+      ray.origin = Scene::offset_origin(vx.hit.position, vx.hit.normal, ls.wi);
+      ray.direction = ls.wi;
       // Stop short of an area light so the light's own quad does not shadow it.
-      ray.t_max = std::isinf(ls->distance) ? ls->distance : ls->distance * (1.0f - 1e-3f);
+      ray.t_max = std::isinf(ls.distance) ? ls.distance : ls.distance * (1.0f - 1e-3f);
       ray.time = vx.time;
     }
   }

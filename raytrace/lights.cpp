@@ -42,19 +42,20 @@ Lights::Lights(Sky sky, std::optional<SunLight> sun, std::vector<RectLight> rect
   for (const RectLight& r : rects_) rect_geometry_.push_back({r.normal(), r.area()});
 }
 
-std::optional<LightSample> Lights::sample(int light, const Vec3f& p, const Vec2f& u,
-                                          SkyDensity sky_density) const {
-  if (!active_[light]) return std::nullopt;
+bool Lights::sample(int light, const Vec3f& p, const Vec2f& u, LightSample& out,
+                    SkyDensity sky_density) const {
+  if (!active_[light]) return false;
   if (light == sun_index()) {
-    const Vec3f wi = sun_frame_.to_world(sample_cone_concentric(u, sun_cos_max_));
-    return LightSample{wi, kInfinity, sun_radiance_, sun_pdf_};
+    out.wi = sun_frame_.to_world(sample_cone_concentric(u, sun_cos_max_));
+    out.distance = kInfinity;
+    out.radiance = sun_radiance_;
+    out.pdf = sun_pdf_;
+    return true;
   }
   if (light == sky_index()) {
-    float pdf;
-    Color radiance;
-    const Vec3f wi = sky_.sample(u, &pdf, &radiance, sky_density);
-    if (!(pdf > 0.0f)) return std::nullopt;
-    return LightSample{wi, kInfinity, radiance, pdf};
+    out.wi = sky_.sample(u, &out.pdf, &out.radiance, sky_density);
+    out.distance = kInfinity;
+    return out.pdf > 0.0f;
   }
   const RectLight& rect = rects_[light - 2];
   const RectGeometry& geometry = rect_geometry_[light - 2];
@@ -64,8 +65,12 @@ std::optional<LightSample> Lights::sample(int light, const Vec3f& p, const Vec2f
   const float dist = std::sqrt(dist2);
   const Vec3f wi = to_light / dist;
   const float cos_light = -glm::dot(wi, geometry.normal);
-  if (cos_light <= 0.0f || dist <= 0.0f) return std::nullopt;
-  return LightSample{wi, dist, rect.radiance, dist2 / (cos_light * geometry.area)};
+  if (cos_light <= 0.0f || dist <= 0.0f) return false;
+  out.wi = wi;
+  out.distance = dist;
+  out.radiance = rect.radiance;
+  out.pdf = dist2 / (cos_light * geometry.area);
+  return true;
 }
 
 Color Lights::escaped(const Vec3f& direction, float bsdf_pdf, SkyDensity sky_density) const {

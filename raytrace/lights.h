@@ -66,9 +66,12 @@ class Lights {
   // ground for no gain in speed.
   int count() const { return 2 + static_cast<int>(rects_.size()); }
   bool active(int light) const { return active_[light]; }
-  // `sky_density`: the sky's sampling density at this vertex (sky_density_at).
-  std::optional<LightSample> sample(int light, const Vec3f& p, const Vec2f& u,
-                                    SkyDensity sky_density = SkyDensity::Radiance) const;
+  // `sky_density`: the sky's sampling density at this vertex (sky_density_at). False: no
+  // sample (`out` then holds nothing of use). Filled in place rather than returned as an
+  // optional, which was built in pieces and read back whole: a store-forwarding stall on
+  // every light sample (a tenth of next-event estimation's time).
+  bool sample(int light, const Vec3f& p, const Vec2f& u, LightSample& out,
+              SkyDensity sky_density = SkyDensity::Radiance) const;
 
   // Radiance of every infinite light along an escaping direction, each weighted against
   // NEE by the power heuristic (`bsdf_pdf` ≤ 0 means: the ray was not BSDF sampled, or

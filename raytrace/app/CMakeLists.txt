@@ -37,3 +37,6 @@ add_dependencies(walk_render_app walk_image_codec)
 
 add_executable(walk-render walk_render.cpp)
 target_link_libraries(walk-render PRIVATE walk_render_app)
+if(WALK_RAYTRACE_LTO)
+  target_link_options(walk-render PRIVATE -flto=auto)  # see raytrace/CMakeLists.txt
+endif()
