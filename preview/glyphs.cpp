@@ -5,11 +5,13 @@
 namespace preview {
 
 namespace {
-// Everything beyond ASCII that the lessons, the HUD and the help text write. DejaVu Sans
-// Mono (the atlas's font) has a glyph for each.
+// Everything beyond ASCII that the lessons, the HUD and the help text write, and the
+// time derivatives and means a lesson writes as physics does (ẋ, ẍ, ȳ: lesson 9's
+// ½ẋ² + g·y drew "½?²"). DejaVu Sans Mono (the atlas's font) has a glyph for each
+// (glyphs_test.cpp reads its character map).
 constexpr char32_t kBeyondAscii[] =
-    U"αβγδεζηθικλμπρστφχψωΔΘΣΦΨΩ°±·×÷−–—‐′″…§½¹²³⁰⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ᵀᵢⱼ₀₁₂₃₄₅₆₇₈₉₊₋ₖₙ"
-    U"→←↑↓↔⇒⎡⎣⎤⎦⎢⎥│∂√∝∞≈≠≤≥∈∑∫⌈⌉⌊⌋ĀāŪū";
+    U"αβγδεζηθικλμπρστφχψωΔΘΣΦΨΩ°±·×÷−–—‐′″…§½¹²³⁰⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ᵀᵏᵢⱼ₀₁₂₃₄₅₆₇₈₉₊₋ₖₙ"
+    U"→←↑↓↔⇒⎡⎣⎤⎦⎢⎥│∂√∝∞≈≠≤≥∈∑∫⌈⌉⌊⌋ĀāŪūẋẍẏÿȳ⟂";
 }  // namespace
 
 const std::u32string& drawable_characters() {

@@ -10,6 +10,9 @@
 
 namespace preview {
 
+// The font the atlas is drawn from (Debian's fonts-dejavu-core).
+inline constexpr const char* kAtlasFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf";
+
 const std::u32string& drawable_characters();
 
 // The characters of `utf8` that are not drawable, each once, in order of appearance.

@@ -43,10 +43,10 @@ class StrokeText final : public TextRenderer {
   static constexpr double kEm = 150.0, kAdvance = 104.76;
   static std::string transliterate(std::string_view utf8) {
     static const std::unordered_map<char32_t, const char*> words = {
-        {U'α', "a"}, {U'β', "b"}, {U'θ', "th"}, {U'ζ', "z"},   {U'σ', "s"}, {U'κ', "k"},
-        {U'°', ""},  {U'·', "-"}, {U'₁', "1"},  {U'−', "-"},   {U'–', "-"}, {U'→', ">"},
-        {U'←', "<"}, {U'↑', "^"}, {U'↓', "v"},  {U'∞', "inf"}, {U'⎡', "["}, {U'⎣', "["},
-        {U'⎤', "]"}, {U'⎦', "]"}, {U'δ', "d"},  {U'⁺', "+"}};
+        {U'α', "a"}, {U'β', "b"}, {U'θ', "th"}, {U'ζ', "z"},   {U'σ', "s"},  {U'κ', "k"},
+        {U'°', ""},  {U'·', "-"}, {U'₁', "1"},  {U'−', "-"},   {U'–', "-"},  {U'→', ">"},
+        {U'←', "<"}, {U'↑', "^"}, {U'↓', "v"},  {U'∞', "inf"}, {U'⎡', "["},  {U'⎣', "["},
+        {U'⎤', "]"}, {U'⎦', "]"}, {U'δ', "d"},  {U'⁺', "+"},   {U'ẋ', "x'"}, {U'ẍ', "x''"}};
     std::string out;
     for (char32_t c : walk::decode_utf8(utf8)) {
       if (c < 0x80) {
@@ -62,7 +62,6 @@ class StrokeText final : public TextRenderer {
 };
 
 #if WALK_PREVIEW_FREETYPE
-constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf";
 constexpr int kAtlasPx = 48;  // glyphs are drawn scaled from this size (mipmapped)
 
 struct Glyph {
@@ -78,7 +77,7 @@ class AtlasText final : public TextRenderer {
     FT_Library library;
     if (FT_Init_FreeType(&library)) return nullptr;
     FT_Face face;
-    if (FT_New_Face(library, kFontPath, 0, &face)) {
+    if (FT_New_Face(library, kAtlasFontPath, 0, &face)) {
       FT_Done_FreeType(library);
       return nullptr;
     }
