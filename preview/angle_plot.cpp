@@ -27,6 +27,21 @@ std::string degrees_text(double v) {
 
 }  // namespace
 
+std::string short_curve_label(std::string_view label) {
+  std::string text(label);
+  // Longest first: "stance leg to ground" goes whole before any shorter word of it.
+  for (const auto& [words, short_words] : {std::pair{" stance leg to ground", ""},
+                                           {" swing", ""},
+                                           {" pitch", ""},
+                                           {"right", "R"},
+                                           {"left", "L"}}) {
+    for (size_t at = text.find(words); at != std::string::npos; at = text.find(words)) {
+      text.replace(at, std::string_view(words).size(), short_words);
+    }
+  }
+  return text;
+}
+
 std::pair<double, double> time_window(const walk::Timeline& tl, double now) {
   const double start = tl.frames.front().time;
   const double end = std::max(tl.frames.back().time, start + tl.spec.params.dt);
@@ -52,7 +67,8 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
   plot.curves = static_cast<int>(curves.size());
   d.rects.push_back({rx, ry, rw, rh, kPaper, 0.96f});
 
-  const double margin = 0.5 * px, row = 1.25 * px, swatch = 2.2 * px;
+  const double margin = 0.5 * px, row = 1.25 * px;
+  double swatch = 2.2 * px;
   // The range of every curve over the whole walk, widened to whole ticks.
   double lo = 0, hi = 0;
   for (const walk::Frame& f : tl.frames) {
@@ -62,7 +78,7 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
       hi = std::max(hi, degrees);
     }
   }
-  const double top = ry + margin + 2.0 * px;          // under the title line
+  double top = ry + margin + 2.0 * px;                // under the title line (and legend)
   const double bottom = ry + rh - margin - 1.4 * px;  // over the time ticks' labels
   const int count = std::clamp(static_cast<int>((bottom - top) / (1.6 * px)), 2, 8);
   std::vector<double> yticks = walk::nice_ticks(lo, hi, count);
@@ -71,18 +87,65 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
   hi = std::max(std::ceil(hi / ystep) * ystep, lo + ystep);
   yticks = walk::nice_ticks(lo, hi, count);
 
-  // The legend right of the axes, in as many columns as its rows need.
-  const int per_column = std::max(1, static_cast<int>((rh - 2 * margin) / row));
-  const int columns = (plot.curves + per_column - 1) / per_column;
-  double label_width = 0;
-  for (const walk::AngleCurve& c : curves)
-    label_width = std::max(label_width, measure(c.label, px));
-  const double column_width = swatch + 0.5 * px + label_width + margin;
-  const double legend_x = rx + rw - margin - columns * column_width;
-
+  // The legend: right of the axes in as many columns as its rows need, with the full names
+  // while the curves keep kMinCurvesShare of the width, else with the short names; where
+  // even those leave the curves less, in rows over them (in the title's place).
+  std::vector<std::string> labels;
+  for (const walk::AngleCurve& c : curves) labels.emplace_back(c.label);
   double tick_label = 0;
   for (double v : yticks) tick_label = std::max(tick_label, measure(degrees_text(v), px));
-  const double left = rx + margin + tick_label + 0.6 * px;
+  const double axes_left = rx + margin + tick_label + 0.6 * px;
+  const int per_column = std::max(1, static_cast<int>((rh - 2 * margin) / row));
+  const int columns = (plot.curves + per_column - 1) / per_column;
+  const auto item_width = [&](const std::string& label) {
+    return swatch + 0.5 * px + measure(label, px) + margin;
+  };
+  const auto column_width = [&] {
+    double widest = 0;
+    for (const std::string& label : labels) widest = std::max(widest, item_width(label));
+    return widest;
+  };
+  const auto curves_width = [&](double legend_width) {
+    return rx + rw - margin - legend_width - margin - axes_left;
+  };
+  // The legend over the curves: each name at its own width, in rows across the panel.
+  const double legend_top = ry + margin;
+  std::vector<std::pair<double, double>> over_at;
+  const auto flow = [&] {
+    over_at.clear();
+    double x = rx + margin, y = legend_top + 0.5 * row;
+    for (const std::string& label : labels) {
+      if (x + item_width(label) > rx + rw - margin && x > rx + margin) {
+        x = rx + margin;
+        y += row;
+      }
+      over_at.emplace_back(x, y);
+      x += item_width(label) + 0.5 * px;
+    }
+    return over_at.empty() ? legend_top : over_at.back().second + 0.5 * row + 0.6 * px;
+  };
+  if (curves_width(columns * column_width()) < kMinCurvesShare * rw) {
+    for (std::string& label : labels) label = short_curve_label(label);
+    plot.short_labels = true;
+    swatch = std::max(1.4 * px, 21.0);  // one whole period of the longest stipple (20.5 px)
+    plot.legend_over = curves_width(columns * column_width()) < kMinCurvesShare * rw;
+  }
+  const double legend_x = plot.legend_over ? rx + rw : rx + rw - margin - columns * column_width();
+  if (plot.legend_over) {
+    // The axes under the legend's rows, with as many degree ticks as still fit.
+    top = flow();
+    yticks =
+        walk::nice_ticks(lo, hi, std::clamp(static_cast<int>((bottom - top) / (1.6 * px)), 2, 8));
+  }
+  // Where each name goes: down the columns right of the axes, or along the rows over them.
+  const double legend_column = column_width();
+  const auto legend_at = [&](int i) {
+    if (plot.legend_over) return over_at[static_cast<size_t>(i)];
+    return std::pair{legend_x + (i / per_column) * legend_column,
+                     ry + margin + (i % per_column) * row + 0.5 * row};
+  };
+
+  const double left = axes_left;
   const double right = std::max(left + 1, legend_x - margin);
   plot.area_left = left;
   plot.area_right = right;
@@ -100,7 +163,8 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
   // The title, shortened where the legend leaves it less room.
   std::string title = "joint angles (\u00b0) against time (s), the states behind them";
   if (measure(title, 0.9 * px) > legend_x - rx - 2 * margin) title = "joint angles (\u00b0)";
-  d.texts.push_back({{rx + margin, ry + margin + 0.9 * px}, title, 0.9 * px, kInk});
+  if (!plot.legend_over)
+    d.texts.push_back({{rx + margin, ry + margin + 0.9 * px}, title, 0.9 * px, kInk});
   // The states' bands, half a frame either side so neighbours meet; a rest is a dashed line.
   for (const walk::StateSpan& span : tl.spans) {
     const walk::StateLook look = walk::state_look(span.state);
@@ -165,11 +229,11 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
   // The legend: each curve's stroke and name.
   for (int i = 0; i < plot.curves; ++i) {
     const walk::AngleCurve& c = curves[static_cast<size_t>(i)];
-    const double x = legend_x + (i / per_column) * column_width;
-    const double y = ry + margin + (i % per_column) * row + 0.5 * row;
+    const auto [x, y] = legend_at(i);
     d.lines.push_back(
         {{{x, y}, {x + swatch, y}}, rgb_of_hex(c.colour), c.width, stipple_of(c.dash)});
-    d.texts.push_back({{x + swatch + 0.5 * px, y + 0.35 * px}, c.label, px, kInk});
+    d.texts.push_back(
+        {{x + swatch + 0.5 * px, y + 0.35 * px}, labels[static_cast<size_t>(i)], px, kInk});
   }
   return plot;
 }

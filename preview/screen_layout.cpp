@@ -35,6 +35,12 @@ const char* compare_title(walk::IkMode mode, walk::Gait gait) {
                                     : "exact: solved every frame";
 }
 
+// The same, where the view is too narrow for the words.
+const char* short_compare_title(walk::IkMode mode, walk::Gait gait) {
+  if (gait == walk::Gait::Natural) return mode == walk::IkMode::Seed ? "seed's walk" : "natural";
+  return mode == walk::IkMode::Seed ? "seed IK" : "exact IK";
+}
+
 void add_lines(std::vector<PanelLine>& lines, const std::vector<std::string>& texts, double px,
                const Rgb& colour) {
   for (const std::string& text : texts) lines.push_back({text, px, colour});
@@ -50,64 +56,102 @@ std::string scroll_status(const ScrollWindow& scroll) {
   return status;
 }
 
-// The lesson's lines for the current state: its title pinned at the top (with the scroll
-// status beside it), then the equation and the narrative, wrapped whole; the window of
-// them the panel has room for.
-TextPanel lesson_panel(const ViewState& state, const PixelRect& area, double px,
+// The lesson's text for the current state, wrapped to a panel of this width: its title
+// (pinned at the top, with the scroll status beside its last line or on a line of its own)
+// and the equation and narrative under it.
+struct LessonText {
+  std::vector<PanelLine> pinned, all;
+  double title_px = 0, margin = 0, outer = 0, text_width = 0;
+  bool status_own_line = false;  // when the text scrolls, the status needs a line of its own
+  double height_for(int lines, double px) const {
+    const double pinned_lines = double(pinned.size()) + (status_own_line ? 1 : 0);
+    return pinned_lines * title_px * kLineSpacing + lines * px * kLineSpacing + 2 * margin +
+           2 * outer;
+  }
+};
+
+LessonText lesson_text(const ViewState& state, double width, double px,
                        const SizedMeasure& measure) {
-  TextPanel panel;
+  LessonText text;
   const LessonPanel& lesson = *state.lesson;
   const walk::StateKind kind = state.frame().state;
   const std::string& narrative = lesson.narrative(kind);
   const std::string& equation = lesson.equation(kind);
-  if (narrative.empty() && equation.empty()) return panel;
-  panel.margin = 0.6 * px;
-  const double outer = panel.margin;  // the panel stands off the area's edges by this
+  if (narrative.empty() && equation.empty()) return text;
+  text.margin = 0.6 * px;
+  text.outer = text.margin;  // the panel stands off the area's edges by this
   const double scrollbar = 0.6 * px;
-  const double text_width = area.width - 2 * outer - 2 * panel.margin - scrollbar;
-  const auto wrap = [&](const std::string& text, double size, double width) {
-    return wrap_words(text, width, [&](std::string_view t) { return measure(t, size); });
+  text.text_width = width - 2 * text.outer - 2 * text.margin - scrollbar;
+  const auto wrap = [&](const std::string& words, double size) {
+    return wrap_words(words, text.text_width, [&](std::string_view t) { return measure(t, size); });
   };
-  const double title_px = 0.8 * px;
-  // The title wrapped whole; the scroll status goes right of its last line, or on a line of
-  // its own when that line has no room for it.
-  add_lines(panel.pinned, wrap(lesson.title(), title_px, text_width), title_px, colours::kTextDim);
-  std::vector<PanelLine> all;
-  add_lines(all, wrap(equation, px, text_width), px, colours::kHeading);
-  add_lines(all, wrap(narrative, px, text_width), px, colours::kText);
+  text.title_px = 0.8 * px;
+  add_lines(text.pinned, wrap(lesson.title(), text.title_px), text.title_px, colours::kTextDim);
+  add_lines(text.all, wrap(equation, px), px, colours::kHeading);
+  add_lines(text.all, wrap(narrative, px), px, colours::kText);
+  // The widest status ("lines 10–12 of 25 · PgUp ↑ · PgDn ↓") beside the title's last line.
+  const int total = static_cast<int>(text.all.size());
+  const std::string widest = scroll_status({std::max(1, total - 2), std::min(1, total), total + 2});
+  const double beside =
+      text.pinned.empty() ? text.text_width : measure(text.pinned.back().text, text.title_px);
+  text.status_own_line = beside + px + measure(widest, text.title_px) > text.text_width;
+  return text;
+}
+
+// The panel's height with its title and kMinLessonLines lines (0: nothing to show).
+double lesson_min_height(const ViewState& state, double width, double px,
+                         const SizedMeasure& measure) {
+  const LessonText text = lesson_text(state, width, px, measure);
+  if (text.all.empty()) return 0;
+  return text.height_for(std::min<int>(kMinLessonLines, static_cast<int>(text.all.size())), px);
+}
+
+// The window of the lesson's lines the area has room for, at the bottom of the area and
+// never above its top (the layout gives the area at least lesson_min_height).
+TextPanel lesson_panel(const ViewState& state, const PixelRect& area, double px,
+                       const SizedMeasure& measure) {
+  TextPanel panel;
+  LessonText text = lesson_text(state, area.width, px, measure);
+  if (text.all.empty()) return panel;
+  panel.margin = text.margin;
+  panel.pinned = std::move(text.pinned);
   const double line = px * kLineSpacing;
-  const double pinned_height = double(panel.pinned.size()) * title_px * kLineSpacing;
-  const double room = area.height - 2 * outer - 2 * panel.margin - pinned_height;
-  const int fits = std::max(1, static_cast<int>(std::floor(room / line)));
+  const int total = static_cast<int>(text.all.size());
   const bool here = state.lesson_scroll.span == span_of(state.timeline(), state.player.frame());
-  panel.scroll =
-      scroll_window(static_cast<int>(all.size()), fits, here ? state.lesson_scroll.offset : 0);
-  panel.lines.assign(all.begin() + panel.scroll.first,
-                     all.begin() + panel.scroll.first + panel.scroll.shown);
+  const int offset = here ? state.lesson_scroll.offset : 0;
+  const double pinned_height = double(panel.pinned.size()) * text.title_px * kLineSpacing;
+  const double room = area.height - 2 * text.outer - 2 * panel.margin - pinned_height;
+  const int fits = std::max(1, static_cast<int>(std::floor(room / line)));
+  panel.scroll = scroll_window(total, fits, offset);
   panel.status = scroll_status(panel.scroll);
-  if (!panel.status.empty()) {
-    const double beside =
-        panel.pinned.empty() ? text_width : measure(panel.pinned.back().text, title_px);
-    if (beside + px + measure(panel.status, title_px) > text_width) {
-      // One more pinned line: fewer scrolled lines fit.
-      panel.pinned.push_back({"", title_px, colours::kTextDim});
-      const int fewer =
-          std::max(1, static_cast<int>(std::floor((room - title_px * kLineSpacing) / line)));
-      panel.scroll =
-          scroll_window(static_cast<int>(all.size()), fewer, here ? state.lesson_scroll.offset : 0);
-      panel.lines.assign(all.begin() + panel.scroll.first,
-                         all.begin() + panel.scroll.first + panel.scroll.shown);
-      panel.status = scroll_status(panel.scroll);
-    }
+  const double beside =
+      panel.pinned.empty() ? text.text_width : measure(panel.pinned.back().text, text.title_px);
+  if (!panel.status.empty() &&
+      beside + px + measure(panel.status, text.title_px) > text.text_width) {
+    // The status on a line of its own: one line fewer for the text.
+    panel.pinned.push_back({"", text.title_px, colours::kTextDim});
+    const int fewer =
+        std::max(1, static_cast<int>(std::floor((room - text.title_px * kLineSpacing) / line)));
+    panel.scroll = scroll_window(total, fewer, offset);
+    panel.status = scroll_status(panel.scroll);
   }
-  const double pinned_now = double(panel.pinned.size()) * title_px * kLineSpacing;
+  panel.lines.assign(text.all.begin() + panel.scroll.first,
+                     text.all.begin() + panel.scroll.first + panel.scroll.shown);
+  const double pinned_now = double(panel.pinned.size()) * text.title_px * kLineSpacing;
   const double height = pinned_now + panel.scroll.shown * line + 2 * panel.margin;
-  panel.rect = {area.x + outer, area.bottom() - outer - height, area.width - 2 * outer, height};
+  panel.rect = {area.x + text.outer, area.bottom() - text.outer - height,
+                area.width - 2 * text.outer, height};
   return panel;
 }
 
-ParamPanelLayout param_panel(const ViewState& state, double right, double top, double bottom,
-                             double px, const SizedMeasure& measure) {
+// The parameter panel's width: kParamColumns of its font and the two buttons.
+double param_panel_width(double px, const SizedMeasure& measure) {
+  const double panel_px = 0.8 * px, column = measure("M", panel_px);
+  return kParamColumns * column + 4 * column + 1.5 * px;
+}
+
+ParamPanelLayout param_panel(const ViewState& state, const PixelRect& rect, double px,
+                             const SizedMeasure& measure) {
   ParamPanelLayout panel;
   if (!state.params.open) return panel;
   panel.px = 0.8 * px;
@@ -115,17 +159,39 @@ ParamPanelLayout param_panel(const ViewState& state, double right, double top, d
   panel.row_height = panel.px * kLineSpacing;
   const double column = measure("M", panel.px);
   panel.button_width = 2 * column;
-  const double width = kParamColumns * column + 2 * panel.button_width + 3 * panel.margin;
-  panel.rect = {right - width, top, width, std::max(0.0, bottom - top)};
+  panel.rect = {rect.x, rect.y, rect.width, std::max(0.0, rect.height)};
   // A heading row, then as many parameter rows as fit, around the selected one.
   const int fits =
       std::max(1, static_cast<int>((panel.rect.height - 2 * panel.margin) / panel.row_height) - 1);
   const int count = state.params.count();
   panel.rows = scroll_window(count, fits, state.params.selected - fits / 2);
-  panel.first_row_y = top + panel.margin + panel.row_height;
-  panel.plus_x = panel.rect.x + width - panel.margin - panel.button_width;
+  panel.first_row_y = rect.y + panel.margin + panel.row_height;
+  panel.plus_x = panel.rect.x + rect.width - panel.margin - panel.button_width;
   panel.minus_x = panel.plus_x - panel.margin / 2 - panel.button_width;
   return panel;
+}
+
+// The seed | exact titles of a view this wide: one line where it fits, else the name over
+// the residual, else a shorter name, in a smaller font (down to marks_px) where even those
+// do not fit (wrapped to a narrow view, they broke inside words into a column of syllables
+// that pushed the figure out of the view; shrunk to fit a 70 px view, they were 4 px tall).
+std::vector<std::string> compare_title_lines(const ViewState& state, walk::IkMode mode, double room,
+                                             double& size, const SizedMeasure& measure) {
+  const walk::Frame& f = state.session.frame_at(mode, state.player.frame());
+  const walk::Gait gait = state.session.spec().gait;
+  const std::string name = compare_title(mode, gait);
+  const std::string residual = fmt::format("residual {:.1e} m", f.ik.residual);
+  const auto widest = [&](const std::vector<std::string>& lines) {
+    double w = 0;
+    for (const std::string& line : lines) w = std::max(w, measure(line, size));
+    return w;
+  };
+  std::vector<std::string> lines = {name + "   " + residual};
+  if (widest(lines) > room) lines = {name, residual};
+  if (widest(lines) > room) lines = {short_compare_title(mode, gait), residual};
+  const double w = widest(lines);
+  if (w > room) size = std::max(0.62 * size / 0.75, size * room / w);
+  return lines;
 }
 
 }  // namespace
@@ -138,11 +204,23 @@ Layout layout_for(const ViewState& state, int width, int height, const SizedMeas
   Layout layout;
   const double px = font_px(height);
   layout.px = px;
-  const double hud_width = state.flat ? 0.0 : std::round(kHudShare * width);
+  double hud_width = state.flat ? 0.0 : std::round(kHudShare * width);
+
+  // Across: the HUD, the views, the parameter panel right of them. Where the panel would
+  // leave the views narrower than kMinViewWidth (two of them, with b), it opens over the
+  // HUD's column instead, widening it to the panel's width (the HUD is hidden while it is
+  // open: the panel shows every parameter, the notice what changed).
+  const bool panel_open = state.params.open && !state.flat;
+  const double panel_width = panel_open ? param_panel_width(px, measure) : 0.0;
+  int count = state.compare ? 2 : 1;
+  const double beside = width - hud_width - panel_width;
+  const bool over_hud = panel_open && beside / count < kMinViewWidth &&
+                        width - std::max(hud_width, panel_width) > beside;
+  if (over_hud) hud_width = std::max(hud_width, std::round(panel_width));
   layout.hud = {0, 0, hud_width, double(height)};
   layout.scene = {hud_width, 0, width - hud_width, double(height)};
   const PixelRect& scene = layout.scene;
-  const int count = state.compare ? 2 : 1;
+  const double views_width = scene.width - (panel_open && !over_hud ? panel_width : 0.0);
 
   // The notice band: every line of the notice (at least one line is always kept free, so
   // a short notice moves nothing), then the seed | exact titles. The views start under it.
@@ -169,77 +247,115 @@ Layout layout_for(const ViewState& state, int width, int height, const SizedMeas
   }
 
   // Under the views: the lesson's panel at the bottom of the scene, so it never hides the
-  // feet, and the angle plot above it; together they leave the views kMinViewShare.
-  double lesson_share = state.lesson && !state.flat ? kNarrativeShare : 0.0;
-  double plot_share = state.plot && !state.flat ? kPlotShare : 0.0;
-  const double under_room = std::max(0.0, 1 - kMinViewShare - kept_band / height);
-  if (lesson_share + plot_share > under_room) {
-    if (plot_share > 0) plot_share = std::max(kMinPlotShare, under_room - lesson_share);
-    lesson_share = std::max(0.0, std::min(lesson_share, under_room - plot_share));
+  // feet, and the angle plot above it; together they leave the views kMinViewShare. The
+  // plot gives way first, down to kMinPlotShare, then the lesson, down to its title and
+  // kMinLessonLines lines; then the plot again, and where it cannot keep kMinPlotHeight it
+  // is not drawn (the lesson's one-line minimum ran onto the plot).
+  const bool lesson_on = state.lesson && !state.flat;
+  const bool plot_on = state.plot && !state.flat;
+  const double lesson_min = lesson_on ? lesson_min_height(state, scene.width, px, measure) : 0.0;
+  double lesson_height = lesson_on ? kNarrativeShare * height : 0.0;
+  double plot_height = plot_on ? kPlotShare * height : 0.0;
+  const double under_room = std::max(0.0, (1 - kMinViewShare) * height - kept_band);
+  if (lesson_height + plot_height > under_room) {
+    if (plot_on) plot_height = std::max(kMinPlotShare * height, under_room - lesson_height);
+    lesson_height = std::max(0.0, std::min(lesson_height, under_room - plot_height));
+    if (lesson_on && lesson_height < lesson_min) {
+      lesson_height = std::min(lesson_min, under_room);
+      plot_height = under_room - lesson_height;
+      if (plot_height < kMinPlotHeight) plot_height = 0;
+    }
   }
-  const int narrative_height = static_cast<int>(lesson_share * height);
+  const int narrative_height = static_cast<int>(std::floor(lesson_height));
   layout.lesson_area = {scene.x, double(height - narrative_height), scene.width,
                         double(narrative_height)};
   if (narrative_height > 0) layout.lesson = lesson_panel(state, layout.lesson_area, px, measure);
 
   // The angle plot sits under the views, above the lesson: it never covers the figure,
   // the views shrink instead (and the camera frames the walk in what is left).
-  const int plot_height = static_cast<int>(plot_share * height);
-  const int under = narrative_height + plot_height;
-
-  // The parameter panel stands right of the views, from the band down to the lesson.
-  layout.params = param_panel(state, scene.x + scene.width, band, height - under, px, measure);
-  const double views_width = scene.width - layout.params.rect.width;
-  if (plot_height > 0) {
+  const int plot_px = static_cast<int>(std::floor(plot_height));
+  const int under = narrative_height + plot_px;
+  if (plot_px > 0) {
     // The scene's whole width: the parameter panel ends above the plot (squeezed beside it,
     // the plot was 140 px wide at 640x480 and its legend ran into the HUD).
     const double margin = 0.3 * px;
     layout.plot_rect = {scene.x + margin, double(height - under) + margin, scene.width - 2 * margin,
-                        double(plot_height) - 2 * margin};
+                        double(plot_px) - 2 * margin};
     const PixelRect& r = layout.plot_rect;
     layout.plot = angle_plot(state.timeline(), state.player.frame(), r.x, r.y, r.width, r.height,
                              marks_px(px), measure);
   }
 
-  // The seed | exact titles: one line where it fits, else the name over the residual, in a
-  // smaller font where even those do not fit (wrapped to a narrow view, they broke inside
-  // words into a column of syllables that pushed the figure out of the view).
+  // The parameter panel: right of the views from the band down to the plot, or over the
+  // HUD's column from the top of the window to its bottom.
+  if (panel_open) {
+    const PixelRect rect = over_hud ? PixelRect{0, 0, hud_width, double(height)}
+                                    : PixelRect{scene.x + scene.width - panel_width, band,
+                                                panel_width, double(height - under) - band};
+    layout.params = param_panel(state, rect, px, measure);
+    layout.params.over_hud = over_hud;
+  }
+
+  // Two views side by side where each keeps kMinViewWidth, else stacked where each keeps
+  // kMinViewHeight, else the walk asked for alone (the band says why).
+  const double titles_room = std::max(0.0, double(height - under) - std::ceil(band));
+  if (count == 2 && !state.flat && views_width / 2 < kMinViewWidth) {
+    const double title_line = layout.title_px * kLineSpacing + 0.5 * px;
+    if ((titles_room - 2 * title_line) / 2 >= kMinViewHeight) {
+      layout.stacked = true;
+    } else {
+      count = 1;
+      layout.compare_dropped = true;
+    }
+  }
+  const auto mode_of = [&](int i) {
+    if (count == 1) return state.session.spec().ik;
+    return i == 0 ? walk::IkMode::Seed : walk::IkMode::Exact;
+  };
+  // The titles: in the band over side-by-side views, over each view when stacked.
   std::vector<std::vector<std::string>> titles(static_cast<size_t>(count));
   std::vector<double> title_sizes(static_cast<size_t>(count), layout.title_px);
   double title_height = 0;
   if (state.compare && !state.flat) {
+    const double view_width = layout.stacked ? views_width : views_width / count;
     for (int i = 0; i < count; ++i) {
-      const walk::IkMode mode = i == 0 ? walk::IkMode::Seed : walk::IkMode::Exact;
-      const walk::Frame& f = state.session.frame_at(mode, state.player.frame());
-      const std::string name = compare_title(mode, state.session.spec().gait);
-      const std::string residual = fmt::format("residual {:.1e} m", f.ik.residual);
-      const double room = std::max(1.0, views_width / count - 2 * px);
-      std::vector<std::string>& lines = titles[static_cast<size_t>(i)];
+      const double room = std::max(1.0, view_width - 2 * px);
       double& size = title_sizes[static_cast<size_t>(i)];
-      lines = {name + "   " + residual};
-      if (measure(lines.front(), size) > room) lines = {name, residual};
-      double widest = 0;
-      for (const std::string& line : lines) widest = std::max(widest, measure(line, size));
-      if (widest > room) size *= room / widest;
+      std::vector<std::string>& lines = titles[static_cast<size_t>(i)];
+      if (layout.compare_dropped) {
+        lines = {"b: too narrow for seed | exact"};
+        const double w = measure(lines.front(), size);
+        if (w > room) size *= room / w;
+      } else {
+        lines = compare_title_lines(state, mode_of(i), room, size, measure);
+      }
       title_height = std::max(title_height, double(lines.size()) * size * kLineSpacing + 0.5 * px);
     }
-    band += title_height;
+    if (!layout.stacked) band += title_height;
   }
   const int top = static_cast<int>(std::ceil(band));
-  const int view_height = std::max(1, height - under - top);
+  const int all_height = std::max(1, height - under - top);
   const bool marks = state.camera.mode == ViewMode::Side && !state.flat;
-  const double ground_room = marks ? kGroundMarks * marks_px(px) / view_height : 0.0;
   for (int i = 0; i < count; ++i) {
-    const int x0 = static_cast<int>(hud_width + views_width * i / count);
-    const int x1 = static_cast<int>(hud_width + views_width * (i + 1) / count);
-    const walk::IkMode mode = !state.compare ? state.session.spec().ik
-                              : i == 0       ? walk::IkMode::Seed
-                                             : walk::IkMode::Exact;
-    layout.views.push_back({{x0, under, x1 - x0, view_height},
-                            {double(x0), double(top), double(x1 - x0), double(view_height)},
-                            mode,
+    int x0 = static_cast<int>(hud_width + views_width * i / count);
+    int x1 = static_cast<int>(hud_width + views_width * (i + 1) / count);
+    int y0 = top, y1 = top + all_height;  // top-left origin
+    if (layout.stacked) {
+      x0 = static_cast<int>(hud_width);
+      x1 = static_cast<int>(hud_width + views_width);
+      const int title = static_cast<int>(std::ceil(title_height));
+      y0 = top + all_height * i / 2 + title;
+      y1 = top + all_height * (i + 1) / 2;
+    }
+    const int view_height = std::max(1, y1 - y0);
+    const double ground_room = marks ? kGroundMarks * marks_px(px) / view_height : 0.0;
+    const double title_y = layout.stacked ? top + all_height * i / 2 : layout.title_y;
+    layout.views.push_back({{x0, height - y1, x1 - x0, view_height},
+                            {double(x0), double(y0), double(x1 - x0), double(view_height)},
+                            mode_of(i),
                             std::move(titles[static_cast<size_t>(i)]),
                             title_sizes[static_cast<size_t>(i)],
+                            title_y,
                             ground_room});
   }
   return layout;

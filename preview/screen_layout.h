@@ -30,6 +30,20 @@ struct PixelRect {
 
 // The font size for a window of this height: about 1/29 of it, 25 px at 720p.
 double font_px(int window_height);
+
+// The smallest useful size of each part, in pixels; below it the layout gives something
+// else up (a classroom projector at 640x480 or 800x600 is where they bind):
+// - a 3-D view: two views stand side by side only when each keeps kMinViewWidth (else they
+//   are stacked, each keeping kMinViewHeight, else only the walk asked for is shown), and
+//   the parameter panel stands beside them only when they keep it (else it opens over the
+//   HUD's column, which it hides while open);
+// - the lesson panel keeps its title and kMinLessonLines lines of text;
+// - the plot keeps kMinPlotHeight, its curves kMinCurvesShare of its width (the legend
+//   shortens its names, then moves over the curves); shorter than that it gives way.
+inline constexpr double kMinViewWidth = 180;
+inline constexpr double kMinViewHeight = 100;
+inline constexpr int kMinLessonLines = 2;
+inline constexpr double kMinPlotHeight = 96;
 inline constexpr double kLineSpacing = 1.32;  // baseline to baseline, in font sizes
 
 struct PanelLine {
@@ -54,6 +68,7 @@ struct SceneView {
   walk::IkMode mode;
   std::vector<std::string> title;  // seed | exact: what this view is, in the notice band
   double title_px = 0;             // its font size (smaller where the view is narrow)
+  double title_y = 0;              // the top of its first line (the band's, or over its view)
   double ground_room = 0;          // the side view's share of the height kept for its ground marks
 };
 
@@ -62,6 +77,7 @@ struct ParamPanelLayout {
   double px = 0, row_height = 0, margin = 0;
   ScrollWindow rows;       // the parameters shown (indices into walk::param_specs())
   double first_row_y = 0;  // top of the first shown row
+  bool over_hud = false;   // opened over the HUD's column (too little room beside the views)
   double minus_x = 0, plus_x = 0, button_width = 0;  // the [−] [+] buttons of each row
 };
 
@@ -77,6 +93,8 @@ struct Layout {
   PixelRect plot_rect;  // the joint-angle plot under the views (height 0 when off)
   AnglePlot plot;
   std::vector<SceneView> views;
+  bool stacked = false;          // seed over exact, where side by side they would be too narrow
+  bool compare_dropped = false;  // b is on but the window has room for one view only
 };
 
 // The font size of the side view's ground marks and of the angle plot, for a body font px

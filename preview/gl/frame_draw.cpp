@@ -141,10 +141,10 @@ void FrameDrawer::draw_screen_text(
        })) {
     lines.push_back({std::move(line), LineStyle::Dim});
   }
-  draw_hud(*text_, lines, layout.hud);
+  if (!layout.params.over_hud) draw_hud(*text_, lines, layout.hud);  // else the panel is there
   draw_text_panel(*text_, layout.notice);
   for (const SceneView& view : layout.views) {
-    double y = layout.title_y;
+    double y = view.title_y;
     for (const std::string& title : view.title) {
       y += view.title_px * kLineSpacing;
       text_->draw(view.area.x + px, y - 0.3 * view.title_px, title, view.title_px,
