@@ -103,7 +103,9 @@ double lesson_min_height(const ViewState& state, double width, double px,
                          const SizedMeasure& measure) {
   const LessonText text = lesson_text(state, width, px, measure);
   if (text.all.empty()) return 0;
-  return text.height_for(std::min<int>(kMinLessonLines, static_cast<int>(text.all.size())), px);
+  // Whole pixels: the area is cut to them.
+  return std::ceil(
+      text.height_for(std::min<int>(kMinLessonLines, static_cast<int>(text.all.size())), px));
 }
 
 // The window of the lesson's lines the area has room for, at the bottom of the area and

@@ -11,6 +11,8 @@
 #include "solver/cli/walk_options.h"
 #include "solver/io/utf8.h"
 #include "solver/model/pose.h"
+#include "solver/model/state_machine.h"
+#include "tests/support/text_file.h"
 
 using namespace preview;
 
@@ -176,7 +178,13 @@ TEST_CASE("the plot keeps the scene's width with the parameter panel open", "[la
     state.params.open = true;
     const Layout layout = layout_for(state, width, height, kMono);
     REQUIRE(layout.params.rect.width > 0);
-    CHECK(layout.params.rect.bottom() <= layout.plot_rect.y);  // the panel ends above it
+    // The panel ends above it, or (at 640x480, too wide beside the views) is over the HUD.
+    if (layout.params.over_hud) {
+      CHECK(width == 640);
+      CHECK(layout.params.rect.x + layout.params.rect.width <= layout.plot_rect.x);
+    } else {
+      CHECK(layout.params.rect.bottom() <= layout.plot_rect.y);
+    }
     CHECK(layout.plot_rect.width >= layout.scene.width - layout.px);
     // Every text of the plot (its legend too) inside the plot, none over the HUD.
     for (const ScreenText& t : layout.plot.drawing.texts) {
@@ -221,4 +229,206 @@ TEST_CASE("seed | exact titles fit their views whole words at a time, even narro
       }
     }
   }
+}
+
+namespace {
+
+// Whether two rectangles share more than a hair of area.
+bool overlap(const PixelRect& a, const PixelRect& b) {
+  const double w = std::min(a.x + a.width, b.x + b.width) - std::max(a.x, b.x);
+  const double h = std::min(a.bottom(), b.bottom()) - std::max(a.y, b.y);
+  return w > 0.5 && h > 0.5;
+}
+
+bool inside(const PixelRect& r, double width, double height) {
+  return r.x >= -1e-9 && r.y >= -1e-9 && r.x + r.width <= width + 1e-9 &&
+         r.bottom() <= height + 1e-9;
+}
+
+// The box a plot text covers, as the monospaced font draws it (ascent 0.8, descent 0.25).
+PixelRect text_box(const ScreenText& t) {
+  const double tw = kMono(t.text, t.px);
+  const double x0 = t.anchor == Anchor::Start    ? t.at.x
+                    : t.anchor == Anchor::Middle ? t.at.x - tw / 2
+                                                 : t.at.x - tw;
+  return {x0, t.at.y - 0.8 * t.px, tw, 1.05 * t.px};
+}
+
+// The parts of the window a layout shows, by name (the HUD only where it is not covered).
+std::vector<std::pair<std::string, PixelRect>> parts_of(const Layout& layout) {
+  std::vector<std::pair<std::string, PixelRect>> parts;
+  if (!layout.params.over_hud) parts.emplace_back("HUD", layout.hud);
+  if (layout.notice.rect.height > 0) parts.emplace_back("notice", layout.notice.rect);
+  if (layout.params.rect.width > 0) parts.emplace_back("parameters", layout.params.rect);
+  if (layout.plot_rect.height > 0) parts.emplace_back("plot", layout.plot_rect);
+  if (layout.lesson.rect.height > 0) parts.emplace_back("lesson", layout.lesson.rect);
+  for (size_t i = 0; i < layout.views.size(); ++i) {
+    parts.emplace_back("view " + std::to_string(i), layout.views[i].area);
+  }
+  return parts;
+}
+
+}  // namespace
+
+TEST_CASE("a projector's window with everything on: every part inside, apart, and useful",
+          "[layout][small]") {
+  // A lesson, the plot, the parameter panel and seed | exact side by side, for the seed's
+  // monster (4 curves) and the natural stick person (10 curves, the widest legend).
+  for (const char* lesson : {"03-step.toml", "09-natural.toml"}) {
+    for (const auto& [width, height] :
+         {std::pair{640, 480}, {800, 600}, {1024, 768}, {1280, 720}, {1920, 1080}}) {
+      for (const bool panel : {true, false}) {
+        ViewState state = lesson_state(lesson);
+        state.plot = true;
+        state.compare = true;
+        state.params.open = panel;
+        for (int s = 0; s < 5; ++s, apply(state, Action::NextState)) {
+          INFO(lesson << " at " << width << "x" << height << (panel ? ", panel open" : "")
+                      << ", state " << walk::state_name(state.frame().state));
+          const Layout layout = layout_for(state, width, height, kMono);
+          const auto parts = parts_of(layout);
+          for (size_t i = 0; i < parts.size(); ++i) {
+            INFO(parts[i].first);
+            CHECK(inside(parts[i].second, width, height));
+            for (size_t j = i + 1; j < parts.size(); ++j) {
+              INFO("and " << parts[j].first);
+              CHECK_FALSE(overlap(parts[i].second, parts[j].second));
+            }
+          }
+          // Each part above its minimum: both views side by side, at kMinViewWidth.
+          REQUIRE(layout.views.size() == 2);
+          CHECK_FALSE(layout.stacked);
+          for (const SceneView& view : layout.views) {
+            CHECK(view.area.width >= kMinViewWidth);
+            CHECK(view.area.height >= kMinViewHeight);
+            CHECK(view.title_px >= marks_px(layout.px) - 1e-9);  // readable, not 4 px
+            for (const std::string& line : view.title) {
+              INFO(line);
+              CHECK(kMono(line, view.title_px) <= view.area.width - layout.px);
+            }
+          }
+          CHECK(layout.views[0].area.x + layout.views[0].area.width <= layout.views[1].area.x);
+          if (panel) CHECK(layout.params.rows.shown >= 6);  // it scrolls around the selected row
+          const TextPanel& text = layout.lesson;
+          REQUIRE(text.rect.height > 0);
+          CHECK(text.scroll.shown >= std::min(kMinLessonLines, text.scroll.total));
+          CHECK(text.rect.y >= layout.lesson_area.y);
+          // The plot: its height, its curves' share of its width, and every text inside it,
+          // none over another or over the curves.
+          REQUIRE(layout.plot_rect.height > 0);
+          CHECK(layout.plot_rect.height >= kMinPlotHeight - layout.px);
+          const AnglePlot& plot = layout.plot;
+          CHECK(plot.area_right - plot.area_left >= kMinCurvesShare * layout.plot_rect.width);
+          CHECK(plot.area_bottom - plot.area_top >= 2 * marks_px(layout.px));
+          const PixelRect curves{plot.area_left, plot.area_top, plot.area_right - plot.area_left,
+                                 plot.area_bottom - plot.area_top};
+          const std::vector<ScreenText>& texts = plot.drawing.texts;
+          for (size_t i = 0; i < texts.size(); ++i) {
+            INFO(texts[i].text);
+            const PixelRect box = text_box(texts[i]);
+            CHECK(box.x >= layout.plot_rect.x - 1e-9);
+            CHECK(box.x + box.width <= layout.plot_rect.x + layout.plot_rect.width + 1e-9);
+            CHECK(box.y >= layout.plot_rect.y - 1e-9);
+            CHECK(box.bottom() <= layout.plot_rect.bottom() + 1e-9);
+            // The legend's names (right of the axes or over them) stay off the curves.
+            const bool legend = box.x >= plot.area_right || box.bottom() <= plot.area_top;
+            if (box.x >= plot.area_right - 1e-9) CHECK_FALSE(overlap(box, curves));
+            for (size_t j = i + 1; j < texts.size(); ++j) {
+              INFO("and " << texts[j].text);
+              if (legend) CHECK_FALSE(overlap(box, text_box(texts[j])));
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("the plot's legend shortens its names, then moves over the curves, as room runs out",
+          "[layout][plot][small]") {
+  CHECK(short_curve_label("\u03b8 right hip") == "\u03b8 R hip");
+  CHECK(short_curve_label("\u03b1 stance leg to ground") == "\u03b1");
+  CHECK(short_curve_label("arm swing left") == "arm L");
+  CHECK(short_curve_label("trunk pitch") == "trunk");
+  walk::WalkOptions options;
+  options.figure = "stick";
+  options.gait = "natural";
+  const walk::Timeline tl = walk::solve_walk(walk::make_walk_spec(options));
+  const auto legend_names = [](const AnglePlot& plot) {
+    std::vector<std::string> names;
+    for (const ScreenText& t : plot.drawing.texts) names.push_back(t.text);
+    return names;
+  };
+  const double px = 15;
+  // Wide: the full names right of the axes. Narrower: the short names. Narrowest: over.
+  const AnglePlot wide = angle_plot(tl, 10, 0, 0, 1800, 250, px, kMono);
+  CHECK_FALSE(wide.short_labels);
+  const AnglePlot middle = angle_plot(tl, 10, 0, 0, 600, 150, px, kMono);
+  CHECK(middle.short_labels);
+  CHECK_FALSE(middle.legend_over);
+  const AnglePlot narrow = angle_plot(tl, 10, 0, 0, 330, 150, px, kMono);
+  CHECK(narrow.legend_over);
+  for (const AnglePlot* plot : {&wide, &middle, &narrow}) {
+    INFO(plot->area_right - plot->area_left);
+    CHECK(plot->curves == 10);
+    const auto names = legend_names(*plot);
+    CHECK(std::count(names.begin(), names.end(),
+                     plot->short_labels ? "\u03b8 R hip" : "\u03b8 right hip") == 1);
+  }
+  CHECK(middle.area_right - middle.area_left >= kMinCurvesShare * 600);
+  CHECK(narrow.area_right - narrow.area_left >= 0.8 * 330);
+}
+
+TEST_CASE("the lesson's panel and the plot share the height at every height down to 480",
+          "[layout][small]") {
+  // The panel's one-line minimum (and its status line) ran onto the plot where the lesson
+  // had ~160 px; every lesson, every state, 1:1 to 16:9 windows 480 to 1080 px tall.
+  for (const auto& file : walk::testing::lesson_files()) {
+    for (int height = 480; height <= 1080; height += 40) {
+      for (const int width : {height, height * 5 / 4, height * 4 / 3, height * 16 / 9}) {
+        ViewState state = lesson_state(file.filename().string().c_str());
+        state.plot = true;
+        const int last = static_cast<int>(state.timeline().frames.size()) - 1;
+        for (int s = 0; s < 12 && state.player.frame() < last; ++s) {
+          INFO(file.filename().string() << " at " << width << "x" << height << ", state "
+                                        << walk::state_name(state.frame().state));
+          const Layout layout = layout_for(state, width, height, kMono);
+          const TextPanel& text = layout.lesson;
+          if (text.rect.height > 0) {
+            CHECK(text.rect.y >= layout.lesson_area.y);
+            CHECK(text.rect.bottom() <= height);
+            CHECK(text.scroll.shown >= std::min(kMinLessonLines, text.scroll.total));
+            REQUIRE(layout.plot_rect.height > 0);
+            CHECK(text.rect.y >= layout.plot_rect.bottom());
+          }
+          CHECK(layout.plot_rect.y >= layout.views.front().area.bottom());
+          apply(state, Action::NextState);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("narrower than a projector: seed | exact stacked, or the walk asked for alone",
+          "[layout][small]") {
+  ViewState state = lesson_state("03-step.toml");
+  state.compare = true;
+  state.lesson.reset();
+  const Layout stacked = layout_for(state, 400, 480, kMono);
+  REQUIRE(stacked.views.size() == 2);
+  CHECK(stacked.stacked);
+  CHECK(stacked.views[0].area.bottom() <= stacked.views[1].area.y);
+  for (const SceneView& view : stacked.views) {
+    CHECK(view.area.height >= kMinViewHeight);
+    CHECK(view.title_y < view.area.y);  // each view's title over it
+    CHECK(inside(view.area, 400, 480));
+  }
+  // With the plot and a lesson under them too, two views would be too small either way.
+  state.plot = true;
+  state.lesson = LessonPanel::load(lesson_path("03-step.toml"));
+  const Layout one = layout_for(state, 400, 480, kMono);
+  REQUIRE(one.views.size() == 1);
+  CHECK(one.compare_dropped);
+  CHECK(one.views.front().mode == state.session.spec().ik);
+  CHECK(one.views.front().title.front().find("too narrow") != std::string::npos);
 }
