@@ -7,6 +7,7 @@
 #include <GL/freeglut.h>
 #include <GL/gl.h>
 
+#include <cmath>
 #include <unordered_map>
 #include <vector>
 
@@ -94,6 +95,10 @@ class AtlasText final : public TextRenderer {
   void draw(double x, double y, std::string_view utf8, double px, const Rgb& colour,
             float opacity) const override {
     const double scale = px / kAtlasPx;
+    // On a whole pixel row: a thin horizontal stroke (the minus of the ruler's "−1 m", a
+    // pixel tall at 10 px) on a fractional baseline was spread over two rows at half
+    // strength and read "1 m" at 640x480.
+    y = std::round(y);
     glEnable(GL_TEXTURE_2D);
     glBindTexture(GL_TEXTURE_2D, texture_);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
