@@ -207,6 +207,11 @@ Layout layout_for(const ViewState& state, int width, int height, const SizedMeas
   const double px = font_px(height);
   layout.px = px;
   double hud_width = state.flat ? 0.0 : std::round(kHudShare * width);
+  if (!state.flat) {
+    const double readable =
+        std::ceil(measure(std::string(kHudColumns, 'M'), kMinHudPx) + 1.2 * kMinHudPx);
+    hud_width = std::max(hud_width, std::min(readable, width - 2 * kMinViewWidth));
+  }
 
   // Across: the HUD, the views, the parameter panel right of them. Where the panel would
   // leave the views narrower than kMinViewWidth (two of them, with b), it opens over the
@@ -352,6 +357,8 @@ Layout layout_for(const ViewState& state, int width, int height, const SizedMeas
     const int view_height = std::max(1, y1 - y0);
     const double ground_room = marks ? kGroundMarks * marks_px(px) / view_height : 0.0;
     const double title_y = layout.stacked ? top + all_height * i / 2 : layout.title_y;
+    const double label_px = std::clamp(view_height / 16.0, marks_px(px), 0.8 * px);
+    layout.label_px = i == 0 ? label_px : std::min(layout.label_px, label_px);
     layout.views.push_back({{x0, height - y1, x1 - x0, view_height},
                             {double(x0), double(y0), double(x1 - x0), double(view_height)},
                             mode_of(i),

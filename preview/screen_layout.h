@@ -40,6 +40,12 @@ double font_px(int window_height);
 // - the lesson panel keeps its title and kMinLessonLines lines of text;
 // - the plot keeps kMinPlotHeight, its curves kMinCurvesShare of its width (the legend
 //   shortens its names, then moves over the curves); shorter than that it gives way.
+// - the HUD's body font: the HUD's column is widened to hold kHudColumns of it at
+//   kMinHudPx (at 640x480 a third of the width drew it 10 px tall, its dim lines 8 px);
+// - the IK overlay's labels shrink with a small view, down to marks_px, so they do not
+//   cover the figure they label.
+inline constexpr int kHudColumns = 34;  // the HUD's longest lines are ~33 characters
+inline constexpr double kMinHudPx = 12;
 inline constexpr double kMinViewWidth = 180;
 inline constexpr double kMinViewHeight = 100;
 inline constexpr int kMinLessonLines = 2;
@@ -82,10 +88,11 @@ struct ParamPanelLayout {
 };
 
 struct Layout {
-  double px = 14;    // the body font size
-  PixelRect hud;     // width 0 when there is none (flat pictures)
-  PixelRect scene;   // the part of the window right of the HUD
-  TextPanel notice;  // the band at the top of the scene: the notice, then seed | exact titles
+  double px = 14;       // the body font size
+  double label_px = 0;  // the IK overlay's labels
+  PixelRect hud;        // width 0 when there is none (flat pictures)
+  PixelRect scene;      // the part of the window right of the HUD
+  TextPanel notice;     // the band at the top of the scene: the notice, then seed | exact titles
   double title_px = 0, title_y = 0;
   TextPanel lesson;  // the lesson's panel under the views (height 0 without one)
   PixelRect lesson_area;

@@ -125,8 +125,8 @@ void FrameDrawer::draw_screen_text(
     }
   }
   if (layout.plot_rect.height > 0) draw_screen_drawing(*text_, layout.plot.drawing);
-  for (const PlacedLabel& label : place_labels(labels, px, measure)) {
-    draw_label(*text_, label.text, label.x, label.y, 0.8 * px,
+  for (const PlacedLabel& label : place_labels(labels, layout.label_px / 0.8, measure)) {
+    draw_label(*text_, label.text, label.x, label.y, layout.label_px,
                label.target ? colours::kTarget : colours::kAlpha);
   }
   const walk::Frame& frame = state.frame();

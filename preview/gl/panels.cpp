@@ -54,11 +54,10 @@ void draw_panel(const PixelRect& r, float opacity) {
   glEnd();
 }
 
-// The HUD's font size follows the panel, never its text: sized so that kHudColumns of the
-// monospace font fit the panel's width (the HUD's longest lines are ~33 characters), it
-// stays put while a key changes what the lines say (F7 made "quadratic" "pendulum" and
-// every line jumped in size). A line longer than that is drawn smaller on its own.
-constexpr int kHudColumns = 34;
+// The HUD's font size follows the panel, never its text: sized so that kHudColumns
+// (screen_layout.h) of the monospace font fit the panel's width (the HUD's longest lines are ~33
+// characters), it stays put while a key changes what the lines say (F7 made "quadratic" "pendulum"
+// and every line jumped in size). A line longer than that is drawn smaller on its own.
 
 void draw_hud(const TextRenderer& text, const std::vector<HudLine>& lines, const PixelRect& rect) {
   draw_panel(rect, 0.85f);

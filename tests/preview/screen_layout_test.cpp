@@ -295,7 +295,14 @@ TEST_CASE("a projector's window with everything on: every part inside, apart, an
               CHECK_FALSE(overlap(parts[i].second, parts[j].second));
             }
           }
-          // Each part above its minimum: both views side by side, at kMinViewWidth.
+          // Each part above its minimum: the HUD's font (where the panel does not cover it),
+          // both views side by side at kMinViewWidth, the overlay's labels.
+          if (!layout.params.over_hud) {
+            CHECK(kMono(std::string(kHudColumns, 'M'), kMinHudPx) + 1.2 * kMinHudPx <=
+                  layout.hud.width + 1e-9);
+          }
+          CHECK(layout.label_px >= marks_px(layout.px) - 1e-9);
+          CHECK(layout.label_px <= 0.8 * layout.px + 1e-9);
           REQUIRE(layout.views.size() == 2);
           CHECK_FALSE(layout.stacked);
           for (const SceneView& view : layout.views) {
