@@ -89,9 +89,11 @@ LessonText lesson_text(const ViewState& state, double width, double px,
   add_lines(text.pinned, wrap(lesson.title(), text.title_px), text.title_px, colours::kTextDim);
   add_lines(text.all, wrap(equation, px), px, colours::kHeading);
   add_lines(text.all, wrap(narrative, px), px, colours::kText);
-  // The widest status ("lines 10–12 of 25 · PgUp ↑ · PgDn ↓") beside the title's last line.
+  // The widest status beside the title's last line: both arrows, the text's digits
+  // ("lines 24–24 of 25 · PgUp ↑ · PgDn ↓").
   const int total = static_cast<int>(text.all.size());
-  const std::string widest = scroll_status({std::max(1, total - 2), std::min(1, total), total + 2});
+  const ScrollWindow middle{std::max(1, total - 1), 1, total + 1};
+  const std::string widest = scroll_status(middle);
   const double beside =
       text.pinned.empty() ? text.text_width : measure(text.pinned.back().text, text.title_px);
   text.status_own_line = beside + px + measure(widest, text.title_px) > text.text_width;
@@ -178,7 +180,8 @@ ParamPanelLayout param_panel(const ViewState& state, const PixelRect& rect, doub
 // do not fit (wrapped to a narrow view, they broke inside words into a column of syllables
 // that pushed the figure out of the view; shrunk to fit a 70 px view, they were 4 px tall).
 std::vector<std::string> compare_title_lines(const ViewState& state, walk::IkMode mode, double room,
-                                             double& size, const SizedMeasure& measure) {
+                                             double& size, double min_size,
+                                             const SizedMeasure& measure) {
   const walk::Frame& f = state.session.frame_at(mode, state.player.frame());
   const walk::Gait gait = state.session.spec().gait;
   const std::string name = compare_title(mode, gait);
@@ -192,7 +195,7 @@ std::vector<std::string> compare_title_lines(const ViewState& state, walk::IkMod
   if (widest(lines) > room) lines = {name, residual};
   if (widest(lines) > room) lines = {short_compare_title(mode, gait), residual};
   const double w = widest(lines);
-  if (w > room) size = std::max(0.62 * size / 0.75, size * room / w);
+  if (w > room) size = std::max(min_size, size * room / w);
   return lines;
 }
 
@@ -334,7 +337,7 @@ Layout layout_for(const ViewState& state, int width, int height, const SizedMeas
         const double w = measure(lines.front(), size);
         if (w > room) size *= room / w;
       } else {
-        lines = compare_title_lines(state, mode_of(i), room, size, measure);
+        lines = compare_title_lines(state, mode_of(i), room, size, marks_px(px), measure);
       }
       title_height = std::max(title_height, double(lines.size()) * size * kLineSpacing + 0.5 * px);
     }
