@@ -266,7 +266,12 @@ Layout layout_for(const ViewState& state, int width, int height, const SizedMeas
   const double lesson_min = lesson_on ? lesson_min_height(state, scene.width, px, measure) : 0.0;
   double lesson_height = lesson_on ? kNarrativeShare * height : 0.0;
   double plot_height = plot_on ? kPlotShare * height : 0.0;
-  const double under_room = std::max(0.0, (1 - kMinViewShare) * height - kept_band);
+  // A long notice (a refusal is six lines at 640x480) takes its room from under the views
+  // while it shows, never from the views below kMinViewHeight (it squeezed them to 10 px).
+  const double titles_most =
+      state.compare && !state.flat ? 2 * layout.title_px * kLineSpacing + 0.5 * px : 0.0;
+  const double under_room = std::max(0.0, std::min((1 - kMinViewShare) * height - kept_band,
+                                                   height - band - titles_most - kMinViewHeight));
   if (lesson_height + plot_height > under_room) {
     if (plot_on) plot_height = std::max(kMinPlotShare * height, under_room - lesson_height);
     lesson_height = std::max(0.0, std::min(lesson_height, under_room - plot_height));

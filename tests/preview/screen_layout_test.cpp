@@ -439,3 +439,33 @@ TEST_CASE("narrower than a projector: seed | exact stacked, or the walk asked fo
   CHECK(one.views.front().mode == state.session.spec().ik);
   CHECK(one.views.front().title.front().find("too narrow") != std::string::npos);
 }
+
+TEST_CASE("a long refusal at a projector's size leaves the views their minimum height",
+          "[layout][small]") {
+  // Six lines at 640x480 over seed | exact, the plot and a lesson squeezed the views to
+  // 10 px: the figure was gone and its α labels lay over the titles.
+  for (const auto& [width, height] : {std::pair{640, 480}, {800, 600}, {1024, 768}}) {
+    ViewState state = lesson_state("07-phase2.toml");
+    state.plot = true;
+    state.compare = true;
+    for (int i = 0; i < 12; ++i) apply(state, Action::StepUp);  // beyond the legs' reach
+    REQUIRE(state.notice.rfind("refused: ", 0) == 0);
+    INFO(width << "x" << height << ": " << state.notice);
+    const Layout layout = layout_for(state, width, height, kMono);
+    REQUIRE(layout.notice.lines.size() >= 3);
+    const auto parts = parts_of(layout);
+    for (size_t i = 0; i < parts.size(); ++i) {
+      INFO(parts[i].first);
+      CHECK(inside(parts[i].second, width, height));
+      for (size_t j = i + 1; j < parts.size(); ++j) {
+        INFO("and " << parts[j].first);
+        CHECK_FALSE(overlap(parts[i].second, parts[j].second));
+      }
+    }
+    for (const SceneView& view : layout.views) {
+      CHECK(view.area.y >= layout.notice.rect.bottom());
+      CHECK(view.area.height >= kMinViewHeight);
+    }
+    CHECK(layout.lesson.scroll.shown >= kMinLessonLines);
+  }
+}
