@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "preview/keys.h"
 #include "preview/player.h"
 #include "solver/model/pose.h"
 
@@ -420,6 +421,72 @@ std::vector<std::pair<std::string, glm::dvec2>> joint_pixels_at(const ViewState&
 
 int lesson_scroll_limit(const Layout& layout) {
   return layout.lesson.scroll.last_offset();
+}
+
+HelpLayout help_layout(int width, int height, const SizedMeasure& measure) {
+  std::vector<const KeyBinding*> rows;
+  for (const KeyBinding& binding : key_bindings()) {
+    if (!binding.label.empty()) rows.push_back(&binding);
+  }
+  const int count = static_cast<int>(rows.size());
+  const int per_column = (count + 1) / 2;
+  const double m = measure("M", 1);     // one column of the monospaced font at 1 px
+  constexpr double kLabelColumns = 10;  // "PgUp PgDn" and a space
+  const auto wrapped = [&](const KeyBinding* row, double columns) {
+    return wrap_words(row->help, columns * m, [&](std::string_view t) { return measure(t, 1); });
+  };
+  // Every wrap width from 24 columns to the longest text's: the one whose font is largest.
+  double longest = 24;
+  for (const KeyBinding* row : rows) longest = std::max(longest, measure(row->help, 1) / m);
+  double best_px = 0, best_columns = longest;
+  for (double columns = 24; columns <= std::ceil(longest); ++columns) {
+    int tallest = 0;
+    for (int c = 0; c < 2; ++c) {
+      int lines = 0;
+      for (int i = c * per_column; i < std::min((c + 1) * per_column, count); ++i) {
+        lines += static_cast<int>(wrapped(rows[static_cast<size_t>(i)], columns).size());
+      }
+      tallest = std::max(tallest, lines);
+    }
+    // Two widths of "M" to spare: with one, the longest text ran up to the next column's key.
+    const double across = (2 * (kLabelColumns + columns + 2) + 2) * m;
+    const double px =
+        std::min({font_px(height) * 0.92, 0.8 * height / ((tallest + 2) * kLineSpacing),
+                  0.96 * width / across});
+    if (px >= best_px) {
+      best_px = px;
+      best_columns = columns;
+    }
+  }
+  HelpLayout help;
+  help.px = best_px;
+  const double px = best_px, line = px * kLineSpacing;
+  const double column_width = (kLabelColumns + best_columns + 2) * m * px;
+  std::vector<std::vector<std::string>> texts;
+  int tallest = 0;
+  for (int c = 0; c < 2; ++c) {
+    int lines = 0;
+    for (int i = c * per_column; i < std::min((c + 1) * per_column, count); ++i) {
+      texts.push_back(wrapped(rows[static_cast<size_t>(i)], best_columns));
+      lines += static_cast<int>(texts.back().size());
+    }
+    tallest = std::max(tallest, lines);
+  }
+  const double panel_height = (tallest + 2) * line;
+  help.panel = {(width - 2 * column_width - 2 * px) / 2, (height - panel_height) / 2,
+                2 * column_width + 2 * px, panel_height};
+  help.lines.push_back({help.panel.x + px, help.panel.y + px * 1.1, "keys (h closes)", true});
+  double y = 0;
+  for (int i = 0; i < count; ++i) {
+    if (i % per_column == 0) y = help.panel.y + 2 * line;
+    const double x = help.panel.x + px + (i / per_column) * column_width;
+    help.lines.push_back({x, y, std::string(rows[static_cast<size_t>(i)]->label), true});
+    for (const std::string& text : texts[static_cast<size_t>(i)]) {
+      help.lines.push_back({x + kLabelColumns * m * px, y, text, false});
+      y += line;
+    }
+  }
+  return help;
 }
 
 std::optional<ParamClick> param_click(const Layout& layout, double x, double y) {

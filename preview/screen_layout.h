@@ -134,6 +134,21 @@ std::vector<std::pair<std::string, glm::dvec2>> joint_pixels_at(const ViewState&
 // The lesson panel's last scroll offset for this layout: PgDn beyond it does nothing.
 int lesson_scroll_limit(const Layout& layout);
 
+// The help card (h): the keys in two columns, each help text wrapped to the columns that
+// let the font be largest in this window (unwrapped, the longest text set both columns'
+// width, and at 640x480 the card was drawn at 8 px).
+struct HelpLayout {
+  PixelRect panel;
+  double px = 0;
+  struct Line {
+    double x, y;  // baseline start
+    std::string text;
+    bool key;  // the key's name (highlighted), or its help
+  };
+  std::vector<Line> lines;  // the heading first
+};
+HelpLayout help_layout(int width, int height, const SizedMeasure& measure);
+
 // What a click at (x, y) in the parameter panel does: select a row, and step it by −1 or +1
 // (its [−] [+] buttons) or start typing its value (the value).
 struct ParamClick {

@@ -167,35 +167,12 @@ void draw_param_panel(const TextRenderer& text, const ViewState& state,
 }
 
 void draw_help(const TextRenderer& text, int width, int height) {
-  std::vector<const KeyBinding*> rows;
-  for (const KeyBinding& binding : key_bindings()) {
-    if (!binding.label.empty()) rows.push_back(&binding);
-  }
-  const int per_column = static_cast<int>(rows.size() + 1) / 2;
-  // Each column as wide as its longest help text (in widths of "M" at 1 px), the font as
-  // large as the window's height and width allow: no text runs into the next column.
-  double help_columns = 26;
-  for (const KeyBinding* row : rows) {
-    // Two widths of "M" to spare: with one, the longest text ran up to the next column's key.
-    help_columns = std::max(help_columns, text.width(row->help, 1) / text.width("M", 1) + 2);
-  }
-  const double columns_px = (2 * (10 + help_columns) + 2) * text.width("M", 1);
-  const double px =
-      std::min({font_px(height) * 0.92, 0.8 * height / ((per_column + 2) * kLineSpacing),
-                0.96 * width / columns_px});
-  const double label_width = 10 * text.width("M", px);  // "PgUp PgDn" and a space
-  const double column_width = label_width + help_columns * text.width("M", px);
-  const PixelRect panel{(width - 2 * column_width - 2 * px) / 2,
-                        (height - (per_column + 2) * px * kLineSpacing) / 2,
-                        2 * column_width + 2 * px, (per_column + 2) * px * kLineSpacing};
+  const HelpLayout help =
+      help_layout(width, height, [&](std::string_view t, double px) { return text.width(t, px); });
   // Nearly opaque: at 0.9 the HUD's text showed through between the help's lines.
-  draw_panel(panel, 0.97f);
-  text.draw(panel.x + px, panel.y + px * 1.1, "keys (h closes)", px, colours::kHeading);
-  for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
-    const double x = panel.x + px + (i / per_column) * column_width;
-    const double y = panel.y + (i % per_column + 2) * px * kLineSpacing;
-    text.draw(x, y, rows[i]->label, px, colours::kHeading);
-    text.draw(x + label_width, y, rows[i]->help, px, colours::kText);
+  draw_panel(help.panel, 0.97f);
+  for (const HelpLayout::Line& line : help.lines) {
+    text.draw(line.x, line.y, line.text, help.px, line.key ? colours::kHeading : colours::kText);
   }
 }
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "preview/keys.h"
 #include "preview/screen_layout.h"
 #include "solver/cli/walk_options.h"
 #include "solver/io/utf8.h"
@@ -467,5 +468,37 @@ TEST_CASE("a long refusal at a projector's size leaves the views their minimum h
       CHECK(view.area.height >= kMinViewHeight);
     }
     CHECK(layout.lesson.scroll.shown >= kMinLessonLines);
+  }
+}
+
+TEST_CASE("the help card at a projector's size: every key and its words inside, apart, readable",
+          "[layout][small]") {
+  for (const auto& [width, height] :
+       {std::pair{640, 480}, {800, 600}, {1024, 768}, {1280, 720}, {1920, 1080}}) {
+    INFO(width << "x" << height);
+    const HelpLayout help = help_layout(width, height, kMono);
+    CHECK(inside(help.panel, width, height));
+    // Unwrapped, the longest text set both columns: 7.9 px at 640x480; wrapped, 0.6 of the
+    // body font at least.
+    CHECK(help.px >= 0.6 * font_px(height));
+    std::string all;
+    std::vector<PixelRect> boxes;
+    for (const HelpLayout::Line& line : help.lines) {
+      const PixelRect box{line.x, line.y - 0.8 * help.px, kMono(line.text, help.px), help.px};
+      INFO(line.text);
+      CHECK(box.x >= help.panel.x);
+      CHECK(box.x + box.width <= help.panel.x + help.panel.width);
+      CHECK(box.y >= help.panel.y);
+      CHECK(box.bottom() <= help.panel.bottom());
+      for (const PixelRect& other : boxes) CHECK_FALSE(overlap(box, other));
+      boxes.push_back(box);
+      if (!line.key) all += line.text + " ";
+    }
+    // Every key's words, whole and in order.
+    std::string expected;
+    for (const KeyBinding& key : key_bindings()) {
+      if (!key.label.empty()) expected += std::string(key.help) + " ";
+    }
+    CHECK(all == expected);
   }
 }
