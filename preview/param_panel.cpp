@@ -31,7 +31,12 @@ std::string param_row(const ParamEditor& editor, int index, const walk::Params& 
   const std::string value = here && editor.typing
                                 ? *editor.typing + "_"
                                 : walk::format_number(walk::written_value(spec, params), 4);
-  return fmt::format("{}{:<9}{:>8} {}", here ? "\u2192 " : "  ", spec.name, value, spec.unit);
+  // The value ends in column 17 after the name, so the units line up; a long name
+  // (shoulder_width) takes room from the value's padding, not the unit's column.
+  const int name_width = static_cast<int>(std::string_view(spec.name).size());
+  const int value_width = std::max(17 - name_width, static_cast<int>(value.size()) + 1);
+  return fmt::format("{}{}{:>{}} {}", here ? "\u2192 " : "  ", spec.name, value, value_width,
+                     spec.unit);
 }
 
 bool gait_uses(std::string_view name, walk::Gait gait) {

@@ -150,3 +150,24 @@ TEST_CASE("a parameter the gait does not use changes nothing, and the notice say
   CHECK(state.notice.find("does not use") == std::string::npos);
   CHECK(state.notice.rfind("froude = ", 0) == 0);
 }
+
+TEST_CASE("every row's unit starts in one column, a long name's one space after its value",
+          "[params]") {
+  // shoulder_width's row ran its value and unit five columns right of the others'.
+  const ViewState state = stick();
+  const walk::Params& params = state.session.spec().params;
+  int aligned = 0;
+  for (int i = 1; i < state.params.count(); ++i) {  // row 0 is selected: its arrow is wider
+    const walk::ParamSpec& spec = walk::param_specs()[static_cast<size_t>(i)];
+    const std::string row = param_row(state.params, i, params);
+    const std::string value = walk::format_number(walk::written_value(spec, params), 4);
+    INFO(row);
+    // "  " + the name and the value in 17 columns where they fit, then " " + the unit.
+    const size_t fits = std::string_view(spec.name).size() + 1 + value.size();
+    const size_t unit_at = 2 + std::max<size_t>(17, fits) + 1;
+    CHECK(row.substr(unit_at) == spec.unit);
+    CHECK(row.substr(unit_at - 1 - value.size(), value.size()) == value);
+    aligned += fits <= 17 ? 1 : 0;
+  }
+  CHECK(aligned >= state.params.count() - 5);  // all but the longest names and values
+}
