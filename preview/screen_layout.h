@@ -30,6 +30,26 @@ struct PixelRect {
 
 // The font size for a window of this height: about 1/29 of it, 25 px at 720p.
 double font_px(int window_height);
+
+// The smallest useful size of each part, in pixels; below it the layout gives something
+// else up (a classroom projector at 640x480 or 800x600 is where they bind):
+// - a 3-D view: two views stand side by side only when each keeps kMinViewWidth (else they
+//   are stacked, each keeping kMinViewHeight, else only the walk asked for is shown), and
+//   the parameter panel stands beside them only when they keep it (else it opens over the
+//   HUD's column, which it hides while open);
+// - the lesson panel keeps its title and kMinLessonLines lines of text;
+// - the plot keeps kMinPlotHeight, its curves kMinCurvesShare of its width (the legend
+//   shortens its names, then moves over the curves); shorter than that it gives way.
+// - the HUD's body font: the HUD's column is widened to hold kHudColumns of it at
+//   kMinHudPx (at 640x480 a third of the width drew it 10 px tall, its dim lines 8 px);
+// - the IK overlay's labels shrink with a small view, down to marks_px, so they do not
+//   cover the figure they label.
+inline constexpr int kHudColumns = 34;  // the HUD's longest lines are ~33 characters
+inline constexpr double kMinHudPx = 12;
+inline constexpr double kMinViewWidth = 180;
+inline constexpr double kMinViewHeight = 100;
+inline constexpr int kMinLessonLines = 2;
+inline constexpr double kMinPlotHeight = 96;
 inline constexpr double kLineSpacing = 1.32;  // baseline to baseline, in font sizes
 
 struct PanelLine {
@@ -54,6 +74,7 @@ struct SceneView {
   walk::IkMode mode;
   std::vector<std::string> title;  // seed | exact: what this view is, in the notice band
   double title_px = 0;             // its font size (smaller where the view is narrow)
+  double title_y = 0;              // the top of its first line (the band's, or over its view)
   double ground_room = 0;          // the side view's share of the height kept for its ground marks
 };
 
@@ -62,14 +83,16 @@ struct ParamPanelLayout {
   double px = 0, row_height = 0, margin = 0;
   ScrollWindow rows;       // the parameters shown (indices into walk::param_specs())
   double first_row_y = 0;  // top of the first shown row
+  bool over_hud = false;   // opened over the HUD's column (too little room beside the views)
   double minus_x = 0, plus_x = 0, button_width = 0;  // the [−] [+] buttons of each row
 };
 
 struct Layout {
-  double px = 14;    // the body font size
-  PixelRect hud;     // width 0 when there is none (flat pictures)
-  PixelRect scene;   // the part of the window right of the HUD
-  TextPanel notice;  // the band at the top of the scene: the notice, then seed | exact titles
+  double px = 14;       // the body font size
+  double label_px = 0;  // the IK overlay's labels
+  PixelRect hud;        // width 0 when there is none (flat pictures)
+  PixelRect scene;      // the part of the window right of the HUD
+  TextPanel notice;     // the band at the top of the scene: the notice, then seed | exact titles
   double title_px = 0, title_y = 0;
   TextPanel lesson;  // the lesson's panel under the views (height 0 without one)
   PixelRect lesson_area;
@@ -77,6 +100,8 @@ struct Layout {
   PixelRect plot_rect;  // the joint-angle plot under the views (height 0 when off)
   AnglePlot plot;
   std::vector<SceneView> views;
+  bool stacked = false;          // seed over exact, where side by side they would be too narrow
+  bool compare_dropped = false;  // b is on but the window has room for one view only
 };
 
 // The font size of the side view's ground marks and of the angle plot, for a body font px
@@ -108,6 +133,21 @@ std::vector<std::pair<std::string, glm::dvec2>> joint_pixels_at(const ViewState&
 
 // The lesson panel's last scroll offset for this layout: PgDn beyond it does nothing.
 int lesson_scroll_limit(const Layout& layout);
+
+// The help card (h): the keys in two columns, each help text wrapped to the columns that
+// let the font be largest in this window (unwrapped, the longest text set both columns'
+// width, and at 640x480 the card was drawn at 8 px).
+struct HelpLayout {
+  PixelRect panel;
+  double px = 0;
+  struct Line {
+    double x, y;  // baseline start
+    std::string text;
+    bool key;  // the key's name (highlighted), or its help
+  };
+  std::vector<Line> lines;  // the heading first
+};
+HelpLayout help_layout(int width, int height, const SizedMeasure& measure);
 
 // What a click at (x, y) in the parameter panel does: select a row, and step it by −1 or +1
 // (its [−] [+] buttons) or start typing its value (the value).

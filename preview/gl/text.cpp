@@ -7,6 +7,7 @@
 #include <GL/freeglut.h>
 #include <GL/gl.h>
 
+#include <cmath>
 #include <unordered_map>
 #include <vector>
 
@@ -43,10 +44,10 @@ class StrokeText final : public TextRenderer {
   static constexpr double kEm = 150.0, kAdvance = 104.76;
   static std::string transliterate(std::string_view utf8) {
     static const std::unordered_map<char32_t, const char*> words = {
-        {U'α', "a"}, {U'β', "b"}, {U'θ', "th"}, {U'ζ', "z"},   {U'σ', "s"}, {U'κ', "k"},
-        {U'°', ""},  {U'·', "-"}, {U'₁', "1"},  {U'−', "-"},   {U'–', "-"}, {U'→', ">"},
-        {U'←', "<"}, {U'↑', "^"}, {U'↓', "v"},  {U'∞', "inf"}, {U'⎡', "["}, {U'⎣', "["},
-        {U'⎤', "]"}, {U'⎦', "]"}, {U'δ', "d"},  {U'⁺', "+"}};
+        {U'α', "a"}, {U'β', "b"}, {U'θ', "th"}, {U'ζ', "z"},   {U'σ', "s"},  {U'κ', "k"},
+        {U'°', ""},  {U'·', "-"}, {U'₁', "1"},  {U'−', "-"},   {U'–', "-"},  {U'→', ">"},
+        {U'←', "<"}, {U'↑', "^"}, {U'↓', "v"},  {U'∞', "inf"}, {U'⎡', "["},  {U'⎣', "["},
+        {U'⎤', "]"}, {U'⎦', "]"}, {U'δ', "d"},  {U'⁺', "+"},   {U'ẋ', "x'"}, {U'ẍ', "x''"}};
     std::string out;
     for (char32_t c : walk::decode_utf8(utf8)) {
       if (c < 0x80) {
@@ -62,7 +63,6 @@ class StrokeText final : public TextRenderer {
 };
 
 #if WALK_PREVIEW_FREETYPE
-constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf";
 constexpr int kAtlasPx = 48;  // glyphs are drawn scaled from this size (mipmapped)
 
 struct Glyph {
@@ -78,7 +78,7 @@ class AtlasText final : public TextRenderer {
     FT_Library library;
     if (FT_Init_FreeType(&library)) return nullptr;
     FT_Face face;
-    if (FT_New_Face(library, kFontPath, 0, &face)) {
+    if (FT_New_Face(library, kAtlasFontPath, 0, &face)) {
       FT_Done_FreeType(library);
       return nullptr;
     }
@@ -95,6 +95,10 @@ class AtlasText final : public TextRenderer {
   void draw(double x, double y, std::string_view utf8, double px, const Rgb& colour,
             float opacity) const override {
     const double scale = px / kAtlasPx;
+    // On a whole pixel row: a thin horizontal stroke (the minus of the ruler's "−1 m", a
+    // pixel tall at 10 px) on a fractional baseline was spread over two rows at half
+    // strength and read "1 m" at 640x480.
+    y = std::round(y);
     glEnable(GL_TEXTURE_2D);
     glBindTexture(GL_TEXTURE_2D, texture_);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
