@@ -5,7 +5,8 @@
 # but not tidied: parsing Catch2 for 30 more files would add minutes to every CI run). Needs build/ configured
 # (its compile_commands.json). Prints each finding as file:line: message; exits non-zero
 # on any. The build's GCC flags are clang-tidy's too; GCC-only warning options (-Wno-restrict)
-# are unknown to clang, and with WALK_WERROR=ON that would be an error, so it is silenced.
+# are unknown to clang, and with WALK_WERROR=ON that would be an error, so it is silenced;
+# so is GCC's -ffat-lto-objects (raytrace/CMakeLists.txt), an optimisation flag clang lacks.
 #
 # clang-tidy takes ~12 s a unit (Eigen), so a unit whose inputs are exactly those of a clean
 # run is not tidied again: scripts/tidy-keys.sh hashes everything its verdict depends on
@@ -23,7 +24,7 @@ case "$mode" in "" | --record | --all) ;; *)
   ;;
 esac
 status=0
-tidy_args="-p $build --quiet --extra-arg=-Wno-unknown-warning-option"
+tidy_args="-p $build --quiet --extra-arg=-Wno-unknown-warning-option --extra-arg=-Wno-ignored-optimization-argument"
 
 mapfile -t sources < <(git ls-files '*.h' '*.cpp')
 if ! clang-format --dry-run --Werror "${sources[@]}" 2>/tmp/walk-format.$$; then
