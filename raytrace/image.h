@@ -2,18 +2,19 @@
 // wants (albedo, normal, depth) and how many samples each pixel took.
 #pragma once
 
-#include <vector>
-
+#include "raytrace/huge_page_allocator.h"
 #include "raytrace/math.h"
 
 namespace walk::rt {
 
 struct Image {
   int width = 0, height = 0;
-  std::vector<Color> color, albedo;
-  std::vector<Vec3f> normal;
-  std::vector<float> depth;
-  std::vector<int> samples;
+  // Per-pixel buffers on huge pages (huge_page_allocator.h): a 1280x720 image's layers
+  // are 40 MB, faulted in anew for every frame.
+  PixelBuffer<Color> color, albedo;
+  PixelBuffer<Vec3f> normal;
+  PixelBuffer<float> depth;
+  PixelBuffer<int> samples;
 
   Image() = default;
   Image(int w, int h)

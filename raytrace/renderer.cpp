@@ -11,6 +11,7 @@
 
 #include "raytrace/adaptive.h"
 #include "raytrace/filter.h"
+#include "raytrace/huge_page_allocator.h"
 
 namespace walk::rt {
 
@@ -28,9 +29,9 @@ struct PixelSums {
 // What adaptive sampling keeps beside the sums: each pixel's half-buffers, and whether it
 // has stopped (decided between passes, from whole passes only, so for any tiling).
 struct AdaptiveState {
-  std::vector<HalfBuffers> halves;
-  std::vector<unsigned char> converged;
-  std::vector<double> errors, window;  // scratch for update_converged
+  PixelBuffer<HalfBuffers> halves;
+  PixelBuffer<unsigned char> converged;
+  PixelBuffer<double> errors, window;  // scratch for update_converged
 
   explicit AdaptiveState(size_t pixels)
       : halves(pixels), converged(pixels, 0), errors(pixels), window(pixels) {}
@@ -100,7 +101,7 @@ struct PassWorkspace {
 class PassRenderer {
  public:
   PassRenderer(const Scene& scene, const Lights& lights, const Camera& camera,
-               const RenderSettings& settings, std::vector<PixelSums>& pixels,
+               const RenderSettings& settings, PixelBuffer<PixelSums>& pixels,
                AdaptiveState& adaptive)
       : integrator_(scene, lights, settings.integrator),
         camera_(camera),
@@ -181,12 +182,12 @@ class PassRenderer {
   const Camera& camera_;
   bool blurred_;  // the scene moves over the shutter: each sample draws its time
   const RenderSettings& settings_;
-  std::vector<PixelSums>& pixels_;
+  PixelBuffer<PixelSums>& pixels_;
   AdaptiveState& adaptive_;
   GaussianFilter filter_;
 };
 
-Image resolve(const std::vector<PixelSums>& pixels, int width, int height) {
+Image resolve(const PixelBuffer<PixelSums>& pixels, int width, int height) {
   Image image(width, height);
   for (size_t i = 0; i < pixels.size(); ++i) {
     const PixelSums& p = pixels[i];
@@ -214,7 +215,7 @@ RenderResult render(const Scene& scene, const Lights& lights, const Camera& came
   const auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
 
-  std::vector<PixelSums> pixels(size_t(settings.width) * settings.height);
+  PixelBuffer<PixelSums> pixels(size_t(settings.width) * settings.height);
   const bool adaptive_on = settings.noise_target > 0.0f;
   // Only an adaptive render keeps the halves (about 60 MB at 1280x720 with their scratch).
   AdaptiveState adaptive(adaptive_on ? pixels.size() : 0);
