@@ -269,6 +269,19 @@ std::vector<std::pair<std::string, PixelRect>> parts_of(const Layout& layout) {
   return parts;
 }
 
+// Every part the layout shows lies inside the window, and no two overlap.
+void check_parts_inside_and_apart(const Layout& layout, int width, int height) {
+  const auto parts = parts_of(layout);
+  for (size_t i = 0; i < parts.size(); ++i) {
+    INFO(parts[i].first);
+    CHECK(inside(parts[i].second, width, height));
+    for (size_t j = i + 1; j < parts.size(); ++j) {
+      INFO("and " << parts[j].first);
+      CHECK_FALSE(overlap(parts[i].second, parts[j].second));
+    }
+  }
+}
+
 }  // namespace
 
 TEST_CASE("a projector's window with everything on: every part inside, apart, and useful",
@@ -287,15 +300,7 @@ TEST_CASE("a projector's window with everything on: every part inside, apart, an
           INFO(lesson << " at " << width << "x" << height << (panel ? ", panel open" : "")
                       << ", state " << walk::state_name(state.frame().state));
           const Layout layout = layout_for(state, width, height, kMono);
-          const auto parts = parts_of(layout);
-          for (size_t i = 0; i < parts.size(); ++i) {
-            INFO(parts[i].first);
-            CHECK(inside(parts[i].second, width, height));
-            for (size_t j = i + 1; j < parts.size(); ++j) {
-              INFO("and " << parts[j].first);
-              CHECK_FALSE(overlap(parts[i].second, parts[j].second));
-            }
-          }
+          check_parts_inside_and_apart(layout, width, height);
           // Each part above its minimum: the HUD's font (where the panel does not cover it),
           // both views side by side at kMinViewWidth, the overlay's labels.
           if (!layout.params.over_hud) {
@@ -454,15 +459,7 @@ TEST_CASE("a long refusal at a projector's size leaves the views their minimum h
     INFO(width << "x" << height << ": " << state.notice);
     const Layout layout = layout_for(state, width, height, kMono);
     REQUIRE(layout.notice.lines.size() >= 3);
-    const auto parts = parts_of(layout);
-    for (size_t i = 0; i < parts.size(); ++i) {
-      INFO(parts[i].first);
-      CHECK(inside(parts[i].second, width, height));
-      for (size_t j = i + 1; j < parts.size(); ++j) {
-        INFO("and " << parts[j].first);
-        CHECK_FALSE(overlap(parts[i].second, parts[j].second));
-      }
-    }
+    check_parts_inside_and_apart(layout, width, height);
     for (const SceneView& view : layout.views) {
       CHECK(view.area.y >= layout.notice.rect.bottom());
       CHECK(view.area.height >= kMinViewHeight);
