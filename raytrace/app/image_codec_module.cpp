@@ -1,10 +1,11 @@
-// walk_image_codec.so: images encoded into memory and decoded from files by OpenImageIO
-// (image_codec_module.h says why a module).
+// walk_image_codec.so: images encoded by OpenImageIO into the caller's sink and decoded
+// from files (image_codec_module.h says why a module).
 #include "raytrace/app/image_codec_module.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -19,6 +20,38 @@ int fail(int status, const std::string& reason, char* error, std::size_t error_s
 OIIO::TypeDesc type_of(int is_float) {
   return is_float != 0 ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
 }
+
+// The writer's output, handed to the sink as it comes instead of gathered in memory: a
+// 1280x720 EXR is 19 MB, which a vector grown by doubling copied about twice over, and
+// the caller copied once more, every page of each copy a fault.
+class SinkOutput final : public OIIO::Filesystem::IOProxy {
+ public:
+  SinkOutput(WalkByteSink sink, void* context)
+      : IOProxy("", Write), sink_(sink), context_(context) {}
+  const char* proxytype() const override { return "walk_sink"; }
+  size_t write(const void* buf, size_t size) override {
+    const size_t wrote = pwrite(buf, size, m_pos);
+    m_pos += int64_t(wrote);
+    return wrote;
+  }
+  size_t pwrite(const void* buf, size_t size, int64_t offset) override {
+    if (refused_ || offset < 0) return 0;
+    if (sink_(context_, static_cast<const unsigned char*>(buf), size, uint64_t(offset)) != 0) {
+      refused_ = true;  // the caller says why; the writer only needs to stop
+      return 0;
+    }
+    end_ = std::max(end_, offset + int64_t(size));
+    return size;
+  }
+  size_t size() const override { return size_t(end_); }
+  bool refused() const { return refused_; }
+
+ private:
+  WalkByteSink sink_;
+  void* context_;
+  int64_t end_ = 0;
+  bool refused_ = false;
+};
 
 }  // namespace
 
@@ -37,17 +70,17 @@ extern "C" __attribute__((visibility("default"))) int walk_image_encode(
     spec.attribute(layout->attributes[2 * i], layout->attributes[2 * i + 1]);
   }
   auto out = OIIO::ImageOutput::create(layout->format);
-  OIIO::Filesystem::IOVecOutput memory;
-  bool ok = out && out->supports("ioproxy") && out->set_ioproxy(&memory) &&
+  SinkOutput file(sink, sink_context);
+  bool ok = out && out->supports("ioproxy") && out->set_ioproxy(&file) &&
             out->open(file_name, spec) && out->write_image(type, pixels);
   std::string reason = out ? out->geterror() : OIIO::geterror();
   if (out) ok = out->close() && ok;
+  ok = ok && !file.refused();
   if (!ok) {
     if (reason.empty() && out) reason = out->geterror();
+    if (reason.empty() && file.refused()) reason = "the file refused a write";
     return fail(1, reason.empty() ? "the image writer failed" : reason, error, error_size);
   }
-  const std::vector<unsigned char>& bytes = memory.buffer();
-  sink(sink_context, bytes.data(), bytes.size());
   return 0;
 }
 

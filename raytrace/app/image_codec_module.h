@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 namespace walk::rt {
 
@@ -30,11 +31,17 @@ struct WalkImageLayout {
   int attribute_count;               // pairs
 };
 
-// Receives the encoded bytes, in order, a piece at a time.
-typedef void (*WalkByteSink)(void* sink, const unsigned char* data, std::size_t size);
+// Receives the encoded bytes a piece at a time, each to be put at `offset` in the file: the
+// pieces come mostly in order, but OpenEXR goes back to fill in its table of line-block
+// offsets when it closes the file. So the caller can write the file as it is encoded,
+// without holding it in memory. Returns 0, or non-zero to stop the encoder (the caller
+// keeps its own reason).
+typedef int (*WalkByteSink)(void* sink, const unsigned char* data, std::size_t size,
+                            std::uint64_t offset);
 
 // Encodes `pixels` (`file_name` is what the writer is told it writes) and hands the file's
-// bytes to `sink`. Returns 0, or non-zero with a one-line reason in `error`.
+// bytes to `sink`. Returns 0, or non-zero with a one-line reason in `error` (also when
+// the sink refused a piece).
 typedef int (*WalkImageEncode)(const WalkImageLayout* layout, const void* pixels,
                                const char* file_name, WalkByteSink sink, void* sink_context,
                                char* error, std::size_t error_size);

@@ -9,7 +9,11 @@
 #include <fstream>
 #include <iterator>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include "raytrace/app/image_codec_module.h"
+#include "raytrace/huge_page_allocator.h"
 #include "solver/io/atomic_file.h"
 #include "solver/io/image_file.h"
 #include "solver/io/loadable_module.h"
@@ -52,7 +56,7 @@ struct Decoded {
   int width = 0, height = 0, channels = 0;
   std::vector<std::string> channel_names;
   Metadata metadata;
-  std::vector<unsigned char> pixels;
+  PixelBuffer<unsigned char> pixels;  // a frame's worth: on 2 MB pages, as the frame's own
   int status = kWalkImageUnopenable;
   std::string error;
 };
@@ -93,6 +97,24 @@ Decoded decode(const std::string& path, bool pixels, int channels, bool is_float
   return decoded;
 }
 
+// Whether `got`, the same pixels' channels in the order `where` (channel c of `wrote` is
+// channel where[c] of `got`), holds `wrote`'s values bit for bit. Word compares, not
+// memcmp calls: a 1280x720 EXR has 9.2 million values.
+template <class Word>
+bool same_values(const unsigned char* wrote, const unsigned char* got, size_t count,
+                 const std::vector<size_t>& where) {
+  const size_t channels = where.size();
+  for (size_t i = 0; i < count * channels; i += channels) {
+    for (size_t c = 0; c < channels; ++c) {
+      Word a{}, b{};
+      std::memcpy(&a, wrote + (i + c) * sizeof(Word), sizeof(Word));
+      std::memcpy(&b, got + (i + where[c]) * sizeof(Word), sizeof(Word));
+      if (a != b) return false;
+    }
+  }
+  return true;
+}
+
 // Why the image written at `path` is not the one asked for, or "" when it is: the file is
 // read back, pixels and all, before it may replace anything.
 std::string read_back_error(const std::string& path, const Layout& layout, const void* pixels) {
@@ -119,22 +141,76 @@ std::string read_back_error(const std::string& path, const Layout& layout, const
     }
     where[size_t(c)] = size_t(found - got.channel_names.begin());
   }
-  const size_t value = layout.value_size(), count = size_t(layout.width) * layout.height;
+  const size_t count = size_t(layout.width) * layout.height;
   const auto* wrote = static_cast<const unsigned char*>(pixels);
-  for (size_t i = 0; i < count; ++i) {
-    for (size_t c = 0; c < count_channels; ++c) {
-      if (std::memcmp(&wrote[(i * count_channels + c) * value],
-                      &got.pixels[(i * count_channels + where[c]) * value], value) != 0) {
-        return "the written file reads back with other pixels";
-      }
-    }
-  }
+  bool same_order = true;
+  for (size_t c = 0; c < count_channels; ++c) same_order = same_order && where[c] == c;
+  const bool same =
+      same_order
+          ? std::memcmp(wrote, got.pixels.data(), count * count_channels * layout.value_size()) == 0
+      : layout.is_float ? same_values<uint32_t>(wrote, got.pixels.data(), count, where)
+                        : same_values<uint8_t>(wrote, got.pixels.data(), count, where);
+  if (!same) return "the written file reads back with other pixels";
   return "";
 }
 
-// Encodes through the module into memory and hands the bytes to the one checked writer
-// (solver/io/image_file.h), which reads the file back through the module before it may
-// replace anything; the caller puts it in place.
+// The encoder's bytes written straight into an AtomicFile's temporary as they come, each
+// piece at its offset (OpenEXR goes back to fill in its offset table), every write
+// checked: the first failure is kept, said as write_or_say_disk_full says it, and stops
+// the encoder.
+class TemporarySink {
+ public:
+  explicit TemporarySink(const AtomicFile& file)
+      : target_(file.target()),
+        fd_(::open(file.path().c_str(), O_WRONLY | O_CLOEXEC | O_NOFOLLOW)) {
+    if (fd_ < 0) fail(0);
+  }
+  ~TemporarySink() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  TemporarySink(const TemporarySink&) = delete;
+  TemporarySink& operator=(const TemporarySink&) = delete;
+
+  static int put(void* sink, const unsigned char* data, size_t size, uint64_t offset) {
+    return static_cast<TemporarySink*>(sink)->put(data, size, offset) ? 0 : 1;
+  }
+  // Why the file is not whole, or "" when every piece went in.
+  const std::string& error() const { return error_; }
+  // The file's size so far.
+  uint64_t size() const { return end_; }
+
+ private:
+  bool put(const unsigned char* data, size_t size, uint64_t offset) {
+    if (!error_.empty()) return false;
+    while (size > 0) {
+      const ssize_t n = ::pwrite(fd_, data, size, off_t(offset));
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return fail(offset + size);
+      data += n;
+      size -= size_t(n);
+      offset += uint64_t(n);
+      end_ = std::max(end_, offset);
+    }
+    return true;
+  }
+  bool fail(uint64_t bytes) {
+    const int why = errno;
+    error_ = why == ENOSPC
+                 ? "no space left writing " + target_ + " (" + std::to_string(bytes) + " bytes)"
+                 : "cannot write '" + target_ +
+                       "': " + (why == 0 ? "the write made no progress" : std::strerror(why));
+    return false;
+  }
+
+  std::string target_;
+  int fd_;
+  uint64_t end_ = 0;
+  std::string error_;
+};
+
+// Encodes through the module straight into an AtomicFile's temporary, reads it back
+// through the module before it may replace anything (solver/io/image_file.h's contract),
+// and returns it for the caller to put in place.
 std::unique_ptr<AtomicFile> write_checked(const std::string& path, const Layout& layout,
                                           const void* pixels) {
   std::vector<const char*> names, attributes;
@@ -149,20 +225,25 @@ std::unique_ptr<AtomicFile> write_checked(const std::string& path, const Layout&
       layout.is_float ? 1 : 0, names.empty() ? nullptr : names.data(),
       layout.z_channel,        layout.compression.empty() ? nullptr : layout.compression.c_str(),
       attributes.data(),       int(layout.metadata.size())};
-  std::string bytes;
+  auto file = std::make_unique<AtomicFile>(path);
   std::array<char, 512> error{};
   const LoadableModule module = codec();
-  // The bytes go to memory: the name only tells the writer what it writes.
-  const int status = module.entry<WalkImageEncode>(kImageEncodeEntryPoint)(
-      &c_layout, pixels, path.c_str(),
-      [](void* sink, const unsigned char* data, size_t size) {
-        static_cast<std::string*>(sink)->append(reinterpret_cast<const char*>(data), size);
-      },
-      &bytes, error.data(), error.size());
-  if (status != 0) throw InputError("cannot write " + path + ": " + error.data());
-  return walk::write_checked(path, bytes, [&](const std::string& written) {
-    return read_back_error(written, layout, pixels);
-  });
+  {
+    TemporarySink sink(*file);
+    // The writer is told the name the user gave: the temporary's may lack the extension.
+    const int status = sink.error().empty()
+                           ? module.entry<WalkImageEncode>(kImageEncodeEntryPoint)(
+                                 &c_layout, pixels, path.c_str(), &TemporarySink::put, &sink,
+                                 error.data(), error.size())
+                           : 1;
+    if (!sink.error().empty()) throw InputError(sink.error());
+    if (status != 0) throw InputError("cannot write " + path + ": " + error.data());
+    if (sink.size() == 0)
+      throw InputError("cannot write " + path + ": the image writer wrote nothing");
+  }
+  const std::string wrong = read_back_error(file->path(), layout, pixels);
+  if (!wrong.empty()) throw InputError("cannot write " + path + ": " + wrong);
+  return file;
 }
 
 // A PNG's text as OpenImageIO wrote it before, so every reader finds the same keys:
@@ -227,7 +308,8 @@ std::unique_ptr<AtomicFile> image_file(const std::string& path, const Image& ima
   layout.z_channel = 9;
   layout.compression = "zip";
   layout.metadata = metadata;
-  std::vector<float> pixels(size_t(image.width) * image.height * kChannels);
+  // On 2 MB pages, like the layers it interleaves: 37 MB at 1280x720.
+  PixelBuffer<float> pixels(size_t(image.width) * image.height * kChannels);
   for (size_t i = 0; i < image.color.size(); ++i) {
     float* p = &pixels[i * kChannels];
     for (int c = 0; c < 3; ++c) {
