@@ -104,7 +104,9 @@ extern "C" __attribute__((visibility("default"))) int walk_image_read(const char
   int status = kWalkImageRead;
   if (pixels) {
     const int count = channels < 0 ? spec.nchannels : channels;
-    if (!in->read_image(0, 0, 0, count, type_of(is_float), pixels)) {
+    const OIIO::TypeDesc want = type_of(is_float);
+    const bool native = spec.channelformats.empty() && spec.format == want;
+    if (!in->read_image(0, 0, 0, count, native ? OIIO::TypeDesc::UNKNOWN : want, pixels)) {
       status = fail(kWalkImageShort, in->geterror(), error, error_size);
     }
   }
