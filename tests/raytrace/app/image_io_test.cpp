@@ -24,8 +24,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path fresh_folder(const std::string& name) {
-  const fs::path p =
-      fs::temp_directory_path() / ("walk-image-io-" + std::to_string(getpid())) / name;
+  fs::path p = fs::temp_directory_path() / ("walk-image-io-" + std::to_string(getpid())) / name;
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
