@@ -156,15 +156,14 @@ std::string read_back_error(const std::string& path, const Layout& layout, const
 
 // The encoder's bytes written straight into an AtomicFile's temporary as they come, each
 // piece at its offset (OpenEXR goes back to fill in its offset table), every write
-// checked: the first failure is kept, said as write_or_say_disk_full says it, and stops
-// the encoder.
+// checked. After a failed write the rest is only counted, not written, so that a full
+// disk is said as write_or_say_disk_full says it, with the whole file's size.
 class TemporarySink {
  public:
   explicit TemporarySink(const AtomicFile& file)
       : target_(file.target()),
-        fd_(::open(file.path().c_str(), O_WRONLY | O_CLOEXEC | O_NOFOLLOW)) {
-    if (fd_ < 0) fail(0);
-  }
+        fd_(::open(file.path().c_str(), O_WRONLY | O_CLOEXEC | O_NOFOLLOW)),
+        failure_(fd_ < 0 ? errno : 0) {}
   ~TemporarySink() {
     if (fd_ >= 0) ::close(fd_);
   }
@@ -172,40 +171,42 @@ class TemporarySink {
   TemporarySink& operator=(const TemporarySink&) = delete;
 
   static int put(void* sink, const unsigned char* data, size_t size, uint64_t offset) {
-    return static_cast<TemporarySink*>(sink)->put(data, size, offset) ? 0 : 1;
+    static_cast<TemporarySink*>(sink)->put(data, size, offset);
+    return 0;
   }
+  bool opened() const { return fd_ >= 0; }
   // Why the file is not whole, or "" when every piece went in.
-  const std::string& error() const { return error_; }
-  // The file's size so far.
+  std::string error() const {
+    if (failure_ == 0) return "";
+    if (failure_ == ENOSPC) {
+      return "no space left writing " + target_ + " (" + std::to_string(end_) + " bytes)";
+    }
+    return "cannot write '" + target_ +
+           "': " + (failure_ < 0 ? "the write made no progress" : std::strerror(failure_));
+  }
+  // The file's size.
   uint64_t size() const { return end_; }
 
  private:
-  bool put(const unsigned char* data, size_t size, uint64_t offset) {
-    if (!error_.empty()) return false;
-    while (size > 0) {
+  void put(const unsigned char* data, size_t size, uint64_t offset) {
+    end_ = std::max(end_, offset + size);
+    while (failure_ == 0 && size > 0) {
       const ssize_t n = ::pwrite(fd_, data, size, off_t(offset));
       if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) return fail(offset + size);
+      if (n <= 0) {
+        failure_ = n < 0 ? errno : -1;
+        return;
+      }
       data += n;
       size -= size_t(n);
       offset += uint64_t(n);
-      end_ = std::max(end_, offset);
     }
-    return true;
-  }
-  bool fail(uint64_t bytes) {
-    const int why = errno;
-    error_ = why == ENOSPC
-                 ? "no space left writing " + target_ + " (" + std::to_string(bytes) + " bytes)"
-                 : "cannot write '" + target_ +
-                       "': " + (why == 0 ? "the write made no progress" : std::strerror(why));
-    return false;
   }
 
   std::string target_;
   int fd_;
+  int failure_;  // 0, the first failed write's errno, or -1: a write that made no progress
   uint64_t end_ = 0;
-  std::string error_;
 };
 
 // Encodes through the module straight into an AtomicFile's temporary, reads it back
@@ -236,7 +237,7 @@ std::unique_ptr<AtomicFile> write_checked(const std::string& path, const Layout&
                                  &c_layout, pixels, path.c_str(), &TemporarySink::put, &sink,
                                  error.data(), error.size())
                            : 1;
-    if (!sink.error().empty()) throw InputError(sink.error());
+    if (const std::string why = sink.error(); !why.empty()) throw InputError(why);
     if (status != 0) throw InputError("cannot write " + path + ": " + error.data());
     if (sink.size() == 0)
       throw InputError("cannot write " + path + ": the image writer wrote nothing");
