@@ -18,23 +18,18 @@
 #include <vector>
 
 #include "raytrace/app/image_io.h"
+#include "tests/support/shell_run.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 fs::path fresh_folder(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("walk-image-io-" + std::to_string(getpid())) / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
+  return walk::testing::scratch_folder("walk-image-io", name);
 }
 
 std::string read_bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return walk::testing::read_text(file);
 }
 
 // 37 x 40: three ZIP line blocks of 16, 16 and 8 lines. Every value a short binary

@@ -18,6 +18,7 @@
 #include "raytrace/app/image_io.h"
 #include "solver/io/process.h"
 #include "solver/model/input_error.h"
+#include "tests/support/shell_run.h"
 #include "tests/support/signal_wait.h"
 
 namespace fs = std::filesystem;
@@ -46,18 +47,11 @@ Outcome run(const std::string& args, const std::string& env = "") {
 }
 
 fs::path fresh_folder(const std::string& name) {
-  const fs::path p =
-      fs::temp_directory_path() / ("walk-render-outputs-" + std::to_string(getpid())) / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
+  return walk::testing::scratch_folder("walk-render-outputs", name);
 }
 
 std::string read_bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return walk::testing::read_text(file);
 }
 
 std::vector<std::string> names_in(const fs::path& folder) {

@@ -14,6 +14,7 @@
 #include "raytrace/app/image_io.h"
 #include "raytrace/app/scene_json.h"
 #include "solver/model/input_error.h"
+#include "tests/support/shell_run.h"
 #include "tests/support/test_scenes.h"
 
 namespace fs = std::filesystem;
@@ -25,11 +26,7 @@ namespace {
 const std::string kRender = std::string(WALK_BINARY_DIR) + "/walk-render";
 
 fs::path fresh_folder(const std::string& name) {
-  const fs::path p =
-      fs::temp_directory_path() / ("walk-scene-json-test-" + std::to_string(getpid())) / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
+  return walk::testing::scratch_folder("walk-scene-json-test", name);
 }
 
 std::string read_text(const fs::path& file) {

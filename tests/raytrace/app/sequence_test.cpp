@@ -12,6 +12,7 @@
 
 #include "raytrace/app/image_io.h"
 #include "raytrace/app/scene_json.h"
+#include "tests/support/shell_run.h"
 
 namespace fs = std::filesystem;
 using namespace walk::rt;
@@ -28,11 +29,7 @@ int run(const std::string& args) {
 }
 
 fs::path fresh_folder(const std::string& name) {
-  const fs::path p =
-      fs::temp_directory_path() / ("walk-render-sequence-" + std::to_string(getpid())) / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
+  return walk::testing::scratch_folder("walk-render-sequence", name);
 }
 
 SceneDesc dumped(const std::string& args, const fs::path& folder) {

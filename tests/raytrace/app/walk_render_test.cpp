@@ -14,6 +14,7 @@
 #include "raytrace/app/options.h"
 #include "solver/cli/option_checks.h"
 #include "solver/model/input_error.h"
+#include "tests/support/shell_run.h"
 #include "tests/support/signal_wait.h"
 
 namespace fs = std::filesystem;
@@ -42,11 +43,7 @@ Outcome run(const std::string& args, const std::string& env = "") {
 }
 
 fs::path fresh_folder(const std::string& name) {
-  const fs::path p =
-      fs::temp_directory_path() / ("walk-render-test-" + std::to_string(getpid())) / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
+  return walk::testing::scratch_folder("walk-render-test", name);
 }
 
 std::vector<uint8_t> pixels(const fs::path& file) {
