@@ -138,13 +138,17 @@ std::optional<int> frame_of_temporary(const std::string& name) {
 // writing into the same folder holds its temporary only while it writes one frame.
 constexpr auto kStaleTemporaryAge = std::chrono::minutes(10);
 
-// The memory a job holds at its peak, by what it holds per pixel and per primitive
-// (measured with /usr/bin/time: a 2000x2000 EXR still took 640 MB more than a 32x18 one,
-// 160 B a pixel; a scene file of 100 000 spheres 170 MB more than one of 20).
-constexpr double kFilmBytesPerPixel = 104 + 44;  // the renderer's sums, then the Image
-constexpr double kExrBytesPerPixel = 120;        // float pixels, encoded bytes, read back
-constexpr double kPngBytesPerPixel = 10;         // 8-bit pixels, encoded bytes, read back
-constexpr double kBytesPerPrimitive = 2000;      // the JSON document, its positions, the BVH
+// The memory a job holds at its peak, by what it holds per pixel and per primitive,
+// measured with /usr/bin/time's peak RSS of a 2000x2000 still less a 32x18 one's: at
+// --noise 0 to PNG 137 B a pixel (the renderer's sums, 88 B, and the Image's layers, 44 B,
+// at once); adaptively 57 B more (the half-buffers and their scratch); to EXR some 12 B a
+// pixel less than to PNG (the encoding now streams to the file), but OpenImageIO's
+// libraries take 130 MB whatever the size. A scene file of 100 000 spheres took 170 MB
+// more than one of 20.
+constexpr double kFilmBytesPerPixel = 140;     // --noise 0, either format
+constexpr double kAdaptiveBytesPerPixel = 60;  // --noise > 0 (the default)
+constexpr double kExrLibraryBytes = 130e6;     // OpenImageIO, loaded to write an EXR
+constexpr double kBytesPerPrimitive = 2000;    // the JSON document, its positions, the BVH
 
 // What this machine can give: MemAvailable, or WALK_RENDER_MEMORY_MB when that is lower
 // (a documented cap, for batch systems and tests). 0 when neither is known.
@@ -187,9 +191,9 @@ void Run::check_memory(const std::vector<ImageJob>& jobs) const {
     primitives =
         file_->scene.poses.front().spheres.size() + file_->scene.poses.front().capsules.size();
   }
-  const double needed =
-      pixels * (kFilmBytesPerPixel + (exr ? kExrBytesPerPixel : kPngBytesPerPixel)) +
-      double(primitives) * kBytesPerPrimitive;
+  const bool adaptive = options_.noise_target > 0.0f;
+  const double needed = pixels * (kFilmBytesPerPixel + (adaptive ? kAdaptiveBytesPerPixel : 0.0)) +
+                        (exr ? kExrLibraryBytes : 0.0) + double(primitives) * kBytesPerPrimitive;
   if (needed <= available) return;
   throw InputError(
       "--size " + std::to_string(ctx_.width) + "x" + std::to_string(ctx_.height) +

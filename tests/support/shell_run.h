@@ -2,6 +2,7 @@
 // tests that drive the programs as a user would (walk-preview's snapshots and videos).
 #pragma once
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -34,6 +35,25 @@ inline ShellRun run_in(const std::filesystem::path& dir, const std::string& comm
   const int raw = std::system(full.c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_text(dir / "stdout.txt"),
           read_text(dir / "stderr.txt")};
+}
+
+// The largest resident set (KB) of any process of `command` run in `dir` (wait4's rusage
+// covers the child and every descendant it waited for), or -1 if it failed.
+inline long max_rss_kb(const std::filesystem::path& dir, const std::string& command) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (chdir(dir.c_str()) != 0) _exit(127);
+    const std::string full = command + " >stdout.txt 2>stderr.txt";
+    execl("/bin/sh", "sh", "-c", full.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  if (pid < 0 || wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) ||
+      WEXITSTATUS(status) != 0) {
+    return -1;
+  }
+  return usage.ru_maxrss;
 }
 
 }  // namespace walk::testing

@@ -81,25 +81,6 @@ std::string probe(const fs::path& dir, const std::string& file) {
   return line;
 }
 
-// The largest resident set (KB) of any process of `command` run in `dir` (wait4's rusage
-// covers the child and every descendant it waited for: walk-preview, its ffmpeg, Xvfb).
-long max_rss_kb(const fs::path& dir, const std::string& command) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (chdir(dir.c_str()) != 0) _exit(127);
-    const std::string full = command + " >stdout.txt 2>stderr.txt";
-    execl("/bin/sh", "sh", "-c", full.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  int status = 0;
-  rusage usage{};
-  if (pid < 0 || wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) ||
-      WEXITSTATUS(status) != 0) {
-    return -1;
-  }
-  return usage.ru_maxrss;
-}
-
 // A long walk's film started under Xvfb (`env` before the program, such as TMPDIR=…) and
 // interrupted once drawing has begun: when `ls -A folder | grep pattern` finds the
 // temporary (it exists from the check on, with Ctrl-C already caught), and a second more.
@@ -172,7 +153,7 @@ TEST_CASE("a GIF's memory does not grow with its frames: the palette is a pass o
   const int extra = timeline_frames(dir, four) - timeline_frames(dir, one);
   REQUIRE(extra > 200);
   auto film = [&](const std::string& walk) {
-    return max_rss_kb(
+    return walk::testing::max_rss_kb(
         dir, under_xvfb_command(kProgram + " " + walk + " --video walk.gif --size 480x270"));
   };
   const long short_film = film(one), long_film = film(four);

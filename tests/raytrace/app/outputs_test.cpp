@@ -278,11 +278,37 @@ TEST_CASE("a job that will not fit in memory is refused before it starts, naming
   // 16384x16384 needs ~40 GB and died with "internal error: std::bad_alloc".
   const Outcome big = run("still --size 4000x4000 -o " + (folder / "big.exr").string(), cap);
   CHECK(big.status == 2);
-  CHECK(big.err.find("--size 4000x4000 needs about 4.29 GB") != std::string::npos);
+  // 16e6 pixels × (140 + 60 adaptive) B, and OpenImageIO's 130 MB (run.cpp's measured costs).
+  CHECK(big.err.find("--size 4000x4000 needs about 3.33 GB") != std::string::npos);
   CHECK(big.err.find("0.1 GB available") != std::string::npos);
   CHECK(lines(big.err) == 1);
   CHECK(names_in(folder).empty());
   CHECK(run(std::string("still -o ") + (folder / "small.png").string() + kTiny, cap).status == 0);
+}
+
+TEST_CASE("the memory estimate covers what a render holds at its peak, with little to spare") {
+  // Each kind of job at 1600x1600 (2.6 Mpx): the estimate it is refused with under a 1 MB
+  // cap, against the peak resident set of the same job run. The estimate leaves out the
+  // program itself and its small libraries (about 12 MB); it was 19 % short for the default
+  // adaptive PNG and 65 % over for an EXR before the costs were measured again.
+  const fs::path folder = fresh_folder("estimate");
+  for (const std::string& job : {std::string("-o big.png"), std::string("--noise 0 -o big.png"),
+                                 std::string("-o big.exr")}) {
+    const std::string args = "still --figure stick --size 1600x1600 --spp 1 --steps 1 " + job;
+    INFO(args);
+    const Outcome refused = run(args, "WALK_RENDER_MEMORY_MB=1 ");
+    REQUIRE(refused.status == 2);
+    const size_t at = refused.err.find("needs about ");
+    REQUIRE(at != std::string::npos);
+    const double estimate_mb = 1000.0 * std::stod(refused.err.substr(at + 12));
+    const long peak_kb =
+        walk::testing::max_rss_kb(folder, std::string(kRender) + " " + args + " -q");
+    REQUIRE(peak_kb > 0);
+    const double peak_mb = static_cast<double>(peak_kb) * 1024.0 / 1e6;
+    INFO("estimate " << estimate_mb << " MB, peak " << peak_mb << " MB");
+    CHECK(estimate_mb >= peak_mb - 24.0);
+    CHECK(estimate_mb <= 1.5 * peak_mb);
+  }
 }
 
 TEST_CASE("an -o the file system refuses is one line and exit 2, not an internal error") {
