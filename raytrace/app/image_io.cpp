@@ -9,9 +9,6 @@
 #include <fstream>
 #include <iterator>
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include "raytrace/app/image_codec_module.h"
 #include "raytrace/huge_page_allocator.h"
 #include "solver/io/atomic_file.h"
@@ -155,63 +152,44 @@ std::string read_back_error(const std::string& path, const Layout& layout, const
 }
 
 // The encoder's bytes written straight into an AtomicFile's temporary as they come, each
-// piece at its offset (OpenEXR goes back to fill in its offset table), every write
-// checked. After a failed write the rest is only counted, not written, so that a full
-// disk is said as write_or_say_disk_full says it, with the whole file's size.
-class TemporarySink {
+// piece at its offset (OpenEXR goes back to fill in its offset table). The encoder is C
+// behind a module, so a failed write is kept, not thrown through it; the pieces after it
+// are only counted, so that a full disk is said with the whole file's size.
+class FileSink {
  public:
-  explicit TemporarySink(const AtomicFile& file)
-      : target_(file.target()),
-        fd_(::open(file.path().c_str(), O_WRONLY | O_CLOEXEC | O_NOFOLLOW)),
-        failure_(fd_ < 0 ? errno : 0) {}
-  ~TemporarySink() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  TemporarySink(const TemporarySink&) = delete;
-  TemporarySink& operator=(const TemporarySink&) = delete;
+  explicit FileSink(AtomicFile& file) : file_(file) {}
 
   static int put(void* sink, const unsigned char* data, size_t size, uint64_t offset) {
-    static_cast<TemporarySink*>(sink)->put(data, size, offset);
+    static_cast<FileSink*>(sink)->put(data, size, offset);
     return 0;
   }
-  bool opened() const { return fd_ >= 0; }
-  // Why the file is not whole, or "" when every piece went in.
-  std::string error() const {
-    if (failure_ == 0) return "";
-    if (failure_ == ENOSPC) {
-      return "no space left writing " + target_ + " (" + std::to_string(end_) + " bytes)";
-    }
-    return "cannot write '" + target_ +
-           "': " + (failure_ < 0 ? "the write made no progress" : std::strerror(failure_));
+  // Throws the first failed write's InputError (a full disk as disk_full_error says it).
+  void check() const {
+    if (disk_full_) throw InputError(disk_full_error(file_.target(), end_));
+    if (!error_.empty()) throw InputError(error_);
   }
-  // The file's size.
-  uint64_t size() const { return end_; }
 
  private:
   void put(const unsigned char* data, size_t size, uint64_t offset) {
     end_ = std::max(end_, offset + size);
-    while (failure_ == 0 && size > 0) {
-      const ssize_t n = ::pwrite(fd_, data, size, off_t(offset));
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        failure_ = n < 0 ? errno : -1;
-        return;
-      }
-      data += n;
-      size -= size_t(n);
-      offset += uint64_t(n);
+    if (disk_full_ || !error_.empty()) return;
+    try {
+      file_.write_at(std::string_view(reinterpret_cast<const char*>(data), size), offset);
+    } catch (const InputError& e) {
+      disk_full_ = is_disk_full(e);
+      if (!disk_full_) error_ = e.what();
     }
   }
 
-  std::string target_;
-  int fd_;
-  int failure_;  // 0, the first failed write's errno, or -1: a write that made no progress
-  uint64_t end_ = 0;
+  AtomicFile& file_;
+  bool disk_full_ = false;
+  std::string error_;  // another failed write's, or ""
+  uint64_t end_ = 0;   // the file's size
 };
 
-// Encodes through the module straight into an AtomicFile's temporary, reads it back
-// through the module before it may replace anything (solver/io/image_file.h's contract),
-// and returns it for the caller to put in place.
+// Encodes through the module straight into an AtomicFile's temporary and reads it back
+// through the module before it may replace anything (solver/io/image_file.h's
+// write_checked_with, the one checked writer); the caller puts it in place.
 std::unique_ptr<AtomicFile> write_checked(const std::string& path, const Layout& layout,
                                           const void* pixels) {
   std::vector<const char*> names, attributes;
@@ -226,25 +204,19 @@ std::unique_ptr<AtomicFile> write_checked(const std::string& path, const Layout&
       layout.is_float ? 1 : 0, names.empty() ? nullptr : names.data(),
       layout.z_channel,        layout.compression.empty() ? nullptr : layout.compression.c_str(),
       attributes.data(),       int(layout.metadata.size())};
-  auto file = std::make_unique<AtomicFile>(path);
   std::array<char, 512> error{};
   const LoadableModule module = codec();
-  {
-    TemporarySink sink(*file);
-    // The writer is told the name the user gave: the temporary's may lack the extension.
-    const int status = sink.error().empty()
-                           ? module.entry<WalkImageEncode>(kImageEncodeEntryPoint)(
-                                 &c_layout, pixels, path.c_str(), &TemporarySink::put, &sink,
-                                 error.data(), error.size())
-                           : 1;
-    if (const std::string why = sink.error(); !why.empty()) throw InputError(why);
-    if (status != 0) throw InputError("cannot write " + path + ": " + error.data());
-    if (sink.size() == 0)
-      throw InputError("cannot write " + path + ": the image writer wrote nothing");
-  }
-  const std::string wrong = read_back_error(file->path(), layout, pixels);
-  if (!wrong.empty()) throw InputError("cannot write " + path + ": " + wrong);
-  return file;
+  return walk::write_checked_with(
+      path,
+      [&](AtomicFile& file) {
+        FileSink sink(file);
+        // The writer is told the name the user gave: the temporary's may lack the extension.
+        const int status = module.entry<WalkImageEncode>(kImageEncodeEntryPoint)(
+            &c_layout, pixels, path.c_str(), &FileSink::put, &sink, error.data(), error.size());
+        sink.check();
+        if (status != 0) throw InputError("cannot write " + path + ": " + error.data());
+      },
+      [&](const std::string& written) { return read_back_error(written, layout, pixels); });
 }
 
 // A PNG's text as OpenImageIO wrote it before, so every reader finds the same keys:

@@ -170,6 +170,17 @@ void AtomicFile::write(std::string_view bytes) {
   }
 }
 
+void AtomicFile::write_at(std::string_view bytes, std::uint64_t offset) {
+  while (!bytes.empty()) {
+    const ssize_t n = retry(
+        [&] { return ::pwrite(fd_, bytes.data(), bytes.size(), static_cast<off_t>(offset)); });
+    if (n < 0) fail(std::strerror(errno));
+    if (n == 0) fail("the write made no progress");
+    bytes.remove_prefix(static_cast<size_t>(n));
+    offset += static_cast<std::uint64_t>(n);
+  }
+}
+
 void AtomicFile::commit() {
   if (committed_) return;
   // A writer that opened path() by name wrote into our file only if the name still is it.

@@ -5,6 +5,7 @@
 // untouched.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -43,6 +44,9 @@ class AtomicFile {
 
   // Appends `bytes` to path(), every write checked (short writes, ENOSPC, EIO).
   void write(std::string_view bytes);
+  // Puts `bytes` at `offset` in path(), checked the same way: for writers that go back to
+  // fill in what they wrote (OpenEXR's table of block offsets).
+  void write_at(std::string_view bytes, std::uint64_t offset);
   // Puts path()'s contents at the target: rename(2) for a regular file, a checked copy for
   // a device or FIFO. Throws InputError naming the target on any failure (then nothing
   // new is left: the temporary is removed, the old file untouched).

@@ -16,26 +16,40 @@ namespace walk {
 
 namespace fs = std::filesystem;
 
+std::string disk_full_error(const std::string& target, std::uint64_t bytes) {
+  return "no space left writing " + target + " (" + std::to_string(bytes) + " bytes)";
+}
+
+bool is_disk_full(const InputError& e) {
+  return std::string(e.what()).find(std::strerror(ENOSPC)) != std::string::npos;
+}
+
 void write_or_say_disk_full(AtomicFile& file, std::string_view bytes) {
   try {
     file.write(bytes);
   } catch (const InputError& e) {
-    if (std::string(e.what()).find(std::strerror(ENOSPC)) == std::string::npos) throw;
-    throw InputError("no space left writing " + file.target() + " (" +
-                     std::to_string(bytes.size()) + " bytes)");
+    if (!is_disk_full(e)) throw;
+    throw InputError(disk_full_error(file.target(), bytes.size()));
   }
 }
 
-std::unique_ptr<AtomicFile> write_checked(
-    const std::string& path, std::string_view bytes,
+std::unique_ptr<AtomicFile> write_checked_with(
+    const std::string& path, const std::function<void(AtomicFile& file)>& fill,
     const std::function<std::string(const std::string& written)>& read_back) {
   auto file = std::make_unique<AtomicFile>(path);
-  write_or_say_disk_full(*file, bytes);
+  fill(*file);
   std::error_code ec;
   std::string error = fs::file_size(file->path(), ec) == 0 || ec ? "the image writer wrote nothing"
                                                                  : read_back(file->path());
   if (!error.empty()) throw InputError("cannot write " + path + ": " + error);
   return file;
+}
+
+std::unique_ptr<AtomicFile> write_checked(
+    const std::string& path, std::string_view bytes,
+    const std::function<std::string(const std::string& written)>& read_back) {
+  return write_checked_with(
+      path, [&](AtomicFile& file) { write_or_say_disk_full(file, bytes); }, read_back);
 }
 
 namespace {

@@ -17,19 +17,31 @@
 #include <vector>
 
 #include "solver/io/atomic_file.h"
+#include "solver/model/input_error.h"
 
 namespace walk {
 
 // A PNG's text chunks: keyword → text ("walk:seed" → "7"), each a tEXt chunk.
 using PngText = std::map<std::string, std::string>;
 
-// Appends `bytes` to `file`; a full disk is said as such, in one line: "no space left
-// writing TARGET (N bytes)". Other failures are AtomicFile's InputError.
+// How a full disk is said, in one line: "no space left writing TARGET (N bytes)", N the
+// whole file's size.
+std::string disk_full_error(const std::string& target, std::uint64_t bytes);
+// Whether `e` is AtomicFile's error for a full disk.
+bool is_disk_full(const InputError& e);
+
+// Appends `bytes` to `file`; a full disk is said as disk_full_error says it. Other
+// failures are AtomicFile's InputError.
 void write_or_say_disk_full(AtomicFile& file, std::string_view bytes);
 
-// Writes `bytes` into an AtomicFile for `path` and asks `read_back` (given the written
-// file's name) why it is not the image meant, "" when it is. Returns the file written but
-// not committed. Throws InputError "cannot write PATH: WHY" (or the full disk's line).
+// Has `fill` write an AtomicFile for `path` (an encoder streaming into it), then asks
+// `read_back` (given the written file's name) why it is not the image meant, "" when it
+// is. Returns the file written but not committed. Throws `fill`'s InputError, or
+// "cannot write PATH: WHY".
+std::unique_ptr<AtomicFile> write_checked_with(
+    const std::string& path, const std::function<void(AtomicFile& file)>& fill,
+    const std::function<std::string(const std::string& written)>& read_back);
+// The same with `bytes` written whole (write_or_say_disk_full).
 std::unique_ptr<AtomicFile> write_checked(
     const std::string& path, std::string_view bytes,
     const std::function<std::string(const std::string& written)>& read_back);
