@@ -15,7 +15,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 option(WALK_BUILD_TESTS "Build the Catch2 test suite" ON)
-option(WALK_BUILD_RENDER "Build raytrace/ and walk-render (Embree, OIIO)" ON)
+option(WALK_BUILD_RENDER "Build raytrace/ and walk-render (Embree, OpenEXR)" ON)
 option(WALK_BUILD_PREVIEW "Build preview/ and walk-preview (freeglut, OpenGL)" ON)
 option(WALK_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ON)
 option(WALK_WERROR "Treat compiler warnings as errors (scripts/test.sh turns it on)" OFF)

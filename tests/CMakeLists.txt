@@ -24,7 +24,7 @@ endfunction()
 
 walk_add_tests(model_tests solver/model LIBS walk_model)
 walk_add_tests(io_tests solver/io LIBS walk_io)
-if(TARGET walk_image_file)  # image_file_test.cpp: only a build with OpenImageIO has the unit
+if(TARGET walk_image_file)  # image_file_test.cpp: only a build with walk-render has the unit
   target_link_libraries(io_tests PRIVATE walk_image_file)
   target_compile_definitions(io_tests PRIVATE WALK_HAVE_IMAGE_FILE=1)
 endif()

@@ -1,8 +1,8 @@
 # walk-render, the program around the engine: its options and jobs, the four drivers, the
-# walk as a scene, the scene file, image files (OpenImageIO) and video (ffmpeg).
-# OpenImageIO brings ~260 shared libraries (~0.5 s of start-up), so it lives in a module,
-# walk_image_codec.so beside the programs, that image_io.cpp dlopens only for an image.
-find_package(OpenImageIO REQUIRED)
+# walk as a scene, the scene file, image files (PNG here, OpenEXR) and video (ffmpeg).
+# OpenEXR lives in a module, walk_image_codec.so beside the programs, that image_io.cpp
+# dlopens only for an EXR: a still written as PNG never loads it.
+find_package(OpenEXR CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Freetype REQUIRED)  # the strip's captions (text_raster.h)
 
@@ -30,7 +30,7 @@ target_link_libraries(walk_render_app PUBLIC walk_raytrace walk_cli walk_image_f
 add_library(walk_image_codec MODULE image_codec_module.cpp)
 target_include_directories(walk_image_codec PRIVATE
                            $<TARGET_PROPERTY:walk_render_app,INTERFACE_INCLUDE_DIRECTORIES>)
-target_link_libraries(walk_image_codec PRIVATE OpenImageIO::OpenImageIO)
+target_link_libraries(walk_image_codec PRIVATE OpenEXR::OpenEXR)
 set_target_properties(walk_image_codec PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 add_dependencies(walk_render_app walk_image_codec)

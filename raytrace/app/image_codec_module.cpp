@@ -1,13 +1,29 @@
-// walk_image_codec.so: images encoded by OpenImageIO into the caller's sink and decoded
-// from files (image_codec_module.h says why a module).
+// walk_image_codec.so: OpenEXR images encoded into the caller's sink and decoded from files
+// (image_codec_module.h says why a module), with OpenEXR's own library: it loads in a few
+// milliseconds, where OpenImageIO, which wrote them before, took 0.35–0.4 s to load.
 #include "raytrace/app/image_codec_module.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include <Imath/half.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIO.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <exception>
+#include <memory>
+#include <stdexcept>
 #include <string>
+#include <string_view>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -17,69 +33,154 @@ int fail(int status, const std::string& reason, char* error, std::size_t error_s
   return status;
 }
 
-OIIO::TypeDesc type_of(int is_float) {
-  return is_float != 0 ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
+// Metadata keys under OpenImageIO's names (which our files were first written with, and
+// which oiiotool shows) and the standard EXR attributes they are stored as.
+struct KeyName {
+  const char* ours;
+  const char* exr;
+};
+constexpr KeyName kStandardKeys[] = {
+    {"ImageDescription", "comments"}, {"DateTime", "capDate"}, {"Copyright", "owner"}};
+
+std::string exr_key(const std::string& key) {
+  for (const KeyName& k : kStandardKeys) {
+    if (key == k.ours) return k.exr;
+  }
+  return key;
+}
+std::string our_key(const std::string& key) {
+  for (const KeyName& k : kStandardKeys) {
+    if (key == k.exr) return k.ours;
+  }
+  return key;
 }
 
-// The writer's output, handed to the sink as it comes instead of gathered in memory: a
-// 1280x720 EXR is 19 MB, which a vector grown by doubling copied about twice over, and
-// the caller copied once more, every page of each copy a fault.
-class SinkOutput final : public OIIO::Filesystem::IOProxy {
+// "YYYY:MM:DD HH:MM:SS" in local time, the TIFF/EXIF form capDate takes.
+std::string date_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y:%m:%d %H:%M:%S", &local);
+  return text;
+}
+
+// Compression as OpenImageIO named it.
+Imf::Compression compression_of(const char* name) {
+  if (name == nullptr) return Imf::ZIP_COMPRESSION;
+  const std::string_view n(name);
+  if (n == "none") return Imf::NO_COMPRESSION;
+  if (n == "rle") return Imf::RLE_COMPRESSION;
+  if (n == "zips") return Imf::ZIPS_COMPRESSION;
+  if (n == "zip") return Imf::ZIP_COMPRESSION;
+  if (n == "piz") return Imf::PIZ_COMPRESSION;
+  if (n == "pxr24") return Imf::PXR24_COMPRESSION;
+  if (n == "b44") return Imf::B44_COMPRESSION;
+  if (n == "dwaa") return Imf::DWAA_COMPRESSION;
+  throw std::invalid_argument("unknown EXR compression '" + std::string(n) + "'");
+}
+
+// ZIP compresses each block of 16 rows on its own: OpenEXR's pool does them in parallel,
+// a pool the library keeps for the process (it has none until asked).
+void use_every_core() {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (Imf::globalThreadCount() != cores) Imf::setGlobalThreadCount(cores);
+}
+
+// The encoder's output, handed to the sink as it comes (each piece with its offset: OpenEXR
+// goes back to fill in its table of line-block offsets when the file is closed).
+class SinkStream final : public Imf::OStream {
  public:
-  SinkOutput(WalkByteSink sink, void* context)
-      : IOProxy("", Write), sink_(sink), context_(context) {}
-  const char* proxytype() const override { return "walk_sink"; }
-  size_t write(const void* buf, size_t size) override {
-    const size_t wrote = pwrite(buf, size, m_pos);
-    m_pos += int64_t(wrote);
-    return wrote;
-  }
-  size_t pwrite(const void* buf, size_t size, int64_t offset) override {
-    if (refused_ || offset < 0) return 0;
-    if (sink_(context_, static_cast<const unsigned char*>(buf), size, uint64_t(offset)) != 0) {
-      refused_ = true;  // the caller says why; the writer only needs to stop
-      return 0;
+  SinkStream(const char* file_name, WalkByteSink sink, void* context)
+      : Imf::OStream(file_name), sink_(sink), context_(context) {}
+  void write(const char c[], int n) override {
+    if (sink_(context_, reinterpret_cast<const unsigned char*>(c), std::size_t(n), position_) !=
+        0) {
+      throw std::runtime_error("the file refused a write");  // the caller says why
     }
-    end_ = std::max(end_, offset + int64_t(size));
-    return size;
+    position_ += uint64_t(n);
   }
-  size_t size() const override { return size_t(end_); }
-  bool refused() const { return refused_; }
+  uint64_t tellp() override { return position_; }
+  void seekp(uint64_t position) override { position_ = position; }
 
  private:
   WalkByteSink sink_;
   void* context_;
-  int64_t end_ = 0;
-  bool refused_ = false;
+  uint64_t position_ = 0;
 };
+
+// The image as OpenEXR channels: float layers stay float; 8-bit values become half
+// floats v/255, as OpenImageIO stored them (EXR has no 8-bit channels).
+void encode(const WalkImageLayout& layout, const void* pixels, const char* file_name,
+            WalkByteSink sink, void* context) {
+  const int n = layout.channels;
+  std::vector<std::string> names(static_cast<size_t>(n));
+  for (int c = 0; c < n; ++c) {
+    names[size_t(c)] = layout.channel_names ? layout.channel_names[c]
+                       : c < 4              ? std::string(1, "RGBA"[c])
+                                            : "channel" + std::to_string(c);
+  }
+  Imf::Header header(layout.width, layout.height);
+  header.compression() = compression_of(layout.compression);
+  header.insert("Software", Imf::StringAttribute("walk-render"));
+  header.insert("capDate", Imf::StringAttribute(date_now()));
+  for (int i = 0; i < layout.attribute_count; ++i) {
+    header.insert(exr_key(layout.attributes[2 * i]),
+                  Imf::StringAttribute(layout.attributes[2 * i + 1]));
+  }
+  const size_t count = size_t(layout.width) * size_t(layout.height);
+  std::vector<half> halves;
+  if (layout.is_float == 0) {
+    const auto* bytes = static_cast<const unsigned char*>(pixels);
+    halves.resize(count * size_t(n));
+    for (size_t i = 0; i < halves.size(); ++i) halves[i] = half(float(bytes[i]) / 255.0f);
+  }
+  const Imf::PixelType type = layout.is_float != 0 ? Imf::FLOAT : Imf::HALF;
+  const size_t value_size = layout.is_float != 0 ? sizeof(float) : sizeof(half);
+  const char* base = layout.is_float != 0 ? static_cast<const char*>(pixels)
+                                          : reinterpret_cast<const char*>(halves.data());
+  Imf::FrameBuffer frame;
+  for (int c = 0; c < n; ++c) {
+    header.channels().insert(names[size_t(c)], Imf::Channel(type));
+    // Slices only read, though OpenEXR's type says char*.
+    frame.insert(names[size_t(c)],
+                 Imf::Slice(type, const_cast<char*>(base + size_t(c) * value_size),
+                            size_t(n) * value_size, size_t(n) * value_size * size_t(layout.width)));
+  }
+  use_every_core();
+  SinkStream stream(file_name, sink, context);
+  Imf::OutputFile file(stream, header);
+  file.setFrameBuffer(frame);
+  file.writePixels(layout.height);
+}
+
+// The file's channels in the order a reader expects them: R, G, B, A first (a colour
+// image's channels 0–2 are its colour), then the others as the file lists them (by name).
+std::vector<std::string> reading_order(const Imf::ChannelList& channels) {
+  std::vector<std::string> names;
+  for (const char* first : {"R", "G", "B", "A"}) {
+    if (channels.findChannel(first)) names.emplace_back(first);
+  }
+  for (auto c = channels.begin(); c != channels.end(); ++c) {
+    if (std::find(names.begin(), names.end(), c.name()) == names.end())
+      names.emplace_back(c.name());
+  }
+  return names;
+}
 
 }  // namespace
 
 extern "C" __attribute__((visibility("default"))) int walk_image_encode(
     const WalkImageLayout* layout, const void* pixels, const char* file_name, WalkByteSink sink,
     void* sink_context, char* error, std::size_t error_size) {
-  const OIIO::TypeDesc type = type_of(layout->is_float);
-  OIIO::ImageSpec spec(layout->width, layout->height, layout->channels, type);
-  if (layout->channel_names) {
-    spec.channelnames.assign(layout->channel_names, layout->channel_names + layout->channels);
+  if (std::string_view(layout->format) != "exr") {
+    return fail(1, "this module writes only EXR, not " + std::string(layout->format), error,
+                error_size);
   }
-  spec.z_channel = layout->z_channel;
-  if (layout->compression) spec.attribute("compression", layout->compression);
-  spec.attribute("Software", "walk-render");
-  for (int i = 0; i < layout->attribute_count; ++i) {
-    spec.attribute(layout->attributes[2 * i], layout->attributes[2 * i + 1]);
-  }
-  auto out = OIIO::ImageOutput::create(layout->format);
-  SinkOutput file(sink, sink_context);
-  bool ok = out && out->supports("ioproxy") && out->set_ioproxy(&file) &&
-            out->open(file_name, spec) && out->write_image(type, pixels);
-  std::string reason = out ? out->geterror() : OIIO::geterror();
-  if (out) ok = out->close() && ok;
-  ok = ok && !file.refused();
-  if (!ok) {
-    if (reason.empty() && out) reason = out->geterror();
-    if (reason.empty() && file.refused()) reason = "the file refused a write";
-    return fail(1, reason.empty() ? "the image writer failed" : reason, error, error_size);
+  try {
+    encode(*layout, pixels, file_name, sink, sink_context);
+  } catch (const std::exception& e) {
+    return fail(1, e.what(), error, error_size);
   }
   return 0;
 }
@@ -89,27 +190,54 @@ extern "C" __attribute__((visibility("default"))) int walk_image_read(const char
                                                                       const WalkImageReader* reader,
                                                                       char* error,
                                                                       std::size_t error_size) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) return fail(kWalkImageUnopenable, OIIO::geterror(), error, error_size);
-  const OIIO::ImageSpec& spec = in->spec();
-  std::vector<const char*> names;
-  for (const std::string& name : spec.channelnames) names.push_back(name.c_str());
-  void* pixels =
-      reader->header(reader->context, spec.width, spec.height, spec.nchannels, names.data());
-  for (const OIIO::ParamValue& p : spec.extra_attribs) {
-    if (p.type() == OIIO::TypeDesc::STRING) {
-      reader->attribute(reader->context, p.name().c_str(), p.get_string().c_str());
+  std::unique_ptr<Imf::InputFile> in;
+  try {
+    in = std::make_unique<Imf::InputFile>(path);
+  } catch (const std::exception& e) {
+    return fail(kWalkImageUnopenable, e.what(), error, error_size);
+  }
+  const Imf::Header& header = in->header();
+  const Imath::Box2i window = header.dataWindow();
+  const int width = window.max.x - window.min.x + 1, height = window.max.y - window.min.y + 1;
+  const std::vector<std::string> names = reading_order(header.channels());
+  std::vector<const char*> name_pointers;
+  for (const std::string& name : names) name_pointers.push_back(name.c_str());
+  void* pixels = reader->header(reader->context, width, height, static_cast<int>(names.size()),
+                                name_pointers.data());
+  for (auto a = header.begin(); a != header.end(); ++a) {
+    if (const auto* text = dynamic_cast<const Imf::StringAttribute*>(&a.attribute())) {
+      reader->attribute(reader->context, our_key(a.name()).c_str(), text->value().c_str());
     }
   }
-  int status = kWalkImageRead;
-  if (pixels) {
-    const int count = channels < 0 ? spec.nchannels : channels;
-    const OIIO::TypeDesc want = type_of(is_float);
-    const bool native = spec.channelformats.empty() && spec.format == want;
-    if (!in->read_image(0, 0, 0, count, native ? OIIO::TypeDesc::UNKNOWN : want, pixels)) {
-      status = fail(kWalkImageShort, in->geterror(), error, error_size);
+  if (!pixels) return kWalkImageRead;
+  const size_t count = size_t(channels < 0 ? int(names.size()) : channels);
+  const size_t values = size_t(width) * size_t(height) * count;
+  // Floats straight into the caller's buffer; bytes through floats, rounded and clamped.
+  std::vector<float> floats(is_float != 0 ? 0 : values);
+  char* base = is_float != 0 ? static_cast<char*>(pixels) : reinterpret_cast<char*>(floats.data());
+  const size_t x_stride = count * sizeof(float), y_stride = x_stride * size_t(width);
+  // Slices address the data window's pixels from (0, 0) of the file's coordinates.
+  const std::ptrdiff_t origin = -std::ptrdiff_t(window.min.x) * std::ptrdiff_t(x_stride) -
+                                std::ptrdiff_t(window.min.y) * std::ptrdiff_t(y_stride);
+  Imf::FrameBuffer frame;
+  for (size_t c = 0; c < count && c < names.size(); ++c) {
+    frame.insert(names[c], Imf::Slice(Imf::FLOAT, base + origin + std::ptrdiff_t(c * sizeof(float)),
+                                      x_stride, y_stride));
+  }
+  try {
+    // A cut file opens (OpenEXR rebuilds the offsets it lacks) but is not complete.
+    if (!in->isComplete()) throw std::runtime_error("the file ends before its last pixels");
+    in->setFrameBuffer(frame);
+    in->readPixels(window.min.y, window.max.y);
+  } catch (const std::exception& e) {
+    return fail(kWalkImageShort, e.what(), error, error_size);
+  }
+  if (is_float == 0) {
+    auto* bytes = static_cast<unsigned char*>(pixels);
+    for (size_t i = 0; i < values; ++i) {
+      const float v = std::isnan(floats[i]) ? 0.0f : std::clamp(floats[i], 0.0f, 1.0f);
+      bytes[i] = static_cast<unsigned char>(v * 255.0f + 0.5f);
     }
   }
-  in->close();
-  return status;
+  return kWalkImageRead;
 }

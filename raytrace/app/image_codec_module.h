@@ -1,9 +1,10 @@
-// The entry points of walk_image_codec.so, the module that encodes and decodes images with
-// OpenImageIO. Debian's OpenImageIO pulls in some 260 shared libraries (~0.5 s before
-// main), so walk-render does not link it: image_io.cpp loads the module (LoadableModule)
-// only when an image is written or read. A C interface, so that the two sides share no
-// C++ objects across the dlopen boundary; everything else about image files (atomic
-// writes, read-back checks, the EXR's layers) stays in image_io.cpp.
+// The entry points of walk_image_codec.so, the module that encodes and decodes EXR images
+// with OpenEXR. PNG needs no module (solver/io/image_file.h encodes it with zlib), so
+// walk-render does not link OpenEXR: image_io.cpp loads the module (LoadableModule) only
+// when an EXR is written or read, and a PNG-only run never maps it. (The module wrote
+// through OpenImageIO once, whose ~260 shared libraries took 0.35–0.4 s to load.) A C interface, so
+// that the two sides share no C++ objects across the dlopen boundary; everything else about image
+// files (atomic writes, read-back checks, the EXR's layers) stays in image_io.cpp.
 #pragma once
 
 #include <cstddef>
@@ -21,12 +22,12 @@ extern "C" {
 
 // An image to encode: `channels` interleaved values a pixel, 8-bit unsigned or 32-bit float.
 struct WalkImageLayout {
-  const char* format;  // OIIO's name for the writer: "png" or "exr"
+  const char* format;  // the writer: "exr" (the only one the module has)
   int width, height, channels;
   int is_float;                      // 0: uint8, 1: float
-  const char* const* channel_names;  // `channels` names, or null for OIIO's defaults
+  const char* const* channel_names;  // `channels` names, or null for R, G, B, A
   int z_channel;                     // the depth channel's index, or -1
-  const char* compression;           // or null for the writer's default
+  const char* compression;           // OpenImageIO's names ("zip", "piz", …), or null: ZIP
   const char* const* attributes;     // key, value, key, value, … (strings)
   int attribute_count;               // pairs
 };

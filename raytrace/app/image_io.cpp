@@ -31,7 +31,7 @@ std::string lower_extension(const std::string& path) {
 // The module, loaded for each image (a second load finds it already mapped).
 LoadableModule codec() {
   return LoadableModule(kImageCodecModule, "read or write images",
-                        "build walk-render with libopenimageio-dev");
+                        "build walk-render with libopenexr-dev");
 }
 
 // What an image file is made of, as the module's C interface takes it.

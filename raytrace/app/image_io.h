@@ -1,8 +1,8 @@
-// Writing images through OpenImageIO: OpenEXR (linear 32-bit float, with
-// albedo, normal and depth layers) and PNG (tone-mapped sRGB, dithered). Both carry the
-// render's parameters as metadata. Both are written through an AtomicFile and read back
-// before they replace anything, so a crash, Ctrl-C or a full disk never leaves a
-// half-written file; a symlink stays a link, a device a device.
+// Writing images: OpenEXR (linear 32-bit float, with
+// albedo, normal and depth layers; OpenEXR's library, in a module loaded for an EXR) and PNG
+// (tone-mapped sRGB, dithered). Both carry the render's parameters as metadata. Both are written
+// through an AtomicFile and read back before they replace anything, so a crash, Ctrl-C or a full
+// disk never leaves a half-written file; a symlink stays a link, a device a device.
 #pragma once
 
 #include <map>

@@ -142,12 +142,12 @@ constexpr auto kStaleTemporaryAge = std::chrono::minutes(10);
 // measured with /usr/bin/time's peak RSS of a 2000x2000 still less a 32x18 one's: at
 // --noise 0 to PNG 137 B a pixel (the renderer's sums, 88 B, and the Image's layers, 44 B,
 // at once); adaptively 57 B more (the half-buffers and their scratch); to EXR some 12 B a
-// pixel less than to PNG (the encoding now streams to the file), but OpenImageIO's
-// libraries take 130 MB whatever the size. A scene file of 100 000 spheres took 170 MB
+// pixel less than to PNG (the encoding now streams to the file), and OpenEXR's library
+// and thread pool 2 MB (OpenImageIO's took 130 MB). A scene file of 100 000 spheres took 170 MB
 // more than one of 20.
 constexpr double kFilmBytesPerPixel = 140;     // --noise 0, either format
 constexpr double kAdaptiveBytesPerPixel = 60;  // --noise > 0 (the default)
-constexpr double kExrLibraryBytes = 130e6;     // OpenImageIO, loaded to write an EXR
+constexpr double kExrLibraryBytes = 2e6;       // OpenEXR, loaded to write an EXR
 constexpr double kBytesPerPrimitive = 2000;    // the JSON document, its positions, the BVH
 
 // What this machine can give: MemAvailable, or WALK_RENDER_MEMORY_MB when that is lower

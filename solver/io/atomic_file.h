@@ -12,7 +12,7 @@
 
 namespace walk {
 
-// An output file in the making. Writers that need a file name (OpenImageIO, ffmpeg) write
+// An output file in the making. Writers that need a file name (ffmpeg) write
 // to path(); others call write(). commit() puts the result in place; destroying an
 // uncommitted AtomicFile removes what was written, so an exception or an error return
 // leaves nothing behind.
@@ -21,7 +21,7 @@ namespace walk {
 // (O_CREAT|O_EXCL|O_NOFOLLOW, a random name) in the target's folder, with the replaced
 // file's permission bits, renamed over the target by commit(); for a device or FIFO, a
 // temporary in TMPDIR whose bytes commit() copies into the device. So a writer that cannot
-// seek or does not check its writes (OIIO's PNG writer) still writes to a plain file the
+// seek or does not check its writes still writes to a plain file the
 // caller can check before commit().
 class AtomicFile {
  public:

@@ -2,9 +2,10 @@
 // walk-preview's snapshot): the file's bytes written through an AtomicFile with every write
 // checked (a full disk is "no space left writing TARGET (N bytes)"), then read back before
 // it may replace anything; the caller commits it, alone or with the other outputs of its
-// run. PNG is encoded here, with zlib, and read back pixel for pixel: OpenImageIO (which
-// walk-render keeps for EXR, in a module) costs some 260 shared libraries to load, more
-// than a small still takes to render.
+// run. PNG is encoded here, with zlib, and read back pixel for pixel; walk-render's EXRs are
+// encoded by OpenEXR in a module (raytrace/app/image_codec_module.h). OpenImageIO, which
+// wrote both once, cost some 260 shared libraries to load, more than a small still takes
+// to render.
 #pragma once
 
 #include <cstdint>

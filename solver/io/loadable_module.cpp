@@ -12,7 +12,7 @@ void LoadableModule::Close::operator()(void* handle) const {
   dlclose(handle);
 }
 
-// RTLD_NODELETE: glib's type system and OpenImageIO's plugins and threads cannot be
+// RTLD_NODELETE: glib's type system and OpenEXR's thread pool cannot be
 // unloaded safely, so dlclose keeps the code mapped and only drops the reference (and a
 // second load finds it already there).
 LoadableModule::LoadableModule(const std::string& file_name, std::string purpose,

@@ -1,6 +1,7 @@
 // A shared module beside the running program, opened with dlopen only when it is needed.
 // Some outputs need libraries that cost more start-up than the rest of a program (librsvg
-// for PNG plots, ~40 libraries; OpenImageIO for walk-render's images, ~260), and most
+// for PNG plots, ~40 libraries; it was OpenImageIO's ~260 for walk-render's EXRs, now
+// OpenEXR's handful), and most
 // runs never write them, so those outputs live in modules with a C interface, loaded here.
 #pragma once
 

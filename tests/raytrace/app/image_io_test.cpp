@@ -2,9 +2,12 @@
 // piece at a time: every value lands bit for bit (read by oiiotool, not by our own
 // reader), and the line-block offset table that OpenEXR goes back to fill in when it closes
 // the file points at each block (checked from the file's bytes, by the format's layout).
+// The text goes under the names other tools read, 8-bit images as half floats, and the
+// module brings OpenEXR's few libraries, not OpenImageIO's.
 #include <unistd.h>
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -13,6 +16,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -128,4 +132,108 @@ TEST_CASE("an EXR's offset table, filled in last, points at each of its line blo
     const uint64_t end = offsets[b] + 8 + little_endian(bytes, offsets[b] + 4, 4);
     CHECK(end == (b + 1 < blocks ? offsets[b + 1] : bytes.size()));
   }
+}
+
+namespace {
+
+// The shared objects mapped into this process, by file name.
+std::set<std::string> mapped_libraries() {
+  std::ifstream maps("/proc/self/maps");
+  std::set<std::string> names;
+  for (std::string line; std::getline(maps, line);) {
+    const size_t slash = line.rfind('/');
+    if (slash != std::string::npos && line.find(".so", slash) != std::string::npos) {
+      names.insert(line.substr(slash + 1));
+    }
+  }
+  return names;
+}
+
+}  // namespace
+
+TEST_CASE("an EXR's text is kept under the names other tools read it by") {
+  const fs::path folder = fresh_folder("text");
+  const fs::path exr = folder / "still.exr";
+  walk::rt::write_image(exr.string(), pattern(), {},
+                        {{"ImageDescription", "a still of the stick"}, {"walk:frame", "7"}});
+  // The description is EXR's standard `comments` attribute, the date its `capDate`, as
+  // OpenImageIO stores them (and oiiotool shows them under their TIFF names).
+  const std::string bytes = read_bytes(exr);
+  CHECK(bytes.find(std::string("comments\0string\0", 16)) != std::string::npos);
+  CHECK(bytes.find(std::string("capDate\0string\0", 15)) != std::string::npos);
+  const walk::testing::ShellRun info =
+      walk::testing::run_in(folder, "oiiotool --info -v still.exr");
+  REQUIRE(info.status == 0);
+  CHECK(info.out.find("ImageDescription: \"a still of the stick\"") != std::string::npos);
+  CHECK(info.out.find("walk:frame: \"7\"") != std::string::npos);
+  CHECK(info.out.find("Software: \"walk-render\"") != std::string::npos);
+  const size_t date = info.out.find("DateTime: \"");
+  REQUIRE(date != std::string::npos);
+  int year = 0, month = 0, day = 0, hour = 0, minute = 0, second = 0;
+  CHECK(std::sscanf(info.out.c_str() + date, "DateTime: \"%4d:%2d:%2d %2d:%2d:%2d\"", &year, &month,
+                    &day, &hour, &minute, &second) == 6);
+  CHECK(year >= 2024);
+  // Our own reader gives the same names back.
+  const auto metadata = walk::rt::read_metadata(exr.string());
+  REQUIRE(metadata.has_value());
+  CHECK(metadata->at("ImageDescription") == "a still of the stick");
+  CHECK(metadata->at("walk:frame") == "7");
+  CHECK(metadata->at("Software") == "walk-render");
+  CHECK(metadata->count("DateTime") == 1);
+  CHECK(metadata->count("comments") == 0);
+}
+
+TEST_CASE("8-bit pixels go to EXR as half floats v/255 and read back as the same bytes") {
+  const fs::path folder = fresh_folder("bytes");
+  const fs::path exr = folder / "bytes.exr";
+  // 16 x 16 pixels of three channels: every byte value in every channel.
+  const int width = 16, height = 16;
+  std::vector<uint8_t> rgb(size_t(width) * height * 3);
+  for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = uint8_t((i / 3 + 85 * (i % 3)) % 256);
+  walk::rt::write_srgb8(exr.string(), width, height, rgb, {});
+  int w = 0, h = 0;
+  const auto back = walk::rt::read_srgb8(exr.string(), &w, &h);
+  REQUIRE(back.has_value());
+  CHECK(w == width);
+  CHECK(h == height);
+  CHECK(*back == rgb);
+  // As another reader sees it: half floats within half's rounding (10 stored bits of
+  // mantissa: within 2^-11 of the value, relative) of v/255.
+  const walk::testing::ShellRun dump =
+      walk::testing::run_in(folder, "oiiotool --info -v --dumpdata bytes.exr");
+  REQUIRE(dump.status == 0);
+  CHECK(dump.out.find("half openexr") != std::string::npos);
+  std::stringstream lines(dump.out);
+  int pixels = 0;
+  for (std::string line; std::getline(lines, line);) {
+    int x = 0, y = 0, used = 0;
+    if (std::sscanf(line.c_str(), " Pixel (%d, %d):%n", &x, &y, &used) != 2) continue;
+    std::stringstream values(line.substr(size_t(used)));
+    for (size_t c = 0; c < 3; ++c) {
+      float v = -1.0f;
+      values >> v;
+      const float want = float(rgb[(size_t(y) * width + size_t(x)) * 3 + c]) / 255.0f;
+      INFO("pixel (" << x << ", " << y << ") channel " << c);
+      CHECK(std::abs(v - want) <= want * 0x1p-11f);
+    }
+    ++pixels;
+  }
+  CHECK(pixels == width * height);
+}
+
+TEST_CASE("writing an EXR maps OpenEXR's few libraries, not OpenImageIO's hundreds") {
+  // OpenImageIO, which wrote EXRs before, brought some 260 libraries and 0.35-0.4 s of
+  // loading into every process that wrote one; OpenEXR's are a handful.
+  const std::set<std::string> before = mapped_libraries();
+  walk::rt::write_image((fresh_folder("libraries") / "a.exr").string(), pattern(), {}, {});
+  const std::set<std::string> after = mapped_libraries();
+  const auto has = [&](const std::string& part) {
+    return std::any_of(after.begin(), after.end(),
+                       [&](const std::string& n) { return n.find(part) != std::string::npos; });
+  };
+  CHECK(has("walk_image_codec.so"));
+  CHECK(has("libOpenEXR-"));
+  CHECK_FALSE(has("libOpenImageIO"));
+  INFO(before.size() << " libraries before the first EXR, " << after.size() << " after");
+  CHECK(after.size() <= before.size() + 12);
 }

@@ -278,8 +278,9 @@ TEST_CASE("a job that will not fit in memory is refused before it starts, naming
   // 16384x16384 needs ~40 GB and died with "internal error: std::bad_alloc".
   const Outcome big = run("still --size 4000x4000 -o " + (folder / "big.exr").string(), cap);
   CHECK(big.status == 2);
-  // 16e6 pixels × (140 + 60 adaptive) B, and OpenImageIO's 130 MB (run.cpp's measured costs).
-  CHECK(big.err.find("--size 4000x4000 needs about 3.33 GB") != std::string::npos);
+  // 16e6 pixels × (140 + 60 adaptive) B, and OpenEXR's 2 MB (run.cpp's measured costs):
+  // 3.202 GB, to three figures.
+  CHECK(big.err.find("--size 4000x4000 needs about 3.2 GB") != std::string::npos);
   CHECK(big.err.find("0.1 GB available") != std::string::npos);
   CHECK(lines(big.err) == 1);
   CHECK(names_in(folder).empty());
