@@ -40,9 +40,9 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
     corner_ = -half_h * right_ + half_v * up_;
     per_x_ = (2.0f * half_h / width_) * right_;
     per_y_ = (-2.0f * half_v / height_) * up_;
-    // The footprint no longer grows with distance: one pixel's width at the target's
-    // distance, which is where the ground under the figure lies.
-    spread_ = ortho_height_ / height_ / std::max(glm::length(desc.target - desc.eye), 1e-3f);
+    // The footprint does not grow with distance: one pixel's width everywhere.
+    spread_ = 0.0f;
+    footprint_ = ortho_height_ / height_;
   }
 }
 

@@ -23,7 +23,7 @@ class Camera {
     if (ortho_height_ > 0.0f) {
       Vec3f origin = eye_ + corner_ + film.x * per_x_ + film.y * per_y_;
       if (!travel_.empty()) origin += travel_at(time);
-      return {origin, forward_, std::numeric_limits<float>::infinity(), time, spread_};
+      return {origin, forward_, std::numeric_limits<float>::infinity(), time, spread_, footprint_};
     }
     // forward + sx right + sy up with sx = (2x/w − 1) tan_h, sy = (1 − 2y/h) tan_v, expanded.
     Vec3f direction = glm::normalize(corner_ + film.x * per_x_ + film.y * per_y_);
@@ -50,8 +50,9 @@ class Camera {
   float tan_half_v_, aspect_;
   float width_, height_;
   float aperture_, focus_;
-  float ortho_height_;  // m; 0: perspective
-  float spread_;        // one pixel's angular width
+  float ortho_height_;      // m; 0: perspective
+  float spread_;            // one pixel's angular width (0 for an orthographic camera)
+  float footprint_ = 0.0f;  // one pixel's width at the film (an orthographic camera's)
   // The unnormalised direction through film point (x, y) is corner_ + x·per_x_ + y·per_y_.
   Vec3f corner_, per_x_, per_y_;
   std::vector<Vec3f> travel_;

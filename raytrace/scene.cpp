@@ -243,7 +243,8 @@ void Scene::shade_ground(const Ray& ray, SurfaceHit& hit) const {
   if (g.checker_size <= 0.0f) return;
   // The footprint stretches as the ground turns away from the ray.
   const float cos_theta = std::max(std::abs(ray.direction.y), 0.1f);
-  const float width = std::max(hit.t * ray.spread / cos_theta / g.checker_size, 1e-4f);
+  const float footprint = ray.footprint + hit.t * ray.spread;
+  const float width = std::max(footprint / cos_theta / g.checker_size, 1e-4f);
   hit.blend = filtered_checker(p.x / g.checker_size, p.z / g.checker_size, width);
 }
 

@@ -32,8 +32,12 @@ class EmbreeDevice {
 struct Ray {
   Vec3f origin, direction;
   float t_max;
-  float time;           // within the shutter, [0, 1]
-  float spread = 0.0f;  // footprint width per unit distance (camera rays: one pixel's)
+  float time;  // within the shutter, [0, 1]
+  // A camera ray's footprint, one pixel wide, for texture filtering: width = footprint +
+  // t · spread at distance t (a cone from a pinhole: footprint 0; parallel rays from an
+  // orthographic film: spread 0). Other rays have neither: no filtering.
+  float spread = 0.0f;     // width per unit distance
+  float footprint = 0.0f;  // width at the origin
 };
 
 enum class SurfaceKind { Figure, Ground, Light };

@@ -178,6 +178,10 @@ TEST_CASE("camera: an orthographic camera's rays are parallel, from a film of or
   CHECK(glm::length(top_left.origin - Vec3f(-half_w, 2.0f, 5.0f)) < 1e-5f);
   CHECK(glm::length(bottom_right.origin - Vec3f(half_w, 0.0f, 5.0f)) < 1e-5f);
   CHECK(glm::length(centre.origin - c.eye) < 1e-5f);
-  // A pixel's footprint is its width (2 m / 180) at the target's distance, 5 m.
-  CHECK(centre.spread * 5.0f == Approx(2.0f / kHeight));
+  // A pixel's footprint is its width, 2 m / 180, at every distance (it was that width only
+  // at the target's distance, 5 m, and grew with distance like a pinhole's).
+  for (const Ray& r : {top_left, bottom_right, centre}) {
+    CHECK(r.footprint == Approx(2.0f / kHeight));
+    CHECK(r.spread == 0.0f);
+  }
 }
