@@ -208,4 +208,18 @@ void draw_ruler(Srgb8Image& plate, const TextRaster& text, const PlateLayout& la
   }
 }
 
+void add_panel_text(std::map<std::string, std::string>& text, const PlateLayout& layout, int i,
+                    const Caption& caption, const std::optional<PanelScale>& scale) {
+  const std::string key = "walk:panel_" + std::to_string(i + 1);
+  text[key] = caption.detail.empty() ? caption.title : caption.title + "; " + caption.detail;
+  const auto [x, y] = layout.origin(i);
+  text[key + "_box"] = std::to_string(x) + " " + std::to_string(y) + " " +
+                       std::to_string(layout.panel_width) + " " +
+                       std::to_string(layout.panel_height);
+  if (scale) {
+    text[key + "_scale"] =
+        format_number(scale->x_at_centre) + " " + format_number(scale->pixels_per_metre);
+  }
+}
+
 }  // namespace walk::rt

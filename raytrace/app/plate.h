@@ -6,6 +6,7 @@
 
 #include <array>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -96,5 +97,15 @@ void draw_ruler(Srgb8Image& plate, const TextRaster& text, const PlateLayout& la
 inline constexpr std::array<uint8_t, 3> kPlatePaper{246, 244, 238};
 inline constexpr std::array<uint8_t, 3> kPlateInk{24, 24, 28};
 inline constexpr std::array<uint8_t, 3> kPlateTick{120, 120, 124};  // the ruler's tenths
+
+// Panel i's caption, place and scale as text for the plate's files, so that the EXR, which
+// has no captions or ruler drawn on it (its pixels stay linear light), still says them:
+//   walk:panel_N        "TITLE; DETAIL" (N = i + 1, as the caption numbers it)
+//   walk:panel_N_box    "X Y W H", the panel's pixels in the plate (top left, size)
+//   walk:panel_N_scale  "X0 PPM" for a side view: the walk's x (m) at the panel's middle
+//                       column, and pixels a metre (negative where x grows to the left), so
+//                       column = W/2 + (x − X0)·PPM, as the PNG's ruler reads
+void add_panel_text(std::map<std::string, std::string>& text, const PlateLayout& layout, int i,
+                    const Caption& caption, const std::optional<PanelScale>& scale);
 
 }  // namespace walk::rt

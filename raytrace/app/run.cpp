@@ -413,25 +413,28 @@ bool Run::render_plate(const ImageJob& job, int position, ProgressBar& bar,
                  kCaptionFont);
   }
   RenderResult total;
+  Metadata panels;  // each panel's caption, place and scale, in the files' text
   const std::string label = job.number == 0 ? "plate" : "contact sheet";
   for (int i = 0; i < n && !total.partial; ++i) {
     const SceneDesc desc = job.panels[size_t(i)].scene();
     RenderResult r = render_scene(device_, desc, settings(layout.panel_width, layout.panel_height),
                                   interrupt_.flag(),
                                   [&](double f) { bar.update(position, (i + f) / n, label); });
+    const std::optional<PanelScale> scale = side_scale(desc.camera, layout.panel_height);
+    add_panel_text(panels, layout, i, job.panels[size_t(i)].caption, scale);
     place_panel(linear, r.image, layout, i);
     place_panel(paper, to_srgb8(r.image, ToneSettings{options_.exposure}), layout, i);
     if (text) {
       // A side view's ruler, then the caption under it (draw_caption keeps the band's top).
-      if (const std::optional<PanelScale> scale = side_scale(desc.camera, layout.panel_height))
-        draw_ruler(paper, *text, layout, i, *scale);
+      if (scale) draw_ruler(paper, *text, layout, i, *scale);
       draw_caption(paper, *text, layout, i, job.panels[size_t(i)].caption);
     }
     total.spp = std::max(total.spp, r.spp);
     total.seconds += r.seconds;
     total.partial = r.partial;
   }
-  const Metadata md = metadata(job.number, total, fingerprint(job));
+  Metadata md = metadata(job.number, total, fingerprint(job));
+  md.insert(panels.begin(), panels.end());
   OutputBatch outputs;
   std::vector<std::string> written;
   for (const std::string& path : job.paths) {

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -427,5 +429,54 @@ TEST_CASE("walk-render strip: a plate of numbered, captioned panels and a contac
   CHECK(twelve.columns == 6);
   CHECK(w == twelve.width);
   CHECK(h == twelve.height);
+  std::filesystem::remove_all(folder);
+}
+
+TEST_CASE("walk-render strip: the EXR, which has no captions drawn, says them in its text") {
+  const std::string render = std::string(WALK_BINARY_DIR) + "/walk-render";
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() /
+                                       ("walk-render-plate-text-" + std::to_string(getpid()));
+  std::filesystem::create_directories(folder);
+  const std::string exr = (folder / "strip.exr").string();
+  const std::string dump = (folder / "panel.json").string();
+  REQUIRE(std::system((render + " strip --figure stick --steps 2 --poses 4 --spp 1 --noise 0 " +
+                       "--threads 1 -q --format both -o " + (folder / "strip.png").string() +
+                       " --dump-scene " + dump + " 2>/dev/null")
+                          .c_str()) == 0);
+  const auto text = walk::rt::read_metadata(exr);
+  REQUIRE(text.has_value());
+  const auto png_text = walk::rt::read_metadata((folder / "strip.png").string());
+  REQUIRE(png_text.has_value());
+  // The first panel's camera, from the scene it dumped: a side view's film ortho_height
+  // metres tall, centred on the eye's x.
+  std::ifstream dumped(dump);
+  const std::string json((std::istreambuf_iterator<char>(dumped)),
+                         std::istreambuf_iterator<char>());
+  auto number_after = [&](const std::string& key) {
+    const size_t at = json.find(key);
+    REQUIRE(at != std::string::npos);
+    return std::strtod(json.c_str() + json.find_first_of("-0123456789", at + key.size()), nullptr);
+  };
+  const double ortho_height = number_after("\"ortho_height\"");
+  const double eye_x = number_after("\"eye\"");
+  const PlateLayout p = plate_layout(4, 1600, 0);
+  for (int i = 0; i < 4; ++i) {
+    const std::string key = "walk:panel_" + std::to_string(i + 1);
+    INFO(key);
+    REQUIRE(text->count(key) == 1);
+    CHECK(text->at(key).rfind(std::to_string(i + 1) + " ", 0) == 0);  // numbered as drawn
+    CHECK(text->at(key).find("frame ") != std::string::npos);
+    const auto [x0, y0] = p.origin(i);
+    CHECK(text->at(key + "_box") == std::to_string(x0) + " " + std::to_string(y0) + " " +
+                                        std::to_string(p.panel_width) + " " +
+                                        std::to_string(p.panel_height));
+    double centre = 0.0, pixels_per_metre = 0.0;
+    REQUIRE(std::sscanf(text->at(key + "_scale").c_str(), "%lf %lf", &centre, &pixels_per_metre) ==
+            2);
+    CHECK(std::abs(pixels_per_metre) == Approx(p.panel_height / ortho_height).epsilon(1e-6));
+    if (i == 0) CHECK(centre == Approx(eye_x).margin(1e-6));
+    CHECK(png_text->at(key) == text->at(key));  // the PNG's text says the same
+  }
+  CHECK(text->count("walk:panel_5") == 0);
   std::filesystem::remove_all(folder);
 }
