@@ -25,18 +25,39 @@ double nudge_step(const walk::ParamSpec& spec) {
   return 0.01;  // metres: lengths of the figure, 1 cm
 }
 
+int param_value_column() {
+  static const int column = [] {
+    size_t longest = 0;
+    for (const walk::ParamSpec& spec : walk::param_specs()) {
+      longest = std::max(longest, std::string_view(spec.name).size());
+    }
+    return 2 + static_cast<int>(longest) + 1;
+  }();
+  return column;
+}
+
+std::string shown_unit(std::string_view unit) {
+  if (unit == "deg") return "\u00b0";
+  if (unit == "deg/s") return "\u00b0/s";
+  if (unit == "deg/s^2") return "\u00b0/s\u00b2";
+  if (unit == "m/s^2") return "m/s\u00b2";
+  return std::string(unit);
+}
+
 std::string param_row(const ParamEditor& editor, int index, const walk::Params& params) {
   const walk::ParamSpec& spec = walk::param_specs()[static_cast<size_t>(index)];
   const bool here = index == editor.selected;
   const std::string value = here && editor.typing
                                 ? *editor.typing + "_"
                                 : walk::format_number(walk::written_value(spec, params), 4);
-  // The value ends in column 17 after the name, so the units line up; a long name
-  // (shoulder_width) takes room from the value's padding, not the unit's column.
-  const int name_width = static_cast<int>(std::string_view(spec.name).size());
-  const int value_width = std::max(17 - name_width, static_cast<int>(value.size()) + 1);
-  return fmt::format("{}{}{:>{}} {}", here ? "\u2192 " : "  ", spec.name, value, value_width,
-                     spec.unit);
+  // Names are ASCII, so their bytes are their columns; the mark is one character and a space.
+  const std::string_view name = spec.name;
+  const size_t padding = static_cast<size_t>(param_value_column()) - 2 - name.size();
+  const std::string unit = shown_unit(spec.unit);
+  // A degree sign sits on its number ("40°"), a unit of letters a space after it.
+  const bool attached = unit.rfind("\u00b0", 0) == 0 || unit.empty();
+  return fmt::format("{}{}{}{}{}{}", here ? "\u2192 " : "  ", name, std::string(padding, ' '),
+                     value, attached ? "" : " ", unit);
 }
 
 bool gait_uses(std::string_view name, walk::Gait gait) {

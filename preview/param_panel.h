@@ -27,8 +27,19 @@ struct ParamEditor {
 // about a twentieth of the default for lengths, masses and rates.
 double nudge_step(const walk::ParamSpec& spec);
 
-// The row's text, "c1      -30 deg/s"; while typing, the typed text and a cursor.
+// The row's text, "  c1             -30°/s": the value starts in param_value_column() on
+// every row, its unit right after it; while typing, the typed text and a cursor.
 std::string param_row(const ParamEditor& editor, int index, const walk::Params& params);
+
+// The column (in characters) every row's value starts in: the selection mark's two, the
+// longest name of param_specs() and one space. A fixed 17 for the name and the value
+// together ran shoulder_width's and sv_threshold's values one column right of the rest.
+int param_value_column();
+
+// A unit as the panel writes it after a value, in the HUD's signs: "°", "°/s", "°/s²",
+// "m/s²" (the file's "deg/s^2" after the value did not leave the panel's width room for a
+// column of values); the others as written.
+std::string shown_unit(std::string_view unit);
 
 // Whether the walk's gait reads this parameter (or "fall", the fall model): the seed's state
 // machine ignores the natural gait's pace, duty and swing knee, and a natural walk the seed's

@@ -15,8 +15,10 @@ namespace {
 
 constexpr double kHudShare = 0.34;        // of the window's width
 constexpr double kNarrativeShare = 0.36;  // of the window's height, when a lesson is loaded
-constexpr int kParamColumns = 27;         // "→ body_mass    1000 deg/s^2" and its buttons
-constexpr double kPlotShare = 0.34;       // of the window's height, when the plot is shown
+// The parameter panel's text after the values' column: a value and its unit
+// ("9.81 m/s²", "25 frames").
+constexpr int kParamValueColumns = 10;
+constexpr double kPlotShare = 0.34;  // of the window's height, when the plot is shown
 // With a lesson and the plot both under them, the views still keep this share of the height
 // (both at their own shares left the figure 80 px tall at 720p, under its own labels): the
 // plot gives way first, down to kMinPlotShare, then the lesson.
@@ -149,10 +151,10 @@ TextPanel lesson_panel(const ViewState& state, const PixelRect& area, double px,
   return panel;
 }
 
-// The parameter panel's width: kParamColumns of its font and the two buttons.
+// The parameter panel's width: its rows' columns of its font and the two buttons.
 double param_panel_width(double px, const SizedMeasure& measure) {
   const double panel_px = 0.8 * px, column = measure("M", panel_px);
-  return kParamColumns * column + 4 * column + 1.5 * px;
+  return (param_value_column() + kParamValueColumns) * column + 4 * column + 1.5 * px;
 }
 
 ParamPanelLayout param_panel(const ViewState& state, const PixelRect& rect, double px,

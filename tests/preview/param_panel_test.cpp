@@ -7,6 +7,7 @@
 
 #include "preview/controller.h"
 #include "solver/cli/walk_options.h"
+#include "solver/io/utf8.h"
 #include "solver/model/state_machine.h"
 
 using namespace preview;
@@ -151,23 +152,45 @@ TEST_CASE("a parameter the gait does not use changes nothing, and the notice say
   CHECK(state.notice.rfind("froude = ", 0) == 0);
 }
 
-TEST_CASE("every row's unit starts in one column, a long name's one space after its value",
+TEST_CASE("every row's value starts in one column, for every parameter of every figure",
           "[params]") {
-  // shoulder_width's row ran its value and unit five columns right of the others'.
-  const ViewState state = stick();
-  const walk::Params& params = state.session.spec().params;
-  int aligned = 0;
-  for (int i = 1; i < state.params.count(); ++i) {  // row 0 is selected: its arrow is wider
-    const walk::ParamSpec& spec = walk::param_specs()[static_cast<size_t>(i)];
-    const std::string row = param_row(state.params, i, params);
-    const std::string value = walk::format_number(walk::written_value(spec, params), 4);
-    INFO(row);
-    // "  " + the name and the value in 17 columns where they fit, then " " + the unit.
-    const size_t fits = std::string_view(spec.name).size() + 1 + value.size();
-    const size_t unit_at = 2 + std::max<size_t>(17, fits) + 1;
-    CHECK(row.substr(unit_at) == spec.unit);
-    CHECK(row.substr(unit_at - 1 - value.size(), value.size()) == value);
-    aligned += fits <= 17 ? 1 : 0;
+  // shoulder_width's and sv_threshold's values started one column right of the others':
+  // the name and a right-aligned value shared 17 columns, which those names and values
+  // overran. Columns are characters (code points): the font is monospaced.
+  const auto column_of_value = [](const std::string& row, std::string_view name,
+                                  const std::string& value) {
+    const size_t at = row.find(value, row.find(name) + name.size());
+    return at == std::string::npos ? -1
+                                   : static_cast<int>(walk::code_point_count(row.substr(0, at)));
+  };
+  // The longest name, "shoulder_width", after the mark's two columns, and one space.
+  CHECK(param_value_column() == 2 + 14 + 1);
+  for (const char* figure : {"monster", "monster2", "snowman", "stick"}) {
+    walk::WalkOptions options;
+    options.figure = figure;
+    ViewState state{Session(walk::make_walk_spec(options))};
+    const walk::Params& params = state.session.spec().params;
+    for (int i = 0; i < state.params.count(); ++i) {
+      const walk::ParamSpec& spec = walk::param_specs()[static_cast<size_t>(i)];
+      const std::string value = walk::format_number(walk::written_value(spec, params), 4);
+      INFO(figure << ": " << spec.name);
+      const std::string row = param_row(state.params, i, params);
+      CHECK(column_of_value(row, spec.name, value) == param_value_column());
+      CHECK(walk::code_point_count(row.substr(0, row.find(spec.name))) == 2);
+      // The unit follows the value; the row fits the panel's 27 columns of text.
+      CHECK(row.substr(row.size() - shown_unit(spec.unit).size()) == shown_unit(spec.unit));
+      CHECK(walk::code_point_count(row) <= 27);
+      // Selected (the arrow's one character and a space) and while typing, the same column.
+      state.params.select(i);
+      CHECK(column_of_value(param_row(state.params, i, params), spec.name, value) ==
+            param_value_column());
+      state.params.typing = "12";
+      CHECK(column_of_value(param_row(state.params, i, params), spec.name, "12_") ==
+            param_value_column());
+      state.params.typing.reset();
+      state.params.select(0);
+    }
   }
-  CHECK(aligned >= state.params.count() - 5);  // all but the longest names and values
+  CHECK(shown_unit("deg/s^2") == "\u00b0/s\u00b2");
+  CHECK(shown_unit("m") == "m");
 }
