@@ -29,6 +29,19 @@ std::string ik_line(const walk::Timeline& timeline, const walk::Frame& frame) {
   return line;
 }
 
+// "3 step" (the seed's states by their number), the natural gait's phases by name.
+std::string state_line(const walk::Frame& frame) {
+  const int number = walk::seed_state_number(frame.state);
+  return number > 0 ? fmt::format("{} {}", number, walk::state_name(frame.state))
+                    : walk::state_label(frame.state);
+}
+
+std::string frame_line(const walk::Frame& frame) {
+  return frame.state == walk::StateKind::Rest
+             ? std::string("at rest (one frame)")
+             : fmt::format("frame {} of {}", frame.frame_in_state, frame.frames_in_state);
+}
+
 }  // namespace
 
 walk::Side alpha_side(const walk::Frame& frame) {
@@ -51,20 +64,12 @@ std::vector<HudLine> hud_lines(const walk::Timeline& timeline, const walk::Frame
   lines.push_back({fmt::format("step {} {} \u00b7 swing {}", frame.step, steps,
                                frame.swing == walk::Side::Right ? "right" : "left"),
                    LineStyle::Body});
-  // The seed's states by their number ("3 step"); the natural gait's phases by name.
-  const int number = walk::seed_state_number(frame.state);
-  lines.push_back({number > 0 ? fmt::format("{} {}", number, walk::state_name(frame.state))
-                              : walk::state_label(frame.state),
-                   LineStyle::Heading});
+  lines.push_back({state_line(frame), LineStyle::Heading});
   lines.push_back({walk::state_equations(frame.state), LineStyle::Dim});
   if (frame.equation && *frame.equation) {
     lines.push_back({std::string("target from ") + frame.equation, LineStyle::Dim});
   }
-  lines.push_back(
-      {(frame.state == walk::StateKind::Rest
-            ? std::string("at rest (one frame)")
-            : fmt::format("frame {} of {}", frame.frame_in_state, frame.frames_in_state)),
-       LineStyle::Body});
+  lines.push_back({frame_line(frame), LineStyle::Body});
   lines.push_back(
       {fmt::format("t = {:.2f} s   (walk {:.2f} s)", frame.t, frame.time), LineStyle::Body});
   lines.push_back({fmt::format("\u03b1 = {:.1f}\u00b0", degrees(frame.alpha)), LineStyle::Body});
@@ -101,6 +106,19 @@ std::vector<HudLine> hud_lines(const walk::Timeline& timeline, const walk::Frame
                      spec.params.s, spec.params.N, walk::fall_model_name(spec.fall)),
          LineStyle::Dim});
   }
+  return lines;
+}
+
+std::vector<HudLine> hud_strip_lines(const walk::Frame& frame) {
+  std::vector<HudLine> lines;
+  lines.push_back({frame.state == walk::StateKind::Rest
+                       ? state_line(frame)
+                       : state_line(frame) + " \u00b7 " + frame_line(frame),
+                   LineStyle::Heading});
+  lines.push_back({frame.equation && *frame.equation
+                       ? std::string("target from ") + frame.equation
+                       : std::string(walk::state_equations(frame.state)),
+                   LineStyle::Body});
   return lines;
 }
 

@@ -20,6 +20,11 @@ struct HudLine {
 
 std::vector<HudLine> hud_lines(const walk::Timeline& timeline, const walk::Frame& frame);
 
+// The HUD's essentials, for the strip left of it while the parameter panel covers the HUD's
+// column (at 640x480 the panel hid the whole HUD): the state and its frame ("3 step · frame
+// 13 of 25"), then the equation its IK target comes from (or the state's equations).
+std::vector<HudLine> hud_strip_lines(const walk::Frame& frame);
+
 // The leg whose angle with the ground α is, where the overlay draws α's fan: the stance leg
 // (the swing leg's other) in the lift and the step and in a natural walk, but in the pull-up
 // the leg that has just stepped and is planted (docs/conventions.md; the fan was drawn at

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "preview/hud_text.h"
 #include "preview/keys.h"
 #include "preview/player.h"
 #include "solver/model/pose.h"
@@ -178,6 +179,26 @@ ParamPanelLayout param_panel(const ViewState& state, const PixelRect& rect, doub
   return panel;
 }
 
+// The HUD's essentials (hud_strip_lines) at the bottom of its column, in the parameter
+// panel's font, each line wrapped whole to the column.
+TextPanel hud_strip(const ViewState& state, const PixelRect& column, double px,
+                    const SizedMeasure& measure) {
+  TextPanel strip;
+  const double size = 0.8 * px;
+  strip.margin = 0.5 * px;
+  const double room = column.width - 2 * strip.margin;
+  for (const HudLine& line : hud_strip_lines(state.frame())) {
+    add_lines(strip.lines,
+              wrap_words(line.text, room, [&](std::string_view t) { return measure(t, size); }),
+              size, line.style == LineStyle::Heading ? colours::kHeading : colours::kText);
+  }
+  const int count = static_cast<int>(strip.lines.size());
+  strip.scroll = scroll_window(count, count, 0);
+  const double height = count * size * kLineSpacing + 2 * strip.margin;
+  strip.rect = {column.x, column.bottom() - height, column.width, height};
+  return strip;
+}
+
 // The seed | exact titles of a view this wide: one line where it fits, else the name over
 // the residual, else a shorter name, in a smaller font (down to marks_px) where even those
 // do not fit (wrapped to a narrow view, they broke inside words into a column of syllables
@@ -307,7 +328,10 @@ Layout layout_for(const ViewState& state, int width, int height, const SizedMeas
   // The parameter panel: right of the views from the band down to the plot, or over the
   // HUD's column from the top of the window to its bottom.
   if (panel_open) {
-    const PixelRect rect = over_hud ? PixelRect{0, 0, hud_width, double(height)}
+    // Over the HUD's column, the HUD's essentials stay in a strip at its bottom.
+    if (over_hud) layout.hud_strip = hud_strip(state, layout.hud, px, measure);
+    const double strip = layout.hud_strip.rect.height;
+    const PixelRect rect = over_hud ? PixelRect{0, 0, hud_width, double(height) - strip}
                                     : PixelRect{scene.x + scene.width - panel_width, band,
                                                 panel_width, double(height - under) - band};
     layout.params = param_panel(state, rect, px, measure);

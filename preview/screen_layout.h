@@ -91,6 +91,7 @@ struct Layout {
   double px = 14;       // the body font size
   double label_px = 0;  // the IK overlay's labels
   PixelRect hud;        // width 0 when there is none (flat pictures)
+  TextPanel hud_strip;  // the HUD's essentials under a parameter panel over the HUD's column
   PixelRect scene;      // the part of the window right of the HUD
   TextPanel notice;     // the band at the top of the scene: the notice, then seed | exact titles
   double title_px = 0, title_y = 0;

@@ -141,7 +141,9 @@ void FrameDrawer::draw_screen_text(
        })) {
     lines.push_back({std::move(line), LineStyle::Dim});
   }
-  if (!layout.params.over_hud) draw_hud(*text_, lines, layout.hud);  // else the panel is there
+  // Under a panel over the HUD's column, only the HUD's essentials, in their strip.
+  if (!layout.params.over_hud) draw_hud(*text_, lines, layout.hud);
+  draw_text_panel(*text_, layout.hud_strip);
   draw_text_panel(*text_, layout.notice);
   for (const SceneView& view : layout.views) {
     double y = view.title_y;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <string>
+#include <tuple>
 
 #include "preview/keys.h"
 #include "preview/screen_layout.h"
@@ -259,6 +260,7 @@ PixelRect text_box(const ScreenText& t) {
 std::vector<std::pair<std::string, PixelRect>> parts_of(const Layout& layout) {
   std::vector<std::pair<std::string, PixelRect>> parts;
   if (!layout.params.over_hud) parts.emplace_back("HUD", layout.hud);
+  if (layout.hud_strip.rect.height > 0) parts.emplace_back("HUD strip", layout.hud_strip.rect);
   if (layout.notice.rect.height > 0) parts.emplace_back("notice", layout.notice.rect);
   if (layout.params.rect.width > 0) parts.emplace_back("parameters", layout.params.rect);
   if (layout.plot_rect.height > 0) parts.emplace_back("plot", layout.plot_rect);
@@ -353,6 +355,64 @@ TEST_CASE("a projector's window with everything on: every part inside, apart, an
           }
         }
       }
+    }
+  }
+}
+
+TEST_CASE("a panel over the HUD's column leaves the HUD's state, frame and equation under it",
+          "[layout][small]") {
+  // At 640x480 the open panel hid the whole HUD: the class lost which state and frame it
+  // was looking at, and the equation.
+  for (const char* lesson : {"03-step.toml", "09-natural.toml"}) {
+    for (const auto& [width, height, compare] :
+         {std::tuple{640, 480, false}, {640, 480, true}, {800, 600, true}, {1024, 768, true}}) {
+      ViewState state = lesson_state(lesson);
+      state.compare = compare;
+      state.plot = true;
+      state.params.open = true;
+      for (int s = 0; s < 5; ++s, apply(state, Action::NextState)) {
+        const walk::Frame& f = state.frame();
+        INFO(lesson << " at " << width << "x" << height << (compare ? " with b" : "") << ", state "
+                    << walk::state_name(f.state));
+        const Layout layout = layout_for(state, width, height, kMono);
+        REQUIRE(layout.params.over_hud);
+        const TextPanel& strip = layout.hud_strip;
+        REQUIRE(strip.rect.height > 0);
+        check_parts_inside_and_apart(layout, width, height);
+        // Under the panel, across the HUD's column, every line whole inside it.
+        CHECK(strip.rect.y >= layout.params.rect.bottom() - 1e-9);
+        CHECK(strip.rect.bottom() <= height + 1e-9);
+        CHECK(strip.rect.width == layout.hud.width);
+        CHECK(strip.rect.height >=
+              double(strip.lines.size()) * strip.lines.front().px * kLineSpacing);
+        std::string text;
+        for (const PanelLine& line : strip.lines) {
+          INFO(line.text);
+          CHECK(kMono(line.text, line.px) <= strip.rect.width - 2 * strip.margin + 1e-9);
+          CHECK(line.px >= kMinHudPx - 1e-9);
+          text += line.text + " ";
+        }
+        // The state as the HUD names it, its frame, and the equation of its target.
+        const int number = walk::seed_state_number(f.state);
+        const std::string name = number > 0
+                                     ? std::to_string(number) + " " + walk::state_name(f.state)
+                                     : walk::state_label(f.state);
+        CHECK(text.find(name) != std::string::npos);
+        if (f.state != walk::StateKind::Rest) {
+          CHECK(text.find("frame " + std::to_string(f.frame_in_state) + " of " +
+                          std::to_string(f.frames_in_state)) != std::string::npos);
+        }
+        CHECK(text.find(*f.equation ? f.equation : walk::state_equations(f.state)) !=
+              std::string::npos);
+        // The panel keeps rows to scroll through, and its "more" mark stays above the strip.
+        CHECK(layout.params.rows.shown >= 6);
+        const ParamPanelLayout& panel = layout.params;
+        CHECK(panel.first_row_y + panel.rows.shown * panel.row_height + 0.75 * panel.px <=
+              strip.rect.y + 1e-9);
+      }
+      // Closed, there is no strip: the whole HUD is back.
+      state.params.open = false;
+      CHECK(layout_for(state, width, height, kMono).hud_strip.rect.height == 0);
     }
   }
 }
