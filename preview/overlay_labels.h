@@ -1,6 +1,7 @@
 // The words the IK overlay writes into the 3-D view (α by its fan, "target" over the IK
-// target) and where they go on the screen, one clear of another. Pure, so tests can check
-// what a label sits on; preview/gl/ik_overlay draws the fans and points they name.
+// target) and where they go on the screen, one clear of another and of the figure. Pure, so
+// tests can check what a label sits on; preview/gl/ik_overlay draws the fans and points they
+// name.
 #pragma once
 
 #include <functional>
@@ -11,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include "solver/model/shapes.h"
 #include "solver/model/timeline.h"
 
 namespace preview {
@@ -31,17 +33,44 @@ struct SceneLabel {
 // the knee's angle.
 std::vector<SceneLabel> overlay_labels(const walk::Timeline& timeline, const walk::Frame& frame);
 
+// The figure as a view draws it, in pixels (origin top-left): each sphere and capsule of
+// its Shapes as a segment swept by a disc (a sphere's segment is a point).
+struct PixelCapsule {
+  glm::dvec2 a, b;
+  double radius;
+};
+using ToPixel = std::function<glm::dvec2(const walk::Vec3&)>;
+std::vector<PixelCapsule> figure_on_screen(const walk::Shapes& shapes, const ToPixel& to_pixel);
+
+// The least distance from the rectangle [x0, x1] × [y0, y1] to the segment a–b (0 where they
+// meet).
+double rect_segment_distance(double x0, double y0, double x1, double y1, glm::dvec2 a,
+                             glm::dvec2 b);
+
 // A label on the screen: its box centred at x, its middle at y (pixels, origin top-left).
+// Moved off the figure, a leader line joins its box to `anchor`, the point it names.
 struct PlacedLabel {
   std::string text;
   double x, y, width, height;
   bool target;
+  glm::dvec2 anchor;
+  bool leader = false;
+};
+
+// The pixels a view's labels must stay inside (its viewport, origin top-left).
+struct LabelArea {
+  double x0, y0, x1, y1;
 };
 
 // Each label at its projected point (the target's a line above it), moved up by a label's
-// height while it would overlap one placed before it. `measure(text, px)`: drawn width.
+// height while it would overlap one placed before it, where it covers none of the figure.
+// Where it would (a figure drawn ~60 px tall is mostly legs under its labels), it goes beside
+// the figure's bounding box instead, on the side of its point first, with a leader line to
+// it; where no place in the view is clear of the figure, it is left out (the HUD has the
+// numbers). `size` is the labels' font size, `measure(text, size)` the drawn width.
 std::vector<PlacedLabel> place_labels(
-    const std::vector<std::pair<SceneLabel, glm::dvec2>>& labels, double px,
-    const std::function<double(std::string_view, double)>& measure);
+    const std::vector<std::pair<SceneLabel, glm::dvec2>>& labels, double size,
+    const std::function<double(std::string_view, double)>& measure,
+    const std::vector<PixelCapsule>& figure, const LabelArea& area);
 
 }  // namespace preview

@@ -9,6 +9,7 @@
 #include "preview/keys.h"
 #include "preview/player.h"
 #include "solver/model/pose.h"
+#include "solver/model/shapes.h"
 
 namespace preview {
 
@@ -443,6 +444,30 @@ std::vector<std::pair<std::string, glm::dvec2>> joint_pixels_at(const ViewState&
                         project_to_pixel(m, view.viewport, height, walk::at(frame.joints, joint)));
   }
   return joints;
+}
+
+std::vector<PlacedLabel> view_labels(const ViewState& state, const SceneView& view,
+                                     const Layout& layout, int height,
+                                     const SizedMeasure& measure) {
+  const walk::Timeline& timeline = state.session.timeline(view.mode);
+  const walk::Frame& frame = state.session.frame_at(view.mode, state.player.frame());
+  const ViewMatrices m = matrices_of(state, view);
+  const auto to_pixel = [&](const walk::Vec3& p) {
+    return project_to_pixel(m, view.viewport, height, p);
+  };
+  std::vector<std::pair<SceneLabel, glm::dvec2>> labels;
+  for (SceneLabel& label : overlay_labels(timeline, frame)) {
+    const glm::dvec2 at = to_pixel(label.at);
+    labels.emplace_back(std::move(label), at);
+  }
+  // Inside the view, above the side view's ruler and footprints.
+  const PixelRect& r = view.area;
+  const double marks = state.camera.mode == ViewMode::Side ? view.ground_room * r.height : 0.0;
+  return place_labels(
+      labels, layout.label_px, measure,
+      figure_on_screen(walk::make_shapes(timeline.spec.figure, timeline.spec.params, frame),
+                       to_pixel),
+      {r.x, r.y, r.x + r.width, r.bottom() - marks});
 }
 
 int lesson_scroll_limit(const Layout& layout) {

@@ -15,6 +15,7 @@
 #include "preview/angle_plot.h"
 #include "preview/camera.h"
 #include "preview/controller.h"
+#include "preview/overlay_labels.h"
 #include "preview/palette.h"
 #include "preview/text_wrap.h"
 
@@ -131,6 +132,11 @@ std::vector<std::pair<std::string, glm::dvec2>> joint_pixels(const ViewState& st
 std::vector<std::pair<std::string, glm::dvec2>> joint_pixels_at(const ViewState& state,
                                                                 const Layout& layout, int height,
                                                                 size_t index);
+
+// The IK overlay's labels of a view's current frame, placed at the layout's label size clear
+// of the figure as that view draws it (place_labels).
+std::vector<PlacedLabel> view_labels(const ViewState& state, const SceneView& view,
+                                     const Layout& layout, int height, const SizedMeasure& measure);
 
 // The lesson panel's last scroll offset for this layout: PgDn beyond it does nothing.
 int lesson_scroll_limit(const Layout& layout);

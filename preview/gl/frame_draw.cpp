@@ -65,8 +65,7 @@ constexpr float kGhostPaleness = 0.55f;
 
 FrameDrawer::FrameDrawer() : text_(make_text_renderer()) {}
 
-void FrameDrawer::draw_scene(const ViewState& state, const SceneView& view, int height,
-                             std::vector<std::pair<SceneLabel, glm::dvec2>>& labels) const {
+void FrameDrawer::draw_scene(const ViewState& state, const SceneView& view) const {
   const walk::Timeline& timeline = state.session.timeline(view.mode);
   const walk::Frame& frame = state.session.frame_at(view.mode, state.player.frame());
   const ViewMatrices m = matrices_of(state, view);
@@ -96,15 +95,11 @@ void FrameDrawer::draw_scene(const ViewState& state, const SceneView& view, int 
   }
   meshes_.draw(timeline.spec.figure, shapes, !state.flat);
   if (state.flat) return;
-  for (SceneLabel& label : draw_ik_overlay(timeline, frame)) {
-    const glm::dvec2 at = project_to_pixel(m, view.viewport, height, label.at);
-    labels.emplace_back(std::move(label), at);
-  }
+  draw_ik_overlay(timeline, frame);
 }
 
-void FrameDrawer::draw_screen_text(
-    const ViewState& state, const Layout& layout, int width, int height,
-    const std::vector<std::pair<SceneLabel, glm::dvec2>>& labels) const {
+void FrameDrawer::draw_screen_text(const ViewState& state, const Layout& layout, int width,
+                                   int height) const {
   pixel_space(width, height);
   const double px = font_px(height);
   const auto measure = [this](std::string_view utf8, double size) {
@@ -125,9 +120,10 @@ void FrameDrawer::draw_screen_text(
     }
   }
   if (layout.plot_rect.height > 0) draw_screen_drawing(*text_, layout.plot.drawing);
-  for (const PlacedLabel& label : place_labels(labels, layout.label_px / 0.8, measure)) {
-    draw_label(*text_, label.text, label.x, label.y, layout.label_px,
-               label.target ? colours::kTarget : colours::kAlpha);
+  for (const SceneView& view : layout.views) {
+    for (const PlacedLabel& label : view_labels(state, view, layout, height, measure)) {
+      draw_label(*text_, label, layout.label_px, label.target ? colours::kTarget : colours::kAlpha);
+    }
   }
   const walk::Frame& frame = state.frame();
   std::vector<HudLine> lines = hud_lines(state.timeline(), frame);
@@ -172,9 +168,8 @@ void FrameDrawer::clamp_scroll(ViewState& state, int width, int height) const {
 void FrameDrawer::draw(const ViewState& state, int width, int height) const {
   clear_to_sky(width, height, state.flat);
   const Layout layout = this->layout(state, width, height);
-  std::vector<std::pair<SceneLabel, glm::dvec2>> labels;
-  for (const SceneView& view : layout.views) draw_scene(state, view, height, labels);
-  if (!state.flat) draw_screen_text(state, layout, width, height, labels);
+  for (const SceneView& view : layout.views) draw_scene(state, view);
+  if (!state.flat) draw_screen_text(state, layout, width, height);
 }
 
 }  // namespace preview

@@ -32,10 +32,8 @@ class FrameDrawer {
   const TextRenderer& text() const { return *text_; }
 
  private:
-  void draw_scene(const ViewState& state, const SceneView& view, int height,
-                  std::vector<std::pair<SceneLabel, glm::dvec2>>& labels) const;
-  void draw_screen_text(const ViewState& state, const Layout& layout, int width, int height,
-                        const std::vector<std::pair<SceneLabel, glm::dvec2>>& labels) const;
+  void draw_scene(const ViewState& state, const SceneView& view) const;
+  void draw_screen_text(const ViewState& state, const Layout& layout, int width, int height) const;
 
   ShapeMeshes meshes_;
   std::unique_ptr<TextRenderer> text_;

@@ -83,7 +83,7 @@ void fan(const walk::Vec3& center, double radius, double from, double to, const 
 
 }  // namespace
 
-std::vector<SceneLabel> draw_ik_overlay(const walk::Timeline& timeline, const walk::Frame& frame) {
+void draw_ik_overlay(const walk::Timeline& timeline, const walk::Frame& frame) {
   const walk::Params& p = timeline.spec.params;
   glDisable(GL_DEPTH_TEST);  // the overlay shows through the figure
   glEnable(GL_BLEND);
@@ -112,7 +112,6 @@ std::vector<SceneLabel> draw_ik_overlay(const walk::Timeline& timeline, const wa
 
   glDisable(GL_BLEND);
   glEnable(GL_DEPTH_TEST);
-  return overlay_labels(timeline, frame);
 }
 
 }  // namespace preview

@@ -3,16 +3,13 @@
 // range and the stance leg's angle α with the ground.
 #pragma once
 
-#include <string>
-#include <vector>
-
 #include "preview/overlay_labels.h"
 #include "solver/model/timeline.h"
 
 namespace preview {
 
-// Draws with the view's matrices loaded; returns the labels for the 2-D pass
-// (overlay_labels).
-std::vector<SceneLabel> draw_ik_overlay(const walk::Timeline& timeline, const walk::Frame& frame);
+// Draws with the view's matrices loaded; its labels are written in the 2-D pass
+// (view_labels in preview/screen_layout.h).
+void draw_ik_overlay(const walk::Timeline& timeline, const walk::Frame& frame);
 
 }  // namespace preview

@@ -176,11 +176,27 @@ void draw_help(const TextRenderer& text, int width, int height) {
   }
 }
 
-void draw_label(const TextRenderer& text, const std::string& label, double x, double y, double px,
-                const Rgb& colour) {
-  const double w = text.width(label, px);
-  draw_panel({x - w / 2 - 0.25 * px, y - 0.55 * px, w + 0.5 * px, 1.15 * px}, 0.6f);
-  text.draw(x - w / 2, y + 0.35 * px, label, px, colour);
+void draw_label(const TextRenderer& text, const PlacedLabel& label, double px, const Rgb& colour) {
+  if (label.leader) {
+    // From the point to the nearest point of the box.
+    const double x =
+        std::clamp(label.anchor.x, label.x - label.width / 2, label.x + label.width / 2);
+    const double y =
+        std::clamp(label.anchor.y, label.y - label.height / 2, label.y + label.height / 2);
+    glColor4f(colour[0], colour[1], colour[2], 0.9f);
+    glLineWidth(1.5f);
+    glBegin(GL_LINES);
+    glVertex2d(label.anchor.x, label.anchor.y);
+    glVertex2d(x, y);
+    glEnd();
+    glPointSize(4.0f);
+    glBegin(GL_POINTS);
+    glVertex2d(label.anchor.x, label.anchor.y);
+    glEnd();
+  }
+  const double w = text.width(label.text, px);
+  draw_panel({label.x - w / 2 - 0.25 * px, label.y - 0.55 * px, w + 0.5 * px, 1.15 * px}, 0.6f);
+  text.draw(label.x - w / 2, label.y + 0.35 * px, label.text, px, colour);
 }
 
 }  // namespace preview

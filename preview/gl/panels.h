@@ -20,8 +20,8 @@ void draw_text_panel(const TextRenderer& text, const TextPanel& panel);
 void draw_param_panel(const TextRenderer& text, const ViewState& state,
                       const ParamPanelLayout& panel);
 void draw_help(const TextRenderer& text, int width, int height);
-// A label centred on (x, y), with a dark backing so it reads over the ground.
-void draw_label(const TextRenderer& text, const std::string& label, double x, double y, double px,
-                const Rgb& colour);
+// A label in its box, with a dark backing so it reads over the ground, and its leader line
+// to the point it names where it was moved off the figure.
+void draw_label(const TextRenderer& text, const PlacedLabel& label, double px, const Rgb& colour);
 
 }  // namespace preview
