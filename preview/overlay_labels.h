@@ -17,6 +17,9 @@
 
 namespace preview {
 
+// The target's square as the overlay draws it (its side in pixels, glPointSize).
+inline constexpr double kTargetPointPx = 16;
+
 // The α fan's radius and the knee range's, in leg lengths L.
 inline constexpr double kAlphaFanRadius = 0.55;
 inline constexpr double kKneeFanRadius = 0.45;

@@ -463,11 +463,14 @@ std::vector<PlacedLabel> view_labels(const ViewState& state, const SceneView& vi
   // Inside the view, above the side view's ruler and footprints.
   const PixelRect& r = view.area;
   const double marks = state.camera.mode == ViewMode::Side ? view.ground_room * r.height : 0.0;
-  return place_labels(
-      labels, layout.label_px, measure,
-      figure_on_screen(walk::make_shapes(timeline.spec.figure, timeline.spec.params, frame),
-                       to_pixel),
-      {r.x, r.y, r.x + r.width, r.bottom() - marks});
+  // The labels keep off the figure and off the target's square (α's covered it at 640x480).
+  std::vector<PixelCapsule> keep_off = figure_on_screen(
+      walk::make_shapes(timeline.spec.figure, timeline.spec.params, frame), to_pixel);
+  for (const auto& [label, at] : labels) {
+    if (label.text == "target") keep_off.push_back({at, at, 0.5 * std::sqrt(2.0) * kTargetPointPx});
+  }
+  return place_labels(labels, layout.label_px, measure, keep_off,
+                      {r.x, r.y, r.x + r.width, r.bottom() - marks});
 }
 
 int lesson_scroll_limit(const Layout& layout) {

@@ -42,7 +42,7 @@ void draw_targets(const walk::Timeline& timeline, const walk::Frame& frame) {
     vertex(in_swing_plane(frame, timeline.frames[i].ik.target));
   }
   glEnd();
-  glPointSize(16.0f);
+  glPointSize(static_cast<float>(kTargetPointPx));
   colour(colours::kTarget);
   glBegin(GL_POINTS);
   vertex(in_swing_plane(frame, frame.ik.target));

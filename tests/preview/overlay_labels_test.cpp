@@ -86,7 +86,8 @@ TEST_CASE("α's label stays by its fan; the target's gives way above its point",
   }
 }
 
-TEST_CASE("no label covers the figure, at a projector's sizes and side by side", "[overlay]") {
+TEST_CASE("no label covers the figure or the target, at a projector's sizes and side by side",
+          "[overlay]") {
   struct Window {
     int width, height;
     bool compare, panel, plot;
@@ -129,6 +130,11 @@ TEST_CASE("no label covers the figure, at a projector's sizes and side by side",
           }
           for (const walk::Capsule& c : shapes.capsules) {
             limbs.emplace_back(pixel(c.a), pixel(c.b), c.radius * per_metre);
+          }
+          // And the target's square, which the labels leave to be seen.
+          if (f.state != walk::StateKind::Rest) {
+            const glm::dvec2 target = pixel(walk::lift_to_3d(f.ik.target, 0.0));
+            limbs.emplace_back(target, target, 0.5 * kTargetPointPx);
           }
           const std::vector<PlacedLabel> placed = view_labels(state, view, layout, w.height, kMono);
           ++frames;
