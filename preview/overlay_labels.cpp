@@ -116,6 +116,7 @@ std::vector<PlacedLabel> place_labels(
     // The target's label sits above its point, so the point itself stays visible.
     const bool target = label.text == "target";
     const double w = measure(label.text, size) + 0.5 * size, h = 1.15 * size;
+    const glm::dvec2 anchor = at;  // a lambda may not capture a structured binding (clang)
     const auto on_a_label = [&](double x, double y) {
       return std::any_of(placed.begin(), placed.end(), [&](const PlacedLabel& r) {
         return std::abs(r.x - x) < 0.5 * (r.width + w) && std::abs(r.y - y) < 0.5 * (r.height + h);
@@ -124,12 +125,13 @@ std::vector<PlacedLabel> place_labels(
     const auto clear = [&](double x, double y) {
       const double x0 = x - w / 2, x1 = x + w / 2, y0 = y - h / 2, y1 = y + h / 2;
       if (x0 < area.x0 || x1 > area.x1 || y0 < area.y0 || y1 > area.y1) return false;
+      if (point_rect_distance(anchor, x0, y0, x1, y1) > area.longest_leader) return false;
       if (on_a_label(x, y)) return false;
       return std::none_of(figure.begin(), figure.end(), [&](const PixelCapsule& c) {
         return rect_segment_distance(x0 - air, y0 - air, x1 + air, y1 + air, c.a, c.b) < c.radius;
       });
     };
-    const double x = at.x;  // a lambda may not capture a structured binding (clang)
+    const double x = at.x;
     double y = target ? at.y - 1.5 * size : at.y;
     for (int tries = 0; tries < 8 && on_a_label(x, y); ++tries) y -= h;
     if (clear(x, y)) {

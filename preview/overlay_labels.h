@@ -60,17 +60,21 @@ struct PlacedLabel {
   bool leader = false;
 };
 
-// The pixels a view's labels must stay inside (its viewport, origin top-left).
+// The pixels a view's labels must stay inside (its viewport, origin top-left), and how long
+// a leader line may be: further from its point, a label no longer reads as naming it (in the
+// front view, where the figure fills the view, the leaders crossed all of it).
 struct LabelArea {
   double x0, y0, x1, y1;
+  double longest_leader;
 };
 
 // Each label at its projected point (the target's a line above it), moved up by a label's
 // height while it would overlap one placed before it, where it covers none of the figure.
 // Where it would (a figure drawn ~60 px tall is mostly legs under its labels), it goes beside
 // the figure's bounding box instead, on the side of its point first, with a leader line to
-// it; where no place in the view is clear of the figure, it is left out (the HUD has the
-// numbers). `size` is the labels' font size, `measure(text, size)` the drawn width.
+// it; where no place in the view is clear of the figure within a leader's reach, it is left
+// out (the HUD has the numbers). `size` is the labels' font size, `measure(text, size)` the drawn
+// width.
 std::vector<PlacedLabel> place_labels(
     const std::vector<std::pair<SceneLabel, glm::dvec2>>& labels, double size,
     const std::function<double(std::string_view, double)>& measure,

@@ -449,6 +449,10 @@ std::vector<std::pair<std::string, glm::dvec2>> joint_pixels_at(const ViewState&
 std::vector<PlacedLabel> view_labels(const ViewState& state, const SceneView& view,
                                      const Layout& layout, int height,
                                      const SizedMeasure& measure) {
+  // The front view sees the swing leg's plane, where α and the target are, edge on: its fan
+  // is a line, its target inside the body, and their labels, with nowhere clear of the
+  // figure near them, hung on leaders across it.
+  if (state.camera.mode == ViewMode::Front) return {};
   const walk::Timeline& timeline = state.session.timeline(view.mode);
   const walk::Frame& frame = state.session.frame_at(view.mode, state.player.frame());
   const ViewMatrices m = matrices_of(state, view);
@@ -460,17 +464,22 @@ std::vector<PlacedLabel> view_labels(const ViewState& state, const SceneView& vi
     const glm::dvec2 at = to_pixel(label.at);
     labels.emplace_back(std::move(label), at);
   }
-  // Inside the view, above the side view's ruler and footprints.
+  // Inside the view; in the side view above the ground line, over the footprints and ruler.
+  const walk::Shapes shapes = walk::make_shapes(timeline.spec.figure, timeline.spec.params, frame);
   const PixelRect& r = view.area;
-  const double marks = state.camera.mode == ViewMode::Side ? view.ground_room * r.height : 0.0;
+  const double ground =
+      state.camera.mode == ViewMode::Side
+          ? std::min(r.bottom(), to_pixel(walk::Vec3(walk::at(frame.joints, walk::Joint::Hip).x(),
+                                                     shapes.ground.height, 0))
+                                     .y)
+          : r.bottom();
   // The labels keep off the figure and off the target's square (α's covered it at 640x480).
-  std::vector<PixelCapsule> keep_off = figure_on_screen(
-      walk::make_shapes(timeline.spec.figure, timeline.spec.params, frame), to_pixel);
+  std::vector<PixelCapsule> keep_off = figure_on_screen(shapes, to_pixel);
   for (const auto& [label, at] : labels) {
     if (label.text == "target") keep_off.push_back({at, at, 0.5 * std::sqrt(2.0) * kTargetPointPx});
   }
   return place_labels(labels, layout.label_px, measure, keep_off,
-                      {r.x, r.y, r.x + r.width, r.bottom() - marks});
+                      {r.x, r.y, r.x + r.width, ground, r.height / 2});
 }
 
 int lesson_scroll_limit(const Layout& layout) {

@@ -134,7 +134,7 @@ std::vector<std::pair<std::string, glm::dvec2>> joint_pixels_at(const ViewState&
                                                                 size_t index);
 
 // The IK overlay's labels of a view's current frame, placed at the layout's label size clear
-// of the figure as that view draws it (place_labels).
+// of the figure as that view draws it (place_labels); none in the front view.
 std::vector<PlacedLabel> view_labels(const ViewState& state, const SceneView& view,
                                      const Layout& layout, int height, const SizedMeasure& measure);
 

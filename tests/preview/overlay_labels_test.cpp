@@ -169,5 +169,11 @@ TEST_CASE("no label covers the figure or the target, at a projector's sizes and 
       INFO(figure << " at " << w.width << "x" << w.height);
       CHECK(with_alpha >= 0.9 * frames);
     }
+    // The front view sees α's fan and the target edge on: no labels there.
+    state.camera.mode = ViewMode::Front;
+    state.player.seek(static_cast<int>(state.timeline().frames.size()) / 2);
+    const Layout layout = layout_for(state, 800, 600, kMono);
+    CHECK(view_labels(state, layout.views.front(), layout, 600, kMono).empty());
+    state.camera.mode = ViewMode::Side;
   }
 }
