@@ -489,3 +489,29 @@ TEST_CASE("onion ghosts are drawn where the step's earlier states' poses project
   // k turns on the same skin (its notice aside).
   CHECK(difference(load(dir / "key.png").at(int(gx), int(gy)), onion.at(int(gx), int(gy))) < 6);
 }
+
+TEST_CASE("at 640x480 the open parameter panel leaves the HUD's state and frame under it") {
+  // The panel opens over the HUD's column there, and hid the whole HUD: a class lost which
+  // state and frame it was looking at. The strip under the panel says them, in yellow.
+  const fs::path dir = scratch("hud-strip");
+  const Run run = under_xvfb(dir, {"--figure monster --at step:0.2 --keys e --size 640x480 "
+                                   "--snapshot early.png",
+                                   "--figure monster --at step:0.6 --keys e --size 640x480 "
+                                   "--snapshot late.png"});
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const Image a = load(dir / "early.png"), b = load(dir / "late.png");
+  REQUIRE(a.width == 640);
+  REQUIRE(b.height == 480);
+  // The bottom tenth of the left 40 %: the HUD's column (272 px) under the panel's rows.
+  int differing = 0, yellow = 0;
+  for (int y = a.height * 9 / 10; y < a.height; ++y) {
+    for (int x = 0; x < a.width * 2 / 5; ++x) {
+      differing += difference(a.at(x, y), b.at(x, y)) > 24;
+      const auto c = a.at(x, y);
+      yellow += c[0] > 200 && c[1] > 160 && c[2] < 120;
+    }
+  }
+  CHECK(yellow > 50);     // "3 step · frame 6 of 25" in the heading's colour
+  CHECK(differing > 20);  // frame 6 and frame 16 read differently
+}
