@@ -26,14 +26,11 @@ double nudge_step(const walk::ParamSpec& spec) {
 }
 
 int param_value_column() {
-  static const int column = [] {
-    size_t longest = 0;
-    for (const walk::ParamSpec& spec : walk::param_specs()) {
-      longest = std::max(longest, std::string_view(spec.name).size());
-    }
-    return 2 + static_cast<int>(longest) + 1;
-  }();
-  return column;
+  size_t longest = 0;
+  for (const walk::ParamSpec& spec : walk::param_specs()) {
+    longest = std::max(longest, std::string_view(spec.name).size());
+  }
+  return 2 + static_cast<int>(longest) + 1;
 }
 
 std::string shown_unit(std::string_view unit) {
