@@ -44,10 +44,11 @@ class StrokeText final : public TextRenderer {
   static constexpr double kEm = 150.0, kAdvance = 104.76;
   static std::string transliterate(std::string_view utf8) {
     static const std::unordered_map<char32_t, const char*> words = {
-        {U'α', "a"}, {U'β', "b"}, {U'θ', "th"}, {U'ζ', "z"},   {U'σ', "s"},  {U'κ', "k"},
-        {U'°', ""},  {U'·', "-"}, {U'₁', "1"},  {U'−', "-"},   {U'–', "-"},  {U'→', ">"},
-        {U'←', "<"}, {U'↑', "^"}, {U'↓', "v"},  {U'∞', "inf"}, {U'⎡', "["},  {U'⎣', "["},
-        {U'⎤', "]"}, {U'⎦', "]"}, {U'δ', "d"},  {U'⁺', "+"},   {U'ẋ', "x'"}, {U'ẍ', "x''"}};
+        {U'α', "a"},   {U'β', "b"},    {U'θ', "th"}, {U'ζ', "z"},   {U'σ', "s"},
+        {U'κ', "k"},   {U'°', " deg"}, {U'·', "-"},  {U'₁', "1"},   {U'−', "-"},
+        {U'–', "-"},   {U'→', ">"},    {U'←', "<"},  {U'↑', "^"},   {U'↓', "v"},
+        {U'∞', "inf"}, {U'⎡', "["},    {U'⎣', "["},  {U'⎤', "]"},   {U'⎦', "]"},
+        {U'δ', "d"},   {U'⁺', "+"},    {U'ẋ', "x'"}, {U'ẍ', "x''"}, {U'²', "^2"}};
     std::string out;
     for (char32_t c : walk::decode_utf8(utf8)) {
       if (c < 0x80) {
