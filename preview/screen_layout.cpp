@@ -5,9 +5,11 @@
 
 #include <fmt/format.h>
 
+#include "preview/hud_text.h"
 #include "preview/keys.h"
 #include "preview/player.h"
 #include "solver/model/pose.h"
+#include "solver/model/shapes.h"
 
 namespace preview {
 
@@ -15,8 +17,10 @@ namespace {
 
 constexpr double kHudShare = 0.34;        // of the window's width
 constexpr double kNarrativeShare = 0.36;  // of the window's height, when a lesson is loaded
-constexpr int kParamColumns = 27;         // "→ body_mass    1000 deg/s^2" and its buttons
-constexpr double kPlotShare = 0.34;       // of the window's height, when the plot is shown
+// The parameter panel's text after the values' column: a value and its unit
+// ("9.81 m/s²", "25 frames").
+constexpr int kParamValueColumns = 10;
+constexpr double kPlotShare = 0.34;  // of the window's height, when the plot is shown
 // With a lesson and the plot both under them, the views still keep this share of the height
 // (both at their own shares left the figure 80 px tall at 720p, under its own labels): the
 // plot gives way first, down to kMinPlotShare, then the lesson.
@@ -149,10 +153,10 @@ TextPanel lesson_panel(const ViewState& state, const PixelRect& area, double px,
   return panel;
 }
 
-// The parameter panel's width: kParamColumns of its font and the two buttons.
+// The parameter panel's width: its rows' columns of its font and the two buttons.
 double param_panel_width(double px, const SizedMeasure& measure) {
   const double panel_px = 0.8 * px, column = measure("M", panel_px);
-  return kParamColumns * column + 4 * column + 1.5 * px;
+  return (param_value_column() + kParamValueColumns) * column + 4 * column + 1.5 * px;
 }
 
 ParamPanelLayout param_panel(const ViewState& state, const PixelRect& rect, double px,
@@ -174,6 +178,26 @@ ParamPanelLayout param_panel(const ViewState& state, const PixelRect& rect, doub
   panel.plus_x = panel.rect.x + rect.width - panel.margin - panel.button_width;
   panel.minus_x = panel.plus_x - panel.margin / 2 - panel.button_width;
   return panel;
+}
+
+// The HUD's essentials (hud_strip_lines) at the bottom of its column, in the parameter
+// panel's font, each line wrapped whole to the column.
+TextPanel hud_strip(const ViewState& state, const PixelRect& column, double px,
+                    const SizedMeasure& measure) {
+  TextPanel strip;
+  const double size = 0.8 * px;
+  strip.margin = 0.5 * px;
+  const double room = column.width - 2 * strip.margin;
+  for (const HudLine& line : hud_strip_lines(state.frame())) {
+    add_lines(strip.lines,
+              wrap_words(line.text, room, [&](std::string_view t) { return measure(t, size); }),
+              size, line.style == LineStyle::Heading ? colours::kHeading : colours::kText);
+  }
+  const int count = static_cast<int>(strip.lines.size());
+  strip.scroll = scroll_window(count, count, 0);
+  const double height = count * size * kLineSpacing + 2 * strip.margin;
+  strip.rect = {column.x, column.bottom() - height, column.width, height};
+  return strip;
 }
 
 // The seed | exact titles of a view this wide: one line where it fits, else the name over
@@ -305,7 +329,10 @@ Layout layout_for(const ViewState& state, int width, int height, const SizedMeas
   // The parameter panel: right of the views from the band down to the plot, or over the
   // HUD's column from the top of the window to its bottom.
   if (panel_open) {
-    const PixelRect rect = over_hud ? PixelRect{0, 0, hud_width, double(height)}
+    // Over the HUD's column, the HUD's essentials stay in a strip at its bottom.
+    if (over_hud) layout.hud_strip = hud_strip(state, layout.hud, px, measure);
+    const double strip = layout.hud_strip.rect.height;
+    const PixelRect rect = over_hud ? PixelRect{0, 0, hud_width, double(height) - strip}
                                     : PixelRect{scene.x + scene.width - panel_width, band,
                                                 panel_width, double(height - under) - band};
     layout.params = param_panel(state, rect, px, measure);
@@ -417,6 +444,42 @@ std::vector<std::pair<std::string, glm::dvec2>> joint_pixels_at(const ViewState&
                         project_to_pixel(m, view.viewport, height, walk::at(frame.joints, joint)));
   }
   return joints;
+}
+
+std::vector<PlacedLabel> view_labels(const ViewState& state, const SceneView& view,
+                                     const Layout& layout, int height,
+                                     const SizedMeasure& measure) {
+  // The front view sees the swing leg's plane, where α and the target are, edge on: its fan
+  // is a line, its target inside the body, and their labels, with nowhere clear of the
+  // figure near them, hung on leaders across it.
+  if (state.camera.mode == ViewMode::Front) return {};
+  const walk::Timeline& timeline = state.session.timeline(view.mode);
+  const walk::Frame& frame = state.session.frame_at(view.mode, state.player.frame());
+  const ViewMatrices m = matrices_of(state, view);
+  const auto to_pixel = [&](const walk::Vec3& p) {
+    return project_to_pixel(m, view.viewport, height, p);
+  };
+  std::vector<std::pair<SceneLabel, glm::dvec2>> labels;
+  for (SceneLabel& label : overlay_labels(timeline, frame)) {
+    const glm::dvec2 at = to_pixel(label.at);
+    labels.emplace_back(std::move(label), at);
+  }
+  // Inside the view; in the side view above the ground line, over the footprints and ruler.
+  const walk::Shapes shapes = walk::make_shapes(timeline.spec.figure, timeline.spec.params, frame);
+  const PixelRect& r = view.area;
+  const double ground =
+      state.camera.mode == ViewMode::Side
+          ? std::min(r.bottom(), to_pixel(walk::Vec3(walk::at(frame.joints, walk::Joint::Hip).x(),
+                                                     shapes.ground.height, 0))
+                                     .y)
+          : r.bottom();
+  // The labels keep off the figure and off the target's square (α's covered it at 640x480).
+  std::vector<PixelCapsule> keep_off = figure_on_screen(shapes, to_pixel);
+  for (const auto& [label, at] : labels) {
+    if (label.text == "target") keep_off.push_back({at, at, 0.5 * std::sqrt(2.0) * kTargetPointPx});
+  }
+  return place_labels(labels, layout.label_px, measure, keep_off,
+                      {r.x, r.y, r.x + r.width, ground, r.height / 2});
 }
 
 int lesson_scroll_limit(const Layout& layout) {

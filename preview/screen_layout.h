@@ -15,6 +15,7 @@
 #include "preview/angle_plot.h"
 #include "preview/camera.h"
 #include "preview/controller.h"
+#include "preview/overlay_labels.h"
 #include "preview/palette.h"
 #include "preview/text_wrap.h"
 
@@ -91,6 +92,7 @@ struct Layout {
   double px = 14;       // the body font size
   double label_px = 0;  // the IK overlay's labels
   PixelRect hud;        // width 0 when there is none (flat pictures)
+  TextPanel hud_strip;  // the HUD's essentials under a parameter panel over the HUD's column
   PixelRect scene;      // the part of the window right of the HUD
   TextPanel notice;     // the band at the top of the scene: the notice, then seed | exact titles
   double title_px = 0, title_y = 0;
@@ -130,6 +132,11 @@ std::vector<std::pair<std::string, glm::dvec2>> joint_pixels(const ViewState& st
 std::vector<std::pair<std::string, glm::dvec2>> joint_pixels_at(const ViewState& state,
                                                                 const Layout& layout, int height,
                                                                 size_t index);
+
+// The IK overlay's labels of a view's current frame, placed at the layout's label size clear
+// of the figure as that view draws it (place_labels); none in the front view.
+std::vector<PlacedLabel> view_labels(const ViewState& state, const SceneView& view,
+                                     const Layout& layout, int height, const SizedMeasure& measure);
 
 // The lesson panel's last scroll offset for this layout: PgDn beyond it does nothing.
 int lesson_scroll_limit(const Layout& layout);
