@@ -9,7 +9,7 @@ $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends \
   build-essential cmake ninja-build pkg-config git \
   libeigen3-dev libglm-dev libembree-dev libtbb-dev \
-  libopenexr-dev libopenimageio-dev openimageio-tools libopencv-core-dev \
+  libopenexr-dev openimageio-tools \
   freeglut3-dev libgl-dev libglu1-mesa-dev libgl1-mesa-dri mesa-utils \
   catch2 libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev libbenchmark-dev liborocos-kdl-dev \
   librsvg2-dev libcairo2-dev libfreetype-dev fonts-dejavu-core zlib1g-dev hyperfine \

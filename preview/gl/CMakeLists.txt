@@ -2,7 +2,6 @@
 # overlays and text, off-screen snapshots.
 find_package(OpenGL REQUIRED)
 find_package(GLUT REQUIRED)
-find_package(OpenImageIO REQUIRED)
 find_package(X11 REQUIRED)
 find_package(Freetype)  # optional: crisp Greek text; without it GLUT's stroke font is used
 
@@ -25,7 +24,7 @@ add_executable(walk-preview
 )
 walk_layer(walk-preview preview/gl)
 target_link_libraries(walk-preview PRIVATE walk_preview_logic walk_image_file GLUT::GLUT OpenGL::GL OpenGL::GLU
-  OpenImageIO::OpenImageIO X11::X11)
+  X11::X11)
 if(Freetype_FOUND)
   target_link_libraries(walk-preview PRIVATE Freetype::Freetype)
   target_compile_definitions(walk-preview PRIVATE WALK_PREVIEW_FREETYPE=1)

@@ -2,7 +2,6 @@
 // xvfb-run), and without any display for the errors. The pictures are checked at the
 // joints' projected pixel positions the program reports, so the figure must be drawn
 // where the camera says it is.
-#include <OpenImageIO/imageio.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,12 +11,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "solver/io/image_file.h"
 #include "tests/support/shell_run.h"
 
 namespace fs = std::filesystem;
@@ -93,14 +95,14 @@ struct Image {
   }
 };
 
+// A snapshot's RGB (walk-preview writes 8-bit RGB PNGs through solver/io/image_file.h).
 Image load(const fs::path& path) {
-  auto input = OIIO::ImageInput::open(path.string());
-  REQUIRE(input);
-  const OIIO::ImageSpec& spec = input->spec();
-  Image image{spec.width, spec.height, {}};
-  image.rgb.resize(static_cast<size_t>(spec.width) * spec.height * 3);
-  REQUIRE(input->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, image.rgb.data()));
-  return image;
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::optional<walk::PngImage> png = walk::decode_png(bytes);
+  REQUIRE(png.has_value());
+  REQUIRE(png->channels == 3);
+  return Image{png->width, png->height, png->pixels};
 }
 
 int difference(const std::array<int, 3>& a, const std::array<int, 3>& b) {
