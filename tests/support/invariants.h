@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -216,7 +217,18 @@ inline void check_natural_invariants(const Timeline& tl) {
 // between two states is a hold: its neighbours are the moving states around it). States
 // with fewer than 4 frames, and walks with N < 4 (whose paths have no inside frame: the
 // phase-1 pull-up's hip would jump in N frames beside its dragged stick's many), have no
-// inside to compare with and are skipped. Returns the worst ratio; ≤ 2 is smooth.
+// inside to compare with and are skipped. Returns the worst ratio: at most 2 at every
+// figure's defaults, at most kSeamRatioBound anywhere in exact mode.
+// The bound of worst_seam_ratio over every walk exact mode solves. A step lands at the
+// line's mean speed (its ease-in, w(u) = u²(2 − u), ends with w' = 1) onto a knee that may
+// be all but straight, and near full reach the knee bends like √(distance from full
+// reach), so like √(1 − u) over the step's last frames: with frames evenly timed the last
+// changes the knee by √1 − √0 = 1 where the one before changed it by √2 − √1, a ratio of
+// 1/(√2 − 1) = 1 + √2 ≈ 2.414 whatever N, and less the further from full reach the foot
+// lands. (The random runs found 2.09–2.21 for monster walks landing at 3° of knee bend
+// with N = 4 to 18; a target met only in a state's last frame jumps far more.)
+inline constexpr double kSeamRatioBound = 2.414213562373095;  // 1 + √2
+
 inline double worst_seam_ratio(const Timeline& tl) {
   if (tl.spec.params.N < 4) return 0.0;
   struct Moving {
@@ -249,6 +261,19 @@ inline double worst_seam_ratio(const Timeline& tl) {
     if (last_limit > 0) worst = std::max(worst, m.changes.back() / last_limit);
   }
   return worst;
+}
+
+// The walk-solve arguments that solve `spec` again: its figure, steps, modes and every
+// parameter, each in its written unit to 17 significant digits (exact for a double).
+inline std::string solve_arguments(const WalkSpec& spec) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "--figure " << figure_name(spec.figure) << " --steps " << spec.steps << " --ik "
+      << ik_mode_name(spec.ik) << " --fall " << fall_model_name(spec.fall);
+  if (spec.gait == Gait::Natural) out << " --gait natural";
+  for (const ParamSpec& p : param_specs())
+    out << " --set " << p.name << "=" << written_value(p, spec.params);
+  return out.str();
 }
 
 // One value of `spec`'s documented range: one draw in 20 uniform over the whole range (so

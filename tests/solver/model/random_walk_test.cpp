@@ -1,7 +1,8 @@
 // The model never lies (issue 14): over random parameter sets that draw every parameter in
 // its documented range, × 4 figures × 2 falls × 2 IK modes, each walk is either refused in
 // one line (InputError) or keeps every invariant of tests/support/invariants.h, and in
-// exact mode its seams are as smooth as the states around them.
+// exact mode its seams are as smooth as the states around them (kSeamRatioBound). A failure
+// prints the walk-solve command that solves the same walk.
 //
 // WALK_RANDOM_SETS (default 1000) sets the number of parameter sets a figure;
 // scripts/random-walks.sh runs a larger one, with N up to its range's 10000.
@@ -51,7 +52,8 @@ void run_random_sets(FigureKind figure) {
                                  << degrees(params.theta1) << " c1 " << degrees(params.c1) << " c2 "
                                  << degrees(params.c2) << " dt " << params.dt << " zeta_max "
                                  << degrees(params.zeta_max) << " clearance " << params.clearance
-                                 << " sv " << params.sv_threshold << " damping " << params.damping);
+                                 << " sv " << params.sv_threshold << " damping " << params.damping
+                                 << "\n  to replay: walk-solve " << testing::solve_arguments(spec));
         Timeline tl;
         try {
           tl = solve_walk(spec);
@@ -68,7 +70,12 @@ void run_random_sets(FigureKind figure) {
         ++solved[ik == IkMode::Seed];
         if (ik == IkMode::Exact) {
           const double ratio = testing::worst_seam_ratio(tl);
-          REQUIRE(ratio <= 2.0);
+          // Unwrapped, to paste (Catch folds INFO's lines in the middle of numbers).
+          if (ratio > testing::kSeamRatioBound) {
+            std::cerr << "seam ratio " << ratio << ", to replay: walk-solve "
+                      << testing::solve_arguments(spec) << "\n";
+          }
+          REQUIRE(ratio <= testing::kSeamRatioBound);
           worst_seam = std::max(worst_seam, ratio);
         } else {
           seed_drift = std::max(seed_drift, tl.max_drift);
