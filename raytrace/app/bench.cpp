@@ -41,8 +41,12 @@ double cpu_seconds() {
 }
 
 // The recorded rays are replayed this many times each round: the recording keeps one
-// sample per pixel (an eighth of the timed render's rays), not all of them.
-constexpr int kReplays = 8;
+// sample per pixel (an eighth of the 8-spp render's rays), not all of them. As many
+// replays as the tracer's marginal samples (kMarginalSpp), so both are timed over as many
+// rays: 0.3 s at the default size, where 8 (0.07 s) left the ratio ±7 % from run to run.
+constexpr int kReplays = 32;
+// The tracer's rays alone: a render of this many spp more than the 8-spp one, less it.
+constexpr int kMarginalSpp = 32;
 
 // Re-traces recorded rays with bare rtcIntersect1 / rtcOccluded1: no shading, no sampling.
 double raw_single_seconds(const Scene& scene, const RayLog& hits, const RayLog& shadows,
@@ -233,20 +237,20 @@ int run_bench(const RenderOptions& given) {
   recording.record_rays = true;
   recording.spp = 1;
   const RenderResult recorded = render(scene, lights, camera, recording);
-  // The tracer timed twice, at 8 and 16 spp: a render also pays for what the replays do
+  // The tracer timed twice, at 8 and 40 spp: a render also pays for what the replays do
   // not (its per-pixel sums allocated and zeroed, the image resolved: about a tenth of an
   // 8-spp render), and the difference of the two cancels that, leaving the cost of the
-  // 8 spp more, rays alone.
-  RenderSettings doubled = s;
-  doubled.spp = 2 * s.spp;
-  RenderResult timed, timed_doubled;
+  // 32 spp more, rays alone.
+  RenderSettings longer = s;
+  longer.spp = s.spp + kMarginalSpp;
+  RenderResult timed, timed_longer;
   double raw_single = std::numeric_limits<double>::infinity();
   double raw_packets = std::numeric_limits<double>::infinity();
   for (int round = 0; round < kRounds; ++round) {
     RenderResult r = render(scene, lights, camera, s);
     if (round == 0 || r.seconds < timed.seconds) timed = std::move(r);
-    RenderResult d = render(scene, lights, camera, doubled);
-    if (round == 0 || d.seconds < timed_doubled.seconds) timed_doubled = std::move(d);
+    RenderResult d = render(scene, lights, camera, longer);
+    if (round == 0 || d.seconds < timed_longer.seconds) timed_longer = std::move(d);
     raw_single = std::min(raw_single, raw_single_seconds(scene, recorded.intersect_rays,
                                                          recorded.occluded_rays, arena));
     raw_packets = std::min(raw_packets, raw_packet_seconds(scene, recorded.intersect_rays,
@@ -254,8 +258,8 @@ int run_bench(const RenderOptions& given) {
   }
   const double rays = static_cast<double>(timed.rays.total());
   const double whole_rate = rays / timed.seconds;
-  const double extra_rays = static_cast<double>(timed_doubled.rays.total()) - rays;
-  const double extra_seconds = timed_doubled.seconds - timed.seconds;
+  const double extra_rays = static_cast<double>(timed_longer.rays.total()) - rays;
+  const double extra_seconds = timed_longer.seconds - timed.seconds;
   // The marginal rate, unless noise made the difference meaningless (then the whole one).
   const double tracer_rate =
       extra_seconds > 0.25 * timed.seconds ? extra_rays / extra_seconds : whole_rate;
@@ -273,7 +277,7 @@ int run_bench(const RenderOptions& given) {
   std::printf(
       "  rays alone      %8.2f Mrays/s  (%d spp less %d: %.3g rays in %.2f s, the "
       "render's set-up cancelled)\n",
-      tracer_rate * 1e-6, doubled.spp, s.spp, extra_rays, extra_seconds);
+      tracer_rate * 1e-6, longer.spp, s.spp, extra_rays, extra_seconds);
   std::printf(
       "  raw Embree 1    %8.2f Mrays/s  (rtcIntersect1 + rtcOccluded1, same rays, %.2f s)\n",
       single_rate * 1e-6, raw_single);

@@ -29,12 +29,12 @@ constexpr const char* kDrivers = R"(Drivers:
   --bench    traces the default still (--size, default 320x180, 8 spp) and prints rays/s
              beside raw Embree on the same kind of rays, one at a time (rtcIntersect1) and
              in the tracer's packets (rtcIntersect8/16), the tracer's rate also from a
-             16-spp render less the 8-spp one (its per-pixel set-up cancelled, as the
+             40-spp render less the 8-spp one (its per-pixel set-up cancelled, as the
              replays have none); camera samples/s; and the time to reach 1% relative RMSE,
              with and without adaptive sampling (--noise; the rays, time and samples it
              saves at equal error), and with independent samples (--sampler independent:
              what the Sobol' points buy). It records the rays of 1 spp only (~130 MB at
-             1280x720) and replays them 8 times.
+             1280x720) and replays them 32 times.
 Adaptive sampling (--noise 0.01, --min-spp 8): at 8, 16, 32... samples, each pixel compares
   the first and second half of its samples; their difference estimates its error, taken
   relative to sqrt(pixel x image mean) luminance (the relative error at the image's mean
