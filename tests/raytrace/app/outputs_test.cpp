@@ -292,6 +292,12 @@ TEST_CASE("the memory estimate covers what a render holds at its peak, with litt
   // cap, against the peak resident set of the same job run. The estimate leaves out the
   // program itself and its small libraries (about 12 MB); it was 19 % short for the default
   // adaptive PNG and 65 % over for an EXR before the costs were measured again.
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer's shadow memory and redzones add ~120 MB to every peak: a sanitized
+  // build measures the sanitizer, not the renderer (scripts/sanitize.sh).
+  WARN("the memory estimate is not compared under AddressSanitizer");
+  return;
+#endif
   const fs::path folder = fresh_folder("estimate");
   for (const std::string& job : {std::string("-o big.png"), std::string("--noise 0 -o big.png"),
                                  std::string("-o big.exr")}) {
