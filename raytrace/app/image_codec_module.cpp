@@ -22,7 +22,6 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -39,8 +38,7 @@ struct KeyName {
   const char* ours;
   const char* exr;
 };
-constexpr KeyName kStandardKeys[] = {
-    {"ImageDescription", "comments"}, {"DateTime", "capDate"}, {"Copyright", "owner"}};
+constexpr KeyName kStandardKeys[] = {{"ImageDescription", "comments"}, {"DateTime", "capDate"}};
 
 std::string exr_key(const std::string& key) {
   for (const KeyName& k : kStandardKeys) {
@@ -63,21 +61,6 @@ std::string date_now() {
   char text[32];
   std::strftime(text, sizeof text, "%Y:%m:%d %H:%M:%S", &local);
   return text;
-}
-
-// Compression as OpenImageIO named it.
-Imf::Compression compression_of(const char* name) {
-  if (name == nullptr) return Imf::ZIP_COMPRESSION;
-  const std::string_view n(name);
-  if (n == "none") return Imf::NO_COMPRESSION;
-  if (n == "rle") return Imf::RLE_COMPRESSION;
-  if (n == "zips") return Imf::ZIPS_COMPRESSION;
-  if (n == "zip") return Imf::ZIP_COMPRESSION;
-  if (n == "piz") return Imf::PIZ_COMPRESSION;
-  if (n == "pxr24") return Imf::PXR24_COMPRESSION;
-  if (n == "b44") return Imf::B44_COMPRESSION;
-  if (n == "dwaa") return Imf::DWAA_COMPRESSION;
-  throw std::invalid_argument("unknown EXR compression '" + std::string(n) + "'");
 }
 
 // ZIP compresses each block of 16 rows on its own: OpenEXR's pool does them in parallel,
@@ -121,7 +104,7 @@ void encode(const WalkImageLayout& layout, const void* pixels, const char* file_
                                             : "channel" + std::to_string(c);
   }
   Imf::Header header(layout.width, layout.height);
-  header.compression() = compression_of(layout.compression);
+  header.compression() = Imf::ZIP_COMPRESSION;
   header.insert("Software", Imf::StringAttribute("walk-render"));
   header.insert("capDate", Imf::StringAttribute(date_now()));
   for (int i = 0; i < layout.attribute_count; ++i) {
@@ -173,10 +156,6 @@ std::vector<std::string> reading_order(const Imf::ChannelList& channels) {
 extern "C" __attribute__((visibility("default"))) int walk_image_encode(
     const WalkImageLayout* layout, const void* pixels, const char* file_name, WalkByteSink sink,
     void* sink_context, char* error, std::size_t error_size) {
-  if (std::string_view(layout->format) != "exr") {
-    return fail(1, "this module writes only EXR, not " + std::string(layout->format), error,
-                error_size);
-  }
   try {
     encode(*layout, pixels, file_name, sink, sink_context);
   } catch (const std::exception& e) {

@@ -20,14 +20,12 @@ inline constexpr const char* kImageReadEntryPoint = "walk_image_read";
 
 extern "C" {
 
-// An image to encode: `channels` interleaved values a pixel, 8-bit unsigned or 32-bit float.
+// An image to encode as a ZIP-compressed EXR: `channels` interleaved values a pixel, 8-bit
+// unsigned or 32-bit float.
 struct WalkImageLayout {
-  const char* format;  // the writer: "exr" (the only one the module has)
   int width, height, channels;
   int is_float;                      // 0: uint8, 1: float
   const char* const* channel_names;  // `channels` names, or null for R, G, B, A
-  int z_channel;                     // the depth channel's index, or -1
-  const char* compression;           // OpenImageIO's names ("zip", "piz", …), or null: ZIP
   const char* const* attributes;     // key, value, key, value, … (strings)
   int attribute_count;               // pairs
 };

@@ -36,12 +36,9 @@ LoadableModule codec() {
 
 // What an image file is made of, as the module's C interface takes it.
 struct Layout {
-  std::string format;
   int width = 0, height = 0;
   bool is_float = false;
   std::vector<std::string> channel_names;  // empty: the writer's defaults
-  int z_channel = -1;
-  std::string compression;
   Metadata metadata;
 
   int channels() const { return channel_names.empty() ? 3 : int(channel_names.size()); }
@@ -198,12 +195,13 @@ std::unique_ptr<AtomicFile> write_checked(const std::string& path, const Layout&
     attributes.push_back(key.c_str());
     attributes.push_back(value.c_str());
   }
-  const WalkImageLayout c_layout{
-      layout.format.c_str(),   layout.width,
-      layout.height,           layout.channels(),
-      layout.is_float ? 1 : 0, names.empty() ? nullptr : names.data(),
-      layout.z_channel,        layout.compression.empty() ? nullptr : layout.compression.c_str(),
-      attributes.data(),       int(layout.metadata.size())};
+  const WalkImageLayout c_layout{layout.width,
+                                 layout.height,
+                                 layout.channels(),
+                                 layout.is_float ? 1 : 0,
+                                 names.empty() ? nullptr : names.data(),
+                                 attributes.data(),
+                                 int(layout.metadata.size())};
   std::array<char, 512> error{};
   const LoadableModule module = codec();
   return walk::write_checked_with(
@@ -245,19 +243,13 @@ std::optional<std::string> file_bytes(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-// By the name the user gave: the temporary of a link to a device has no extension.
-std::string writer_for(const std::string& path) {
-  return format_of(path) == ImageFormat::Png ? "png" : "exr";
-}
-
 std::unique_ptr<AtomicFile> srgb8_file(const std::string& path, int width, int height,
                                        const std::vector<uint8_t>& rgb, const Metadata& metadata) {
   // PNG without OpenImageIO: loading it cost more than a small still takes to render.
   if (format_of(path) == ImageFormat::Png) {
     return write_checked_png(path, width, height, rgb, png_text_of(metadata));
   }
-  Layout layout;
-  layout.format = writer_for(path);
+  Layout layout;  // an EXR of 8-bit values (stored as halves)
   layout.width = width;
   layout.height = height;
   layout.metadata = metadata;
@@ -272,14 +264,11 @@ std::unique_ptr<AtomicFile> image_file(const std::string& path, const Image& ima
   // EXR: colour, then the auxiliary layers under their conventional names.
   constexpr int kChannels = 10;
   Layout layout;
-  layout.format = writer_for(path);
   layout.width = image.width;
   layout.height = image.height;
   layout.is_float = true;
   layout.channel_names = {"R",        "G",        "B",        "albedo.R", "albedo.G",
                           "albedo.B", "normal.X", "normal.Y", "normal.Z", "Z"};
-  layout.z_channel = 9;
-  layout.compression = "zip";
   layout.metadata = metadata;
   // On 2 MB pages, like the layers it interleaves: 37 MB at 1280x720.
   PixelBuffer<float> pixels(size_t(image.width) * image.height * kChannels);
