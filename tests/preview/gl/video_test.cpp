@@ -149,21 +149,25 @@ TEST_CASE("a GIF's memory does not grow with its frames: the palette is a pass o
     return;
   }
   const fs::path dir = scratch("gif-memory");
-  const std::string one = "--figure stick --steps 1", four = "--figure stick --steps 4";
-  const int extra = timeline_frames(dir, four) - timeline_frames(dir, one);
-  REQUIRE(extra > 200);
+  // ffmpeg's own peak varies by about 35 MB from run to run whatever the film's length (88 to
+  // 123 MB measured for the same 4-step GIF), so the films differ by enough frames (532) that
+  // the bound below is three times that noise.
+  const std::string one = "--figure stick --steps 1", many = "--figure stick --steps 8";
+  const int extra = timeline_frames(dir, many) - timeline_frames(dir, one);
+  REQUIRE(extra > 500);
   auto film = [&](const std::string& walk) {
     return walk::testing::max_rss_kb(
         dir, under_xvfb_command(kProgram + " " + walk + " --video walk.gif --size 480x270"));
   };
-  const long short_film = film(one), long_film = film(four);
-  INFO("max RSS " << short_film << " KB for 1 step, " << long_film << " KB for 4 steps");
+  const long short_film = film(one), long_film = film(many);
+  INFO("max RSS " << short_film << " KB for 1 step, " << long_film << " KB for 8 steps");
   REQUIRE(short_film > 0);
   REQUIRE(long_film > 0);
   // One palette made on the way held every frame in ffmpeg: 4 steps took 282 MB more than
-  // 1 at 640x360, over twice the extra frames' raw bytes. Two passes hold one frame.
+  // 1 at 640x360, over twice the extra frames' raw bytes. Two passes hold one frame. Half the
+  // raw bytes (104 MB here) is a quarter of what that fault would add.
   const long extra_frames_kb = static_cast<long>(extra) * 480 * 270 * 3 / 1024;
-  CHECK(long_film - short_film < extra_frames_kb / 4);
+  CHECK(long_film - short_film < extra_frames_kb / 2);
   // The film is whole: a GIF of every frame.
   CHECK(probe(dir, "walk.gif").find("gif,480,270,") == 0);
   fs::remove_all(dir);
