@@ -155,15 +155,27 @@ TextPanel lesson_panel(const ViewState& state, const PixelRect& area, double px,
 
 // The parameter panel's width: its rows' columns of its font and the two buttons.
 double param_panel_width(double px, const SizedMeasure& measure) {
-  const double panel_px = 0.8 * px, column = measure("M", panel_px);
+  const double panel_px = kParamPanelFontShare * px, column = measure("M", panel_px);
   return (param_value_column() + kParamValueColumns) * column + 4 * column + 1.5 * px;
+}
+
+// The size the panel is laid out at: the window's, unless its rows would take more than
+// kMaxParamPanelShare of the width (a portrait window: 600x800 left the views 145 px, under
+// kMinViewWidth, and cut their titles); then smaller, down to a body font of kMinHudPx.
+double param_panel_base_px(double px, int window_width, const SizedMeasure& measure) {
+  const double most = kMaxParamPanelShare * window_width, wide = param_panel_width(px, measure);
+  if (wide <= most) return px;
+  // The width grows with the font: two tries land on the share within a pixel.
+  double fitted = px * most / wide;
+  fitted *= most / param_panel_width(fitted, measure);
+  return std::min(px, std::max(fitted, kMinHudPx / kParamPanelFontShare));
 }
 
 ParamPanelLayout param_panel(const ViewState& state, const PixelRect& rect, double px,
                              const SizedMeasure& measure) {
   ParamPanelLayout panel;
   if (!state.params.open) return panel;
-  panel.px = 0.8 * px;
+  panel.px = kParamPanelFontShare * px;
   panel.margin = 0.5 * px;
   panel.row_height = panel.px * kLineSpacing;
   const double column = measure("M", panel.px);
@@ -226,13 +238,13 @@ std::vector<std::string> compare_title_lines(const ViewState& state, walk::IkMod
 
 }  // namespace
 
-double font_px(int window_height) {
-  return std::max(14.0, window_height / 29.0);
+double font_px(int window_width, int window_height) {
+  return std::max(14.0, std::min(window_width, window_height) / 29.0);
 }
 
 Layout layout_for(const ViewState& state, int width, int height, const SizedMeasure& measure) {
   Layout layout;
-  const double px = font_px(height);
+  const double px = font_px(width, height);
   layout.px = px;
   double hud_width = state.flat ? 0.0 : std::round(kHudShare * width);
   if (!state.flat) {
@@ -246,7 +258,8 @@ Layout layout_for(const ViewState& state, int width, int height, const SizedMeas
   // HUD's column instead, widening it to the panel's width (the HUD is hidden while it is
   // open: the panel shows every parameter, the notice what changed).
   const bool panel_open = state.params.open && !state.flat;
-  const double panel_width = panel_open ? param_panel_width(px, measure) : 0.0;
+  const double panel_base = panel_open ? param_panel_base_px(px, width, measure) : px;
+  const double panel_width = panel_open ? param_panel_width(panel_base, measure) : 0.0;
   int count = state.compare ? 2 : 1;
   const double beside = width - hud_width - panel_width;
   const bool over_hud = panel_open && beside / count < kMinViewWidth &&
@@ -335,14 +348,17 @@ Layout layout_for(const ViewState& state, int width, int height, const SizedMeas
     const PixelRect rect = over_hud ? PixelRect{0, 0, hud_width, double(height) - strip}
                                     : PixelRect{scene.x + scene.width - panel_width, band,
                                                 panel_width, double(height - under) - band};
-    layout.params = param_panel(state, rect, px, measure);
+    layout.params = param_panel(state, rect, panel_base, measure);
     layout.params.over_hud = over_hud;
   }
 
-  // Two views side by side where each keeps kMinViewWidth, else stacked where each keeps
-  // kMinViewHeight, else the walk asked for alone (the band says why).
+  // Two views side by side where each keeps kMinViewWidth and its title's residual line at
+  // the least title size (a tall window's font did not fit it in 180 px), else stacked
+  // where each keeps kMinViewHeight, else the walk asked for alone (the band says why).
   const double titles_room = std::max(0.0, double(height - under) - std::ceil(band));
-  if (count == 2 && !state.flat && views_width / 2 < kMinViewWidth) {
+  const double side_least =
+      std::max(kMinViewWidth, measure("residual 0.0e+00 m", marks_px(px)) + 2 * px);
+  if (count == 2 && !state.flat && views_width / 2 < side_least) {
     const double title_line = layout.title_px * kLineSpacing + 0.5 * px;
     if ((titles_room - 2 * title_line) / 2 >= kMinViewHeight) {
       layout.stacked = true;
@@ -514,7 +530,7 @@ HelpLayout help_layout(int width, int height, const SizedMeasure& measure) {
     // Two widths of "M" to spare: with one, the longest text ran up to the next column's key.
     const double across = (2 * (kLabelColumns + columns + 2) + 2) * m;
     const double px =
-        std::min({font_px(height) * 0.92, 0.8 * height / ((tallest + 2) * kLineSpacing),
+        std::min({font_px(width, height) * 0.92, 0.8 * height / ((tallest + 2) * kLineSpacing),
                   0.96 * width / across});
     if (px >= best_px) {
       best_px = px;

@@ -29,15 +29,18 @@ struct PixelRect {
   double bottom() const { return y + height; }
 };
 
-// The font size for a window of this height: about 1/29 of it, 25 px at 720p.
-double font_px(int window_height);
+// The font size for a window: about 1/29 of its height, 25 px at 720p; of its width where
+// that is the shorter side (a portrait window's height gave a 600-px-wide window a 28 px
+// font, and the seed | exact titles did not fit their views).
+double font_px(int window_width, int window_height);
 
 // The smallest useful size of each part, in pixels; below it the layout gives something
 // else up (a classroom projector at 640x480 or 800x600 is where they bind):
 // - a 3-D view: two views stand side by side only when each keeps kMinViewWidth (else they
 //   are stacked, each keeping kMinViewHeight, else only the walk asked for is shown), and
 //   the parameter panel stands beside them only when they keep it (else it opens over the
-//   HUD's column, which it hides while open);
+//   HUD's column, which it hides while open); it takes at most kMaxParamPanelShare of the
+//   width, its font shrinking to fit (down to kMinHudPx) in a narrow portrait window;
 // - the lesson panel keeps its title and kMinLessonLines lines of text;
 // - the plot keeps kMinPlotHeight, its curves kMinCurvesShare of its width (the legend
 //   shortens its names, then moves over the curves); shorter than that it gives way.
@@ -52,6 +55,8 @@ inline constexpr double kMinViewHeight = 100;
 inline constexpr int kMinLessonLines = 2;
 inline constexpr double kMinPlotHeight = 96;
 inline constexpr double kLineSpacing = 1.32;  // baseline to baseline, in font sizes
+inline constexpr double kMaxParamPanelShare = 0.5;
+inline constexpr double kParamPanelFontShare = 0.8;  // of the window's font
 
 struct PanelLine {
   std::string text;

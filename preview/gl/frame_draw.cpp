@@ -101,7 +101,7 @@ void FrameDrawer::draw_scene(const ViewState& state, const SceneView& view) cons
 void FrameDrawer::draw_screen_text(const ViewState& state, const Layout& layout, int width,
                                    int height) const {
   pixel_space(width, height);
-  const double px = font_px(height);
+  const double px = layout.px;
   const auto measure = [this](std::string_view utf8, double size) {
     return text_->width(utf8, size);
   };
@@ -138,7 +138,7 @@ void FrameDrawer::draw_screen_text(const ViewState& state, const Layout& layout,
     lines.push_back({std::move(line), LineStyle::Dim});
   }
   // Under a panel over the HUD's column, only the HUD's essentials, in their strip.
-  if (!layout.params.over_hud) draw_hud(*text_, lines, layout.hud);
+  if (!layout.params.over_hud) draw_hud(*text_, lines, layout.hud, layout.px);
   draw_text_panel(*text_, layout.hud_strip);
   draw_text_panel(*text_, layout.notice);
   for (const SceneView& view : layout.views) {

@@ -59,9 +59,9 @@ void draw_panel(const PixelRect& r, float opacity) {
 // characters), it stays put while a key changes what the lines say (F7 made "quadratic" "pendulum"
 // and every line jumped in size). A line longer than that is drawn smaller on its own.
 
-void draw_hud(const TextRenderer& text, const std::vector<HudLine>& lines, const PixelRect& rect) {
+void draw_hud(const TextRenderer& text, const std::vector<HudLine>& lines, const PixelRect& rect,
+              double px) {
   draw_panel(rect, 0.85f);
-  double px = font_px(static_cast<int>(rect.height));
   const double budget = text.width(std::string(kHudColumns, 'M'), px);
   const double fits = rect.width - 1.2 * px;  // the margins, 0.6 px each side
   if (budget > fits) px *= fits / budget;

@@ -14,7 +14,8 @@
 namespace preview {
 
 void draw_panel(const PixelRect& rect, float opacity = 0.72f);
-void draw_hud(const TextRenderer& text, const std::vector<HudLine>& lines, const PixelRect& rect);
+void draw_hud(const TextRenderer& text, const std::vector<HudLine>& lines, const PixelRect& rect,
+              double px);
 // Its lines, and a scroll bar with ↑ / ↓ marks when some are out of view.
 void draw_text_panel(const TextRenderer& text, const TextPanel& panel);
 void draw_param_panel(const TextRenderer& text, const ViewState& state,

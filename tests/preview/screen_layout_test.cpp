@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "preview/keys.h"
+#include "preview/param_panel.h"
 #include "preview/screen_layout.h"
 #include "solver/cli/walk_options.h"
 #include "solver/io/utf8.h"
@@ -506,6 +507,52 @@ TEST_CASE("narrower than a projector: seed | exact stacked, or the walk asked fo
   CHECK(one.views.front().title.front().find("too narrow") != std::string::npos);
 }
 
+TEST_CASE("in a portrait window the parameter panel takes at most half the width",
+          "[layout][small]") {
+  // At 600x800 the panel's rows at the window's font were 455 px wide: over the HUD's column
+  // they left the views 145 px (under kMinViewWidth) and cut their titles mid-number.
+  for (const auto& [width, height] :
+       {std::pair{600, 800}, {480, 800}, {480, 640}, {720, 1280}, {768, 1024}, {1080, 1920}}) {
+    for (const bool compare : {false, true}) {
+      ViewState state = lesson_state("03-step.toml");
+      state.compare = compare;
+      state.params.open = true;
+      INFO(width << "x" << height << (compare ? " with b" : ""));
+      const Layout layout = layout_for(state, width, height, kMono);
+      check_parts_inside_and_apart(layout, width, height);
+      const ParamPanelLayout& panel = layout.params;
+      REQUIRE(panel.rect.width > 0);
+      // Readable: the body font never under the HUD's least, and the rows inside the panel.
+      CHECK(panel.px >= kMinHudPx - 1e-9);
+      CHECK(panel.px <= kParamPanelFontShare * layout.px + 1e-9);
+      for (int i = 0; i < state.params.count(); ++i) {
+        const std::string row = param_row(state.params, i, state.session.spec().params);
+        INFO(row);
+        CHECK(panel.rect.x + panel.margin + kMono(row, panel.px) <= panel.minus_x + 1e-9);
+      }
+      // Half the width, unless the least font needs a little more; the views keep theirs.
+      if (panel.px > kMinHudPx + 1e-9) CHECK(panel.rect.width <= 0.5 * width + 1.0);
+      REQUIRE_FALSE(layout.views.empty());
+      for (const SceneView& view : layout.views) {
+        CHECK(view.area.width >= kMinViewWidth);
+        CHECK(view.area.x >= panel.rect.x + panel.rect.width - 1e-9);
+        for (const std::string& line : view.title) {
+          INFO(line);
+          CHECK(kMono(line, view.title_px) <= view.area.width - layout.px);
+        }
+      }
+      CHECK(panel.rows.shown >= 6);
+    }
+  }
+  // A landscape window keeps the panel at the window's font.
+  for (const auto& [width, height] : {std::pair{640, 480}, {800, 600}, {1280, 720}}) {
+    ViewState state = lesson_state("03-step.toml");
+    state.params.open = true;
+    const Layout layout = layout_for(state, width, height, kMono);
+    CHECK(layout.params.px == Approx(kParamPanelFontShare * layout.px));
+  }
+}
+
 TEST_CASE("a long refusal at a projector's size leaves the views their minimum height",
           "[layout][small]") {
   // Six lines at 640x480 over seed | exact, the plot and a lesson squeezed the views to
@@ -537,7 +584,7 @@ TEST_CASE("the help card at a projector's size: every key and its words inside, 
     CHECK(inside(help.panel, width, height));
     // Unwrapped, the longest text set both columns: 7.9 px at 640x480; wrapped, 0.6 of the
     // body font at least.
-    CHECK(help.px >= 0.6 * font_px(height));
+    CHECK(help.px >= 0.6 * font_px(width, height));
     std::string all;
     std::vector<PixelRect> boxes;
     for (const HelpLayout::Line& line : help.lines) {
