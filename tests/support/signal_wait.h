@@ -3,9 +3,13 @@
 // starting, and a SIGINT before its handler exists kills it instead of interrupting it.
 #pragma once
 
+#include <signal.h>
 #include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -34,6 +38,28 @@ inline bool wait_until_catching(pid_t pid, int signal, std::chrono::seconds time
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return false;
+}
+
+// Starts `render` on a still that takes far longer than a test (320x180, 100000 spp, no
+// adaptive stop) into `out`, interrupts it with Ctrl-C once its handler is in place and a
+// second later (so a pass or more is done whatever the machine's load), and returns its
+// exit code, or -1 if it did not exit. Its standard error goes to `err` when one is named.
+inline int interrupted_long_still(const std::string& render, const std::string& out,
+                                  const std::string& err = "") {
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    if (!err.empty() && std::freopen(err.c_str(), "w", stderr) == nullptr) _exit(98);
+    execl(render.c_str(), render.c_str(), "still", "--size", "320x180", "--spp", "100000",
+          "--noise", "0", "--steps", "1", "-q", "-o", out.c_str(), static_cast<char*>(nullptr));
+    _exit(99);
+  }
+  const bool ready = wait_until_catching(pid, SIGINT, std::chrono::seconds(120));
+  if (ready) sleep(1);
+  kill(pid, ready ? SIGINT : SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return ready && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 }  // namespace walk::test

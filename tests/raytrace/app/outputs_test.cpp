@@ -130,23 +130,7 @@ TEST_CASE("Ctrl-C on a still keeps the complete image and writes the partial one
   REQUIRE(run("still -o " + out.string() + kTiny).status == 0);
   const std::string complete = read_bytes(out);
   const fs::path err = folder / "err.txt";
-  const pid_t pid = fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    if (freopen(err.c_str(), "w", stderr) == nullptr) _exit(98);
-    execl(kRender.c_str(), kRender.c_str(), "still", "--size", "320x180", "--spp", "100000",
-          "--noise", "0", "--steps", "1", "-q", "-o", out.c_str(), static_cast<char*>(nullptr));
-    _exit(99);
-  }
-  // Interrupt once its Ctrl-C handler is in place, and a second later, so a pass or more
-  // is done whatever the machine's load.
-  REQUIRE(walk::test::wait_until_catching(pid, SIGINT, std::chrono::seconds(120)));
-  sleep(1);
-  kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 130);
+  CHECK(walk::test::interrupted_long_still(kRender, out.string(), err.string()) == 130);
   CHECK(read_bytes(out) == complete);
   const auto m = read_metadata((folder / "still.partial.png").string());
   REQUIRE(m.has_value());

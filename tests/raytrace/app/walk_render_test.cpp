@@ -141,22 +141,7 @@ TEST_CASE("images carry their parameters; EXR has albedo, normal and depth layer
 TEST_CASE("Ctrl-C writes the image so far, marked partial, and exits 130") {
   const fs::path folder = fresh_folder("interrupt");
   const std::string out = (folder / "still.png").string();
-  const pid_t pid = fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    execl(kRender.c_str(), kRender.c_str(), "still", "--size", "320x180", "--spp", "100000",
-          "--noise", "0", "--steps", "1", "-q", "-o", out.c_str(), static_cast<char*>(nullptr));
-    _exit(99);
-  }
-  // Interrupt once its Ctrl-C handler is in place, and a second later, so a pass or more
-  // is done whatever the machine's load.
-  REQUIRE(walk::test::wait_until_catching(pid, SIGINT, std::chrono::seconds(120)));
-  sleep(1);
-  kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 130);
+  CHECK(walk::test::interrupted_long_still(kRender, out) == 130);
   const auto m = read_metadata(out);
   REQUIRE(m.has_value());
   CHECK(m->at("walk:partial") == "1");

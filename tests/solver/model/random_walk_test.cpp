@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -25,6 +26,22 @@ namespace {
 int env_int(const char* name, int fallback) {
   const char* text = std::getenv(name);
   return text ? std::atoi(text) : fallback;
+}
+
+// The walk of `spec`, or nothing where it is refused: then in one line (never half a walk),
+// counted under the message's head in `reasons`, and kept in `examples` while it is short.
+std::optional<Timeline> solved_or_refused(const WalkSpec& spec, std::map<std::string, int>& reasons,
+                                          std::vector<std::string>* examples = nullptr) {
+  try {
+    return solve_walk(spec);
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    REQUIRE(!message.empty());
+    REQUIRE(message.find('\n') == std::string::npos);
+    ++reasons[message.substr(0, message.find_first_of(":=("))];
+    if (examples && examples->size() < 40) examples->push_back(message);
+    return std::nullopt;
+  }
 }
 
 void run_random_sets(FigureKind figure) {
@@ -54,18 +71,12 @@ void run_random_sets(FigureKind figure) {
                                  << degrees(params.zeta_max) << " clearance " << params.clearance
                                  << " sv " << params.sv_threshold << " damping " << params.damping
                                  << "\n  to replay: walk-solve " << testing::solve_arguments(spec));
-        Timeline tl;
-        try {
-          tl = solve_walk(spec);
-        } catch (const InputError& e) {
-          // Refused in one line, never half a walk.
-          const std::string message = e.what();
-          REQUIRE(!message.empty());
-          REQUIRE(message.find('\n') == std::string::npos);
+        const std::optional<Timeline> walk = solved_or_refused(spec, reasons);
+        if (!walk) {
           ++refused;
-          ++reasons[message.substr(0, message.find_first_of(":=("))];
           continue;
         }
+        const Timeline& tl = *walk;
         testing::check_invariants(tl);
         ++solved[ik == IkMode::Seed];
         if (ik == IkMode::Exact) {
@@ -117,18 +128,12 @@ void run_random_natural(FigureKind figure) {
                              << " foot " << p.foot_length << " ankle " << p.ankle_height
                              << " knee_swing " << degrees(p.knee_swing) << " zeta_max "
                              << degrees(p.zeta_max) << " dt " << p.dt);
-    Timeline tl;
-    try {
-      tl = solve_walk(spec);
-    } catch (const InputError& e) {
-      const std::string message = e.what();
-      REQUIRE(!message.empty());
-      REQUIRE(message.find('\n') == std::string::npos);
+    const std::optional<Timeline> walk = solved_or_refused(spec, reasons, &examples);
+    if (!walk) {
       ++refused;
-      ++reasons[message.substr(0, message.find_first_of(":=("))];
-      if (examples.size() < 40) examples.push_back(message);
       continue;
     }
+    const Timeline& tl = *walk;
     REQUIRE(spec.ik == IkMode::Exact);
     testing::check_invariants(tl);
     ++solved;
