@@ -101,14 +101,6 @@ std::vector<ImageJob> strip_jobs(const JobContext& ctx) {
   const std::array<Vec3f, 2> rest = box_of(ctx.walk.shapes.front());
   const double width = rest[1].x - rest[0].x;
   const std::vector<int> frames = strip_frames(tracks, ctx.options.strip_poses, width);
-  if (static_cast<int>(frames.size()) < ctx.options.strip_poses) {
-    std::fprintf(stderr,
-                 "walk-render: strip: the walk is %.2f m long, room for %d poses whose hips "
-                 "and heads stand at least %.2f m (the figure's width) apart; drawing %d, "
-                 "not --poses %d\n",
-                 tracks[0].back() - tracks[0].front(), static_cast<int>(frames.size()), width,
-                 static_cast<int>(frames.size()), ctx.options.strip_poses);
-  }
   // --size sets the plate's size; without it the plate is as tall as its panels need.
   const PlateLayout layout = plate_layout(static_cast<int>(frames.size()), ctx.width,
                                           ctx.options.size_given ? ctx.height : 0);
@@ -135,6 +127,15 @@ std::vector<ImageJob> strip_jobs(const JobContext& ctx) {
   std::vector<Panel> sheet_panels = plate_panels(ctx, sheet_frames, sheet_layout);
   const std::function<SceneDesc()> sheet_first = sheet_panels.front().scene;
   jobs.push_back({1, sheet_first, {sheet}, std::move(sheet_panels), sheet_layout});
+  // Said once both plates are known to fit --size: a refusal stays one line.
+  if (const int drawn = static_cast<int>(frames.size()); drawn < ctx.options.strip_poses) {
+    std::fprintf(stderr,
+                 "walk-render: strip: the walk is %.2f m long, room for %d pose%s whose hips "
+                 "and heads stand at least %.2f m (the figure's width) apart; drawing %d, "
+                 "not --poses %d\n",
+                 tracks[0].back() - tracks[0].front(), drawn, drawn == 1 ? "" : "s", width, drawn,
+                 ctx.options.strip_poses);
+  }
   return jobs;
 }
 

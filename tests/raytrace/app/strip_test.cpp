@@ -22,6 +22,7 @@
 #include "raytrace/camera.h"
 #include "solver/model/input_error.h"
 #include "solver/model/state_machine.h"
+#include "tests/support/shell_run.h"
 
 using walk::rt::strip_frames;
 using Tracks = std::vector<std::vector<double>>;
@@ -479,4 +480,29 @@ TEST_CASE("walk-render strip: the EXR, which has no captions drawn, says them in
   }
   CHECK(text->count("walk:panel_5") == 0);
   std::filesystem::remove_all(folder);
+}
+
+TEST_CASE("walk-render strip: too small a --size for the poses there is room for is one line") {
+  // The notice "room for 1 pose ..., not --poses 4" came before the refusal of the size:
+  // a refusal in two lines, the first of which read as if the strip were drawn.
+  const std::filesystem::path folder = walk::testing::scratch_folder("walk-render-strip", "small");
+  const std::string render = std::string(WALK_BINARY_DIR) + "/walk-render";
+  const walk::testing::ShellRun refused = walk::testing::run_in(
+      folder, render + " strip --figure monster2 --steps 1 --poses 4 --size 40x24 -q -o a.png");
+  INFO(refused.err);
+  CHECK(refused.status == 2);
+  CHECK(std::count(refused.err.begin(), refused.err.end(), '\n') == 1);
+  CHECK(refused.err.find("smaller than 8x8 pixels") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(folder / "a.png"));
+  // Where the size holds them, the notice says how many poses are drawn, in the singular
+  // for one (a monster2 step of 0.5 m holds one 0.6 m wide pose).
+  const walk::testing::ShellRun fewer = walk::testing::run_in(
+      folder, render + " strip --figure monster2 --steps 1 --poses 4 --size 160x120 --spp 1 " +
+                  "--noise 0 -q -o b.png");
+  INFO(fewer.err);
+  CHECK(fewer.status == 0);
+  CHECK(fewer.err.find("room for 1 pose whose") != std::string::npos);
+  CHECK(std::count(fewer.err.begin(), fewer.err.end(), '\n') == 1);
+  CHECK(std::filesystem::exists(folder / "b.png"));
+  std::filesystem::remove_all(folder.parent_path());
 }
