@@ -202,7 +202,6 @@ int run_bench(const RenderOptions& given) {
   // mid-stride. --figure, --at and the look options choose another.
   RenderOptions options = given;
   if (!options.walk.figure_given && options.walk.lesson.empty()) options.walk.figure = "stick";
-  if (!options.at && !options.frame) options.at = "step:0.5";
   const int width = options.size_given ? options.width : 320;
   const int height = options.size_given ? options.height : 180;
   const SceneDesc desc = still_scene(options, width, height);
@@ -222,7 +221,9 @@ int run_bench(const RenderOptions& given) {
   s.threads = threads;
   s.integrator = options.integrator;
   s.sequence = options.sequence;
-  const std::string where = options.at ? *options.at : "frame " + std::to_string(*options.frame);
+  const std::string where = options.at      ? *options.at
+                            : options.frame ? "frame " + std::to_string(*options.frame)
+                                            : "mid-stride";
   std::printf("walk-render --bench: %s at %s, %dx%d, %d threads, Embree packets of %d\n",
               options.walk.figure.c_str(), where.c_str(), width, height, threads,
               scene.packet_width());

@@ -37,7 +37,7 @@ int JobContext::chosen_frame() const {
     }
     return *options.frame;
   }
-  const StateAt at = options.at ? parse_state_at(*options.at) : StateAt{StateKind::Step, 0.5, 0};
+  const StateAt at = options.at ? parse_state_at(*options.at) : mid_stride(walk.timeline.spec.gait);
   return walk.timeline.at_state(at.state, at.fraction, at.step).index;
 }
 

@@ -78,6 +78,10 @@ StateAt parse_state_at(const std::string& text) {
   return at;
 }
 
+StateAt mid_stride(Gait gait) {
+  return {gait == Gait::Natural ? StateKind::Single : StateKind::Step, 0.5, 0};
+}
+
 const Frame& Timeline::at_state(StateKind state, double fraction, int step) const {
   if (!(fraction >= 0.0 && fraction <= 1.0)) {
     throw InputError("--at fraction " + format_number(fraction) +
@@ -91,9 +95,25 @@ const Frame& Timeline::at_state(StateKind state, double fraction, int step) cons
     const int i = std::clamp(static_cast<int>(std::lround(fraction * n)), 0, n);
     return frames[static_cast<size_t>(span.first - 1 + i)];
   }
-  throw InputError(std::string("the walk has no state '") + state_name(state) + "' in step " +
-                   std::to_string(step) + "; allowed steps [0, " + std::to_string(spec.steps - 1) +
-                   "]");
+  // What the walk has instead: the steps with this state, or the states it has at all.
+  int first = -1, last = -1;
+  std::string states;
+  for (const StateSpan& span : spans) {
+    if (span.state == state) {
+      if (first < 0) first = span.step;
+      last = span.step;
+    }
+    const std::string name = state_name(span.state);
+    if (("," + states + ",").find("," + name + ",") == std::string::npos) {
+      states += (states.empty() ? "" : ",") + name;
+    }
+  }
+  const std::string where = std::string("the walk has no state '") + state_name(state) + "'";
+  if (first < 0) {
+    throw InputError(where + " (a " + gait_name(spec.gait) + " gait); allowed " + states);
+  }
+  throw InputError(where + " in step " + std::to_string(step) + "; allowed steps [" +
+                   std::to_string(first) + ", " + std::to_string(last) + "]");
 }
 
 }  // namespace walk

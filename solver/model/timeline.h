@@ -46,6 +46,9 @@ struct StateAt {
   int step = 0;
 };
 StateAt parse_state_at(const std::string& text);  // throws InputError
+// The middle of the first step's swing, a still's default: "step:0.5" (state 3) of the
+// seed's gait, "single:0.5" (single support) of the natural one, which has no state 3.
+StateAt mid_stride(Gait gait);
 // The seed's numbering: rest is State 1, lift 2, step 3, pull-up 4; 0 for the natural
 // gait's phases, which the seed does not have.
 int seed_state_number(StateKind state);

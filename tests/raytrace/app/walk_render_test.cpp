@@ -14,6 +14,7 @@
 #include "raytrace/app/options.h"
 #include "solver/cli/option_checks.h"
 #include "solver/model/input_error.h"
+#include "solver/model/state_machine.h"
 #include "tests/support/shell_run.h"
 #include "tests/support/signal_wait.h"
 
@@ -267,6 +268,31 @@ TEST_CASE("walk-render checks --size, --frame and --at with the shared options' 
   CHECK(negative.status == 2);
   CHECK(negative.err.find("--frame = -1 is out of range") != std::string::npos);
   CHECK(files_in(folder) == 0);
+}
+
+TEST_CASE("a still without --frame or --at is mid-stride in either gait") {
+  // With --gait natural it asked for step:0.5, a state only the seed's gait has, and every
+  // such still was refused: "the walk has no state 'step' in step 0; allowed steps [0, 1]".
+  const fs::path folder = fresh_folder("mid-stride");
+  for (const walk::Gait gait : {walk::Gait::Seed, walk::Gait::Natural}) {
+    const std::string name = walk::gait_name(gait);
+    INFO(name);
+    const std::string out = (folder / (name + ".png")).string();
+    const Outcome o = run("still --figure stick --steps 3 --gait " + name +
+                          " --size 32x18 --spp 1 --noise 0 -o " + out);
+    INFO(o.err);
+    REQUIRE(o.status == 0);
+    walk::WalkSpec spec;
+    spec.figure = walk::FigureKind::Stick;
+    spec.params = walk::default_params(spec.figure);
+    spec.steps = 3;
+    spec.gait = gait;
+    const walk::Timeline walk = walk::solve_walk(spec);
+    const walk::StateAt at = walk::mid_stride(gait);
+    const auto m = read_metadata(out);
+    REQUIRE(m.has_value());
+    CHECK(m->at("walk:frame") == std::to_string(walk.at_state(at.state, at.fraction).index));
+  }
 }
 
 TEST_CASE("an out-of-range value names the option, the value and the range with its unit") {

@@ -2,6 +2,7 @@
 // invariants of every timeline over random parameter sets.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -214,4 +215,36 @@ TEST_CASE(
   CHECK_THAT(message([] { parse_state_at("walk:0.5"); }), Catch::Contains("walk"));
   CHECK_THAT(message([&] { t.at_state(StateKind::Step, 0.5, 3); }),
              Catch::Contains("allowed steps [0, 2]"));
+  // A state the gait does not have at all: the states it has.
+  CHECK_THAT(message([&] { t.at_state(StateKind::Single, 0.5, 0); }),
+             Catch::Contains("no state 'single' (a seed gait); allowed rest,lift,step,pullup"));
+}
+
+TEST_CASE("mid-stride, a still's default, is in the first step's swing of either gait") {
+  // `walk-render still --gait natural` asked for step:0.5, which a natural walk does not
+  // have: "no state 'step' in step 0; allowed steps [0, 1]", whatever --at was not given.
+  for (const Gait gait : {Gait::Seed, Gait::Natural}) {
+    WalkSpec spec;
+    spec.figure = FigureKind::Stick;
+    spec.params = default_params(spec.figure);
+    spec.gait = gait;
+    spec.steps = 3;
+    const Timeline t = solve_walk(spec);
+    const StateAt at = mid_stride(gait);
+    INFO(gait_name(gait));
+    const Frame& f = t.at_state(at.state, at.fraction, at.step);
+    // The frame half-way through the first span of the swing state, the right leg swinging.
+    const StateKind swing = gait == Gait::Natural ? StateKind::Single : StateKind::Step;
+    const auto span = std::find_if(t.spans.begin(), t.spans.end(),
+                                   [&](const StateSpan& s) { return s.state == swing; });
+    REQUIRE(span != t.spans.end());
+    CHECK(span->step == 0);
+    CHECK(f.state == swing);
+    CHECK(f.index >= span->first);
+    CHECK(f.index <= span->last);
+    CHECK(std::abs(2 * f.index - (span->first + span->last)) <= 2);
+    // Its swing foot is off the ground and its stance foot on it.
+    CHECK(f.contact_right == Contact::Swing);
+    CHECK(f.contact_left != Contact::Swing);
+  }
 }
