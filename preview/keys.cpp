@@ -44,7 +44,7 @@ const std::vector<KeyBinding>& key_bindings() {
       {{"f7"}, "F7", Action::ToggleFall, "fall quadratic / pendulum"},
       {{"e"}, "e", Action::ToggleParams, "parameter panel (every parameter)"},
       {{"tab", "."}, "Tab . ,", Action::NextParam, "next / previous parameter"},
-      {{","}, "", Action::PreviousParam, ""},
+      {{",", "comma"}, "", Action::PreviousParam, ""},  // "comma" in --keys, whose lists it splits
       {{"enter"}, "Enter", Action::TypeParam, "type the parameter's value"},
       {{"pageup"}, "PgUp PgDn", Action::LessonUp, "scroll the lesson (or wheel)"},
       {{"pagedown"}, "", Action::LessonDown, ""},
@@ -80,6 +80,10 @@ std::vector<std::string> parse_key_list(std::string_view list) {
   while (begin <= list.size()) {
     const size_t end = std::min(list.find(',', begin), list.size());
     const std::string_view name = list.substr(begin, end - begin);
+    if (name.empty()) {
+      throw walk::InputError(
+          "--keys: an empty key name between commas; the ',' key is written 'comma'");
+    }
     if (!action_for_key(name) && !is_typing_key(name)) {
       std::vector<std::string> names;
       for (const KeyBinding& binding : key_bindings()) {
