@@ -22,6 +22,7 @@
 #include "preview/status_json.h"
 #include "solver/cli/walk_options.h"
 #include "solver/model/input_error.h"
+#include "solver/model/natural_gait.h"
 
 namespace {
 
@@ -46,7 +47,11 @@ int start_frame(const PreviewOptions& options, const walk::Timeline& timeline) {
 int run(int argc, char** argv) {
   const PreviewOptions options = parse_options(argc, argv);
   if (options.help_shown) return 0;
-  ViewState state{Session(walk::make_walk_spec(options.walk))};
+  const walk::WalkSpec spec = walk::make_walk_spec(options.walk);
+  // The command line's walk as walk-solve takes it: a natural one with --ik seed is refused
+  // there, not solved exactly without a word (m and g in the window say why they do not).
+  if (spec.gait == walk::Gait::Natural) walk::validate_natural_walk(spec);
+  ViewState state{Session(spec)};
   state.flat = options.flat;
   state.camera.mode = options.view;
   state.plot = options.plot;

@@ -150,6 +150,9 @@ TEST_CASE("bad input is one line naming the option and what is allowed with exit
       {"--set theta1=95", {"theta1", "95"}},
       {"--samples 3", {"--samples", "1, 2, 4 or 8"}},
       {"--lesson nowhere.toml", {"nowhere.toml"}},
+      // As walk-solve and walk-render refuse it (it was solved exactly without a word).
+      {"--figure stick --gait natural --ik seed", {"--gait natural solves its feet exactly"}},
+      {"--figure monster --gait natural", {"--gait natural needs a knee in each leg"}},
   };
   for (const auto& [args, words] : cases) {
     INFO(args);
