@@ -35,7 +35,10 @@ void run_state(const State& state, WalkContext& ctx, WalkCursor& cursor) {
 }
 
 std::string deg(double radians_value) {
-  return format_number(std::round(degrees(radians_value) * 1000) / 1000) + "°";
+  // To 0.001°, but a value under that by its own digits: zeta_max = 0.00018° read "0°".
+  const double d = degrees(radians_value);
+  if (d != 0.0 && std::abs(d) < 0.0005) return format_number(d, 3) + "°";
+  return format_number(std::round(d * 1000) / 1000) + "°";
 }
 std::string metres(double value) {
   return format_number(value, 4) + " m";

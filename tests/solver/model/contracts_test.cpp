@@ -79,6 +79,9 @@ TEST_CASE("the knee limit holds in the pull-up, or the walk is refused", "[contr
   const std::string fold_why = refusal(fold);
   CHECK(fold_why.find("theta1 = 40") != std::string::npos);
   CHECK(fold_why.find("zeta_max") != std::string::npos);
+  // Near its open range's end the limit is said by its own digits (it read "0°").
+  fold.params.zeta_max = radians(0.00018);
+  CHECK(refusal(fold).find("zeta_max = 0.00018°") != std::string::npos);
 }
 
 TEST_CASE("no joint and no shape goes below the ground", "[contracts]") {
