@@ -6,7 +6,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <random>
 #include <regex>
 #include <sstream>
@@ -116,6 +118,17 @@ inline std::string draw(const Documented& d, std::mt19937& rng) {
   text.precision(17);
   text << v;
   return text.str();
+}
+
+// The options the help must document for the draws to mean anything (a help text whose
+// layout the reading no longer understands would draw nothing and pass).
+inline void check_documented(const std::vector<Documented>& options,
+                             std::initializer_list<const char*> names) {
+  for (const char* name : names) {
+    INFO(name);
+    CHECK(std::count_if(options.begin(), options.end(),
+                        [&](const Documented& d) { return d.name == name; }) == 1);
+  }
 }
 
 }  // namespace walk::testing

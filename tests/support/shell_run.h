@@ -29,6 +29,11 @@ inline std::filesystem::path scratch_folder(const std::string& prefix, const std
   return dir;
 }
 
+// Whether `program` is on PATH (a test of a tool it needs warns and skips without it).
+inline bool have_command(const std::string& program) {
+  return std::system(("command -v '" + program + "' >/dev/null").c_str()) == 0;
+}
+
 // `command` run by sh in `dir`, its stdout and stderr kept in dir/stdout.txt, dir/stderr.txt.
 inline ShellRun run_in(const std::filesystem::path& dir, const std::string& command) {
   const std::string full = "cd '" + dir.string() + "' && " + command + " >stdout.txt 2>stderr.txt";

@@ -49,14 +49,10 @@ std::vector<std::string> key_names() {
   return names;
 }
 
-bool have_xvfb() {
-  return std::system("command -v xvfb-run >/dev/null") == 0;
-}
-
 }  // namespace
 
 TEST_CASE("walk-preview over random options and keys: a picture or a refusal in one line") {
-  if (!have_xvfb()) {
+  if (!walk::testing::have_command("xvfb-run")) {
     WARN("skipped: xvfb-run is not installed");
     return;
   }
@@ -64,12 +60,8 @@ TEST_CASE("walk-preview over random options and keys: a picture or a refusal in 
       walk::testing::options_of(walk::testing::help_of(kProgram));
   const std::vector<Documented> params =
       walk::testing::params_of(walk::testing::help_of(WALK_SOLVE));
-  std::set<std::string> names;
-  for (const Documented& d : options) names.insert(d.name);
-  for (const char* must : {"--figure", "--ik", "--fall", "--gait", "--view", "--samples"}) {
-    INFO(must);
-    CHECK(names.count(must) == 1);
-  }
+  walk::testing::check_documented(options,
+                                  {"--figure", "--ik", "--fall", "--gait", "--view", "--samples"});
   REQUIRE(params.size() >= 30);
   const std::vector<std::string> keys = key_names();
   REQUIRE(keys.size() >= 40);

@@ -76,14 +76,10 @@ std::vector<fs::path> files_under(const fs::path& dir) {
   return files;
 }
 
-bool have_oiiotool() {
-  return std::system("command -v oiiotool >/dev/null") == 0;
-}
-
 }  // namespace
 
 TEST_CASE("walk-render over random options: whole images or a refusal in one line") {
-  if (!have_oiiotool()) {
+  if (!walk::testing::have_command("oiiotool")) {
     WARN("skipped: oiiotool (openimageio-tools) is not installed");
     return;
   }
@@ -101,13 +97,9 @@ TEST_CASE("walk-render over random options: whole images or a refusal in one lin
   const std::vector<Documented> params =
       walk::testing::params_of(walk::testing::help_of(WALK_SOLVE));
   // The help documents what it should: the look, the sampler, the camera, the walk.
-  std::set<std::string> names;
-  for (const Documented& d : options) names.insert(d.name);
-  for (const char* must : {"--figure", "--ik", "--fall", "--gait", "--noise", "--max-depth",
-                           "--clamp", "--sky", "--sun-elevation", "--aperture", "--shutter"}) {
-    INFO(must);
-    CHECK(names.count(must) == 1);
-  }
+  walk::testing::check_documented(
+      options, {"--figure", "--ik", "--fall", "--gait", "--noise", "--max-depth", "--clamp",
+                "--sky", "--sun-elevation", "--aperture", "--shutter"});
   REQUIRE(options.size() >= 30);
   REQUIRE(params.size() >= 30);
 
