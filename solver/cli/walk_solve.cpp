@@ -51,13 +51,13 @@ int run(int argc, char** argv) {
   const walk::WalkSpec spec = walk::make_walk_spec(o.walk);
   const walk::Timeline timeline = walk::solve_walk(spec);
   const bool write_timeline = walk::writes_timeline(o);
-  const std::string text = !write_timeline      ? std::string()
-                           : o.format == "json" ? walk::to_json(timeline)
-                           : o.format == "bvh"  ? walk::to_bvh(timeline)
-                                                : walk::to_csv(timeline);
+  std::string text = !write_timeline      ? std::string()
+                     : o.format == "json" ? walk::to_json(timeline)
+                     : o.format == "bvh"  ? walk::to_bvh(timeline)
+                                          : walk::to_csv(timeline);
   // Every file's contents first, then all of them or none (output_set.h).
   walk::OutputSet files;
-  if (!o.output.empty()) files.add(o.output, text);
+  if (!o.output.empty()) files.add(o.output, std::move(text));  // a copy was 0.3 GB at the cap
   if (!o.plot.empty()) files.add(o.plot, plot_contents(timeline, o.plot));
   files.check_all();  // before anything is printed, too
   if (o.output.empty()) std::cout << text;

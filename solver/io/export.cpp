@@ -187,9 +187,8 @@ const JsonLayout& timeline_layout() {
   return layout;
 }
 
-}  // namespace
-
-nlohmann::ordered_json timeline_json(const Timeline& timeline) {
+// Everything but the frames, whose array comes last and is left empty.
+ordered_json timeline_head_json(const Timeline& timeline) {
   const WalkSpec& spec = timeline.spec;
   ordered_json params = ordered_json::object();
   for (const ParamSpec& p : param_specs()) {
@@ -205,8 +204,6 @@ nlohmann::ordered_json timeline_json(const Timeline& timeline) {
                      {"drift", number_json(s.drift)},
                      {"seam", number_json(s.seam)}});
   }
-  ordered_json frames = ordered_json::array();
-  for (const Frame& f : timeline.frames) frames.push_back(frame_json(f));
   return {{"figure", figure_name(spec.figure)},
           {"phase", traits(spec.figure).phase},
           {"ik", ik_mode_name(spec.ik)},
@@ -216,11 +213,35 @@ nlohmann::ordered_json timeline_json(const Timeline& timeline) {
           {"max_drift", number_json(timeline.max_drift)},
           {"params", std::move(params)},
           {"spans", std::move(spans)},
-          {"frames", std::move(frames)}};
+          {"frames", ordered_json::array()}};
+}
+
+}  // namespace
+
+nlohmann::ordered_json timeline_json(const Timeline& timeline) {
+  ordered_json doc = timeline_head_json(timeline);
+  ordered_json& frames = doc["frames"];
+  for (const Frame& f : timeline.frames) frames.push_back(frame_json(f));
+  return doc;
 }
 
 std::string to_json(const Timeline& timeline) {
-  return dump_json(timeline_json(timeline), timeline_layout()) + "\n";
+  // The head, then a frame at a time: the whole document as one nlohmann value took 1.8 GB
+  // for a walk of 250 000 frames (the cap), six times the text.
+  std::string text = dump_json(timeline_head_json(timeline), timeline_layout());
+  const std::string empty = "\"frames\": []\n}";
+  if (timeline.frames.empty() || !text.ends_with(empty)) return text + "\n";
+  text.resize(text.size() - empty.size());
+  text += "\"frames\": [";
+  const size_t head = text.size();
+  for (size_t i = 0; i < timeline.frames.size(); ++i) {
+    text += i == 0 ? "\n    " : ",\n    ";
+    append_json_at(text, frame_json(timeline.frames[i]), timeline_layout(), "/frames/*", 4);
+    // Room for the rest at the first frame's length and a tenth: one allocation, not ~30.
+    if (i == 0) text.reserve(head + (text.size() - head) * timeline.frames.size() * 11 / 10);
+  }
+  text += "\n  ]\n}\n";
+  return text;
 }
 
 }  // namespace walk

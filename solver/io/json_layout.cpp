@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace walk {
 
@@ -17,7 +18,9 @@ bool listed(const std::vector<std::string>& pointers, const std::string& pointer
 
 class Writer {
  public:
-  explicit Writer(const JsonLayout& layout) : layout_(layout) {}
+  // Appends to `out`, whose last line is indented by `indent`.
+  Writer(const JsonLayout& layout, std::string& out, size_t indent)
+      : layout_(layout), out_(out), line_indent_(indent) {}
 
   void value(const ordered_json& v, const std::string& pointer) {
     if (!v.is_structured()) return leaf(v);
@@ -35,15 +38,17 @@ class Writer {
     out_ += object ? '}' : ']';
   }
 
-  std::string text() && { return std::move(out_); }
-
  private:
   void leaf(const ordered_json& v) {
     if (v.is_number_float()) {
       // fmt's shortest form (Dragonbox) rather than nlohmann's Grisu2, which now and then
       // is not shortest: 2.1602344771299998e-14 for the double nearest 2.16023447713e-14.
       const double x = v.get<double>();
-      out_ += std::isfinite(x) ? fmt::format("{}", x) : "null";
+      if (std::isfinite(x)) {
+        fmt::format_to(std::back_inserter(out_), "{}", x);
+      } else {
+        out_ += "null";
+      }
       return;
     }
     out_ += v.dump(-1, ' ', false, ordered_json::error_handler_t::replace);
@@ -97,16 +102,22 @@ class Writer {
   }
 
   const JsonLayout& layout_;
-  std::string out_;
+  std::string& out_;
   size_t line_indent_ = 0;  // of the line being written
 };
 
 }  // namespace
 
 std::string dump_json(const nlohmann::ordered_json& value, const JsonLayout& layout) {
-  Writer writer(layout);
-  writer.value(value, "");
-  return std::move(writer).text();
+  std::string text;
+  append_json_at(text, value, layout, "", 0);
+  return text;
+}
+
+void append_json_at(std::string& out, const nlohmann::ordered_json& value, const JsonLayout& layout,
+                    const std::string& pointer, size_t indent) {
+  Writer writer(layout, out, indent);
+  writer.value(value, pointer);
 }
 
 }  // namespace walk

@@ -31,4 +31,10 @@ struct JsonLayout {
 // short ("0.86", "2", "-0", "1e-08", "1e+300"), infinities and NaN as null.
 std::string dump_json(const nlohmann::ordered_json& value, const JsonLayout& layout);
 
+// One member of a larger document as dump_json writes it there: `value` at `pointer`
+// ("/frames/*"), appended to `out`, whose last line (indented by `indent`) it continues. A
+// long array can so be written a member at a time, without the whole document in memory.
+void append_json_at(std::string& out, const nlohmann::ordered_json& value, const JsonLayout& layout,
+                    const std::string& pointer, size_t indent);
+
 }  // namespace walk

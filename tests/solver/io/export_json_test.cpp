@@ -123,6 +123,8 @@ TEST_CASE("the JSON timeline is one parameter, span and frame a line") {
   CHECK(lines == 1 + 7 + param_specs().size() + 2 + timeline.spans.size() + 2 +
                      3 * timeline.frames.size() + 2 + 1);
   CHECK(text.back() == '\n');
+  // Written a frame at a time, it is the document timeline_json holds, value for value.
+  CHECK(nlohmann::ordered_json::parse(text) == timeline_json(timeline));
 }
 
 }  // namespace

@@ -61,6 +61,22 @@ TEST_CASE("wrapped members start a line one column in from their object's brace"
         "}");
 }
 
+TEST_CASE("a member appended at its place reads as the whole document writes it there") {
+  // to_json writes a walk's frames one at a time this way (the whole document as one value
+  // was 1.8 GB at the frame cap).
+  const ordered_json row = {{"i", 7}, {"more", {{"x", 1.5}, {"y", {1, 2}}}}};
+  const ordered_json doc = {{"rows", {row, row}}};
+  const JsonLayout layout{{"", "/rows"}, {"/rows/*/more"}, true};
+  std::string text = "{\n  \"rows\": [\n    ";
+  append_json_at(text, row, layout, "/rows/*", 4);
+  text += ",\n    ";
+  append_json_at(text, row, layout, "/rows/*", 4);
+  text += "\n  ]\n}";
+  CHECK(text == dump_json(doc, layout));
+  // The wrapped member lines up one column in from its own row's brace, not the document's.
+  CHECK(text.find("\n     \"more\": {\"x\": 1.5, \"y\": [1,2]}}") != std::string::npos);
+}
+
 TEST_CASE("strings are escaped, UTF-8 kept, a malformed byte replaced") {
   CHECK(dump_json({"a\"b\\c\n\x01"}, {}) == R"(["a\"b\\c\n\u0001"])");
   CHECK(dump_json({"θ₁ = 40°"}, {}) == "[\"θ₁ = 40°\"]");
