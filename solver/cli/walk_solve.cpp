@@ -57,10 +57,17 @@ int run(int argc, char** argv) {
                                           : walk::to_csv(timeline);
   // Every file's contents first, then all of them or none (output_set.h).
   walk::OutputSet files;
-  if (!o.output.empty()) files.add(o.output, std::move(text));  // a copy was 0.3 GB at the cap
+  // The timeline goes to the file or to standard output: moved, as a copy was 0.3 GB at
+  // the frame cap.
+  std::string printed;
+  if (o.output.empty()) {
+    printed = std::move(text);
+  } else {
+    files.add(o.output, std::move(text));
+  }
   if (!o.plot.empty()) files.add(o.plot, plot_contents(timeline, o.plot));
   files.check_all();  // before anything is printed, too
-  if (o.output.empty()) std::cout << text;
+  std::cout << printed;
   if (o.report) {
     const bool timeline_on_stdout = write_timeline && o.output.empty();
     (timeline_on_stdout ? std::cerr : std::cout) << walk::compare_gaits(spec);
