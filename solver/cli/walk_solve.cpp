@@ -4,6 +4,9 @@
 //              [--fall pendulum|quadratic] [--set NAME=VALUE]... [--format csv|json|bvh] [-o FILE]
 //              [--example ID] [--handout DIR] [--plot FILE.svg|FILE.png] [--report]
 // With --lesson it also checks the lesson's worked examples (solver/lesson_command.h).
+#include <unistd.h>
+
+#include <cctype>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -15,6 +18,7 @@
 #include "solver/io/export.h"
 #include "solver/io/gait_compare.h"
 #include "solver/io/plot.h"
+#include "solver/io/progress.h"
 #include "solver/model/input_error.h"
 #include "solver/model/state_machine.h"
 #ifdef WALK_HAVE_PNG_PLOT
@@ -28,6 +32,9 @@ constexpr walk::PlotTypes kPlotTypes{true};
 #else
 constexpr walk::PlotTypes kPlotTypes{false};
 #endif
+
+// Walks this long take over a second to write (a JSON frame ~50 µs): they show progress.
+constexpr size_t kProgressFrames = 20000;
 
 // --plot FILE: the joint-angle plot, SVG written by the solver, PNG by walk_plot_png.
 std::string plot_contents(const walk::Timeline& timeline, const std::string& path) {
@@ -51,10 +58,28 @@ int run(int argc, char** argv) {
   const walk::WalkSpec spec = walk::make_walk_spec(o.walk);
   const walk::Timeline timeline = walk::solve_walk(spec);
   const bool write_timeline = walk::writes_timeline(o);
+  // A long write shows a bar on a terminal (a JSON at the frame cap takes ~12 s); into a
+  // pipe or a file, nothing: standard error stays the refusals' and the drift's.
+  std::optional<walk::ProgressBar> bar;
+  if (write_timeline && timeline.frames.size() >= kProgressFrames && isatty(STDERR_FILENO)) {
+    bar.emplace("walk-solve", static_cast<int>(timeline.frames.size()), walk::ProgressStyle::Bar,
+                stderr);
+  }
+  std::string format = o.format;  // "JSON", "CSV"
+  for (char& c : format) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  const std::string label = "writing the " + format + ", frame";
+  const int frames = static_cast<int>(timeline.frames.size());
+  const walk::WriteProgress progress = [&](double done) {
+    if (bar) bar->update(static_cast<int>(done * frames), 0.0, label);
+  };
   std::string text = !write_timeline      ? std::string()
-                     : o.format == "json" ? walk::to_json(timeline)
+                     : o.format == "json" ? walk::to_json(timeline, progress)
                      : o.format == "bvh"  ? walk::to_bvh(timeline)
-                                          : walk::to_csv(timeline);
+                                          : walk::to_csv(timeline, progress);
+  if (bar) {
+    bar->update(frames - 1, 1.0, label);
+    bar->finish();
+  }
   // Every file's contents first, then all of them or none (output_set.h).
   walk::OutputSet files;
   // The timeline goes to the file or to standard output: moved, as a copy was 0.3 GB at

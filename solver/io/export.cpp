@@ -73,14 +73,16 @@ std::vector<std::string> csv_columns(FigureKind figure, Gait gait) {
   return columns;
 }
 
-std::string to_csv(const Timeline& timeline) {
+std::string to_csv(const Timeline& timeline, const WriteProgress& progress) {
   const FigureKind figure = timeline.spec.figure;
   std::ostringstream out;
   const Gait gait = timeline.spec.gait;
   const auto columns = csv_columns(figure, gait);
   for (size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
   out << '\n';
+  const double frames = static_cast<double>(timeline.frames.size());
   for (const Frame& f : timeline.frames) {
+    if (progress) progress(static_cast<double>(f.index) / frames);
     const auto& j = f.joints;
     auto xy = [&](Joint k) { return full_number(at(j, k).x()) + "," + full_number(at(j, k).y()); };
     out << f.index << ',' << f.step << ',' << side_letter(f.swing) << ',' << state_name(f.state)
@@ -225,7 +227,7 @@ nlohmann::ordered_json timeline_json(const Timeline& timeline) {
   return doc;
 }
 
-std::string to_json(const Timeline& timeline) {
+std::string to_json(const Timeline& timeline, const WriteProgress& progress) {
   // The head, then a frame at a time: the whole document as one nlohmann value took 1.8 GB
   // for a walk of 250 000 frames (the cap), six times the text.
   std::string text = dump_json(timeline_head_json(timeline), timeline_layout());
@@ -235,6 +237,7 @@ std::string to_json(const Timeline& timeline) {
   text += "\"frames\": [";
   const size_t head = text.size();
   for (size_t i = 0; i < timeline.frames.size(); ++i) {
+    if (progress) progress(static_cast<double>(i) / static_cast<double>(timeline.frames.size()));
     text += i == 0 ? "\n    " : ",\n    ";
     append_json_at(text, frame_json(timeline.frames[i]), timeline_layout(), "/frames/*", 4);
     // Room for the rest at the first frame's length and a tenth: one allocation, not ~30.

@@ -233,3 +233,37 @@ TEST_CASE("a failing --plot leaves no -o file, and an existing -o file untouched
   CHECK(fs::file_size(dir / "p.svg") > 100);
   fs::remove_all(dir);
 }
+
+TEST_CASE("a long walk-solve write shows a bar on a terminal and nothing into a pipe") {
+  // 54 301 frames (over the 20 000 that show progress); the JSON at the frame cap took 12 s
+  // with nothing on the screen. CSV here, the quicker of the two writers that show it.
+  if (std::system("command -v script >/dev/null") != 0) {
+    WARN("skipped: script (bsdutils) is not installed");
+    return;
+  }
+  const auto dir = std::filesystem::temp_directory_path() / "walk_cli_test_progress";
+  std::filesystem::create_directories(dir);
+  const std::string walk = " --figure stick --steps 300 --set N=60 --set dt=0.0083 --format csv";
+  const std::string piped = (dir / "piped.csv").string(), tty = (dir / "tty.csv").string();
+  // Into a pipe: standard error stays empty.
+  const Run quiet = walk_solve(walk + " -o " + piped);
+  CHECK(quiet.status == 0);
+  CHECK(quiet.err.empty());
+  // Under a terminal (script gives it one): the bar, up to the last frame, then a new line.
+  const std::string screen = (dir / "screen.txt").string();
+  const std::string command =
+      "script -qec '" + std::string(WALK_SOLVE) + walk + " -o " + tty + "' /dev/null >" + screen;
+  REQUIRE(std::system(command.c_str()) == 0);
+  std::ifstream in(screen);
+  const std::string shown((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(shown.find("writing the CSV, frame") != std::string::npos);
+  CHECK(shown.find("100%  writing the CSV, frame  54301/54301") != std::string::npos);
+  CHECK(shown.find('\r') != std::string::npos);  // redrawn in place
+  // The same file either way.
+  std::ifstream a(piped), b(tty);
+  const std::string a_text((std::istreambuf_iterator<char>(a)), std::istreambuf_iterator<char>());
+  const std::string b_text((std::istreambuf_iterator<char>(b)), std::istreambuf_iterator<char>());
+  CHECK(a_text == b_text);
+  CHECK(a_text.size() > 20'000'000);
+  std::filesystem::remove_all(dir);
+}
