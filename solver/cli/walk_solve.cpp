@@ -6,7 +6,6 @@
 // With --lesson it also checks the lesson's worked examples (solver/lesson_command.h).
 #include <unistd.h>
 
-#include <cctype>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -65,19 +64,17 @@ int run(int argc, char** argv) {
     bar.emplace("walk-solve", static_cast<int>(timeline.frames.size()), walk::ProgressStyle::Bar,
                 stderr);
   }
-  std::string format = o.format;  // "JSON", "CSV"
-  for (char& c : format) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  const std::string label = "writing the " + format + ", frame";
-  const int frames = static_cast<int>(timeline.frames.size());
-  const walk::WriteProgress progress = [&](double done) {
-    if (bar) bar->update(static_cast<int>(done * frames), 0.0, label);
+  const std::string label =
+      std::string("writing the ") + (o.format == "json" ? "JSON" : "CSV") + ", frame";
+  const walk::WriteProgress progress = [&](int frame) {
+    if (bar) bar->update(frame, 0.0, label);
   };
   std::string text = !write_timeline      ? std::string()
                      : o.format == "json" ? walk::to_json(timeline, progress)
                      : o.format == "bvh"  ? walk::to_bvh(timeline)
                                           : walk::to_csv(timeline, progress);
   if (bar) {
-    bar->update(frames - 1, 1.0, label);
+    bar->update(static_cast<int>(timeline.frames.size()) - 1, 1.0, label);
     bar->finish();
   }
   // Every file's contents first, then all of them or none (output_set.h).

@@ -80,9 +80,8 @@ std::string to_csv(const Timeline& timeline, const WriteProgress& progress) {
   const auto columns = csv_columns(figure, gait);
   for (size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
   out << '\n';
-  const double frames = static_cast<double>(timeline.frames.size());
   for (const Frame& f : timeline.frames) {
-    if (progress) progress(static_cast<double>(f.index) / frames);
+    if (progress) progress(f.index);
     const auto& j = f.joints;
     auto xy = [&](Joint k) { return full_number(at(j, k).x()) + "," + full_number(at(j, k).y()); };
     out << f.index << ',' << f.step << ',' << side_letter(f.swing) << ',' << state_name(f.state)
@@ -237,7 +236,7 @@ std::string to_json(const Timeline& timeline, const WriteProgress& progress) {
   text += "\"frames\": [";
   const size_t head = text.size();
   for (size_t i = 0; i < timeline.frames.size(); ++i) {
-    if (progress) progress(static_cast<double>(i) / static_cast<double>(timeline.frames.size()));
+    if (progress) progress(static_cast<int>(i));
     text += i == 0 ? "\n    " : ",\n    ";
     append_json_at(text, frame_json(timeline.frames[i]), timeline_layout(), "/frames/*", 4);
     // Room for the rest at the first frame's length and a tenth: one allocation, not ~30.

@@ -17,8 +17,8 @@ std::vector<std::string> csv_columns(FigureKind figure, Gait gait = Gait::Seed);
 // The ankle's bend (rad), dorsiflexion positive: the foot's pitch plus the shank's forward
 // tilt; the natural CSV's ankle_*_deg and the plot's ankle curves.
 double ankle_angle(const LegAngles& leg, double pitch);
-// How far a long write has come, 0 to 1, called once a frame (walk-solve's progress bar).
-using WriteProgress = std::function<void(double)>;
+// Called with each frame's index before it is written (walk-solve's progress bar).
+using WriteProgress = std::function<void(int frame)>;
 std::string to_csv(const Timeline& timeline, const WriteProgress& progress = nullptr);
 // The timeline as a JSON document: the walk, its parameters, the state spans and every
 // frame with its joints and IK diagnostics, every number at full_number's precision.

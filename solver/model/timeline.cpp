@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <utility>
 
 #include "solver/model/input_error.h"
 
@@ -97,15 +98,15 @@ const Frame& Timeline::at_state(StateKind state, double fraction, int step) cons
   }
   // What the walk has instead: the steps with this state, or the states it has at all.
   int first = -1, last = -1;
-  std::string states;
+  std::string states;  // in the order the walk reaches them
+  std::array<bool, kStateCount> seen{};
   for (const StateSpan& span : spans) {
     if (span.state == state) {
       if (first < 0) first = span.step;
       last = span.step;
     }
-    const std::string name = state_name(span.state);
-    if (("," + states + ",").find("," + name + ",") == std::string::npos) {
-      states += (states.empty() ? "" : ",") + name;
+    if (!std::exchange(seen[static_cast<size_t>(span.state)], true)) {
+      states += (states.empty() ? "" : ",") + std::string(state_name(span.state));
     }
   }
   const std::string where = std::string("the walk has no state '") + state_name(state) + "'";
