@@ -6,7 +6,7 @@
 #include <glm/glm.hpp>
 
 #include "preview/session.h"
-#include "solver/model/enum_names.h"
+#include "solver/base/enum_names.h"
 
 namespace preview {
 

@@ -1,6 +1,6 @@
 #include "preview/glyphs.h"
 
-#include "solver/io/utf8.h"
+#include "solver/base/utf8.h"
 
 namespace preview {
 

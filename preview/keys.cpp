@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 
 namespace preview {
 

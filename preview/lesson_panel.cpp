@@ -2,7 +2,7 @@
 
 #include <toml++/toml.h>
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 
 namespace preview {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <charconv>
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 
 namespace preview {
 

@@ -3,8 +3,8 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "solver/model/enum_names.h"
-#include "solver/model/input_error.h"
+#include "solver/base/enum_names.h"
+#include "solver/base/input_error.h"
 
 namespace preview {
 

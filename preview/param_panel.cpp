@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 
 namespace preview {
 

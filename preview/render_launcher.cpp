@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "solver/base/input_error.h"
 #include "solver/io/progress.h"
-#include "solver/model/input_error.h"
 #include "solver/model/params.h"
 
 namespace preview {

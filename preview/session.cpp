@@ -1,6 +1,6 @@
 #include "preview/session.h"
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 #include "solver/model/state_machine.h"
 
 namespace preview {

@@ -1,7 +1,7 @@
 #include "preview/status_json.h"
 
+#include "solver/base/number_text.h"
 #include "solver/io/json_layout.h"
-#include "solver/io/number_text.h"
 #include "solver/model/figure.h"
 
 namespace preview {

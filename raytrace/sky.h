@@ -14,7 +14,7 @@
 namespace walk::rt {
 
 enum class SkyKind { Uniform, Gradient, Daylight };
-// The names, in the shape of solver/model/enum_names.h's tables (which this engine cannot
+// The names, in the shape of solver/base/enum_names.h's tables (which this engine cannot
 // include), so the programs parse them with its parse_enum.
 struct SkyName {
   SkyKind value;

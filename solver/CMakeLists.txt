@@ -1,9 +1,12 @@
 # The solver, one library a layer; each may use only the layers below it:
+#   base    what every layer needs to speak to a user: input errors, enum tables, UTF-8,
+#           numbers as text, XML escaping, text tables (the standard library and fmt)
 #   model   the seed's walk: figures, parameters, IK, the fall, the four states, the state
 #           machine, the timeline, the shapes (Eigen only)
 #   io      the timeline as files: CSV, JSON, BVH, plots, the gait report
 #   course  the lessons: their files, probes, checks, the handout
 #   cli     the walk options every program shares, and walk-solve
+add_subdirectory(base)
 add_subdirectory(model)
 add_subdirectory(io)
 add_subdirectory(course)

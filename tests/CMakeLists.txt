@@ -22,6 +22,7 @@ function(walk_add_tests name folder)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600)
 endfunction()
 
+walk_add_tests(base_tests solver/base LIBS walk_base)
 walk_add_tests(model_tests solver/model LIBS walk_model)
 walk_add_tests(io_tests solver/io LIBS walk_io)
 if(TARGET walk_image_file)  # image_file_test.cpp: only a build with walk-render has the unit

@@ -12,7 +12,7 @@
 #include "preview/onion.h"
 #include "preview/palette.h"
 #include "preview/side_marks.h"
-#include "solver/io/utf8.h"
+#include "solver/base/utf8.h"
 #include "solver/model/pose.h"
 
 namespace preview {

@@ -2,7 +2,7 @@
 
 #include "preview/glyphs.h"
 
-#include "solver/io/utf8.h"
+#include "solver/base/utf8.h"
 
 #include <GL/freeglut.h>
 #include <GL/gl.h>

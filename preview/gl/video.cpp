@@ -17,10 +17,10 @@
 #include "preview/gl/offscreen.h"
 #include "preview/player.h"
 #include "preview/screen_layout.h"
+#include "solver/base/input_error.h"
 #include "solver/io/interrupt.h"
 #include "solver/io/process.h"
 #include "solver/io/progress.h"
-#include "solver/model/input_error.h"
 
 namespace preview {
 

@@ -20,8 +20,8 @@
 #include "preview/options.h"
 #include "preview/render_launcher.h"
 #include "preview/status_json.h"
+#include "solver/base/input_error.h"
 #include "solver/cli/walk_options.h"
-#include "solver/model/input_error.h"
 #include "solver/model/natural_gait.h"
 
 namespace {

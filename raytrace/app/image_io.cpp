@@ -11,10 +11,10 @@
 
 #include "raytrace/app/image_codec_module.h"
 #include "raytrace/huge_page_allocator.h"
+#include "solver/base/input_error.h"
 #include "solver/io/atomic_file.h"
 #include "solver/io/image_file.h"
 #include "solver/io/loadable_module.h"
-#include "solver/model/input_error.h"
 
 namespace walk::rt {
 

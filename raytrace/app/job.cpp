@@ -5,7 +5,7 @@
 
 #include "raytrace/app/image_io.h"
 #include "raytrace/motion.h"
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 #include "solver/model/state_machine.h"
 
 namespace walk::rt {

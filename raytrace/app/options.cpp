@@ -4,9 +4,9 @@
 #include <iostream>
 #include <sstream>
 
+#include "solver/base/enum_names.h"
+#include "solver/base/input_error.h"
 #include "solver/cli/option_checks.h"
-#include "solver/model/enum_names.h"
-#include "solver/model/input_error.h"
 
 namespace walk::rt {
 

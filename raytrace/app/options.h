@@ -12,8 +12,8 @@
 #include "raytrace/camera.h"
 #include "raytrace/integrator.h"
 #include "raytrace/sampler.h"
+#include "solver/base/enum_names.h"
 #include "solver/cli/walk_options.h"
-#include "solver/model/enum_names.h"
 
 namespace walk::rt {
 

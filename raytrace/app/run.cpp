@@ -18,10 +18,10 @@
 #include "raytrace/app/text_raster.h"
 #include "raytrace/app/video.h"
 #include "raytrace/renderer.h"
+#include "solver/base/input_error.h"
 #include "solver/io/atomic_file.h"
 #include "solver/io/interrupt.h"
 #include "solver/io/progress.h"
-#include "solver/model/input_error.h"
 
 namespace walk::rt {
 

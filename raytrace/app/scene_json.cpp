@@ -11,10 +11,10 @@
 #include <unordered_map>
 
 #include "raytrace/app/options.h"
+#include "solver/base/enum_names.h"
+#include "solver/base/input_error.h"
+#include "solver/base/number_text.h"
 #include "solver/io/json_layout.h"
-#include "solver/io/number_text.h"
-#include "solver/model/enum_names.h"
-#include "solver/model/input_error.h"
 
 namespace walk::rt {
 

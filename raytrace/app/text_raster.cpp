@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "solver/io/utf8.h"
+#include "solver/base/utf8.h"
 
 namespace walk::rt {
 

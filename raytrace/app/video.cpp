@@ -11,9 +11,9 @@
 #include <sstream>
 #include <vector>
 
+#include "solver/base/input_error.h"
 #include "solver/io/atomic_file.h"
 #include "solver/io/process.h"
-#include "solver/model/input_error.h"
 
 namespace walk::rt {
 

@@ -4,8 +4,8 @@
 #include <charconv>
 #include <optional>
 
-#include "solver/model/enum_names.h"
-#include "solver/model/input_error.h"
+#include "solver/base/enum_names.h"
+#include "solver/base/input_error.h"
 
 namespace walk {
 

@@ -6,9 +6,9 @@
 #include <optional>
 #include <string>
 
+#include "solver/base/input_error.h"
 #include "solver/cli/lesson_command.h"
 #include "solver/cli/walk_options.h"
-#include "solver/model/input_error.h"
 
 namespace walk {
 

@@ -3,9 +3,9 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "solver/base/enum_names.h"
+#include "solver/base/input_error.h"
 #include "solver/course/lesson.h"
-#include "solver/model/enum_names.h"
-#include "solver/model/input_error.h"
 
 namespace walk {
 

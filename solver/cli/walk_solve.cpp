@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "solver/base/input_error.h"
 #include "solver/cli/lesson_command.h"
 #include "solver/cli/output_set.h"
 #include "solver/cli/solve_options.h"
@@ -18,7 +19,6 @@
 #include "solver/io/gait_compare.h"
 #include "solver/io/plot.h"
 #include "solver/io/progress.h"
-#include "solver/model/input_error.h"
 #include "solver/model/state_machine.h"
 #ifdef WALK_HAVE_PNG_PLOT
 #include "solver/io/plot_png.h"

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <memory>
 
+#include "solver/base/input_error.h"
+#include "solver/base/xml.h"
 #include "solver/course/handout_figures.h"
 #include "solver/course/handout_template.h"
 #include "solver/course/mathml.h"
@@ -13,8 +15,6 @@
 #include "solver/io/atomic_file.h"
 #include "solver/io/plot.h"
 #include "solver/io/process.h"
-#include "solver/io/xml.h"
-#include "solver/model/input_error.h"
 
 namespace walk {
 

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <optional>
 
-#include "solver/io/xml.h"
+#include "solver/base/input_error.h"
+#include "solver/base/xml.h"
 #include "solver/model/fall.h"
-#include "solver/model/input_error.h"
 #include "solver/model/palette.h"
 #include "solver/model/shapes.h"
 #include "solver/model/state_machine.h"

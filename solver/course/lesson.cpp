@@ -5,9 +5,9 @@
 #include <cmath>
 #include <set>
 
+#include "solver/base/input_error.h"
 #include "solver/course/lesson_text.h"
 #include "solver/course/probe.h"
-#include "solver/model/input_error.h"
 #include "solver/model/state_machine.h"
 
 namespace walk {

@@ -4,8 +4,8 @@
 #include <map>
 #include <memory>
 
+#include "solver/base/input_error.h"
 #include "solver/course/probe.h"
-#include "solver/model/input_error.h"
 #include "solver/model/state_machine.h"
 
 namespace walk {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "solver/base/number_text.h"  // full_number, the precision of the report
 #include "solver/course/lesson.h"
-#include "solver/io/number_text.h"  // full_number, the precision of the report
 
 namespace walk {
 

@@ -7,8 +7,8 @@
 #include <cerrno>
 #include <cstring>
 
-#include "solver/io/utf8.h"
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
+#include "solver/base/utf8.h"
 
 namespace walk {
 

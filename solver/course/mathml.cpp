@@ -5,8 +5,8 @@
 #include <utility>
 #include <vector>
 
-#include "solver/io/utf8.h"
-#include "solver/io/xml.h"
+#include "solver/base/utf8.h"
+#include "solver/base/xml.h"
 
 namespace walk {
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <map>
 
+#include "solver/base/input_error.h"
 #include "solver/model/fall.h"
 #include "solver/model/ik.h"
-#include "solver/model/input_error.h"
 #include "solver/model/natural_gait.h"
 #include "solver/model/natural_timing.h"
 #include "solver/model/pseudo_inverse.h"

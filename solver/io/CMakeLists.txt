@@ -3,15 +3,11 @@
 add_library(walk_io STATIC
   atomic_file.cpp
   process.cpp
-  xml.cpp
   export.cpp
   bvh.cpp
   plot.cpp
   gait_report.cpp
   gait_compare.cpp
-  text_table.cpp
-  number_text.cpp
-  utf8.cpp
   json_layout.cpp
   loadable_module.cpp
   progress.cpp

@@ -10,7 +10,7 @@
 #include <random>
 #include <utility>
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 
 namespace walk {
 

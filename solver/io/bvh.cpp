@@ -4,7 +4,7 @@
 
 #include <string_view>
 
-#include "solver/io/number_text.h"
+#include "solver/base/number_text.h"
 
 namespace walk {
 

@@ -3,8 +3,8 @@
 #include <array>
 #include <sstream>
 
+#include "solver/base/number_text.h"
 #include "solver/io/json_layout.h"
-#include "solver/io/number_text.h"
 
 namespace walk {
 

@@ -7,8 +7,8 @@
 #include <numeric>
 #include <vector>
 
+#include "solver/base/text_table.h"
 #include "solver/io/gait_report.h"
-#include "solver/io/text_table.h"
 #include "solver/model/state_machine.h"
 
 namespace walk {

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 #include "solver/model/timeline.h"
 
 namespace walk {

@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-#include "solver/io/text_table.h"
+#include "solver/base/text_table.h"
 
 namespace walk {
 

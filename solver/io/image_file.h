@@ -17,8 +17,8 @@
 #include <string_view>
 #include <vector>
 
+#include "solver/base/input_error.h"
 #include "solver/io/atomic_file.h"
-#include "solver/model/input_error.h"
 
 namespace walk {
 

@@ -1,9 +1,9 @@
 #include "solver/io/plot.h"
 
+#include "solver/base/enum_names.h"
+#include "solver/base/utf8.h"
+#include "solver/base/xml.h"
 #include "solver/io/export.h"
-#include "solver/io/utf8.h"
-#include "solver/io/xml.h"
-#include "solver/model/enum_names.h"
 #include "solver/model/palette.h"
 
 #include <fmt/format.h>

@@ -2,10 +2,10 @@
 
 #include <array>
 
+#include "solver/base/input_error.h"
 #include "solver/io/atomic_file.h"
 #include "solver/io/loadable_module.h"
 #include "solver/io/svg_png_module.h"
-#include "solver/model/input_error.h"
 
 namespace walk {
 

@@ -15,7 +15,7 @@
 #include <sstream>
 #include <utility>
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 
 namespace walk {
 

@@ -1,7 +1,5 @@
 # The seed's model, as a student reads it: Eigen and the standard library, nothing else.
 add_library(walk_model STATIC
-  input_error.cpp
-  enum_names.cpp
   figure.cpp
   params.cpp
   pseudo_inverse.cpp
@@ -23,4 +21,4 @@ add_library(walk_model STATIC
   palette.cpp
 )
 walk_layer(walk_model solver/model)
-target_link_libraries(walk_model PUBLIC Eigen3::Eigen)
+target_link_libraries(walk_model PUBLIC walk_base Eigen3::Eigen)

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 
 namespace walk {
 

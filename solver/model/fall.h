@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/model/enum_names.h"
+#include "solver/base/enum_names.h"
 #include "solver/model/params.h"
 
 namespace walk {

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "solver/model/enum_names.h"
+#include "solver/base/enum_names.h"
 
 namespace walk {
 

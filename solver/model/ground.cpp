@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 #include "solver/model/shapes.h"
 
 namespace walk {

@@ -1,6 +1,6 @@
 #include "solver/model/ik.h"
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 
 namespace walk {
 

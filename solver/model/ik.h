@@ -20,8 +20,8 @@
 #include <cmath>
 #include <string>
 
+#include "solver/base/enum_names.h"
 #include "solver/model/conventions.h"
-#include "solver/model/enum_names.h"
 #include "solver/model/ik_chain.h"
 #include "solver/model/pseudo_inverse.h"
 #include "solver/model/two_link_ik.h"

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "solver/base/input_error.h"
 #include "solver/model/arm_swing.h"
 #include "solver/model/easing.h"
 #include "solver/model/ground.h"
 #include "solver/model/ik.h"
-#include "solver/model/input_error.h"
 #include "solver/model/natural_timing.h"
 #include "solver/model/pose.h"
 #include "solver/model/two_link_ik.h"

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "solver/base/input_error.h"
 #include "solver/model/conventions.h"
-#include "solver/model/input_error.h"
 #include "solver/model/pose.h"
 
 namespace walk {

@@ -4,8 +4,8 @@
 #include <array>
 #include <string_view>
 
+#include "solver/base/enum_names.h"
 #include "solver/model/conventions.h"
-#include "solver/model/enum_names.h"
 #include "solver/model/figure.h"
 #include "solver/model/params.h"
 

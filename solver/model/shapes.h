@@ -6,8 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include "solver/base/enum_names.h"
 #include "solver/model/conventions.h"
-#include "solver/model/enum_names.h"
 #include "solver/model/figure.h"
 #include "solver/model/params.h"
 #include "solver/model/timeline.h"

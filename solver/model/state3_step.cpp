@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 #include "solver/model/state2_lift.h"
 
 namespace walk {

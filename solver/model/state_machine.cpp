@@ -4,9 +4,9 @@
 #include <cmath>
 #include <string>
 
+#include "solver/base/input_error.h"
 #include "solver/model/arm_swing.h"
 #include "solver/model/ground.h"
-#include "solver/model/input_error.h"
 #include "solver/model/natural_gait.h"
 #include "solver/model/state1_rest.h"
 #include "solver/model/state2_lift.h"

@@ -6,7 +6,7 @@
 #include <optional>
 #include <utility>
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 
 namespace walk {
 

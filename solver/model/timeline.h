@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/model/enum_names.h"
+#include "solver/base/enum_names.h"
 #include "solver/model/fall.h"
 #include "solver/model/figure.h"
 #include "solver/model/ik.h"

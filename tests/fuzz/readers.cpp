@@ -2,10 +2,10 @@
 
 #include <fstream>
 
+#include "solver/base/input_error.h"
 #include "solver/cli/solve_options.h"
 #include "solver/cli/walk_options.h"
 #include "solver/course/lesson.h"
-#include "solver/model/input_error.h"
 #if WALK_HAVE_RENDER
 #include "raytrace/app/options.h"
 #include "raytrace/app/scene_json.h"

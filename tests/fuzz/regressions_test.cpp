@@ -14,9 +14,9 @@
 #include <sstream>
 #include <string>
 
+#include "solver/base/input_error.h"
 #include "solver/course/lesson.h"
 #include "solver/course/lesson_check.h"
-#include "solver/model/input_error.h"
 #include "tests/fuzz/readers.h"
 
 namespace {

@@ -24,17 +24,24 @@ struct Rule {
 
 // Lowest layer first. A folder may include its own headers and those of the folders listed.
 const std::vector<Rule> kRules = {
-    {"solver/model", {"solver/model"}, false},
-    {"solver/io", {"solver/model", "solver/io"}, true},
-    {"solver/course", {"solver/model", "solver/io", "solver/course"}, true},
-    {"solver/cli", {"solver/model", "solver/io", "solver/course", "solver/cli"}, true},
+    {"solver/base", {"solver/base"}, true},
+    {"solver/model", {"solver/base", "solver/model"}, false},
+    {"solver/io", {"solver/base", "solver/model", "solver/io"}, true},
+    {"solver/course", {"solver/base", "solver/model", "solver/io", "solver/course"}, true},
+    {"solver/cli",
+     {"solver/base", "solver/model", "solver/io", "solver/course", "solver/cli"},
+     true},
     {"raytrace", {"raytrace"}, true},
     {"raytrace/app",
-     {"solver/model", "solver/io", "solver/course", "solver/cli", "raytrace", "raytrace/app"},
+     {"solver/base", "solver/model", "solver/io", "solver/course", "solver/cli", "raytrace",
+      "raytrace/app"},
      true},
-    {"preview", {"solver/model", "solver/io", "solver/course", "solver/cli", "preview"}, true},
+    {"preview",
+     {"solver/base", "solver/model", "solver/io", "solver/course", "solver/cli", "preview"},
+     true},
     {"preview/gl",
-     {"solver/model", "solver/io", "solver/course", "solver/cli", "preview", "preview/gl"},
+     {"solver/base", "solver/model", "solver/io", "solver/course", "solver/cli", "preview",
+      "preview/gl"},
      true},
 };
 

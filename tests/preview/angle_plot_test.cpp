@@ -5,8 +5,8 @@
 #include <string>
 
 #include "preview/angle_plot.h"
+#include "solver/base/utf8.h"
 #include "solver/io/plot.h"
-#include "solver/io/utf8.h"
 #include "solver/model/state_machine.h"
 
 using namespace preview;

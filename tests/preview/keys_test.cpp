@@ -5,7 +5,7 @@
 #include <string>
 
 #include "preview/keys.h"
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 
 using namespace preview;
 

@@ -8,8 +8,8 @@
 #include "preview/onion.h"
 #include "preview/options.h"
 #include "preview/status_json.h"
+#include "solver/base/input_error.h"
 #include "solver/cli/walk_options.h"
-#include "solver/model/input_error.h"
 
 using namespace preview;
 

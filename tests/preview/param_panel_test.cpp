@@ -6,8 +6,8 @@
 #include <string>
 
 #include "preview/controller.h"
+#include "solver/base/utf8.h"
 #include "solver/cli/walk_options.h"
-#include "solver/io/utf8.h"
 #include "solver/model/state_machine.h"
 
 using namespace preview;

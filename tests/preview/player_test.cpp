@@ -3,8 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "preview/controller.h"
+#include "solver/base/input_error.h"
 #include "solver/cli/walk_options.h"
-#include "solver/model/input_error.h"
 #include "solver/model/params.h"
 #include "solver/model/state_machine.h"
 

@@ -7,8 +7,8 @@
 
 #include "preview/screen_layout.h"
 #include "preview/side_marks.h"
+#include "solver/base/utf8.h"
 #include "solver/cli/walk_options.h"
-#include "solver/io/utf8.h"
 #include "solver/model/pose.h"
 
 using namespace preview;

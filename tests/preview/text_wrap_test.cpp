@@ -5,7 +5,7 @@
 #include <string>
 
 #include "preview/text_wrap.h"
-#include "solver/io/utf8.h"
+#include "solver/base/utf8.h"
 
 using namespace preview;
 

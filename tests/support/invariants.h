@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 #include "solver/model/pose.h"
 #include "solver/model/shapes.h"
 #include "solver/model/state_machine.h"

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "raytrace/app/options.h"
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 #include "tests/support/test_scenes.h"
 
 using namespace walk::rt;

@@ -16,8 +16,8 @@
 #include <sstream>
 
 #include "raytrace/app/image_io.h"
+#include "solver/base/input_error.h"
 #include "solver/io/process.h"
-#include "solver/model/input_error.h"
 #include "tests/support/shell_run.h"
 #include "tests/support/signal_wait.h"
 

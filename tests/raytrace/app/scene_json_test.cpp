@@ -13,7 +13,7 @@
 #include "raytrace/app/drivers.h"
 #include "raytrace/app/image_io.h"
 #include "raytrace/app/scene_json.h"
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 #include "tests/support/shell_run.h"
 #include "tests/support/test_scenes.h"
 

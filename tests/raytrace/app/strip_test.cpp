@@ -20,7 +20,7 @@
 #include "raytrace/app/text_raster.h"
 #include "raytrace/app/walk_scene.h"
 #include "raytrace/camera.h"
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 #include "solver/model/state_machine.h"
 #include "tests/support/shell_run.h"
 

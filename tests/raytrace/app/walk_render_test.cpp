@@ -12,8 +12,8 @@
 
 #include "raytrace/app/image_io.h"
 #include "raytrace/app/options.h"
+#include "solver/base/input_error.h"
 #include "solver/cli/option_checks.h"
-#include "solver/model/input_error.h"
 #include "solver/model/state_machine.h"
 #include "tests/support/shell_run.h"
 #include "tests/support/signal_wait.h"

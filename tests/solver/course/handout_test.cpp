@@ -9,10 +9,10 @@
 #include <sstream>
 #include <vector>
 
+#include "solver/base/number_text.h"
 #include "solver/course/handout.h"
 #include "solver/course/lesson.h"
 #include "solver/course/lesson_check.h"
-#include "solver/io/number_text.h"
 #include "solver/io/plot.h"
 #include "solver/model/state_machine.h"
 #include "tests/support/text_file.h"

@@ -9,11 +9,11 @@
 #include <fstream>
 #include <string>
 
+#include "solver/base/input_error.h"
 #include "solver/course/lesson.h"
 #include "solver/course/lesson_check.h"
 #include "solver/course/lesson_text.h"
 #include "solver/course/probe.h"
-#include "solver/model/input_error.h"
 #include "solver/model/state_machine.h"
 
 namespace {

@@ -6,9 +6,9 @@
 #include <fstream>
 #include <string>
 
+#include "solver/base/input_error.h"
 #include "solver/course/lesson.h"
 #include "solver/course/lesson_check.h"
-#include "solver/model/input_error.h"
 
 namespace {
 

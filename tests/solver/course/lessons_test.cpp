@@ -10,10 +10,10 @@
 #include <set>
 #include <string>
 
+#include "solver/base/input_error.h"
 #include "solver/course/lesson.h"
 #include "solver/course/lesson_check.h"
 #include "solver/course/probe.h"
-#include "solver/model/input_error.h"
 #include "tests/support/text_file.h"
 
 namespace {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include "solver/base/input_error.h"
 #include "solver/course/probe.h"
-#include "solver/model/input_error.h"
 #include "solver/model/state_machine.h"
 
 namespace {

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/base/number_text.h"
 #include "solver/io/export.h"
-#include "solver/io/number_text.h"
 #include "solver/model/state_machine.h"
 
 namespace walk {

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 
 namespace {
 

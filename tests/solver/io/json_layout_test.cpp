@@ -7,8 +7,8 @@
 #include <limits>
 #include <random>
 
+#include "solver/base/number_text.h"
 #include "solver/io/json_layout.h"
-#include "solver/io/number_text.h"
 
 namespace walk {
 namespace {

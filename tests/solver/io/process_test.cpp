@@ -13,7 +13,7 @@
 #include <string>
 #include <thread>
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 
 namespace walk {
 namespace {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 #include "solver/model/state_machine.h"
 #include "tests/support/invariants.h"
 

@@ -5,7 +5,7 @@
 #include <set>
 #include <string>
 
-#include "solver/model/enum_names.h"
+#include "solver/base/enum_names.h"
 #include "solver/model/shapes.h"
 #include "solver/model/timeline.h"
 

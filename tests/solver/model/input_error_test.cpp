@@ -5,9 +5,9 @@
 #include <functional>
 #include <string>
 
-#include "solver/model/enum_names.h"
+#include "solver/base/enum_names.h"
+#include "solver/base/input_error.h"
 #include "solver/model/figure.h"
-#include "solver/model/input_error.h"
 #include "solver/model/params.h"
 
 namespace {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 #include "solver/model/natural_gait.h"
 #include "solver/model/natural_timing.h"
 #include "solver/model/state_machine.h"

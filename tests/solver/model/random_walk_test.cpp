@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 #include "solver/model/state_machine.h"
 #include "tests/support/invariants.h"
 

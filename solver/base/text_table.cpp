@@ -1,8 +1,8 @@
-#include "solver/io/text_table.h"
+#include "solver/base/text_table.h"
 
 #include <algorithm>
 
-#include "solver/io/utf8.h"
+#include "solver/base/utf8.h"
 
 namespace walk {
 

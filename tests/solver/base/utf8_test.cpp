@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "solver/io/utf8.h"
+#include "solver/base/utf8.h"
 
 namespace walk {
 namespace {

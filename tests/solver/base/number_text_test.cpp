@@ -7,7 +7,7 @@
 #include <random>
 #include <string>
 
-#include "solver/io/number_text.h"
+#include "solver/base/number_text.h"
 
 namespace walk {
 namespace {

@@ -1,4 +1,4 @@
-#include "solver/model/enum_names.h"
+#include "solver/base/enum_names.h"
 
 namespace walk {
 

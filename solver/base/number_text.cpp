@@ -1,4 +1,4 @@
-#include "solver/io/number_text.h"
+#include "solver/base/number_text.h"
 
 #include <fmt/format.h>
 

@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 
 namespace walk {
 

@@ -1,4 +1,4 @@
-#include "solver/io/xml.h"
+#include "solver/base/xml.h"
 
 namespace walk {
 

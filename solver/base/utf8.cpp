@@ -1,4 +1,4 @@
-#include "solver/io/utf8.h"
+#include "solver/base/utf8.h"
 
 namespace walk {
 

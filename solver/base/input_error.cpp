@@ -1,8 +1,10 @@
-#include "solver/model/input_error.h"
+#include "solver/base/input_error.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
+
+#include "solver/base/utf8.h"
 
 namespace walk {
 
@@ -22,36 +24,6 @@ size_t edit_distance(std::string_view a, std::string_view b) {
   }
   return row[b.size()];
 }
-// The length of the well-formed UTF-8 sequence at text[i] and its code point, or 0 for a
-// byte that does not begin one (model code may not use solver/io/utf8.h).
-size_t utf8_sequence(std::string_view text, size_t i, char32_t& code_point) {
-  const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char lead = byte(i);
-  size_t length = 0;
-  char32_t min = 0;
-  if (lead >= 0xC2 && lead <= 0xDF) {
-    length = 2;
-    min = 0x80;
-  } else if (lead >= 0xE0 && lead <= 0xEF) {
-    length = 3;
-    min = 0x800;
-  } else if (lead >= 0xF0 && lead <= 0xF4) {
-    length = 4;
-    min = 0x10000;
-  } else {
-    return 0;
-  }
-  code_point = lead & (0x7F >> length);
-  if (i + length > text.size()) return 0;
-  for (size_t k = 1; k < length; ++k) {
-    if ((byte(i + k) & 0xC0) != 0x80) return 0;
-    code_point = (code_point << 6) | (byte(i + k) & 0x3F);
-  }
-  const bool surrogate = code_point >= 0xD800 && code_point <= 0xDFFF;
-  if (code_point < min || code_point > 0x10FFFF || surrogate) return 0;
-  return length;
-}
-
 // C1 controls (a terminal may read U+009B as CSI), line and paragraph separators, and the
 // bidirectional embeddings, overrides and isolates that can reorder what a line shows.
 bool is_invisible_control(char32_t c) {
@@ -90,15 +62,14 @@ std::string escaped_text(std::string_view text, size_t max_code_points) {
       ++i;
       continue;
     }
-    char32_t code_point = 0;
-    const size_t length = utf8_sequence(text, i, code_point);
-    if (length == 0) {
+    const size_t start = i;
+    const char32_t code_point = next_code_point(text, i);
+    // A malformed byte decodes as U+FFFD and advances one byte (a real U+FFFD takes three).
+    if (code_point == kReplacementCharacter && i - start == 1) {
       shown += hex_escape("\\x%02x", c);  // not UTF-8: the byte's value
-      ++i;
     } else {
       shown += is_invisible_control(code_point) ? hex_escape("\\u%04x", code_point)
-                                                : std::string(text.substr(i, length));
-      i += length;
+                                                : std::string(text.substr(start, i - start));
     }
   }
   return shown;
