@@ -132,7 +132,10 @@ if command -v xvfb-run >/dev/null; then
   snap plot --figure monster2 --plot --at lift:0.5
   snap lesson3 --lesson lessons/03-step.toml
   snap lesson9 --lesson lessons/09-natural.toml --plot
-  snap keys --figure stick --keys "e,Down,Down,a,k,m"
+  snap keys1 --figure stick --keys "e,down,down,a,k,m"
+  snap keys2 --figure monster2 --keys "n,n,right,right,f1,f3,f6,f7,l,],space"
+  snap keys3 --figure monster --keys "2,g,b,o,c,-,h"
+  snap keys4 --figure snowman --keys "4,v,e,comma,.,tab,+,pageup,pagedown,3,f"
   snap seedexact --figure stick --ik seed --keys m
 fi
 echo "corpus: $(find "$out" -type f | wc -l) files in $out"
