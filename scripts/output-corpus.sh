@@ -44,13 +44,13 @@ cd "$(dirname "$0")/.."
 solve=$build/walk-solve render=$build/walk-render preview=$build/walk-preview
 
 # run NAME CMD...: the command's standard output, error and exit status, as three files.
-# Paths inside messages are made relative to the corpus folder.
+# Paths inside messages are made relative to the corpus folder, the programs' to BUILD/.
 run() {
   local name=$1
   shift
   "$@" >"$out/$name.stdout" 2>"$out/$name.stderr"
   echo $? >"$out/$name.rc"
-  sed -i "s#$out/##g" "$out/$name.stdout" "$out/$name.stderr"
+  sed -i "s#$out/##g; s#$build/#BUILD/#g" "$out/$name.stdout" "$out/$name.stderr"
 }
 
 for prog in walk-solve walk-render walk-preview; do run "help-$prog" "$build/$prog" --help; done
