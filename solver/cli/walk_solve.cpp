@@ -37,7 +37,7 @@ constexpr size_t kProgressFrames = 20000;
 
 // --plot FILE: the joint-angle plot, SVG written by the solver, PNG by walk_plot_png.
 std::string plot_contents(const walk::Timeline& timeline, const std::string& path) {
-  const walk::PlotScene scene = walk::plot_scene(timeline);
+  const walk::Drawing scene = walk::plot_scene(timeline);
 #ifdef WALK_HAVE_PNG_PLOT
   if (path.ends_with(".png")) return walk::plot_png(scene);
 #endif

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <optional>
 
+#include "solver/io/drawing.h"
+#include "solver/io/svg_writer.h"
 #include "solver/io/xml.h"
 #include "solver/model/fall.h"
 #include "solver/model/input_error.h"
@@ -17,78 +19,17 @@ namespace walk {
 
 namespace {
 
-// ---- an SVG written by hand: a few elements, numbers to 0.01 px -----------------------------
+// ---- the figures as Drawings, spelt as the handout's SVG has always been -------------------
 
-constexpr const char* kFont = "DejaVu Sans, Helvetica, Arial, sans-serif";
-constexpr const char* kInk = "#222222";
-// A white outline under a label's letters, so a line it crosses never hides it.
-constexpr const char* kHalo =
-    " stroke=\"#ffffff\" stroke-width=\"4\" stroke-linejoin=\"round\" paint-order=\"stroke\"";
+constexpr Rgb kInk = 0x222222;
 
-std::string hex(std::uint32_t rgb) {
-  return fmt::format("#{:06x}", rgb & 0xffffff);
+Drawing handout_drawing(double width, double height) {
+  Drawing drawing;
+  drawing.width = width;
+  drawing.height = height;
+  drawing.spelling = kHandoutSpelling;
+  return drawing;
 }
-
-class Svg {
- public:
-  Svg(double width, double height) : width_(width), height_(height) {}
-
-  void line(Vec2 a, Vec2 b, const std::string& colour, double width, const std::string& cls = "",
-            const std::string& extra = "") {
-    body_ += fmt::format(
-        "<line{} x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" "
-        "stroke-width=\"{:.2f}\"{}/>\n",
-        class_attr(cls), a.x(), a.y(), b.x(), b.y(), colour, width, extra);
-  }
-  void polyline(const std::vector<Vec2>& points, const std::string& colour, double width,
-                const std::string& extra = "") {
-    std::string list;
-    for (const Vec2& p : points) list += fmt::format("{:.2f},{:.2f} ", p.x(), p.y());
-    body_ += fmt::format(
-        "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{:.2f}\" "
-        "stroke-linejoin=\"round\"{}/>\n",
-        list, colour, width, extra);
-  }
-  void circle(Vec2 c, double r, const std::string& fill, const std::string& extra = "") {
-    body_ += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" fill=\"{}\"{}/>\n",
-                         c.x(), c.y(), r, fill, extra);
-  }
-  void rect(double x, double y, double w, double h, const std::string& fill,
-            const std::string& extra = "") {
-    body_ += fmt::format(
-        "<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"{}\"{}/>\n", x,
-        y, w, h, fill, extra);
-  }
-  void path(const std::string& d, const std::string& colour, double width,
-            const std::string& extra = "") {
-    body_ += fmt::format("<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{:.2f}\"{}/>\n",
-                         d, colour, width, extra);
-  }
-  // anchor: "start", "middle" or "end".
-  void text(Vec2 at, const std::string& text, double size, const std::string& anchor = "start",
-            const std::string& colour = kInk, const std::string& extra = "") {
-    body_ += fmt::format(
-        "<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"{:.1f}\" text-anchor=\"{}\" fill=\"{}\"{}>{}"
-        "</text>\n",
-        at.x(), at.y(), size, anchor, colour, extra, xml_escape(text));
-  }
-  void raw(const std::string& text) { body_ += text; }
-
-  std::string str() const {
-    return fmt::format(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" "
-        "viewBox=\"0 0 {:.0f} {:.0f}\" font-family=\"{}\">\n"
-        "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n{}</svg>\n",
-        width_, height_, width_, height_, kFont, body_);
-  }
-
- private:
-  static std::string class_attr(const std::string& cls) {
-    return cls.empty() ? "" : " class=\"" + cls + "\"";
-  }
-  double width_, height_;
-  std::string body_;
-};
 
 // The side view: world (x, y) in metres to the page (y down).
 struct SideView {
@@ -103,35 +44,26 @@ struct SideView {
 };
 
 // The figure's spheres and capsules seen from its right (+z): the far side first.
-void draw_figure(Svg& svg, const SideView& view, FigureKind figure, const Shapes& shapes,
-                 double opacity) {
-  struct Piece {
-    double z;
-    std::string element;
-  };
-  std::vector<Piece> pieces;
-  const std::string alpha =
-      opacity < 1.0 ? fmt::format(" opacity=\"{:.2f}\"", opacity) : std::string();
+void draw_figure(Drawing& drawing, const SideView& view, FigureKind figure, const Shapes& shapes,
+                 float opacity) {
+  std::vector<std::pair<double, Mark>> pieces;  // each with its depth
   for (const Capsule& c : shapes.capsules) {
-    const Vec2 a = view(c.a), b = view(c.b);
-    pieces.push_back(
-        {0.5 * (c.a.z() + c.b.z()),
-         fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" "
-                     "stroke-width=\"{:.2f}\" stroke-linecap=\"round\"{}/>\n",
-                     a.x(), a.y(), b.x(), b.y(), hex(material_colour(figure, c.material).hex()),
-                     2.0 * c.radius * view.scale, alpha)});
+    pieces.emplace_back(0.5 * (c.a.z() + c.b.z()), Line{view(c.a),
+                                                        view(c.b),
+                                                        material_colour(figure, c.material).hex(),
+                                                        2.0 * c.radius * view.scale,
+                                                        {},
+                                                        true,
+                                                        opacity});
   }
   for (const Sphere& s : shapes.spheres) {
-    const Vec2 c = view(s.center);
-    pieces.push_back(
-        {s.center.z(),
-         fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" fill=\"{}\"{}/>\n", c.x(),
-                     c.y(), s.radius * view.scale, hex(material_colour(figure, s.material).hex()),
-                     alpha)});
+    pieces.emplace_back(s.center.z(), Circle{view(s.center), s.radius * view.scale,
+                                             material_colour(figure, s.material).hex(),
+                                             std::nullopt, 1.0, opacity});
   }
   std::stable_sort(pieces.begin(), pieces.end(),
-                   [](const Piece& a, const Piece& b) { return a.z < b.z; });
-  for (const Piece& p : pieces) svg.raw(p.element);
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto& piece : pieces) drawing.marks.push_back(std::move(piece.second));
 }
 
 // The figure's height above the ground and its reach either side of the hips, over a
@@ -172,14 +104,6 @@ Vec2 page_direction(Vec2 world) {
   return Vec2(world.x(), -world.y()).normalized();
 }
 
-// An arc of `radius` px about `centre` from page direction `from` to `to` (the shorter way).
-std::string arc_path(Vec2 centre, double radius, Vec2 from, Vec2 to) {
-  const Vec2 a = centre + radius * from, b = centre + radius * to;
-  const double cross = from.x() * to.y() - from.y() * to.x();
-  return fmt::format("M {:.2f} {:.2f} A {:.2f} {:.2f} 0 0 {} {:.2f} {:.2f}", a.x(), a.y(), radius,
-                     radius, cross > 0 ? 1 : 0, b.x(), b.y());
-}
-
 // The direction half-way between two unit directions (for an angle's label).
 Vec2 bisector(Vec2 a, Vec2 b) {
   const Vec2 sum = a + b;
@@ -188,21 +112,21 @@ Vec2 bisector(Vec2 a, Vec2 b) {
 
 // An angle's arc, and its label at `label_at` (where the figure leaves room) joined to
 // the arc's middle by a thin leader, so no label sits on a limb or another label.
-void angle_mark(Svg& svg, Vec2 centre, double radius, Vec2 from, Vec2 to, const std::string& label,
-                const std::string& colour, const std::string& cls, Vec2 label_at,
-                const std::string& anchor) {
-  svg.path(arc_path(centre, radius, from, to), colour, 2.0, " class=\"arc " + cls + "\"");
+void angle_mark(Drawing& drawing, Vec2 centre, double radius, Vec2 from, Vec2 to,
+                const std::string& label, Rgb colour, const std::string& cls, Vec2 label_at,
+                TextAnchor anchor) {
+  drawing.add(Arc{centre, radius, from, to, colour, 2.0, "arc " + cls});
   const Vec2 middle = centre + radius * bisector(from, to);
-  svg.line(middle, label_at, colour, 1.0, "", " opacity=\"0.7\"");
-  svg.text(label_at + Vec2(anchor == "end" ? -4 : 4, 6), label, 17, anchor, colour,
-           std::string(kHalo) + " class=\"label " + cls + "\"");
+  drawing.add(Line{middle, label_at, colour, 1.0, {}, false, 0.7f});
+  drawing.add(Text{label_at + Vec2(anchor == TextAnchor::End ? -4 : 4, 6), label, 17, colour,
+                   anchor, false, false, true, "label " + cls});
 }
 
 // A hinge: a ring at a joint, with its name.
-void hinge(Svg& svg, Vec2 at, const std::string& name, Vec2 offset) {
-  svg.circle(at, 5.5, "#ffffff", " stroke=\"#222222\" stroke-width=\"2\" class=\"hinge\"");
-  svg.text(at + offset, name, 15, offset.x() < 0 ? "end" : "start", "#444444",
-           std::string(kHalo) + " font-style=\"italic\"");
+void hinge(Drawing& drawing, Vec2 at, const std::string& name, Vec2 offset) {
+  drawing.add(Circle{at, 5.5, Rgb{0xffffff}, Rgb{0x222222}, 2.0, 1.0f, "hinge"});
+  drawing.add(Text{at + offset, name, 15, Rgb{0x444444},
+                   offset.x() < 0 ? TextAnchor::End : TextAnchor::Start, false, true, true});
 }
 
 }  // namespace
@@ -244,14 +168,14 @@ std::string figure_diagram_svg(const Timeline& timeline, int frame_index) {
   const double ground_y = height - 70;
   const double hip_x = frame.pose.hip.x();
   const SideView view{{width * 0.42 - hip_x * scale, ground_y}, scale};
-  Svg svg(width, height);
+  Drawing svg = handout_drawing(width, height);
 
   // The ground, hatched below.
-  svg.line({20, ground_y}, {width - 20, ground_y}, kInk, 2);
+  svg.add(Line{{20, ground_y}, {width - 20, ground_y}, kInk, 2});
   for (double x = 30; x < width - 20; x += 18) {
-    svg.line({x, ground_y}, {x - 10, ground_y + 10}, "#888888", 1);
+    svg.add(Line{{x, ground_y}, {x - 10, ground_y + 10}, Rgb{0x888888}, 1});
   }
-  draw_figure(svg, view, figure, make_shapes(figure, p, frame), 0.35);
+  draw_figure(svg, view, figure, make_shapes(figure, p, frame), 0.35f);
 
   const bool right = frame.swing == Side::Right;
   const Joints& j = frame.joints;
@@ -264,37 +188,45 @@ std::string figure_diagram_svg(const Timeline& timeline, int frame_index) {
   const LegAngles& swing = right ? frame.pose.right : frame.pose.left;
 
   // The stance leg (grey), then the swing leg as thigh and shin, both L long.
-  svg.polyline({stance_hip, stance_knee, stance_foot}, "#777777", 3.5, " class=\"stance\"");
-  svg.line(hip, knee, kInk, 3.5, "thigh", " stroke-linecap=\"round\"");
-  svg.line(knee, foot, kInk, 3.5, "shin", " stroke-linecap=\"round\"");
+  svg.add(Polyline{{stance_hip, stance_knee, stance_foot}, Rgb{0x777777}, 3.5, {}, 1.0f, "stance"});
+  svg.add(Line{hip, knee, kInk, 3.5, {}, true, 1.0f, "thigh"});
+  svg.add(Line{knee, foot, kInk, 3.5, {}, true, 1.0f, "shin"});
 
   // θ: from the body's down axis (pitched forward by 90° − α with the body) to the thigh.
   const double pitch = frame.pose.pitch;
   const Vec2 down = page_direction({-std::sin(pitch), -std::cos(pitch)});
   const double axis_length = 1.25 * p.L * scale;
-  svg.line(hip, hip + axis_length * down, "#666666", 1.5, "body-axis", " stroke-dasharray=\"6 4\"");
-  svg.text(hip + axis_length * down + Vec2(-6, 4), "body's down axis", 13, "end", "#666666");
+  svg.add(
+      Line{hip, hip + axis_length * down, Rgb{0x666666}, 1.5, {6, 4}, false, 1.0f, "body-axis"});
+  svg.add(Text{hip + axis_length * down + Vec2(-6, 4), "body's down axis", 13, Rgb{0x666666},
+               TextAnchor::End});
   const Vec2 thigh_dir = (knee - hip).normalized();
   const Vec2 shin_dir = (foot - knee).normalized();
   // θ's label behind the hips, ζ's ahead of the knee, α's under the ground ahead of the
   // stance foot: the three places a side view of a walk leaves empty.
   const double r_theta = 0.45 * p.L * scale, r_zeta = 0.3 * p.L * scale;
   const double r_alpha = 0.5 * p.L * scale;
-  angle_mark(svg, hip, r_theta, down, thigh_dir, "θ = " + degrees_text(swing.theta), "#c0392b",
-             "theta", hip + Vec2(-r_theta - 40, 0.9 * r_theta), "end");
+  angle_mark(svg, hip, r_theta, down, thigh_dir, "θ = " + degrees_text(swing.theta), 0xc0392b,
+             "theta", hip + Vec2(-r_theta - 40, 0.9 * r_theta), TextAnchor::End);
   // ζ: from the thigh's line carried on through the knee to the shin.
   if (swing.zeta > 1e-6) {
-    svg.line(knee, knee + 0.45 * p.L * scale * thigh_dir, "#999999", 1.2, "thigh-extension",
-             " stroke-dasharray=\"4 4\"");
-    angle_mark(svg, knee, r_zeta, thigh_dir, shin_dir, "ζ = " + degrees_text(swing.zeta), "#1f6fb2",
-               "zeta", knee + Vec2(r_zeta + 50, 0.8 * r_zeta), "start");
+    svg.add(Line{knee,
+                 knee + 0.45 * p.L * scale * thigh_dir,
+                 Rgb{0x999999},
+                 1.2,
+                 {4, 4},
+                 false,
+                 1.0f,
+                 "thigh-extension"});
+    angle_mark(svg, knee, r_zeta, thigh_dir, shin_dir, "ζ = " + degrees_text(swing.zeta), 0x1f6fb2,
+               "zeta", knee + Vec2(r_zeta + 50, 0.8 * r_zeta), TextAnchor::Start);
   }
   // α: the stance leg's angle with the ground ahead of its foot.
   const Vec2 ahead(1.0, 0.0);
   const Vec2 up_leg = (stance_hip - stance_foot).normalized();
-  svg.line(stance_foot, stance_foot + 0.7 * p.L * scale * ahead, "#999999", 1.2);
-  angle_mark(svg, stance_foot, r_alpha, ahead, up_leg, "α = " + degrees_text(frame.alpha),
-             "#b8338a", "alpha", {stance_foot.x() + r_alpha + 10, ground_y + 34}, "start");
+  svg.add(Line{stance_foot, stance_foot + 0.7 * p.L * scale * ahead, Rgb{0x999999}, 1.2});
+  angle_mark(svg, stance_foot, r_alpha, ahead, up_leg, "α = " + degrees_text(frame.alpha), 0xb8338a,
+             "alpha", {stance_foot.x() + r_alpha + 10, ground_y + 34}, TextAnchor::Start);
 
   // L on the thigh and the shin, beside their middles (on the side away from the knee's bend).
   // L beside each link's middle, on the side away from the angle drawn at its end (θ for
@@ -304,8 +236,8 @@ std::string figure_diagram_svg(const Timeline& timeline, int frame_index) {
     const Vec2 normal(dir.y(), -dir.x());
     const Vec2 outward = normal.dot(away) > 0 ? Vec2(-normal) : normal;
     const Vec2 mid = 0.5 * (a + b) + 16.0 * outward;
-    svg.text(mid + Vec2(0, 6), "L", 17, "middle", kInk,
-             std::string(kHalo) + " font-style=\"italic\" class=\"label L\"");
+    svg.add(
+        Text{mid + Vec2(0, 6), "L", 17, kInk, TextAnchor::Middle, false, true, true, "label L"});
   };
   length_label(hip, knee, down);
   length_label(knee, foot, thigh_dir);
@@ -319,19 +251,24 @@ std::string figure_diagram_svg(const Timeline& timeline, int frame_index) {
   // A ruler of L, and what the picture is.
   const Vec2 ruler_start(30, height - 28);
   const Vec2 ruler_end = ruler_start + Vec2(p.L * scale, 0);
-  svg.line(ruler_start, ruler_end, kInk, 2, "ruler");
-  svg.line(ruler_start + Vec2(0, -5), ruler_start + Vec2(0, 5), kInk, 2);
-  svg.line(ruler_end + Vec2(0, -5), ruler_end + Vec2(0, 5), kInk, 2);
-  svg.text(ruler_end + Vec2(8, 5), fmt::format("L = {:.3g} m", p.L), 15, "start", kInk,
-           " class=\"ruler-label\"");
-  svg.text(
+  svg.add(Line{ruler_start, ruler_end, kInk, 2, {}, false, 1.0f, "ruler"});
+  svg.add(Line{ruler_start + Vec2(0, -5), ruler_start + Vec2(0, 5), kInk, 2});
+  svg.add(Line{ruler_end + Vec2(0, -5), ruler_end + Vec2(0, 5), kInk, 2});
+  svg.add(Text{ruler_end + Vec2(8, 5), fmt::format("L = {:.3g} m", p.L), 15, kInk,
+               TextAnchor::Start, false, false, false, "ruler-label"});
+  svg.add(Text{
       {width - 20, 28},
       fmt::format("the {}, {} of step {}: frame {}, t = {:.2f} s", std::string(figure_name(figure)),
                   state_title(frame.state), frame.step, frame.index, frame.time),
-      15, "end", "#444444");
-  svg.text({width - 20, 48}, "thigh = shin = L; θ from the body's down axis, ζ the knee's bend", 13,
-           "end", "#666666");
-  return svg.str();
+      15,
+      Rgb{0x444444},
+      TextAnchor::End});
+  svg.add(Text{{width - 20, 48},
+               "thigh = shin = L; θ from the body's down axis, ζ the knee's bend",
+               13,
+               Rgb{0x666666},
+               TextAnchor::End});
+  return to_svg(svg);
 }
 
 std::string key_frame_plate_svg(const Timeline& timeline, int columns) {
@@ -349,49 +286,66 @@ std::string key_frame_plate_svg(const Timeline& timeline, int columns) {
   const double scale = std::min((panel_h - label_h - 30) / extent.top, (panel_w / 2 - 8) / reach);
   const double width = 2 * margin + columns * panel_w + (columns - 1) * gap;
   const double height = 2 * margin + rows * panel_h + (rows - 1) * gap;
-  Svg svg(width, height);
+  Drawing svg = handout_drawing(width, height);
   for (int k = 0; k < count; ++k) {
     const Frame& frame = timeline.frames[static_cast<size_t>(frames[static_cast<size_t>(k)])];
     const double x0 = margin + (k % columns) * (panel_w + gap);
     const double y0 = margin + (k / columns) * (panel_h + gap);
     const double ground_y = y0 + panel_h - 28;
     const SideView view{{x0 + panel_w / 2 - frame.pose.hip.x() * scale, ground_y}, scale};
-    svg.raw(fmt::format(
-        "<g class=\"panel\" data-state=\"{}\" data-frame=\"{}\">\n<clipPath id=\"panel{}\"><rect "
-        "x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/></clipPath>\n",
-        state_name(frame.state), frame.index, k + 1, x0, y0, panel_w, panel_h));
-    svg.rect(x0, y0, panel_w, panel_h, "#f7f7f4", " stroke=\"#999999\" stroke-width=\"1\"");
-    svg.raw(fmt::format("<g clip-path=\"url(#panel{})\">\n", k + 1));
+    const std::string clip = "panel" + std::to_string(k + 1);
+    svg.add(GroupStart{{{"class", "panel"},
+                        {"data-state", std::string(state_name(frame.state))},
+                        {"data-frame", std::to_string(frame.index)}}});
+    svg.add(ClipRect{clip, x0, y0, panel_w, panel_h});
+    svg.add(Rect{x0, y0, panel_w, panel_h, Rgb{0xf7f7f4}, Rgb{0x999999}, 1.0});
+    svg.add(GroupStart{{{"clip-path", "url(#" + clip + ")"}}});
     // The ground, with a tick every 0.1 m and a longer one every metre from the walk's start
     // (as Muybridge's background grid), so the figure's progress reads across the plate.
-    svg.line({x0, ground_y}, {x0 + panel_w, ground_y}, "#555555", 1.5);
+    svg.add(Line{{x0, ground_y}, {x0 + panel_w, ground_y}, Rgb{0x555555}, 1.5});
     const double first = std::floor((frame.pose.hip.x() - panel_w / 2 / scale) * 10.0) / 10.0;
     for (double x = first; x <= frame.pose.hip.x() + panel_w / 2 / scale; x += 0.1) {
       const bool metre = std::abs(x - std::round(x)) < 1e-6;
       const Vec2 at = view(Vec2(x, 0.0));
-      svg.line(at, at + Vec2(0, metre ? 10 : 5), "#777777", metre ? 1.5 : 1);
+      svg.add(Line{at, at + Vec2(0, metre ? 10 : 5), Rgb{0x777777}, metre ? 1.5 : 1});
       if (metre && at.x() < x0 + panel_w - 24) {  // a label the panel's edge would cut: none
         const long metres = std::lround(x);       // never "-0 m"
-        svg.text(at + Vec2(3, 18), fmt::format("{} m", metres), 10, "start", "#777777");
+        svg.add(Text{at + Vec2(3, 18), fmt::format("{} m", metres), 10, Rgb{0x777777}});
       }
     }
-    draw_figure(svg, view, figure, make_shapes(figure, p, frame), 1.0);
-    svg.raw("</g>\n");
+    draw_figure(svg, view, figure, make_shapes(figure, p, frame), 1.0f);
+    svg.add(GroupEnd{});
     // The number and the state, and under them the time (and the step in a longer walk).
-    svg.text({x0 + 8, y0 + 22}, std::to_string(k + 1), 19, "start", kInk,
-             " font-weight=\"bold\" class=\"number\"");
+    svg.add(Text{{x0 + 8, y0 + 22},
+                 std::to_string(k + 1),
+                 19,
+                 kInk,
+                 TextAnchor::Start,
+                 true,
+                 false,
+                 false,
+                 "number"});
     const std::string state =
         seed_state_number(frame.state) > 0
             ? fmt::format("{} (State {})", state_name(frame.state), seed_state_number(frame.state))
             : state_label(frame.state);
-    svg.text({x0 + 34, y0 + 21}, state, 15, "start", kInk, " class=\"state\"");
+    svg.add(
+        Text{{x0 + 34, y0 + 21}, state, 15, kInk, TextAnchor::Start, false, false, false, "state"});
     const std::string when = timeline.spec.steps > 1
                                  ? fmt::format("t = {:.2f} s · step {}", frame.time, frame.step)
                                  : fmt::format("t = {:.2f} s", frame.time);
-    svg.text({x0 + 34, y0 + 39}, when, 13, "start", "#444444", " class=\"time\"");
-    svg.raw("</g>\n");
+    svg.add(Text{{x0 + 34, y0 + 39},
+                 when,
+                 13,
+                 Rgb{0x444444},
+                 TextAnchor::Start,
+                 false,
+                 false,
+                 false,
+                 "time"});
+    svg.add(GroupEnd{});
   }
-  return svg.str();
+  return to_svg(svg);
 }
 
 namespace {
@@ -401,7 +355,7 @@ namespace {
 struct Series {
   std::string name;
   std::vector<Vec2> points;  // data coordinates
-  std::string colour;
+  Rgb colour;
   bool dashed = false;
   bool markers = false;
 };
@@ -455,39 +409,40 @@ std::string plot_svg(const std::string& title, const Axis& x_axis, const Axis& y
   const auto page = [&](Vec2 d) {
     return Vec2(left + map(x_axis, d.x()) * plot_w, top + (1.0 - map(y_axis, d.y())) * plot_h);
   };
-  Svg svg(width, height);
-  svg.text({width / 2, 28}, title, 17, "middle", kInk, " font-weight=\"bold\"");
+  Drawing svg = handout_drawing(width, height);
+  svg.add(Text{{width / 2, 28}, title, 17, kInk, TextAnchor::Middle, true});
   for (const double t : axis_ticks(x_axis, 8)) {
     const double x = page({t, y_axis.lo}).x();
-    svg.line({x, top}, {x, top + plot_h}, "#e4e4e4", 1);
-    svg.text({x, top + plot_h + 18}, tick_text(t), 13, "middle");
+    svg.add(Line{{x, top}, {x, top + plot_h}, Rgb{0xe4e4e4}, 1});
+    svg.add(Text{{x, top + plot_h + 18}, tick_text(t), 13, kInk, TextAnchor::Middle});
   }
   for (const double t : axis_ticks(y_axis, 6)) {
     const double y = page({x_axis.lo, t}).y();
-    svg.line({left, y}, {left + plot_w, y}, "#e4e4e4", 1);
-    svg.text({left - 8, y + 4}, tick_text(t), 13, "end");
+    svg.add(Line{{left, y}, {left + plot_w, y}, Rgb{0xe4e4e4}, 1});
+    svg.add(Text{{left - 8, y + 4}, tick_text(t), 13, kInk, TextAnchor::End});
   }
-  svg.rect(left, top, plot_w, plot_h, "none", " stroke=\"#444444\" stroke-width=\"1.2\"");
-  svg.text({left + plot_w / 2, height - 16}, x_axis.label, 15, "middle");
-  svg.raw(
+  svg.add(Rect{left, top, plot_w, plot_h, std::nullopt, Rgb{0x444444}, 1.2});
+  svg.add(Text{{left + plot_w / 2, height - 16}, x_axis.label, 15, kInk, TextAnchor::Middle});
+  // Rotated, as only an SVG draws it.
+  svg.add(SvgMarkup{
       fmt::format("<text x=\"18\" y=\"{:.2f}\" font-size=\"15\" text-anchor=\"middle\" fill=\"{}\" "
                   "transform=\"rotate(-90 18 {:.2f})\">{}</text>\n",
-                  top + plot_h / 2, kInk, top + plot_h / 2, xml_escape(y_axis.label)));
+                  top + plot_h / 2, "#222222", top + plot_h / 2, xml_escape(y_axis.label))});
   // The legend in the lower left, where both plots' curves leave room.
   double legend_y = top + plot_h - 14 - 20.0 * static_cast<double>(series.size() - 1);
   for (const Series& s : series) {
     std::vector<Vec2> points;
     for (const Vec2& d : s.points) points.push_back(page(d));
-    const std::string dash = s.dashed ? " stroke-dasharray=\"7 5\"" : "";
-    svg.polyline(points, s.colour, 2.5, dash + " class=\"series\"");
+    const Dashes dash = s.dashed ? Dashes{7, 5} : Dashes{};
+    svg.add(Polyline{points, s.colour, 2.5, dash, 1.0f, "series"});
     if (s.markers) {
-      for (const Vec2& at : points) svg.circle(at, 4, s.colour);
+      for (const Vec2& at : points) svg.add(Circle{at, 4, s.colour});
     }
-    svg.line({left + 14, legend_y - 5}, {left + 44, legend_y - 5}, s.colour, 2.5, "", dash);
-    svg.text({left + 52, legend_y}, s.name, 13);
+    svg.add(Line{{left + 14, legend_y - 5}, {left + 44, legend_y - 5}, s.colour, 2.5, dash});
+    svg.add(Text{{left + 52, legend_y}, s.name, 13, kInk});
     legend_y += 20;
   }
-  return svg.str();
+  return to_svg(svg);
 }
 
 bool mentions(const std::string& text, const std::string& word) {
@@ -505,8 +460,8 @@ std::string fall_comparison_svg(const WalkSpec& spec) {
   } catch (const InputError&) {
     return "";  // a pendulum that cannot fall (c1 = 0)
   }
-  Series q{"quadratic, eq. (8): α = c₂t² + c₁t + c₀", {}, "#d55e00"};
-  Series g{"pendulum: gravity, from α = c₀, α′ = c₁", {}, "#0072b2"};
+  Series q{"quadratic, eq. (8): α = c₂t² + c₁t + c₀", {}, 0xd55e00};
+  Series g{"pendulum: gravity, from α = c₀, α′ = c₁", {}, 0x0072b2};
   double lo = 90.0;
   for (size_t i = 0; i < quadratic.size(); ++i) {
     const double t = static_cast<double>(i) * p.dt;
@@ -551,9 +506,9 @@ std::vector<DriftAtN> drift_against_n(const WalkSpec& spec, const std::vector<in
 
 std::string drift_plot_svg(const std::vector<DriftAtN>& drifts) {
   if (drifts.empty()) return "";
-  Series lift{"lift (State 2)", {}, "#d55e00", false, true};
-  Series step{"step (State 3)", {}, "#009e73", false, true};
-  Series pullup{"pull-up (State 4)", {}, "#0072b2", false, true};
+  Series lift{"lift (State 2)", {}, 0xd55e00, false, true};
+  Series step{"step (State 3)", {}, 0x009e73, false, true};
+  Series pullup{"pull-up (State 4)", {}, 0x0072b2, false, true};
   double lo = 1e300, hi = 0.0;
   for (const DriftAtN& d : drifts) {
     for (const auto& [series, value] :
@@ -572,7 +527,7 @@ std::string drift_plot_svg(const std::vector<DriftAtN>& drifts) {
   if (!lift.points.empty()) {
     // C/N through the lift's first point: the slope the lesson derives.
     const Vec2 first = lift.points.front();
-    Series law{"∝ 1/N", {}, "#555555", true};
+    Series law{"∝ 1/N", {}, 0x555555, true};
     for (const DriftAtN& d : drifts) law.points.emplace_back(d.n, first.y() * first.x() / d.n);
     lo = std::min(lo, law.points.back().y());
     hi = std::max(hi, law.points.front().y());

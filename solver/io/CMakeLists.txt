@@ -7,6 +7,8 @@ add_library(walk_io STATIC
   export.cpp
   bvh.cpp
   plot.cpp
+  drawing.cpp
+  svg_writer.cpp
   gait_report.cpp
   gait_compare.cpp
   text_table.cpp

@@ -2,11 +2,9 @@
 
 #include "solver/io/export.h"
 #include "solver/io/utf8.h"
-#include "solver/io/xml.h"
 #include "solver/model/enum_names.h"
 #include "solver/model/palette.h"
 
-#include <fmt/format.h>
 #include <fmt/printf.h>
 #include <algorithm>
 #include <cmath>
@@ -136,11 +134,23 @@ double text_width(const std::string& s, double size) {
 
 }  // namespace
 
-PlotScene plot_scene(const Timeline& tl, int width, int height) {
-  PlotScene scene;
-  scene.width = width;
-  scene.height = height;
-  if (tl.frames.empty()) return scene;
+namespace {
+
+// The plot paints its fills, then its strokes, then its texts.
+struct PlotLayers {
+  std::vector<Rect> rects;
+  std::vector<Polyline> lines;
+  std::vector<Text> texts;
+};
+
+}  // namespace
+
+Drawing plot_scene(const Timeline& tl, int width, int height) {
+  Drawing drawing;
+  drawing.width = width;
+  drawing.height = height;
+  if (tl.frames.empty()) return drawing;
+  PlotLayers scene;
   const Params& p = tl.spec.params;
   const FigureKind figure = tl.spec.figure;
   const std::vector<AngleCurve> curves = angle_curves(figure, tl.spec.gait);
@@ -253,7 +263,7 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
 
   // The curves.
   for (const AngleCurve& c : curves) {
-    PlotLine line{{}, c.colour, c.width, c.dash};
+    Polyline line{{}, c.colour, c.width, c.dash};
     line.points.reserve(tl.frames.size());
     for (const Frame& f : tl.frames) line.points.emplace_back(X(f.time), Y(c.degrees_at(f)));
     scene.lines.push_back(std::move(line));
@@ -315,62 +325,10 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
     scene.texts.push_back({{lx + 44, ly + 10}, "adult peaks, right leg [P]", 13});
     ly += 24;
   }
-  return scene;
-}
-
-namespace {
-
-std::string hex(Rgb c) {
-  return fmt::format("#{:06x}", static_cast<unsigned>(c & 0xffffff));
-}
-
-std::string px(double v) {
-  return number("%.2f", v);
-}
-
-}  // namespace
-
-std::string to_svg(const PlotScene& scene) {
-  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(scene.width) +
-         "\" height=\"" + std::to_string(scene.height) + "\" viewBox=\"0 0 " +
-         std::to_string(scene.width) + " " + std::to_string(scene.height) +
-         "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
-  out += "<rect width=\"100%\" height=\"100%\" fill=\"" + hex(scene.background) + "\"/>\n";
-  for (const PlotRect& r : scene.rects) {
-    out += "<rect x=\"" + px(r.x) + "\" y=\"" + px(r.y) + "\" width=\"" + px(r.w) + "\" height=\"" +
-           px(r.h) + "\" fill=\"" + hex(r.fill) + "\"/>\n";
-  }
-  for (const PlotLine& l : scene.lines) {
-    out += "<polyline fill=\"none\" stroke=\"" + hex(l.colour) + "\" stroke-width=\"" +
-           number("%.3g", l.width) + "\" stroke-linejoin=\"round\" stroke-linecap=\"butt\"";
-    if (!l.dash.empty()) {
-      out += " stroke-dasharray=\"";
-      for (size_t i = 0; i < l.dash.size(); ++i) {
-        if (i) out += ' ';
-        out += number("%g", l.dash[i]);
-      }
-      out += "\"";
-    }
-    out += " points=\"";
-    for (size_t i = 0; i < l.points.size(); ++i) {
-      if (i) out += ' ';
-      out += px(l.points[i].x());
-      out += ',';
-      out += px(l.points[i].y());
-    }
-    out += "\"/>\n";
-  }
-  for (const PlotText& t : scene.texts) {
-    const char* anchor = t.anchor == TextAnchor::Start    ? "start"
-                         : t.anchor == TextAnchor::Middle ? "middle"
-                                                          : "end";
-    out += "<text x=\"" + px(t.at.x()) + "\" y=\"" + px(t.at.y()) + "\" font-size=\"" +
-           number("%g", t.size) + "\" fill=\"" + hex(t.colour) + "\" text-anchor=\"" + anchor +
-           "\"" + (t.bold ? " font-weight=\"bold\"" : "") + ">" + xml_escape(t.text) + "</text>\n";
-  }
-  out += "</svg>\n";
-  return out;
+  drawing.add_all(std::move(scene.rects));
+  drawing.add_all(std::move(scene.lines));
+  drawing.add_all(std::move(scene.texts));
+  return drawing;
 }
 
 }  // namespace walk

@@ -9,11 +9,11 @@
 
 namespace walk {
 
-// The scene's PNG encoding: to_svg(scene) rendered at scene.width × scene.height pixels.
+// The drawing's PNG encoding: to_svg(scene) rendered at scene.width × scene.height pixels.
 // Throws InputError when the module cannot be loaded or cannot draw the SVG.
-std::string plot_png(const PlotScene& scene);
+std::string plot_png(const Drawing& scene);
 
 // plot_png(scene), written atomically to `path` (write_file_atomically).
-void write_plot_png(const PlotScene& scene, const std::string& path);
+void write_plot_png(const Drawing& scene, const std::string& path);
 
 }  // namespace walk

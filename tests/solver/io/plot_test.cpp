@@ -37,10 +37,10 @@ Timeline walk_of(FigureKind figure, int steps) {
   return solve_walk(spec);
 }
 
-const PlotLine* curve_through(const PlotScene& scene, size_t points) {
+const Polyline* curve_through(const Drawing& scene, size_t points) {
   // The first polyline with one point a frame is the θ-right curve (drawn first).
-  for (const PlotLine& l : scene.lines) {
-    if (l.points.size() == points) return &l;
+  for (const Polyline* l : marks_of<Polyline>(scene)) {
+    if (l->points.size() == points) return l;
   }
   return nullptr;
 }
@@ -62,25 +62,26 @@ TEST_CASE("nice_ticks picks 1, 2 or 5 times a power of ten", "[plot]") {
 
 TEST_CASE("the plot scene has every curve, each state's band and label, a legend", "[plot]") {
   const Timeline tl = walk_of(FigureKind::Snowman, 2);
-  const PlotScene scene = plot_scene(tl);
+  const Drawing scene = plot_scene(tl);
   // Curves with one point a frame: θ, ζ of both legs, two arms and α = 7.
   int curves = 0;
-  for (const PlotLine& l : scene.lines) curves += l.points.size() == tl.frames.size();
+  for (const Polyline* l : marks_of<Polyline>(scene))
+    curves += l->points.size() == tl.frames.size();
   REQUIRE(curves == 7);
   // A band for each lift, step and pull-up: 3 a step, plus the legend's box and 3 swatches.
-  REQUIRE(scene.rects.size() == 3 * 2 + 1 + 3);
+  REQUIRE(marks_of<Rect>(scene).size() == 3 * 2 + 1 + 3);
   int lift_labels = 0;
   bool title = false;
-  for (const PlotText& t : scene.texts) {
-    lift_labels += t.text == "lift";
-    title = title || t.text.find("snowman") != std::string::npos;
+  for (const Text* t : marks_of<Text>(scene)) {
+    lift_labels += t->text == "lift";
+    title = title || t->text.find("snowman") != std::string::npos;
   }
   REQUIRE(lift_labels == 2);
   REQUIRE(title);
   // The θ-right curve spans the plot: its first point is left of its last, and it moves
   // vertically by θ₁ = 40° between the rest frame and the end of the lift (frame N: the
   // lift's frames are 1 … N after the rest's 0).
-  const PlotLine* theta = curve_through(scene, tl.frames.size());
+  const Polyline* theta = curve_through(scene, tl.frames.size());
   REQUIRE(theta);
   REQUIRE(theta->points.front().x() < theta->points.back().x());
   const double rise = theta->points.front().y() - theta->points[25].y();
@@ -88,9 +89,9 @@ TEST_CASE("the plot scene has every curve, each state's band and label, a legend
   // The grid (and zero) lines are 20° apart for this range (−40 … 100 in about 8 ticks):
   // θ₁ = 40° is two grid spacings.
   std::vector<double> grid;
-  for (const PlotLine& l : scene.lines) {
-    const bool horizontal = l.points.size() == 2 && l.points[0].y() == l.points[1].y();
-    if (horizontal && l.points[1].x() - l.points[0].x() > 500) grid.push_back(l.points[0].y());
+  for (const Polyline* l : marks_of<Polyline>(scene)) {
+    const bool horizontal = l->points.size() == 2 && l->points[0].y() == l->points[1].y();
+    if (horizontal && l->points[1].x() - l->points[0].x() > 500) grid.push_back(l->points[0].y());
   }
   std::sort(grid.begin(), grid.end());
   REQUIRE(grid.size() >= 3);
@@ -99,16 +100,16 @@ TEST_CASE("the plot scene has every curve, each state's band and label, a legend
 
 TEST_CASE("the plot draws each limb in the one palette's colour", "[plot][palette]") {
   const Timeline tl = walk_of(FigureKind::Stick, 1);
-  const PlotScene scene = plot_scene(tl);
+  const Drawing scene = plot_scene(tl);
   // The legend's swatches, by their labels' rows: the swatch line ends 44 px left of the
   // label at the same height.
   auto swatch = [&](const std::string& label) -> Rgb {
-    for (const PlotText& t : scene.texts) {
-      if (t.text != label) continue;
-      for (const PlotLine& l : scene.lines) {
-        if (l.points.size() == 2 && l.points[1].x() + 10 == Approx(t.at.x()) &&
-            l.points[0].y() + 4 == Approx(t.at.y())) {
-          return l.colour;
+    for (const Text* t : marks_of<Text>(scene)) {
+      if (t->text != label) continue;
+      for (const Polyline* l : marks_of<Polyline>(scene)) {
+        if (l->points.size() == 2 && l->points[1].x() + 10 == Approx(t->at.x()) &&
+            l->points[0].y() + 4 == Approx(t->at.y())) {
+          return l->colour.hex();
         }
       }
     }
@@ -193,7 +194,7 @@ Pixels read_ppm(const std::string& path) {
   return p;
 }
 
-double distance_to(const PlotLine& line, const Vec2& q) {
+double distance_to(const Polyline& line, const Vec2& q) {
   double best = 1e30;
   for (size_t i = 1; i < line.points.size(); ++i) {
     const Vec2 a = line.points[i - 1], d = line.points[i] - a;
@@ -245,29 +246,30 @@ TEST_CASE("walk-solve --plot writes the SVG's drawing as a PNG", "[plot][cli]") 
   // below the states' labels, is the curve's colour: the 2.4 px stroke covers the pixel,
   // so only the antialiased corner of a steep stroke may blend a little background in.
   const Timeline tl = walk_of(FigureKind::Monster2, 2);
-  const PlotScene scene = plot_scene(tl);
+  const Drawing scene = plot_scene(tl);
   REQUIRE(png.width == scene.width);
-  std::vector<const PlotLine*> curves;
-  for (const PlotLine& l : scene.lines) {
-    if (l.points.size() == tl.frames.size()) curves.push_back(&l);
+  std::vector<const Polyline*> curves;
+  for (const Polyline* l : marks_of<Polyline>(scene)) {
+    if (l->points.size() == tl.frames.size()) curves.push_back(l);
   }
   REQUIRE(curves.size() == 5);  // θ, ζ of both legs and α
   int solid = 0;
-  for (const PlotLine* curve : curves) {
+  for (const Polyline* curve : curves) {
     if (!curve->dash.empty()) continue;
     ++solid;
     int checked = 0;
     for (size_t i = 1; i + 1 < curve->points.size() && checked < 4; i += 5) {
       const Vec2 p = curve->points[i];
       bool clear = p.y() > 130;
-      for (const PlotLine* other : curves) {
+      for (const Polyline* other : curves) {
         if (other != curve) clear = clear && distance_to(*other, p) > 5.0;
       }
       if (!clear) continue;
       const auto pixel = png.at(static_cast<int>(p.x()), static_cast<int>(p.y()));
-      const std::array<int, 3> want = {static_cast<int>(curve->colour >> 16) & 0xff,
-                                       static_cast<int>(curve->colour >> 8) & 0xff,
-                                       static_cast<int>(curve->colour) & 0xff};
+      const Rgb colour = curve->colour.hex();
+      const std::array<int, 3> want = {static_cast<int>(colour >> 16) & 0xff,
+                                       static_cast<int>(colour >> 8) & 0xff,
+                                       static_cast<int>(colour) & 0xff};
       INFO("at (" << p.x() << ", " << p.y() << "): " << hex_of(pixel) << ", the curve is "
                   << hex_of(want));
       for (int k = 0; k < 3; ++k) REQUIRE(std::abs(pixel[k] - want[k]) <= 40);
@@ -277,9 +279,11 @@ TEST_CASE("walk-solve --plot writes the SVG's drawing as a PNG", "[plot][cli]") 
   }
   REQUIRE(solid == 2);
   // The page's white below the legend, and the legend's grey box.
-  REQUIRE(png.at(scene.width - 4, scene.height - 4) == std::array<int, 3>{255, 255, 255});
-  const PlotRect& legend = *std::find_if(scene.rects.begin(), scene.rects.end(),
-                                         [](const PlotRect& r) { return r.fill == 0xf6f6f6; });
+  REQUIRE(png.at(static_cast<int>(scene.width) - 4, static_cast<int>(scene.height) - 4) ==
+          std::array<int, 3>{255, 255, 255});
+  const std::vector<const Rect*> rects = marks_of<Rect>(scene);
+  const Rect& legend = **std::find_if(rects.begin(), rects.end(),
+                                      [](const Rect* r) { return r->fill == Colour(0xf6f6f6); });
   REQUIRE(png.at(static_cast<int>(legend.x + legend.w) - 3,
                  static_cast<int>(legend.y + legend.h) - 3) == std::array<int, 3>{246, 246, 246});
   for (const char* ext : {".png", ".svg", ".ppm"}) std::remove((stem + ext).c_str());
