@@ -19,7 +19,7 @@ add_library(walk_preview_logic STATIC
   text_wrap.cpp
   param_panel.cpp
   screen_layout.cpp
-  screen_drawing.cpp
+  stipple.cpp
   angle_plot.cpp
   side_marks.cpp
   onion.cpp

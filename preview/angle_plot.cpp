@@ -12,12 +12,12 @@ namespace preview {
 namespace {
 
 // A light panel, as the handouts' plot: the palette's curves read on it as they do there.
-constexpr Rgb kPaper{0.97f, 0.97f, 0.96f};
-constexpr Rgb kInk{0.13f, 0.13f, 0.13f};
-constexpr Rgb kAxis{0.27f, 0.27f, 0.27f};
-constexpr Rgb kGrid{0.85f, 0.85f, 0.85f};
-constexpr Rgb kZero{0.60f, 0.60f, 0.60f};
-constexpr Rgb kPlayhead{0.85f, 0.10f, 0.10f};
+constexpr walk::Colour kPaper{0.97f, 0.97f, 0.96f};
+constexpr walk::Colour kInk{0.13f, 0.13f, 0.13f};
+constexpr walk::Colour kAxis{0.27f, 0.27f, 0.27f};
+constexpr walk::Colour kGrid{0.85f, 0.85f, 0.85f};
+constexpr walk::Colour kZero{0.60f, 0.60f, 0.60f};
+constexpr walk::Colour kPlayhead{0.85f, 0.10f, 0.10f};
 
 // With a minus sign, not a hyphen, as the HUD and the ruler write negative numbers.
 std::string degrees_text(double v) {
@@ -60,8 +60,8 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
                      double rh, double px,
                      const std::function<double(std::string_view, double)>& measure) {
   AnglePlot plot;
-  ScreenDrawing& d = plot.drawing;
   if (tl.frames.empty() || rw <= 0 || rh <= 0) return plot;
+  walk::PaintLayers d;
   frame = std::min(frame, tl.frames.size() - 1);
   const std::vector<walk::AngleCurve> curves = walk::angle_curves(tl.spec.figure, tl.spec.gait);
   plot.curves = static_cast<int>(curves.size());
@@ -172,19 +172,18 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
     const double tb = tl.frames[static_cast<size_t>(span.last)].time;
     if (span.state == walk::StateKind::Rest) {
       if (!shown(ta)) continue;
-      d.lines.push_back(
-          {{{X(ta), top}, {X(ta), bottom}}, rgb_of_hex(look.fill), 1.2, stipple_of({3, 3})});
+      d.lines.push_back({{{X(ta), top}, {X(ta), bottom}}, look.fill, 1.2, {3, 3}});
       continue;
     }
     const double x0 = std::max(left, X(ta - 0.5 * dt)), x1 = std::min(right, X(tb + 0.5 * dt));
     if (x1 <= x0) continue;
-    d.rects.push_back({x0, top, x1 - x0, bottom - top, rgb_of_hex(look.fill)});
+    d.rects.push_back({x0, top, x1 - x0, bottom - top, look.fill});
     if (x1 - x0 >= measure(look.label, 0.8 * px) + 0.4 * px) {
       d.texts.push_back({{0.5 * (x0 + x1), top + 0.95 * px},
                          look.label,
                          0.8 * px,
-                         rgb_of_hex(look.ink),
-                         Anchor::Middle});
+                         look.ink,
+                         walk::TextAnchor::Middle});
     }
   }
   // Grid and axes, degrees on the left.
@@ -193,7 +192,7 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
     d.lines.push_back({{{left, Y(v)}, {right, Y(v)}}, zero ? kZero : kGrid, zero ? 1.3 : 1.0});
     d.lines.push_back({{{left - 0.3 * px, Y(v)}, {left, Y(v)}}, kAxis, 1.2});
     d.texts.push_back(
-        {{left - 0.4 * px, Y(v) + 0.35 * px}, degrees_text(v), px, kAxis, Anchor::End});
+        {{left - 0.4 * px, Y(v) + 0.35 * px}, degrees_text(v), px, kAxis, walk::TextAnchor::End});
   }
   d.lines.push_back({{{left, top}, {left, bottom}, {right, bottom}}, kAxis, 1.4});
   // Seconds along the bottom, as many as fit without touching.
@@ -208,12 +207,12 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
                        text,
                        px,
                        kAxis,
-                       at_axis ? Anchor::Start : Anchor::Middle});
+                       at_axis ? walk::TextAnchor::Start : walk::TextAnchor::Middle});
   }
   // The curves, then the playhead over them with each curve's value marked on it.
   plot.playhead_x = X(now.time);
   for (const walk::AngleCurve& c : curves) {
-    ScreenLine line{{}, rgb_of_hex(c.colour), c.width, stipple_of(c.dash)};
+    walk::Polyline line{{}, c.colour, c.width, c.dash};
     line.points.reserve(tl.frames.size());
     for (const walk::Frame& f : tl.frames) {
       if (shown(f.time)) line.points.emplace_back(X(f.time), Y(c.degrees_at(f)));
@@ -223,18 +222,17 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
   d.lines.push_back({{{plot.playhead_x, top}, {plot.playhead_x, bottom}}, kPlayhead, 2.0});
   for (const walk::AngleCurve& c : curves) {
     const double y = Y(c.degrees_at(now)), r = 0.2 * px;
-    d.lines.push_back(
-        {{{plot.playhead_x - r, y}, {plot.playhead_x + r, y}}, rgb_of_hex(c.colour), 2 * r});
+    d.lines.push_back({{{plot.playhead_x - r, y}, {plot.playhead_x + r, y}}, c.colour, 2 * r});
   }
   // The legend: each curve's stroke and name.
   for (int i = 0; i < plot.curves; ++i) {
     const walk::AngleCurve& c = curves[static_cast<size_t>(i)];
     const auto [x, y] = legend_at(i);
-    d.lines.push_back(
-        {{{x, y}, {x + swatch, y}}, rgb_of_hex(c.colour), c.width, stipple_of(c.dash)});
+    d.lines.push_back({{{x, y}, {x + swatch, y}}, c.colour, c.width, c.dash});
     d.texts.push_back(
         {{x + swatch + 0.5 * px, y + 0.35 * px}, labels[static_cast<size_t>(i)], px, kInk});
   }
+  std::move(d).paint_onto(plot.drawing);
   return plot;
 }
 

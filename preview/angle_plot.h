@@ -1,7 +1,7 @@
 // The live joint-angle plot beside the figure (key a): the curves of walk-solve --plot
 // (solver/io/plot.h's angle_curves, on its states' bands, state_look), with degrees on the
 // y axis, seconds on the x axis, a legend, and a playhead at the current frame that moves
-// as the teacher steps. Pure: laid out in pixels as a ScreenDrawing.
+// as the teacher steps. Pure: laid out in pixels as a walk::Drawing.
 #pragma once
 
 #include <functional>
@@ -9,8 +9,8 @@
 #include <string_view>
 #include <utility>
 
-#include "preview/screen_drawing.h"
 #include "preview/text_wrap.h"
+#include "solver/io/drawing.h"
 #include "solver/model/timeline.h"
 
 namespace preview {
@@ -26,7 +26,7 @@ inline constexpr double kMinCurvesShare = 0.4;
 std::string short_curve_label(std::string_view label);
 
 struct AnglePlot {
-  ScreenDrawing drawing;
+  walk::Drawing drawing;
   double area_left = 0, area_right = 0, area_top = 0, area_bottom = 0;  // the plot's axes
   double playhead_x = 0;                           // the current frame's time on the x axis
   int curves = 0;                                  // how many curves (and legend rows) it draws

@@ -29,8 +29,8 @@ std::pair<double, double> foot_extent(const walk::Timeline& tl, const walk::Fram
   return {x - foot_radius, x + foot_radius};
 }
 
-constexpr Rgb kRulerInk{0.92f, 0.92f, 0.88f};
-constexpr Rgb kContact{1.00f, 0.90f, 0.10f};
+constexpr walk::Colour kRulerInk{0.92f, 0.92f, 0.88f};
+constexpr walk::Colour kContact{1.00f, 0.90f, 0.10f};
 
 }  // namespace
 
@@ -142,7 +142,7 @@ SideMarks side_marks(const walk::Timeline& tl, size_t frame, const ViewMatrices&
   const double x_from = (view_left - origin.x) / marks.px_per_metre;
   const double x_to = (view_right - origin.x) / marks.px_per_metre;
   const auto X = [&](double x) { return origin.x + (x - 0.0) * marks.px_per_metre; };
-  ScreenDrawing& d = marks.drawing;
+  walk::PaintLayers d;
   const double g = marks.ground_y;
   const double foot_radius = -ground_height;
 
@@ -154,8 +154,10 @@ SideMarks side_marks(const walk::Timeline& tl, size_t frame, const ViewMatrices&
   };
   const walk::Frame& now = tl.frames[frame];
   const auto leg_colour = [&](walk::Side side) {
-    return material_colour(tl.spec.figure, side == walk::Side::Right ? walk::Material::LegRight
-                                                                     : walk::Material::LegLeft);
+    const Rgb c =
+        material_colour(tl.spec.figure, side == walk::Side::Right ? walk::Material::LegRight
+                                                                  : walk::Material::LegLeft);
+    return walk::Colour{c[0], c[1], c[2]};
   };
   // Marks are cut at the view's sides: a long walk's camera shows only part of the ground.
   const auto clipped = [&](double x0, double x1, double least) {
@@ -194,7 +196,7 @@ SideMarks side_marks(const walk::Timeline& tl, size_t frame, const ViewMatrices&
     const std::string text = ruler_label(x);
     const double w = measure(text, px);
     if (X(x) - w / 2 < view_left || X(x) + w / 2 > view_right) continue;  // half out of view
-    d.texts.push_back({{X(x), number_baseline}, text, px, kRulerInk, Anchor::Middle});
+    d.texts.push_back({{X(x), number_baseline}, text, px, kRulerInk, walk::TextAnchor::Middle});
     marks.number_boxes.push_back({X(x) - w / 2, number_baseline - 0.8 * px, w, px, kRulerInk});
   }
   // Under the numbers, what each foot on the ground does now ("R heel"), under its contact;
@@ -217,8 +219,9 @@ SideMarks side_marks(const walk::Timeline& tl, size_t frame, const ViewMatrices&
     const double half = 0.5 * measure(text, px);
     const double inside =
         std::clamp(x, view_left + half, std::max(view_left + half, view_right - half));
-    d.texts.push_back({{inside, contact_baseline}, text, px, kContact, Anchor::Middle});
+    d.texts.push_back({{inside, contact_baseline}, text, px, kContact, walk::TextAnchor::Middle});
   }
+  std::move(d).paint_onto(marks.drawing);
   return marks;
 }
 

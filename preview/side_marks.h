@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "preview/camera.h"
-#include "preview/screen_drawing.h"
+#include "solver/io/drawing.h"
 #include "solver/model/timeline.h"
 
 namespace preview {
@@ -48,11 +48,11 @@ std::string ruler_label(double x);  // "1.5 m"
 // under the drawn ground's line (at `ground_height`, m), a lane of the right foot's prints
 // and one of the left's, then the ruler; the contacts light up on the ground line.
 struct SideMarks {
-  ScreenDrawing drawing;
+  walk::Drawing drawing;
   double ground_y = 0;      // the drawn ground's line, px
   double px_per_metre = 0;  // the view's scale
   RulerTicks ticks;
-  std::vector<ScreenRect> number_boxes;  // where the ruler's numbers are drawn
+  std::vector<walk::Rect> number_boxes;  // where the ruler's numbers are drawn
   std::vector<ContactMark> contacts;     // this frame's
 };
 SideMarks side_marks(const walk::Timeline& timeline, size_t frame, const ViewMatrices& matrices,

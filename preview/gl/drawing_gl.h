@@ -1,12 +1,14 @@
-// Draws a preview::ScreenDrawing (rectangles, stippled polylines, anchored texts) in the
-// current pixel space: the angle plot and the side view's ground marks.
+// Draws a walk::Drawing in the current pixel space (origin top-left), mark by mark in its
+// order: rectangles, lines and dashed polylines (as line stipples), circles and anchored
+// texts; the live plot and the side view's ground marks. Arcs, groups and SVG markup are
+// the handout's, which the class view never draws.
 #pragma once
 
 #include "preview/gl/text.h"
-#include "preview/screen_drawing.h"
+#include "solver/io/drawing.h"
 
 namespace preview {
 
-void draw_screen_drawing(const TextRenderer& text, const ScreenDrawing& drawing);
+void draw_drawing(const TextRenderer& text, const walk::Drawing& drawing);
 
 }  // namespace preview

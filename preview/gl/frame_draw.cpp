@@ -114,12 +114,12 @@ void FrameDrawer::draw_screen_text(const ViewState& state, const Layout& layout,
       const double ground =
           walk::make_shapes(timeline.spec.figure, timeline.spec.params, timeline.frames[index])
               .ground.height;
-      draw_screen_drawing(*text_, side_marks(timeline, index, matrices_of(state, view),
-                                             view.viewport, height, ground, marks_px(px), measure)
-                                      .drawing);
+      draw_drawing(*text_, side_marks(timeline, index, matrices_of(state, view), view.viewport,
+                                      height, ground, marks_px(px), measure)
+                               .drawing);
     }
   }
-  if (layout.plot_rect.height > 0) draw_screen_drawing(*text_, layout.plot.drawing);
+  if (layout.plot_rect.height > 0) draw_drawing(*text_, layout.plot.drawing);
   for (const SceneView& view : layout.views) {
     for (const PlacedLabel& label : view_labels(state, view, layout, height, measure)) {
       draw_label(*text_, label, layout.label_px, label.target ? colours::kTarget : colours::kAlpha);

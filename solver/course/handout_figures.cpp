@@ -58,8 +58,7 @@ void draw_figure(Drawing& drawing, const SideView& view, FigureKind figure, cons
   }
   for (const Sphere& s : shapes.spheres) {
     pieces.emplace_back(s.center.z(), Circle{view(s.center), s.radius * view.scale,
-                                             material_colour(figure, s.material).hex(),
-                                             std::nullopt, 1.0, opacity});
+                                             material_colour(figure, s.material).hex(), opacity});
   }
   std::stable_sort(pieces.begin(), pieces.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -124,7 +123,7 @@ void angle_mark(Drawing& drawing, Vec2 centre, double radius, Vec2 from, Vec2 to
 
 // A hinge: a ring at a joint, with its name.
 void hinge(Drawing& drawing, Vec2 at, const std::string& name, Vec2 offset) {
-  drawing.add(Circle{at, 5.5, Rgb{0xffffff}, Rgb{0x222222}, 2.0, 1.0f, "hinge"});
+  drawing.add(Circle{at, 5.5, Rgb{0xffffff}, 1.0f, Rgb{0x222222}, 2.0, "hinge"});
   drawing.add(Text{at + offset, name, 15, Rgb{0x444444},
                    offset.x() < 0 ? TextAnchor::End : TextAnchor::Start, false, true, true});
 }
@@ -298,7 +297,7 @@ std::string key_frame_plate_svg(const Timeline& timeline, int columns) {
                         {"data-state", std::string(state_name(frame.state))},
                         {"data-frame", std::to_string(frame.index)}}});
     svg.add(ClipRect{clip, x0, y0, panel_w, panel_h});
-    svg.add(Rect{x0, y0, panel_w, panel_h, Rgb{0xf7f7f4}, Rgb{0x999999}, 1.0});
+    svg.add(Rect{x0, y0, panel_w, panel_h, Rgb{0xf7f7f4}, 1.0f, Rgb{0x999999}, 1.0});
     svg.add(GroupStart{{{"clip-path", "url(#" + clip + ")"}}});
     // The ground, with a tick every 0.1 m and a longer one every metre from the walk's start
     // (as Muybridge's background grid), so the figure's progress reads across the plate.
@@ -421,7 +420,7 @@ std::string plot_svg(const std::string& title, const Axis& x_axis, const Axis& y
     svg.add(Line{{left, y}, {left + plot_w, y}, Rgb{0xe4e4e4}, 1});
     svg.add(Text{{left - 8, y + 4}, tick_text(t), 13, kInk, TextAnchor::End});
   }
-  svg.add(Rect{left, top, plot_w, plot_h, std::nullopt, Rgb{0x444444}, 1.2});
+  svg.add(Rect{left, top, plot_w, plot_h, std::nullopt, 1.0f, Rgb{0x444444}, 1.2});
   svg.add(Text{{left + plot_w / 2, height - 16}, x_axis.label, 15, kInk, TextAnchor::Middle});
   // Rotated, as only an SVG draws it.
   svg.add(SvgMarkup{

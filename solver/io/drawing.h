@@ -38,9 +38,9 @@ struct Colour {
 struct Rect {
   double x, y, w, h;
   std::optional<Colour> fill;  // none: only its outline
+  float opacity = 1.0f;
   std::optional<Colour> outline = std::nullopt;
   double outline_width = 1.0;
-  float opacity = 1.0f;
 };
 
 // A polyline's dashes: on, off, on, off … in pixels; empty: solid.
@@ -70,9 +70,9 @@ struct Circle {
   Vec2 centre;
   double radius;
   Colour fill;
+  float opacity = 1.0f;
   std::optional<Colour> outline = std::nullopt;
   double outline_width = 1.0;
-  float opacity = 1.0f;
   std::string css_class = {};
 };
 
@@ -152,6 +152,26 @@ struct Drawing {
     for (M& mark : layer) add(std::move(mark));
   }
 };
+
+// Marks gathered by kind, to be drawn fills first, then strokes, then texts: the plots and
+// the class view's ground marks paint in that order, whatever order they lay out in.
+struct PaintLayers {
+  std::vector<Rect> rects;
+  std::vector<Polyline> lines;
+  std::vector<Text> texts;
+  void paint_onto(Drawing& drawing) && {
+    drawing.add_all(std::move(rects));
+    drawing.add_all(std::move(lines));
+    drawing.add_all(std::move(texts));
+  }
+};
+
+// Where a text `width` pixels wide starts, by its anchor.
+inline double start_x(const Text& text, double width) {
+  return text.anchor == TextAnchor::Start    ? text.at.x()
+         : text.anchor == TextAnchor::Middle ? text.at.x() - width / 2
+                                             : text.at.x() - width;
+}
 
 // The drawing's marks of one kind, in the order drawn (for tests and measurements).
 template <class M>

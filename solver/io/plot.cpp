@@ -134,23 +134,12 @@ double text_width(const std::string& s, double size) {
 
 }  // namespace
 
-namespace {
-
-// The plot paints its fills, then its strokes, then its texts.
-struct PlotLayers {
-  std::vector<Rect> rects;
-  std::vector<Polyline> lines;
-  std::vector<Text> texts;
-};
-
-}  // namespace
-
 Drawing plot_scene(const Timeline& tl, int width, int height) {
   Drawing drawing;
   drawing.width = width;
   drawing.height = height;
   if (tl.frames.empty()) return drawing;
-  PlotLayers scene;
+  PaintLayers scene;
   const Params& p = tl.spec.params;
   const FigureKind figure = tl.spec.figure;
   const std::vector<AngleCurve> curves = angle_curves(figure, tl.spec.gait);
@@ -325,9 +314,7 @@ Drawing plot_scene(const Timeline& tl, int width, int height) {
     scene.texts.push_back({{lx + 44, ly + 10}, "adult peaks, right leg [P]", 13});
     ly += 24;
   }
-  drawing.add_all(std::move(scene.rects));
-  drawing.add_all(std::move(scene.lines));
-  drawing.add_all(std::move(scene.texts));
+  std::move(scene).paint_onto(drawing);
   return drawing;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "preview/angle_plot.h"
+#include "preview/stipple.h"
 #include "solver/io/plot.h"
 #include "solver/io/utf8.h"
 #include "solver/model/state_machine.h"
@@ -26,9 +27,9 @@ walk::Timeline walk_of(walk::FigureKind figure, walk::Gait gait = walk::Gait::Se
   return walk::solve_walk(spec);
 }
 
-bool has_text(const ScreenDrawing& d, const std::string& text) {
-  for (const ScreenText& t : d.texts) {
-    if (t.text == text) return true;
+bool has_text(const walk::Drawing& d, const std::string& text) {
+  for (const walk::Text* t : walk::marks_of<walk::Text>(d)) {
+    if (t->text == text) return true;
   }
   return false;
 }
@@ -69,10 +70,10 @@ TEST_CASE("a long walk's plot shows two steps' time around the playhead", "[plot
   CHECK(s1 == Approx(two));
   const AnglePlot plot = angle_plot(tl, tl.frames.size() / 2, 0, 0, 1000, 300, 15, kMono);
   CHECK(plot.playhead_x == Approx(0.5 * (plot.area_left + plot.area_right)));
-  for (const ScreenLine& l : plot.drawing.lines) {
-    for (const glm::dvec2& p : l.points) {
-      CHECK(p.x >= plot.area_left - 0.3 * 15 - 1e-9);  // the degree ticks reach 0.3 px out
-      CHECK(p.x <= 1000);
+  for (const walk::Polyline* l : walk::marks_of<walk::Polyline>(plot.drawing)) {
+    for (const walk::Vec2& p : l->points) {
+      CHECK(p.x() >= plot.area_left - 0.3 * 15 - 1e-9);  // the degree ticks reach 0.3 px out
+      CHECK(p.x() <= 1000);
     }
   }
   // A 2-step walk is shown whole.
@@ -91,7 +92,9 @@ TEST_CASE("the plot draws --plot's curves: the CSV's angles, and a natural walk'
       REQUIRE(plot.curves == static_cast<int>(curves.size()));
       // Each curve's full polyline (one point a frame), and its name in the legend.
       int full = 0;
-      for (const ScreenLine& l : plot.drawing.lines) full += l.points.size() == tl.frames.size();
+      for (const walk::Polyline* l : walk::marks_of<walk::Polyline>(plot.drawing)) {
+        full += l->points.size() == tl.frames.size();
+      }
       CHECK(full == plot.curves);
       for (const walk::AngleCurve& c : curves) CHECK(has_text(plot.drawing, c.label));
       CHECK(has_text(plot.drawing, "ankle right") == (gait == walk::Gait::Natural));
@@ -100,12 +103,12 @@ TEST_CASE("the plot draws --plot's curves: the CSV's angles, and a natural walk'
       int bands = 0;
       for (const walk::StateSpan& span : tl.spans) bands += span.state != walk::StateKind::Rest;
       int coloured = 0;
-      for (const ScreenRect& r : plot.drawing.rects) {
+      for (const walk::Rect* r : walk::marks_of<walk::Rect>(plot.drawing)) {
         for (const auto kind :
              {walk::StateKind::Lift, walk::StateKind::Step, walk::StateKind::Pullup,
               walk::StateKind::Double, walk::StateKind::Single}) {
-          coloured += r.colour == rgb_of_hex(walk::state_look(kind).fill) &&
-                      r.height == Approx(plot.area_bottom - plot.area_top);
+          coloured += r->fill == walk::Colour(walk::state_look(kind).fill) &&
+                      r->h == Approx(plot.area_bottom - plot.area_top);
         }
       }
       CHECK(coloured == bands);
@@ -123,13 +126,12 @@ TEST_CASE("the plot's texts stay in its panel and do not overlap", "[plot][layou
       double x0, y0, x1, y1;
     };
     std::vector<Box> boxes;
-    for (const ScreenText& t : plot.drawing.texts) {
-      const double tw = kMono(t.text, t.px);
-      const double x0 = t.anchor == Anchor::Start    ? t.at.x
-                        : t.anchor == Anchor::Middle ? t.at.x - tw / 2
-                                                     : t.at.x - tw;
-      const Box b{x0, t.at.y - 0.75 * t.px, x0 + tw, t.at.y + 0.2 * t.px};
-      INFO(t.text);
+    const std::vector<const walk::Text*> texts = walk::marks_of<walk::Text>(plot.drawing);
+    for (const walk::Text* t : texts) {
+      const double tw = kMono(t->text, t->size);
+      const double x0 = walk::start_x(*t, tw);
+      const Box b{x0, t->at.y() - 0.75 * t->size, x0 + tw, t->at.y() + 0.2 * t->size};
+      INFO(t->text);
       CHECK(b.x0 >= 10 - 1e-9);
       CHECK(b.x1 <= 10 + w + 1e-9);
       CHECK(b.y0 >= 20);
@@ -139,7 +141,7 @@ TEST_CASE("the plot's texts stay in its panel and do not overlap", "[plot][layou
     for (size_t i = 0; i < boxes.size(); ++i) {
       for (size_t j = i + 1; j < boxes.size(); ++j) {
         const Box &a = boxes[i], &b = boxes[j];
-        INFO(plot.drawing.texts[i].text << " | " << plot.drawing.texts[j].text);
+        INFO(texts[i]->text << " | " << texts[j]->text);
         CHECK_FALSE((a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1));
       }
     }

@@ -190,12 +190,10 @@ TEST_CASE("the plot keeps the scene's width with the parameter panel open", "[la
     }
     CHECK(layout.plot_rect.width >= layout.scene.width - layout.px);
     // Every text of the plot (its legend too) inside the plot, none over the HUD.
-    for (const ScreenText& t : layout.plot.drawing.texts) {
-      const double tw = kMono(t.text, t.px);
-      const double x0 = t.anchor == Anchor::Start    ? t.at.x
-                        : t.anchor == Anchor::Middle ? t.at.x - tw / 2
-                                                     : t.at.x - tw;
-      INFO(t.text);
+    for (const walk::Text* t : walk::marks_of<walk::Text>(layout.plot.drawing)) {
+      const double tw = kMono(t->text, t->size);
+      const double x0 = walk::start_x(*t, tw);
+      INFO(t->text);
       CHECK(x0 >= layout.plot_rect.x - 1e-9);
       CHECK(x0 + tw <= layout.plot_rect.x + layout.plot_rect.width + 1e-9);
     }
@@ -249,12 +247,9 @@ bool inside(const PixelRect& r, double width, double height) {
 }
 
 // The box a plot text covers, as the monospaced font draws it (ascent 0.8, descent 0.25).
-PixelRect text_box(const ScreenText& t) {
-  const double tw = kMono(t.text, t.px);
-  const double x0 = t.anchor == Anchor::Start    ? t.at.x
-                    : t.anchor == Anchor::Middle ? t.at.x - tw / 2
-                                                 : t.at.x - tw;
-  return {x0, t.at.y - 0.8 * t.px, tw, 1.05 * t.px};
+PixelRect text_box(const walk::Text& t) {
+  const double tw = kMono(t.text, t.size);
+  return {walk::start_x(t, tw), t.at.y() - 0.8 * t.size, tw, 1.05 * t.size};
 }
 
 // The parts of the window a layout shows, by name (the HUD only where it is not covered).
@@ -338,10 +333,10 @@ TEST_CASE("a projector's window with everything on: every part inside, apart, an
           CHECK(plot.area_bottom - plot.area_top >= 2 * marks_px(layout.px));
           const PixelRect curves{plot.area_left, plot.area_top, plot.area_right - plot.area_left,
                                  plot.area_bottom - plot.area_top};
-          const std::vector<ScreenText>& texts = plot.drawing.texts;
+          const std::vector<const walk::Text*> texts = walk::marks_of<walk::Text>(plot.drawing);
           for (size_t i = 0; i < texts.size(); ++i) {
-            INFO(texts[i].text);
-            const PixelRect box = text_box(texts[i]);
+            INFO(texts[i]->text);
+            const PixelRect box = text_box(*texts[i]);
             CHECK(box.x >= layout.plot_rect.x - 1e-9);
             CHECK(box.x + box.width <= layout.plot_rect.x + layout.plot_rect.width + 1e-9);
             CHECK(box.y >= layout.plot_rect.y - 1e-9);
@@ -350,8 +345,8 @@ TEST_CASE("a projector's window with everything on: every part inside, apart, an
             const bool legend = box.x >= plot.area_right || box.bottom() <= plot.area_top;
             if (box.x >= plot.area_right - 1e-9) CHECK_FALSE(overlap(box, curves));
             for (size_t j = i + 1; j < texts.size(); ++j) {
-              INFO("and " << texts[j].text);
-              if (legend) CHECK_FALSE(overlap(box, text_box(texts[j])));
+              INFO("and " << texts[j]->text);
+              if (legend) CHECK_FALSE(overlap(box, text_box(*texts[j])));
             }
           }
         }
@@ -430,7 +425,7 @@ TEST_CASE("the plot's legend shortens its names, then moves over the curves, as 
   const walk::Timeline tl = walk::solve_walk(walk::make_walk_spec(options));
   const auto legend_names = [](const AnglePlot& plot) {
     std::vector<std::string> names;
-    for (const ScreenText& t : plot.drawing.texts) names.push_back(t.text);
+    for (const walk::Text* t : walk::marks_of<walk::Text>(plot.drawing)) names.push_back(t->text);
     return names;
   };
   const double px = 15;

@@ -65,32 +65,32 @@ TEST_CASE("the ruler numbers every 0.5 m or 1 m and its numbers never overlap", 
         CHECK((marks.ticks.label_step == 0.5 || marks.ticks.label_step == 1.0));
         REQUIRE(marks.number_boxes.size() >= 2);
         for (size_t i = 1; i < marks.number_boxes.size(); ++i) {
-          const ScreenRect &a = marks.number_boxes[i - 1], &b = marks.number_boxes[i];
-          CHECK(a.x + a.width < b.x);  // left to right, a gap between
+          const walk::Rect &a = marks.number_boxes[i - 1], &b = marks.number_boxes[i];
+          CHECK(a.x + a.w < b.x);  // left to right, a gap between
         }
         // Tenths: 0.1 m apart on screen, and the numbers 0.5 m or 1 m apart.
         const double tenth = 0.1 * marks.px_per_metre;
         CHECK(tenth >= 3);
         const auto centre = [&](size_t i) {
-          return marks.number_boxes[i].x + 0.5 * marks.number_boxes[i].width;
+          return marks.number_boxes[i].x + 0.5 * marks.number_boxes[i].w;
         };
         CHECK(centre(1) - centre(0) ==
               Approx(marks.ticks.label_step * marks.px_per_metre).margin(1e-6));
         // Everything it draws stays inside the view, under the ground line.
         const Layout layout = layout_for(state, w, h, kMono);
         const PixelRect& area = layout.views.front().area;
-        for (const ScreenText& t : marks.drawing.texts) {
-          CHECK(t.at.y <= area.bottom());
-          CHECK(t.at.y > marks.ground_y);
+        for (const walk::Text* t : walk::marks_of<walk::Text>(marks.drawing)) {
+          CHECK(t->at.y() <= area.bottom());
+          CHECK(t->at.y() > marks.ground_y);
         }
         // … and inside its sides, though a long walk's camera shows part of the ground.
-        for (const ScreenRect& r : marks.drawing.rects) {
-          CHECK(r.x >= area.x);
-          CHECK(r.x + r.width <= area.x + area.width + 1e-9);
+        for (const walk::Rect* r : walk::marks_of<walk::Rect>(marks.drawing)) {
+          CHECK(r->x >= area.x);
+          CHECK(r->x + r->w <= area.x + area.width + 1e-9);
         }
-        for (const ScreenRect& b : marks.number_boxes) {
+        for (const walk::Rect& b : marks.number_boxes) {
           CHECK(b.x >= area.x);
-          CHECK(b.x + b.width <= area.x + area.width + 1e-9);
+          CHECK(b.x + b.w <= area.x + area.width + 1e-9);
         }
       }
     }
@@ -165,7 +165,7 @@ TEST_CASE("the side view keeps room under the ground for its marks, above the pl
       state.plot = plot;
       const Layout layout = layout_for(state, w, h, kMono);
       const SideMarks marks = marks_of(state, w, h);
-      const double last_baseline = marks.drawing.texts.back().at.y;
+      const double last_baseline = walk::marks_of<walk::Text>(marks.drawing).back()->at.y();
       CHECK(last_baseline + 0.25 * marks_px(layout.px) <= layout.views.front().area.bottom());
       if (plot) CHECK(layout.views.front().area.bottom() <= layout.plot_rect.y);
     }

@@ -59,7 +59,7 @@ TEST_CASE("the SVG writer draws lines, circles, arcs, groups and their attribute
   d.add(ClipRect{"panel1", 0, 0, 50, 50});
   d.add(Line{{0, 0}, {1, 1}, Rgb{0x222222}, 3.5, {}, true, 1.0f, "thigh"});
   d.add(Line{{0, 0}, {1, 1}, Rgb{0x222222}, 1.0, {}, false, 0.7f});
-  d.add(Circle{{5, 5}, 5.5, Rgb{0xffffff}, Rgb{0x222222}, 2.0, 1.0f, "hinge"});
+  d.add(Circle{{5, 5}, 5.5, Rgb{0xffffff}, 1.0f, Rgb{0x222222}, 2.0, "hinge"});
   d.add(Arc{{0, 0}, 10, {1, 0}, {0, 1}, Rgb{0xc0392b}, 2.0, "arc theta"});
   d.add(GroupEnd{});
   const std::string svg = to_svg(d);

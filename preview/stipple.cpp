@@ -1,4 +1,4 @@
-#include "preview/screen_drawing.h"
+#include "preview/stipple.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,13 +25,6 @@ Stipple stipple_of(const std::vector<double>& dash) {
     }
   }
   return {pattern, factor};
-}
-
-Rgb rgb_of_hex(std::uint32_t hex) {
-  const auto channel = [hex](int shift) {
-    return static_cast<float>((hex >> shift) & 0xff) / 255.0f;
-  };
-  return {channel(16), channel(8), channel(0)};
 }
 
 }  // namespace preview
