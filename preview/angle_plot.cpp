@@ -70,22 +70,12 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
   const double margin = 0.5 * px, row = 1.25 * px;
   double swatch = 2.2 * px;
   // The range of every curve over the whole walk, widened to whole ticks.
-  double lo = 0, hi = 0;
-  for (const walk::Frame& f : tl.frames) {
-    for (const walk::AngleCurve& c : curves) {
-      const double degrees = c.degrees_at(f);
-      lo = std::min(lo, degrees);
-      hi = std::max(hi, degrees);
-    }
-  }
   double top = ry + margin + 2.0 * px;                // under the title line (and legend)
   const double bottom = ry + rh - margin - 1.4 * px;  // over the time ticks' labels
   const int count = std::clamp(static_cast<int>((bottom - top) / (1.6 * px)), 2, 8);
-  std::vector<double> yticks = walk::nice_ticks(lo, hi, count);
-  const double ystep = yticks.size() > 1 ? yticks[1] - yticks[0] : 10.0;
-  lo = std::floor(lo / ystep) * ystep;
-  hi = std::max(std::ceil(hi / ystep) * ystep, lo + ystep);
-  yticks = walk::nice_ticks(lo, hi, count);
+  const walk::AngleAxis axis = walk::angle_axis(tl, curves, count);
+  const double lo = axis.lo, hi = axis.hi;
+  std::vector<double> yticks = axis.ticks;
 
   // The legend: right of the axes in as many columns as its rows need, with the full names
   // while the curves keep kMinCurvesShare of the width, else with the short names; where
@@ -151,31 +141,29 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
   plot.area_right = right;
   plot.area_top = top;
   plot.area_bottom = bottom;
-  const double dt = tl.spec.params.dt;
   const walk::Frame& now = tl.frames[frame];
   // Not a structured binding: clang's lambdas cannot capture one.
   const std::pair<double, double> window = time_window(tl, now.time);
   const double t0 = window.first, t1 = window.second;
-  const auto X = [&](double t) { return left + (t - t0) / (t1 - t0) * (right - left); };
+  const walk::PlotAxes axes{left, right, top, bottom, t0, t1, lo, hi};
+  const auto X = [&](double t) { return axes.x(t); };
   const auto shown = [&](double t) { return t >= t0 - 1e-9 && t <= t1 + 1e-9; };
-  const auto Y = [&](double v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
+  const auto Y = [&](double v) { return axes.y(v); };
 
   // The title, shortened where the legend leaves it less room.
   std::string title = "joint angles (\u00b0) against time (s), the states behind them";
   if (measure(title, 0.9 * px) > legend_x - rx - 2 * margin) title = "joint angles (\u00b0)";
   if (!plot.legend_over)
     d.texts.push_back({{rx + margin, ry + margin + 0.9 * px}, title, 0.9 * px, kInk});
-  // The states' bands, half a frame either side so neighbours meet; a rest is a dashed line.
-  for (const walk::StateSpan& span : tl.spans) {
+  // The states' bands (state_bands: half a frame either side); a rest is a dashed line.
+  for (const walk::StateBand& span : walk::state_bands(tl)) {
     const walk::StateLook look = walk::state_look(span.state);
-    const double ta = tl.frames[static_cast<size_t>(span.first)].time;
-    const double tb = tl.frames[static_cast<size_t>(span.last)].time;
     if (span.state == walk::StateKind::Rest) {
-      if (!shown(ta)) continue;
-      d.lines.push_back({{{X(ta), top}, {X(ta), bottom}}, look.fill, 1.2, {3, 3}});
+      if (!shown(span.from)) continue;
+      d.lines.push_back({{{X(span.from), top}, {X(span.from), bottom}}, look.fill, 1.2, {3, 3}});
       continue;
     }
-    const double x0 = std::max(left, X(ta - 0.5 * dt)), x1 = std::min(right, X(tb + 0.5 * dt));
+    const double x0 = std::max(left, X(span.from)), x1 = std::min(right, X(span.to));
     if (x1 <= x0) continue;
     d.rects.push_back({x0, top, x1 - x0, bottom - top, look.fill});
     if (x1 - x0 >= measure(look.label, 0.8 * px) + 0.4 * px) {

@@ -31,6 +31,38 @@ std::vector<double> nice_ticks(double lo, double hi, int count) {
   return ticks;
 }
 
+AngleAxis angle_axis(const Timeline& tl, const std::vector<AngleCurve>& curves, int count) {
+  double lo = 0.0, hi = 0.0;
+  for (const Frame& f : tl.frames) {
+    for (const AngleCurve& c : curves) {
+      const double degrees = c.degrees_at(f);
+      lo = std::min(lo, degrees);
+      hi = std::max(hi, degrees);
+    }
+  }
+  const std::vector<double> rough = nice_ticks(lo, hi, count);
+  const double step = rough.size() > 1 ? rough[1] - rough[0] : 10.0;
+  lo = std::floor(lo / step) * step;
+  hi = std::ceil(hi / step) * step;
+  if (hi <= lo) hi = lo + step;
+  return {lo, hi, nice_ticks(lo, hi, count)};
+}
+
+std::vector<StateBand> state_bands(const Timeline& tl) {
+  const double dt = tl.spec.params.dt;
+  std::vector<StateBand> bands;
+  for (const StateSpan& span : tl.spans) {
+    const double ta = tl.frames[static_cast<size_t>(span.first)].time;
+    const double tb = tl.frames[static_cast<size_t>(span.last)].time;
+    if (span.state == StateKind::Rest) {
+      bands.push_back({span.state, ta, ta});
+    } else {
+      bands.push_back({span.state, ta - 0.5 * dt, tb + 0.5 * dt});
+    }
+  }
+  return bands;
+}
+
 // Each limb in its colour of the one palette (solver/model/palette.h: right warm, left
 // cool): hips solid, knees dashed, arms dotted; α, no limb, dark grey dash-dot.
 std::vector<AngleCurve> angle_curves(FigureKind figure, Gait gait) {
@@ -147,21 +179,12 @@ Drawing plot_scene(const Timeline& tl, int width, int height) {
   // The plot area, leaving room for the title above, the legend to the right.
   const double left = 78, right = width - 250.0, top = 104, bottom = height - 62.0;
   const double t0 = tl.frames.front().time, t1 = std::max(tl.frames.back().time, t0 + p.dt);
-  double lo = 0.0, hi = 0.0;
-  for (const Frame& f : tl.frames) {
-    for (const AngleCurve& c : curves) {
-      lo = std::min(lo, c.degrees_at(f));
-      hi = std::max(hi, c.degrees_at(f));
-    }
-  }
-  std::vector<double> yticks = nice_ticks(lo, hi, 8);
-  const double ystep = yticks.size() > 1 ? yticks[1] - yticks[0] : 10.0;
-  lo = std::floor(lo / ystep) * ystep;
-  hi = std::ceil(hi / ystep) * ystep;
-  if (hi <= lo) hi = lo + ystep;
-  yticks = nice_ticks(lo, hi, 8);
-  auto X = [&](double t) { return left + (t - t0) / (t1 - t0) * (right - left); };
-  auto Y = [&](double v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
+  const AngleAxis degrees_axis = angle_axis(tl, curves, 8);
+  const double lo = degrees_axis.lo, hi = degrees_axis.hi;
+  const std::vector<double>& yticks = degrees_axis.ticks;
+  const PlotAxes axes{left, right, top, bottom, t0, t1, lo, hi};
+  auto X = [&](double t) { return axes.x(t); };
+  auto Y = [&](double v) { return axes.y(v); };
 
   // Title and subtitle: what is plotted, for which walk.
   scene.texts.push_back({{left, 36},
@@ -186,16 +209,13 @@ Drawing plot_scene(const Timeline& tl, int width, int height) {
       {{left, 60}, walk_line + " · " + std::to_string(tl.frames.size()) + " frames", 13, 0x555555});
 
   // The states' spans: shaded bands for States 2–4, a grey line for each rest (one frame).
-  for (const StateSpan& span : tl.spans) {
+  for (const StateBand& span : state_bands(tl)) {
     const StateLook l = state_look(span.state);
-    const double ta = tl.frames[static_cast<size_t>(span.first)].time;
-    const double tb = tl.frames[static_cast<size_t>(span.last)].time;
     if (span.state == StateKind::Rest) {
-      scene.lines.push_back({{{X(ta), top}, {X(ta), bottom}}, l.fill, 1.2, {3, 3}});
+      scene.lines.push_back({{{X(span.from), top}, {X(span.from), bottom}}, l.fill, 1.2, {3, 3}});
       continue;
     }
-    // Half a frame either side, so that neighbouring states' bands meet.
-    const double x0 = std::max(left, X(ta - 0.5 * p.dt)), x1 = std::min(right, X(tb + 0.5 * p.dt));
+    const double x0 = std::max(left, X(span.from)), x1 = std::min(right, X(span.to));
     scene.rects.push_back({x0, top, x1 - x0, bottom - top, l.fill});
     if (x1 - x0 >= text_width(l.label, 12) + 6) {
       scene.texts.push_back({{0.5 * (x0 + x1), top + 17}, l.label, 12, l.ink, TextAnchor::Middle});

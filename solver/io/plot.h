@@ -37,6 +37,33 @@ struct StateLook {
 };
 StateLook state_look(StateKind state);
 
+// What the plot and the class view's live plot lay out alike (preview/angle_plot.h):
+
+// The degrees axis of `curves` over the walk: about `count` ticks 1, 2 or 5 × 10ᵏ apart,
+// the range (which always holds 0) widened to whole ticks.
+struct AngleAxis {
+  double lo, hi;
+  std::vector<double> ticks;
+};
+AngleAxis angle_axis(const Timeline& timeline, const std::vector<AngleCurve>& curves, int count);
+
+// The axes in pixels: time t0 … t1 across left … right, degrees lo … hi up bottom … top.
+struct PlotAxes {
+  double left, right, top, bottom;
+  double t0, t1, lo, hi;
+  double x(double t) const { return left + (t - t0) / (t1 - t0) * (right - left); }
+  double y(double v) const { return bottom - (v - lo) / (hi - lo) * (bottom - top); }
+};
+
+// Where each state's span lies in time (s): a rest, one frame, at its frame's time
+// (from = to); any other state half a frame either side of its frames, so that
+// neighbouring states' bands meet.
+struct StateBand {
+  StateKind state;
+  double from, to;
+};
+std::vector<StateBand> state_bands(const Timeline& timeline);
+
 // Tick positions for an axis over [lo, hi]: 1, 2 or 5 × 10ᵏ apart, about `count` of them.
 std::vector<double> nice_ticks(double lo, double hi, int count);
 

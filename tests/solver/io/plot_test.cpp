@@ -60,6 +60,42 @@ TEST_CASE("nice_ticks picks 1, 2 or 5 times a power of ten", "[plot]") {
   REQUIRE(b.back() == Approx(4.5));
 }
 
+TEST_CASE("the plots' shared layout: the degrees axis and the states' bands", "[plot]") {
+  const Timeline tl = walk_of(FigureKind::Snowman, 2);
+  const std::vector<AngleCurve> curves = angle_curves(tl.spec.figure, tl.spec.gait);
+  const AngleAxis axis = angle_axis(tl, curves, 8);
+  // Whole ticks at both ends, holding 0 and every curve's every value.
+  REQUIRE(axis.ticks.size() >= 2);
+  CHECK(axis.ticks.front() == Approx(axis.lo));
+  CHECK(axis.ticks.back() == Approx(axis.hi));
+  CHECK(axis.lo <= 0.0);
+  CHECK(axis.hi >= 0.0);
+  for (const Frame& f : tl.frames) {
+    for (const AngleCurve& c : curves) {
+      CHECK(c.degrees_at(f) >= axis.lo);
+      CHECK(c.degrees_at(f) <= axis.hi);
+    }
+  }
+  // One band a span: a rest at its frame, the others meeting their neighbours.
+  const std::vector<StateBand> bands = state_bands(tl);
+  REQUIRE(bands.size() == tl.spans.size());
+  for (size_t i = 0; i < bands.size(); ++i) {
+    CHECK(bands[i].state == tl.spans[i].state);
+    if (bands[i].state == StateKind::Rest) {
+      CHECK(bands[i].from == tl.frames[static_cast<size_t>(tl.spans[i].first)].time);
+      CHECK(bands[i].to == bands[i].from);
+    } else if (i + 1 < bands.size() && bands[i + 1].state != StateKind::Rest) {
+      CHECK(bands[i].to == Approx(bands[i + 1].from));
+    }
+  }
+  // The axes map the corners.
+  const PlotAxes axes{10, 110, 20, 220, 0.0, 2.0, axis.lo, axis.hi};
+  CHECK(axes.x(0.0) == 10);
+  CHECK(axes.x(2.0) == 110);
+  CHECK(axes.y(axis.lo) == 220);
+  CHECK(axes.y(axis.hi) == Approx(20));
+}
+
 TEST_CASE("the plot scene has every curve, each state's band and label, a legend", "[plot]") {
   const Timeline tl = walk_of(FigureKind::Snowman, 2);
   const Drawing scene = plot_scene(tl);
