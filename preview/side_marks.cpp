@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "preview/palette.h"
+#include "solver/io/ruler.h"
 #include "solver/model/pose.h"
 
 namespace preview {
@@ -102,24 +103,18 @@ std::string ruler_label(double x) {
 
 RulerTicks ruler_ticks(double x_from, double x_to, double px_per_metre, double label_width,
                        double gap) {
+  const walk::MetricRuler ruler =
+      walk::metric_ruler(x_from, x_to, 10.0, [&](const walk::MetricRuler& r) {
+        return walk::MetricRuler::metres(r.numbered_every) * px_per_metre >= label_width + gap;
+      });
   RulerTicks ticks;
-  ticks.label_step = 10;
-  for (double step : {0.5, 1.0, 2.0, 5.0, 10.0}) {
-    if (step * px_per_metre >= label_width + gap) {
-      ticks.label_step = step;
-      break;
-    }
-  }
-  // Counted in tenths, so 0.1 m steps add up exactly.
-  const long first = static_cast<long>(std::ceil(x_from * 10 - 1e-9));
-  const long last = static_cast<long>(std::floor(x_to * 10 + 1e-9));
-  const long every = std::lround(ticks.label_step * 10);
+  ticks.label_step = walk::MetricRuler::metres(ruler.numbered_every);
   const bool minor = 0.1 * px_per_metre >= 3;  // else the tenths are a grey smear
-  for (long k = first; k <= last; ++k) {
-    if (k % every == 0) {
-      ticks.numbered.push_back(static_cast<double>(k) / 10.0);
+  for (long k = ruler.first; k <= ruler.last; ++k) {
+    if (ruler.numbered(k)) {
+      ticks.numbered.push_back(walk::MetricRuler::metres(k));
     } else if (minor) {
-      ticks.minor.push_back(static_cast<double>(k) / 10.0);
+      ticks.minor.push_back(walk::MetricRuler::metres(k));
     }
   }
   return ticks;

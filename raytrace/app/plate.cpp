@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "solver/io/ruler.h"
 #include "solver/model/input_error.h"
 
 namespace walk::rt {
@@ -128,11 +129,9 @@ std::vector<RulerTick> ruler_ticks(const PanelScale& scale, int panel_width,
   std::vector<RulerTick> ticks;
   const double spacing = std::abs(scale.pixels_per_metre);  // pixels a metre
   if (!(spacing > 0.0) || panel_width <= 0) return ticks;
-  // The panel's x range; the ticks counted in tenths of a metre, so 0.5 m is exact.
+  // The panel's x range.
   const double a = scale.x_at_centre - 0.5 * panel_width / spacing;
   const double b = scale.x_at_centre + 0.5 * panel_width / spacing;
-  const long first = static_cast<long>(std::ceil(std::min(a, b) * 10.0 - 1e-9));
-  const long last = static_cast<long>(std::floor(std::max(a, b) * 10.0 + 1e-9));
   const bool minors = 0.1 * spacing >= 4.0;
   const bool majors = 0.5 * spacing >= 3.0;
   auto name = [](long tenths) {
@@ -144,22 +143,16 @@ std::vector<RulerTick> ruler_ticks(const PanelScale& scale, int panel_width,
   // number in the panel and a gap fit between two numbered ticks. Each is measured as if
   // it were negative, so that every panel of a plate (one scale) is numbered at the same
   // step whether or not it shows the walk's start.
-  auto numbers_fit = [&](long step) {
+  const MetricRuler ruler = metric_ruler(a, b, 5e7, [&](const MetricRuler& r) {
+    const long step = r.numbered_every;
     int widest = 0;
-    for (long t = first - (first % step); t <= last; t += step) {
-      if (t >= first) widest = std::max(widest, label_width(name(t == 0 ? 0 : -std::abs(t))));
+    for (long t = r.first - (r.first % step); t <= r.last; t += step) {
+      if (t >= r.first) widest = std::max(widest, label_width(name(t == 0 ? 0 : -std::abs(t))));
     }
     return widest + gap <= static_cast<double>(step) * 0.1 * spacing;
-  };
-  long step = 5;
-  for (long decade = 1; decade < 100000000L && !numbers_fit(step); decade *= 10) {
-    for (const long m : {10L, 20L, 50L}) {
-      step = m * decade;
-      if (numbers_fit(step)) break;
-    }
-  }
-  for (long t = first; t <= last; ++t) {
-    const bool numbered = t % step == 0, major = numbered || t % 5 == 0;
+  });
+  for (long t = ruler.first; t <= ruler.last; ++t) {
+    const bool numbered = ruler.numbered(t), major = numbered || t % 5 == 0;
     if (!numbered && !(major ? majors : minors)) continue;
     RulerTick tick{scale.column(static_cast<double>(t) / 10.0, panel_width), major, ""};
     if (numbered) {

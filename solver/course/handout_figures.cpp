@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "solver/io/drawing.h"
+#include "solver/io/ruler.h"
 #include "solver/io/svg_writer.h"
 #include "solver/io/xml.h"
 #include "solver/model/fall.h"
@@ -302,13 +303,16 @@ std::string key_frame_plate_svg(const Timeline& timeline, int columns) {
     // The ground, with a tick every 0.1 m and a longer one every metre from the walk's start
     // (as Muybridge's background grid), so the figure's progress reads across the plate.
     svg.add(Line{{x0, ground_y}, {x0 + panel_w, ground_y}, Rgb{0x555555}, 1.5});
+    // From the tenth left of the panel's edge (the panel clips it), numbered every metre.
     const double first = std::floor((frame.pose.hip.x() - panel_w / 2 / scale) * 10.0) / 10.0;
-    for (double x = first; x <= frame.pose.hip.x() + panel_w / 2 / scale; x += 0.1) {
-      const bool metre = std::abs(x - std::round(x)) < 1e-6;
-      const Vec2 at = view(Vec2(x, 0.0));
+    const MetricRuler ruler = metric_ruler(first, frame.pose.hip.x() + panel_w / 2 / scale, 1.0,
+                                           [](const MetricRuler&) { return false; });
+    for (long tenth = ruler.first; tenth <= ruler.last; ++tenth) {
+      const bool metre = ruler.numbered(tenth);
+      const Vec2 at = view(Vec2(MetricRuler::metres(tenth), 0.0));
       svg.add(Line{at, at + Vec2(0, metre ? 10 : 5), Rgb{0x777777}, metre ? 1.5 : 1});
       if (metre && at.x() < x0 + panel_w - 24) {  // a label the panel's edge would cut: none
-        const long metres = std::lround(x);       // never "-0 m"
+        const long metres = tenth / 10;
         svg.add(Text{at + Vec2(3, 18), fmt::format("{} m", metres), 10, Rgb{0x777777}});
       }
     }

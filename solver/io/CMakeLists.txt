@@ -7,6 +7,7 @@ add_library(walk_io STATIC
   export.cpp
   bvh.cpp
   plot.cpp
+  ruler.cpp
   drawing.cpp
   svg_writer.cpp
   gait_report.cpp
