@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "solver/io/drawing.h"
+#include "solver/io/plot.h"
 #include "solver/io/ruler.h"
 #include "solver/io/svg_writer.h"
 #include "solver/io/xml.h"
@@ -369,8 +370,8 @@ struct Axis {
   bool log = false;
 };
 
-// Ticks over [lo, hi]: 1, 2 or 5 × 10ᵏ apart, about `count` of them; on a log axis, the
-// 1, 2, 5 of each decade.
+// Ticks over [lo, hi]: the plot's nice_ticks (1, 2 or 5 × 10ᵏ apart, about `count`); on a log axis,
+// the 1, 2, 5 of each decade.
 std::vector<double> axis_ticks(const Axis& axis, int count) {
   std::vector<double> ticks;
   if (axis.log) {
@@ -383,17 +384,7 @@ std::vector<double> axis_ticks(const Axis& axis, int count) {
     }
     return ticks;
   }
-  const double raw = (axis.hi - axis.lo) / std::max(count, 1);
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = magnitude;
-  for (const double m : {1.0, 2.0, 5.0, 10.0}) {
-    step = m * magnitude;
-    if (step >= raw) break;
-  }
-  for (double v = std::ceil(axis.lo / step) * step; v <= axis.hi + 1e-9 * step; v += step) {
-    ticks.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
-  }
-  return ticks;
+  return nice_ticks(axis.lo, axis.hi, count);
 }
 
 std::string tick_text(double v) {
