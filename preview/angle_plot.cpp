@@ -12,12 +12,12 @@ namespace preview {
 namespace {
 
 // A light panel, as the handouts' plot: the palette's curves read on it as they do there.
-constexpr Rgb kPaper{0.97f, 0.97f, 0.96f};
-constexpr Rgb kInk{0.13f, 0.13f, 0.13f};
-constexpr Rgb kAxis{0.27f, 0.27f, 0.27f};
-constexpr Rgb kGrid{0.85f, 0.85f, 0.85f};
-constexpr Rgb kZero{0.60f, 0.60f, 0.60f};
-constexpr Rgb kPlayhead{0.85f, 0.10f, 0.10f};
+constexpr walk::Colour kPaper{0.97f, 0.97f, 0.96f};
+constexpr walk::Colour kInk{0.13f, 0.13f, 0.13f};
+constexpr walk::Colour kAxis{0.27f, 0.27f, 0.27f};
+constexpr walk::Colour kGrid{0.85f, 0.85f, 0.85f};
+constexpr walk::Colour kZero{0.60f, 0.60f, 0.60f};
+constexpr walk::Colour kPlayhead{0.85f, 0.10f, 0.10f};
 
 // With a minus sign, not a hyphen, as the HUD and the ruler write negative numbers.
 std::string degrees_text(double v) {
@@ -60,8 +60,8 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
                      double rh, double px,
                      const std::function<double(std::string_view, double)>& measure) {
   AnglePlot plot;
-  ScreenDrawing& d = plot.drawing;
   if (tl.frames.empty() || rw <= 0 || rh <= 0) return plot;
+  walk::PaintLayers d;
   frame = std::min(frame, tl.frames.size() - 1);
   const std::vector<walk::AngleCurve> curves = walk::angle_curves(tl.spec.figure, tl.spec.gait);
   plot.curves = static_cast<int>(curves.size());
@@ -70,22 +70,12 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
   const double margin = 0.5 * px, row = 1.25 * px;
   double swatch = 2.2 * px;
   // The range of every curve over the whole walk, widened to whole ticks.
-  double lo = 0, hi = 0;
-  for (const walk::Frame& f : tl.frames) {
-    for (const walk::AngleCurve& c : curves) {
-      const double degrees = c.degrees_at(f);
-      lo = std::min(lo, degrees);
-      hi = std::max(hi, degrees);
-    }
-  }
   double top = ry + margin + 2.0 * px;                // under the title line (and legend)
   const double bottom = ry + rh - margin - 1.4 * px;  // over the time ticks' labels
   const int count = std::clamp(static_cast<int>((bottom - top) / (1.6 * px)), 2, 8);
-  std::vector<double> yticks = walk::nice_ticks(lo, hi, count);
-  const double ystep = yticks.size() > 1 ? yticks[1] - yticks[0] : 10.0;
-  lo = std::floor(lo / ystep) * ystep;
-  hi = std::max(std::ceil(hi / ystep) * ystep, lo + ystep);
-  yticks = walk::nice_ticks(lo, hi, count);
+  const walk::AngleAxis axis = walk::angle_axis(tl, curves, count);
+  const double lo = axis.lo, hi = axis.hi;
+  std::vector<double> yticks = axis.ticks;
 
   // The legend: right of the axes in as many columns as its rows need, with the full names
   // while the curves keep kMinCurvesShare of the width, else with the short names; where
@@ -151,40 +141,37 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
   plot.area_right = right;
   plot.area_top = top;
   plot.area_bottom = bottom;
-  const double dt = tl.spec.params.dt;
   const walk::Frame& now = tl.frames[frame];
   // Not a structured binding: clang's lambdas cannot capture one.
   const std::pair<double, double> window = time_window(tl, now.time);
   const double t0 = window.first, t1 = window.second;
-  const auto X = [&](double t) { return left + (t - t0) / (t1 - t0) * (right - left); };
+  const walk::PlotAxes axes{left, right, top, bottom, t0, t1, lo, hi};
+  const auto X = [&](double t) { return axes.x(t); };
   const auto shown = [&](double t) { return t >= t0 - 1e-9 && t <= t1 + 1e-9; };
-  const auto Y = [&](double v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
+  const auto Y = [&](double v) { return axes.y(v); };
 
   // The title, shortened where the legend leaves it less room.
   std::string title = "joint angles (\u00b0) against time (s), the states behind them";
   if (measure(title, 0.9 * px) > legend_x - rx - 2 * margin) title = "joint angles (\u00b0)";
   if (!plot.legend_over)
     d.texts.push_back({{rx + margin, ry + margin + 0.9 * px}, title, 0.9 * px, kInk});
-  // The states' bands, half a frame either side so neighbours meet; a rest is a dashed line.
-  for (const walk::StateSpan& span : tl.spans) {
+  // The states' bands (state_bands: half a frame either side); a rest is a dashed line.
+  for (const walk::StateBand& span : walk::state_bands(tl)) {
     const walk::StateLook look = walk::state_look(span.state);
-    const double ta = tl.frames[static_cast<size_t>(span.first)].time;
-    const double tb = tl.frames[static_cast<size_t>(span.last)].time;
     if (span.state == walk::StateKind::Rest) {
-      if (!shown(ta)) continue;
-      d.lines.push_back(
-          {{{X(ta), top}, {X(ta), bottom}}, rgb_of_hex(look.fill), 1.2, stipple_of({3, 3})});
+      if (!shown(span.from)) continue;
+      d.lines.push_back({{{X(span.from), top}, {X(span.from), bottom}}, look.fill, 1.2, {3, 3}});
       continue;
     }
-    const double x0 = std::max(left, X(ta - 0.5 * dt)), x1 = std::min(right, X(tb + 0.5 * dt));
+    const double x0 = std::max(left, X(span.from)), x1 = std::min(right, X(span.to));
     if (x1 <= x0) continue;
-    d.rects.push_back({x0, top, x1 - x0, bottom - top, rgb_of_hex(look.fill)});
+    d.rects.push_back({x0, top, x1 - x0, bottom - top, look.fill});
     if (x1 - x0 >= measure(look.label, 0.8 * px) + 0.4 * px) {
       d.texts.push_back({{0.5 * (x0 + x1), top + 0.95 * px},
                          look.label,
                          0.8 * px,
-                         rgb_of_hex(look.ink),
-                         Anchor::Middle});
+                         look.ink,
+                         walk::TextAnchor::Middle});
     }
   }
   // Grid and axes, degrees on the left.
@@ -193,7 +180,7 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
     d.lines.push_back({{{left, Y(v)}, {right, Y(v)}}, zero ? kZero : kGrid, zero ? 1.3 : 1.0});
     d.lines.push_back({{{left - 0.3 * px, Y(v)}, {left, Y(v)}}, kAxis, 1.2});
     d.texts.push_back(
-        {{left - 0.4 * px, Y(v) + 0.35 * px}, degrees_text(v), px, kAxis, Anchor::End});
+        {{left - 0.4 * px, Y(v) + 0.35 * px}, degrees_text(v), px, kAxis, walk::TextAnchor::End});
   }
   d.lines.push_back({{{left, top}, {left, bottom}, {right, bottom}}, kAxis, 1.4});
   // Seconds along the bottom, as many as fit without touching.
@@ -208,12 +195,12 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
                        text,
                        px,
                        kAxis,
-                       at_axis ? Anchor::Start : Anchor::Middle});
+                       at_axis ? walk::TextAnchor::Start : walk::TextAnchor::Middle});
   }
   // The curves, then the playhead over them with each curve's value marked on it.
   plot.playhead_x = X(now.time);
   for (const walk::AngleCurve& c : curves) {
-    ScreenLine line{{}, rgb_of_hex(c.colour), c.width, stipple_of(c.dash)};
+    walk::Polyline line{{}, c.colour, c.width, c.dash};
     line.points.reserve(tl.frames.size());
     for (const walk::Frame& f : tl.frames) {
       if (shown(f.time)) line.points.emplace_back(X(f.time), Y(c.degrees_at(f)));
@@ -223,18 +210,17 @@ AnglePlot angle_plot(const walk::Timeline& tl, size_t frame, double rx, double r
   d.lines.push_back({{{plot.playhead_x, top}, {plot.playhead_x, bottom}}, kPlayhead, 2.0});
   for (const walk::AngleCurve& c : curves) {
     const double y = Y(c.degrees_at(now)), r = 0.2 * px;
-    d.lines.push_back(
-        {{{plot.playhead_x - r, y}, {plot.playhead_x + r, y}}, rgb_of_hex(c.colour), 2 * r});
+    d.lines.push_back({{{plot.playhead_x - r, y}, {plot.playhead_x + r, y}}, c.colour, 2 * r});
   }
   // The legend: each curve's stroke and name.
   for (int i = 0; i < plot.curves; ++i) {
     const walk::AngleCurve& c = curves[static_cast<size_t>(i)];
     const auto [x, y] = legend_at(i);
-    d.lines.push_back(
-        {{{x, y}, {x + swatch, y}}, rgb_of_hex(c.colour), c.width, stipple_of(c.dash)});
+    d.lines.push_back({{{x, y}, {x + swatch, y}}, c.colour, c.width, c.dash});
     d.texts.push_back(
         {{x + swatch + 0.5 * px, y + 0.35 * px}, labels[static_cast<size_t>(i)], px, kInk});
   }
+  std::move(d).paint_onto(plot.drawing);
   return plot;
 }
 

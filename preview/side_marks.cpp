@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "preview/palette.h"
+#include "solver/io/ruler.h"
 #include "solver/model/pose.h"
 
 namespace preview {
@@ -29,8 +30,8 @@ std::pair<double, double> foot_extent(const walk::Timeline& tl, const walk::Fram
   return {x - foot_radius, x + foot_radius};
 }
 
-constexpr Rgb kRulerInk{0.92f, 0.92f, 0.88f};
-constexpr Rgb kContact{1.00f, 0.90f, 0.10f};
+constexpr walk::Colour kRulerInk{0.92f, 0.92f, 0.88f};
+constexpr walk::Colour kContact{1.00f, 0.90f, 0.10f};
 
 }  // namespace
 
@@ -102,24 +103,18 @@ std::string ruler_label(double x) {
 
 RulerTicks ruler_ticks(double x_from, double x_to, double px_per_metre, double label_width,
                        double gap) {
+  const walk::MetricRuler ruler =
+      walk::metric_ruler(x_from, x_to, 10.0, [&](const walk::MetricRuler& r) {
+        return walk::MetricRuler::metres(r.numbered_every) * px_per_metre >= label_width + gap;
+      });
   RulerTicks ticks;
-  ticks.label_step = 10;
-  for (double step : {0.5, 1.0, 2.0, 5.0, 10.0}) {
-    if (step * px_per_metre >= label_width + gap) {
-      ticks.label_step = step;
-      break;
-    }
-  }
-  // Counted in tenths, so 0.1 m steps add up exactly.
-  const long first = static_cast<long>(std::ceil(x_from * 10 - 1e-9));
-  const long last = static_cast<long>(std::floor(x_to * 10 + 1e-9));
-  const long every = std::lround(ticks.label_step * 10);
+  ticks.label_step = walk::MetricRuler::metres(ruler.numbered_every);
   const bool minor = 0.1 * px_per_metre >= 3;  // else the tenths are a grey smear
-  for (long k = first; k <= last; ++k) {
-    if (k % every == 0) {
-      ticks.numbered.push_back(static_cast<double>(k) / 10.0);
+  for (long k = ruler.first; k <= ruler.last; ++k) {
+    if (ruler.numbered(k)) {
+      ticks.numbered.push_back(walk::MetricRuler::metres(k));
     } else if (minor) {
-      ticks.minor.push_back(static_cast<double>(k) / 10.0);
+      ticks.minor.push_back(walk::MetricRuler::metres(k));
     }
   }
   return ticks;
@@ -142,7 +137,7 @@ SideMarks side_marks(const walk::Timeline& tl, size_t frame, const ViewMatrices&
   const double x_from = (view_left - origin.x) / marks.px_per_metre;
   const double x_to = (view_right - origin.x) / marks.px_per_metre;
   const auto X = [&](double x) { return origin.x + (x - 0.0) * marks.px_per_metre; };
-  ScreenDrawing& d = marks.drawing;
+  walk::PaintLayers d;
   const double g = marks.ground_y;
   const double foot_radius = -ground_height;
 
@@ -154,8 +149,10 @@ SideMarks side_marks(const walk::Timeline& tl, size_t frame, const ViewMatrices&
   };
   const walk::Frame& now = tl.frames[frame];
   const auto leg_colour = [&](walk::Side side) {
-    return material_colour(tl.spec.figure, side == walk::Side::Right ? walk::Material::LegRight
-                                                                     : walk::Material::LegLeft);
+    const Rgb c =
+        material_colour(tl.spec.figure, side == walk::Side::Right ? walk::Material::LegRight
+                                                                  : walk::Material::LegLeft);
+    return walk::Colour{c[0], c[1], c[2]};
   };
   // Marks are cut at the view's sides: a long walk's camera shows only part of the ground.
   const auto clipped = [&](double x0, double x1, double least) {
@@ -194,7 +191,7 @@ SideMarks side_marks(const walk::Timeline& tl, size_t frame, const ViewMatrices&
     const std::string text = ruler_label(x);
     const double w = measure(text, px);
     if (X(x) - w / 2 < view_left || X(x) + w / 2 > view_right) continue;  // half out of view
-    d.texts.push_back({{X(x), number_baseline}, text, px, kRulerInk, Anchor::Middle});
+    d.texts.push_back({{X(x), number_baseline}, text, px, kRulerInk, walk::TextAnchor::Middle});
     marks.number_boxes.push_back({X(x) - w / 2, number_baseline - 0.8 * px, w, px, kRulerInk});
   }
   // Under the numbers, what each foot on the ground does now ("R heel"), under its contact;
@@ -217,8 +214,9 @@ SideMarks side_marks(const walk::Timeline& tl, size_t frame, const ViewMatrices&
     const double half = 0.5 * measure(text, px);
     const double inside =
         std::clamp(x, view_left + half, std::max(view_left + half, view_right - half));
-    d.texts.push_back({{inside, contact_baseline}, text, px, kContact, Anchor::Middle});
+    d.texts.push_back({{inside, contact_baseline}, text, px, kContact, walk::TextAnchor::Middle});
   }
+  std::move(d).paint_onto(marks.drawing);
   return marks;
 }
 

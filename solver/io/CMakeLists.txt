@@ -6,6 +6,9 @@ add_library(walk_io STATIC
   export.cpp
   bvh.cpp
   plot.cpp
+  ruler.cpp
+  drawing.cpp
+  svg_writer.cpp
   gait_report.cpp
   gait_compare.cpp
   json_layout.cpp

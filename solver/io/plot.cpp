@@ -6,7 +6,6 @@
 #include "solver/io/export.h"
 #include "solver/model/palette.h"
 
-#include <fmt/format.h>
 #include <fmt/printf.h>
 #include <algorithm>
 #include <cmath>
@@ -31,6 +30,38 @@ std::vector<double> nice_ticks(double lo, double hi, int count) {
     ticks.push_back(k * step == 0.0 ? 0.0 : k * step);
   }
   return ticks;
+}
+
+AngleAxis angle_axis(const Timeline& tl, const std::vector<AngleCurve>& curves, int count) {
+  double lo = 0.0, hi = 0.0;
+  for (const Frame& f : tl.frames) {
+    for (const AngleCurve& c : curves) {
+      const double degrees = c.degrees_at(f);
+      lo = std::min(lo, degrees);
+      hi = std::max(hi, degrees);
+    }
+  }
+  const std::vector<double> rough = nice_ticks(lo, hi, count);
+  const double step = rough.size() > 1 ? rough[1] - rough[0] : 10.0;
+  lo = std::floor(lo / step) * step;
+  hi = std::ceil(hi / step) * step;
+  if (hi <= lo) hi = lo + step;
+  return {lo, hi, nice_ticks(lo, hi, count)};
+}
+
+std::vector<StateBand> state_bands(const Timeline& tl) {
+  const double dt = tl.spec.params.dt;
+  std::vector<StateBand> bands;
+  for (const StateSpan& span : tl.spans) {
+    const double ta = tl.frames[static_cast<size_t>(span.first)].time;
+    const double tb = tl.frames[static_cast<size_t>(span.last)].time;
+    if (span.state == StateKind::Rest) {
+      bands.push_back({span.state, ta, ta});
+    } else {
+      bands.push_back({span.state, ta - 0.5 * dt, tb + 0.5 * dt});
+    }
+  }
+  return bands;
 }
 
 // Each limb in its colour of the one palette (solver/model/palette.h: right warm, left
@@ -136,11 +167,12 @@ double text_width(const std::string& s, double size) {
 
 }  // namespace
 
-PlotScene plot_scene(const Timeline& tl, int width, int height) {
-  PlotScene scene;
-  scene.width = width;
-  scene.height = height;
-  if (tl.frames.empty()) return scene;
+Drawing plot_scene(const Timeline& tl, int width, int height) {
+  Drawing drawing;
+  drawing.width = width;
+  drawing.height = height;
+  if (tl.frames.empty()) return drawing;
+  PaintLayers scene;
   const Params& p = tl.spec.params;
   const FigureKind figure = tl.spec.figure;
   const std::vector<AngleCurve> curves = angle_curves(figure, tl.spec.gait);
@@ -148,21 +180,12 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
   // The plot area, leaving room for the title above, the legend to the right.
   const double left = 78, right = width - 250.0, top = 104, bottom = height - 62.0;
   const double t0 = tl.frames.front().time, t1 = std::max(tl.frames.back().time, t0 + p.dt);
-  double lo = 0.0, hi = 0.0;
-  for (const Frame& f : tl.frames) {
-    for (const AngleCurve& c : curves) {
-      lo = std::min(lo, c.degrees_at(f));
-      hi = std::max(hi, c.degrees_at(f));
-    }
-  }
-  std::vector<double> yticks = nice_ticks(lo, hi, 8);
-  const double ystep = yticks.size() > 1 ? yticks[1] - yticks[0] : 10.0;
-  lo = std::floor(lo / ystep) * ystep;
-  hi = std::ceil(hi / ystep) * ystep;
-  if (hi <= lo) hi = lo + ystep;
-  yticks = nice_ticks(lo, hi, 8);
-  auto X = [&](double t) { return left + (t - t0) / (t1 - t0) * (right - left); };
-  auto Y = [&](double v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
+  const AngleAxis degrees_axis = angle_axis(tl, curves, 8);
+  const double lo = degrees_axis.lo, hi = degrees_axis.hi;
+  const std::vector<double>& yticks = degrees_axis.ticks;
+  const PlotAxes axes{left, right, top, bottom, t0, t1, lo, hi};
+  auto X = [&](double t) { return axes.x(t); };
+  auto Y = [&](double v) { return axes.y(v); };
 
   // Title and subtitle: what is plotted, for which walk.
   scene.texts.push_back({{left, 36},
@@ -187,16 +210,13 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
       {{left, 60}, walk_line + " · " + std::to_string(tl.frames.size()) + " frames", 13, 0x555555});
 
   // The states' spans: shaded bands for States 2–4, a grey line for each rest (one frame).
-  for (const StateSpan& span : tl.spans) {
+  for (const StateBand& span : state_bands(tl)) {
     const StateLook l = state_look(span.state);
-    const double ta = tl.frames[static_cast<size_t>(span.first)].time;
-    const double tb = tl.frames[static_cast<size_t>(span.last)].time;
     if (span.state == StateKind::Rest) {
-      scene.lines.push_back({{{X(ta), top}, {X(ta), bottom}}, l.fill, 1.2, {3, 3}});
+      scene.lines.push_back({{{X(span.from), top}, {X(span.from), bottom}}, l.fill, 1.2, {3, 3}});
       continue;
     }
-    // Half a frame either side, so that neighbouring states' bands meet.
-    const double x0 = std::max(left, X(ta - 0.5 * p.dt)), x1 = std::min(right, X(tb + 0.5 * p.dt));
+    const double x0 = std::max(left, X(span.from)), x1 = std::min(right, X(span.to));
     scene.rects.push_back({x0, top, x1 - x0, bottom - top, l.fill});
     if (x1 - x0 >= text_width(l.label, 12) + 6) {
       scene.texts.push_back({{0.5 * (x0 + x1), top + 17}, l.label, 12, l.ink, TextAnchor::Middle});
@@ -253,7 +273,7 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
 
   // The curves.
   for (const AngleCurve& c : curves) {
-    PlotLine line{{}, c.colour, c.width, c.dash};
+    Polyline line{{}, c.colour, c.width, c.dash};
     line.points.reserve(tl.frames.size());
     for (const Frame& f : tl.frames) line.points.emplace_back(X(f.time), Y(c.degrees_at(f)));
     scene.lines.push_back(std::move(line));
@@ -315,62 +335,8 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
     scene.texts.push_back({{lx + 44, ly + 10}, "adult peaks, right leg [P]", 13});
     ly += 24;
   }
-  return scene;
-}
-
-namespace {
-
-std::string hex(Rgb c) {
-  return fmt::format("#{:06x}", static_cast<unsigned>(c & 0xffffff));
-}
-
-std::string px(double v) {
-  return number("%.2f", v);
-}
-
-}  // namespace
-
-std::string to_svg(const PlotScene& scene) {
-  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(scene.width) +
-         "\" height=\"" + std::to_string(scene.height) + "\" viewBox=\"0 0 " +
-         std::to_string(scene.width) + " " + std::to_string(scene.height) +
-         "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
-  out += "<rect width=\"100%\" height=\"100%\" fill=\"" + hex(scene.background) + "\"/>\n";
-  for (const PlotRect& r : scene.rects) {
-    out += "<rect x=\"" + px(r.x) + "\" y=\"" + px(r.y) + "\" width=\"" + px(r.w) + "\" height=\"" +
-           px(r.h) + "\" fill=\"" + hex(r.fill) + "\"/>\n";
-  }
-  for (const PlotLine& l : scene.lines) {
-    out += "<polyline fill=\"none\" stroke=\"" + hex(l.colour) + "\" stroke-width=\"" +
-           number("%.3g", l.width) + "\" stroke-linejoin=\"round\" stroke-linecap=\"butt\"";
-    if (!l.dash.empty()) {
-      out += " stroke-dasharray=\"";
-      for (size_t i = 0; i < l.dash.size(); ++i) {
-        if (i) out += ' ';
-        out += number("%g", l.dash[i]);
-      }
-      out += "\"";
-    }
-    out += " points=\"";
-    for (size_t i = 0; i < l.points.size(); ++i) {
-      if (i) out += ' ';
-      out += px(l.points[i].x());
-      out += ',';
-      out += px(l.points[i].y());
-    }
-    out += "\"/>\n";
-  }
-  for (const PlotText& t : scene.texts) {
-    const char* anchor = t.anchor == TextAnchor::Start    ? "start"
-                         : t.anchor == TextAnchor::Middle ? "middle"
-                                                          : "end";
-    out += "<text x=\"" + px(t.at.x()) + "\" y=\"" + px(t.at.y()) + "\" font-size=\"" +
-           number("%g", t.size) + "\" fill=\"" + hex(t.colour) + "\" text-anchor=\"" + anchor +
-           "\"" + (t.bold ? " font-weight=\"bold\"" : "") + ">" + xml_escape(t.text) + "</text>\n";
-  }
-  out += "</svg>\n";
-  return out;
+  std::move(scene).paint_onto(drawing);
+  return drawing;
 }
 
 }  // namespace walk
