@@ -22,7 +22,7 @@ const walk::LegAngles& swing_leg(const walk::Frame& frame) {
 
 std::string ik_line(const walk::Timeline& timeline, const walk::Frame& frame) {
   std::string line = std::string("IK ") + walk::ik_mode_name(timeline.spec.ik);
-  if (frame.state == walk::StateKind::Rest) return line;
+  if (walk::state_info(frame.state).hold) return line;
   line += fmt::format(", {} iteration{}", frame.ik.iterations, frame.ik.iterations == 1 ? "" : "s");
   if (frame.ik.branch) line += ", knee-back branch";
   if (frame.ik.limited) line += ", knee limit";
@@ -31,13 +31,13 @@ std::string ik_line(const walk::Timeline& timeline, const walk::Frame& frame) {
 
 // "3 step" (the seed's states by their number), the natural gait's phases by name.
 std::string state_line(const walk::Frame& frame) {
-  const int number = walk::seed_state_number(frame.state);
-  return number > 0 ? fmt::format("{} {}", number, walk::state_name(frame.state))
-                    : walk::state_label(frame.state);
+  const walk::StateInfo& row = walk::state_info(frame.state);
+  return row.seed_number > 0 ? fmt::format("{} {}", row.seed_number, row.name)
+                             : std::string(row.label);
 }
 
 std::string frame_line(const walk::Frame& frame) {
-  return frame.state == walk::StateKind::Rest
+  return walk::state_info(frame.state).hold
              ? std::string("at rest (one frame)")
              : fmt::format("frame {} of {}", frame.frame_in_state, frame.frames_in_state);
 }
@@ -45,7 +45,7 @@ std::string frame_line(const walk::Frame& frame) {
 }  // namespace
 
 walk::Side alpha_side(const walk::Frame& frame) {
-  return frame.state == walk::StateKind::Pullup ? frame.swing : walk::other(frame.swing);
+  return walk::state_info(frame.state).swing_supports ? frame.swing : walk::other(frame.swing);
 }
 
 std::vector<HudLine> hud_lines(const walk::Timeline& timeline, const walk::Frame& frame) {
@@ -77,10 +77,10 @@ std::vector<HudLine> hud_lines(const walk::Timeline& timeline, const walk::Frame
   lines.push_back({fmt::format("\u03b8 = {:.1f}\u00b0   \u03b6 = {:.1f}\u00b0",
                                shown(degrees(leg.theta), 1), shown(degrees(leg.zeta), 1)),
                    LineStyle::Body});
-  if (frame.state == walk::StateKind::Pullup) {
+  if (walk::state_info(frame.state).swing_supports) {
     lines.push_back({fmt::format("\u03b2 = {:.1f}\u00b0", degrees(frame.beta)), LineStyle::Body});
   }
-  if (frame.state != walk::StateKind::Rest) {
+  if (!walk::state_info(frame.state).hold) {
     lines.push_back(
         {fmt::format("J = \u23a1{:7.3f} {:7.3f}\u23a4", shown(ik.J(0, 0), 3), shown(ik.J(0, 1), 3)),
          LineStyle::Body});
@@ -111,13 +111,12 @@ std::vector<HudLine> hud_lines(const walk::Timeline& timeline, const walk::Frame
 
 std::vector<HudLine> hud_strip_lines(const walk::Frame& frame) {
   std::vector<HudLine> lines;
-  lines.push_back({frame.state == walk::StateKind::Rest
+  lines.push_back({walk::state_info(frame.state).hold
                        ? state_line(frame)
                        : state_line(frame) + " \u00b7 " + frame_line(frame),
                    LineStyle::Heading});
-  lines.push_back({frame.equation && *frame.equation
-                       ? std::string("target from ") + frame.equation
-                       : std::string(walk::state_equations(frame.state)),
+  lines.push_back({frame.equation && *frame.equation ? std::string("target from ") + frame.equation
+                                                     : walk::state_equations(frame.state),
                    LineStyle::Body});
   return lines;
 }

@@ -209,19 +209,7 @@ void hinge(Svg& svg, Vec2 at, const std::string& name, Vec2 offset) {
 
 int span_key_frame(const StateSpan& span) {
   const int count = span.last - span.first;
-  switch (span.state) {
-    case StateKind::Rest:
-      return span.first;
-    case StateKind::Lift:
-      return span.last;
-    case StateKind::Step:
-    case StateKind::Double:
-    case StateKind::Single:
-      return span.first + count / 2;
-    case StateKind::Pullup:
-      return span.first + static_cast<int>(0.4 * count);
-  }
-  return span.first;
+  return span.first + static_cast<int>(state_info(span.state).key_frame * count);
 }
 
 int diagram_frame(const Timeline& timeline) {

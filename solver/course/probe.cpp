@@ -445,15 +445,6 @@ double fall_alpha1(const WalkSpec& spec) {
   return fall_angles(spec.params, spec.fall).back();
 }
 
-IkSettings ik_settings(const Params& p) {
-  IkSettings s;
-  s.L = p.L;
-  s.zeta_max = p.zeta_max;
-  s.sv_threshold = p.sv_threshold;
-  s.damping = p.damping;
-  return s;
-}
-
 // jacobian / pinv / damped / svd / pinv_step / ik_step / knee_back on one of the chains.
 template <class Chain>
 double chain_operation(Reader& r, const std::string& op, const ProbeSegment& seg, Args& args,
@@ -493,7 +484,7 @@ double chain_operation(Reader& r, const std::string& op, const ProbeSegment& seg
   const Vec2 dp{args.number("dx"), args.number("dy")};
   args.done({first_name, "zeta", "dx", "dy"});
   const Vec2 next = op == "pinv_step" ? Vec2(q + pseudo_inverse(svd, p.sv_threshold) * dp)
-                                      : ik_step(chain, q, dp, ik_settings(p));
+                                      : ik_step(chain, q, dp, IkSettings::from(p));
   const std::string name =
       r.next("an angle", {first_deg, "zeta_deg", dfirst_deg, "dzeta_deg", "x", "y"}).name;
   if (name == "x" || name == "y") {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -128,7 +129,7 @@ GaitReport measure_gait(const Timeline& tl) {
   }
 
   // Durations: the steps' own spans (the walk's closing rest is not part of a step).
-  std::array<double, 4> frames{};
+  std::array<double, kSeedStates.size()> frames{};
   for (const StateSpan& span : tl.spans) {
     if (&span == &tl.spans.back() && span.state == StateKind::Rest) continue;
     frames[static_cast<size_t>(span.state)] += span.last - span.first + 1;
@@ -166,6 +167,33 @@ std::string deg_range(double lo, double hi) {
   return fmt::format("{:+.1f}", degrees(lo)) + " … " + fmt::format("{:+.1f}", degrees(hi)) + "°";
 }
 
+// The seed's states in a step's order, by their words: "rest + lift + step + pull-up".
+std::string seed_states_joined(const std::string& separator) {
+  std::string text;
+  for (const StateInfo& row : kSeedStates) text += (text.empty() ? "" : separator) + row.word;
+  return text;
+}
+
+// "Lift, step and pull-up have N frames each (…); rest is one frame, a hold.", from the
+// rows (the moving states, then the holds), wrapped as the report's notes are.
+std::string frame_counts_text() {
+  std::vector<std::string> moving, holds;
+  for (const StateInfo& row : kSeedStates) (row.hold ? holds : moving).emplace_back(row.word);
+  auto listed = [](const std::vector<std::string>& words) {
+    std::string text;
+    for (size_t k = 0; k < words.size(); ++k) {
+      text += (k == 0 ? "" : k + 1 == words.size() ? " and " : ", ") + words[k];
+    }
+    return text;
+  };
+  std::string text = listed(moving);
+  if (!text.empty()) text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
+  return text +
+         " have N frames each (i = 1 … N; a state's i = 0 is the\n"
+         "  previous state's last frame); " +
+         listed(holds) + (holds.size() == 1 ? " is" : " are") + " one frame, a hold.";
+}
+
 std::string table(const std::vector<Row>& rows) {
   std::vector<std::vector<std::string>> cells;
   for (const Row& r : rows) cells.push_back({r.quantity, r.model, r.adult, r.note});
@@ -190,7 +218,7 @@ std::string format_gait_report(const Timeline& tl, const GaitReport& r) {
       {"stride length", fmt::format("{:.3f} m", r.stride_length), "1.2 … 1.6 m [P]",
        phase1 ? "one cycle = one right step (phase 1)" : "one cycle = a right and a left step"},
       {"step time", fmt::format("{:.3f} s", r.step_time), "0.50 … 0.60 s [P]",
-       "rest + lift + step + pull-up, frames · dt"},
+       seed_states_joined(" + ") + ", frames · dt"},
       {"cadence", fmt::format("{:.1f} steps/min", r.cadence), "100 … 120 steps/min [P, W]",
        "60 / step time: raise it with a smaller N or dt"},
       {"walking speed", fmt::format("{:.3f} m/s", r.speed), "1.2 … 1.4 m/s [P, W]",
@@ -220,19 +248,18 @@ std::string format_gait_report(const Timeline& tl, const GaitReport& r) {
 
   out += "\nHow long each state lasts (mean per step):\n\n";
   std::vector<Row> states = {{"state", "frames", "seconds", "share of the step"}};
-  for (StateKind kind : {StateKind::Rest, StateKind::Lift, StateKind::Step, StateKind::Pullup}) {
-    const StateDuration& d = r.states[static_cast<size_t>(kind)];
-    states.push_back(
-        {std::string(state_name(kind)) + " (State " + std::to_string(seed_state_number(kind)) + ")",
-         fmt::format("{:.1f}", d.frames), fmt::format("{:.3f} s", d.seconds),
-         fmt::format("{:.1f} %", d.percent)});
+  for (const StateInfo& row : kSeedStates) {
+    const StateDuration& d = r.states[static_cast<size_t>(row.kind)];
+    states.push_back({fmt::format("{} ({})", row.name, row.label), fmt::format("{:.1f}", d.frames),
+                      fmt::format("{:.3f} s", d.seconds), fmt::format("{:.1f} %", d.percent)});
   }
   out += table(states);
   out +=
       "\n  People: stance 60 %, swing 40 % of the cycle [P]; here the swing leg is off the\n"
       "  ground in lift and step, and (phase 2+) the trailing leg in the pull-up.\n"
-      "  Lift, step and pull-up have N frames each (i = 1 … N; a state's i = 0 is the\n"
-      "  previous state's last frame); rest is one frame, a hold.\n"
+      "  " +
+      frame_counts_text() +
+      "\n"
       "\nSources: [P] Perry & Burnfield, Gait Analysis, 2nd ed., 2010. [W] Winter, Biomechanics\n"
       "and Motor Control of Human Movement, 4th ed., 2009. [W92] Winter, Phys. Ther. 72:45, 1992.\n"
       "[A] Alexander, Science 308:58, 2005.\n";

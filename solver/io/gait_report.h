@@ -46,7 +46,7 @@ struct GaitReport {
   double double_support = 0.0;
   bool arms = false;
   double arm_min = 0.0, arm_max = 0.0;  // arm swing over both arms (figures with arms)
-  std::array<StateDuration, 4> states;  // indexed by StateKind
+  std::array<StateDuration, kSeedStates.size()> states;  // indexed by StateKind
 };
 
 GaitReport measure_gait(const Timeline& timeline);

@@ -73,23 +73,10 @@ std::vector<AngleCurve> angle_curves(FigureKind figure, Gait gait) {
   return c;
 }
 
-// Light fills for the states' spans and a darker ink for their labels.
+// Light fills for the states' spans and a darker ink for their labels (state_info.h).
 StateLook state_look(StateKind state) {
-  switch (state) {
-    case StateKind::Rest:
-      return {0x9a9a9a, 0x666666, "rest"};
-    case StateKind::Lift:
-      return {0xe4eefb, 0x3c6ea8, "lift"};
-    case StateKind::Step:
-      return {0xfdebd6, 0xb0651c, "step"};
-    case StateKind::Pullup:
-      return {0xe3f2df, 0x3f8a3a, "pull-up"};
-    case StateKind::Double:
-      return {0xf3e4f5, 0x8a3f8f, "double"};
-    case StateKind::Single:
-      return {0xe6f4f4, 0x2f7f7f, "single"};
-  }
-  return {0xffffff, 0x000000, ""};
+  const StateInfo& row = state_info(state);
+  return {row.fill, row.ink, row.word};
 }
 
 namespace {
@@ -191,7 +178,7 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
     const StateLook l = state_look(span.state);
     const double ta = tl.frames[static_cast<size_t>(span.first)].time;
     const double tb = tl.frames[static_cast<size_t>(span.last)].time;
-    if (span.state == StateKind::Rest) {
+    if (state_info(span.state).hold) {
       scene.lines.push_back({{{X(ta), top}, {X(ta), bottom}}, l.fill, 1.2, {3, 3}});
       continue;
     }
@@ -227,7 +214,7 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
     double x0 = right, x1 = left;
     Side swing = Side::Right;
     for (const StateSpan& span : tl.spans) {
-      if (span.step != k || span.state == StateKind::Rest) continue;
+      if (span.step != k || state_info(span.state).hold) continue;
       x0 = std::min(x0, X(tl.frames[static_cast<size_t>(span.first)].time));
       x1 = std::max(x1, X(tl.frames[static_cast<size_t>(span.last)].time));
       swing = span.swing;
@@ -293,19 +280,18 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
                          TextAnchor::Start,
                          true});
   ly += 24;
-  const std::vector<StateKind> kinds =
-      natural ? std::vector<StateKind>{StateKind::Double, StateKind::Single, StateKind::Rest}
-              : std::vector<StateKind>{StateKind::Lift, StateKind::Step, StateKind::Pullup,
-                                       StateKind::Rest};
-  for (StateKind kind : kinds) {
-    const StateLook l = state_look(kind);
-    if (kind == StateKind::Rest) {
-      scene.lines.push_back({{{lx + 17, ly - 2}, {lx + 17, ly + 14}}, l.fill, 1.2, {3, 3}});
+  // The gait's states as the table lists them, the moving ones first, then the holds.
+  std::vector<const StateInfo*> legend = gait_states(tl.spec.gait);
+  std::stable_partition(legend.begin(), legend.end(),
+                        [](const StateInfo* row) { return !row->hold; });
+  for (const StateInfo* row : legend) {
+    if (row->hold) {
+      scene.lines.push_back({{{lx + 17, ly - 2}, {lx + 17, ly + 14}}, row->fill, 1.2, {3, 3}});
     } else {
-      scene.rects.push_back({lx, ly - 2, 34, 16, l.fill});
+      scene.rects.push_back({lx, ly - 2, 34, 16, row->fill});
     }
-    const std::string label = natural && kind == StateKind::Rest ? "standing" : state_label(kind);
-    scene.texts.push_back({{lx + 44, ly + 10}, std::string(l.label) + " (" + label + ")", 13});
+    const std::string label = natural && row->hold ? "standing" : row->label;
+    scene.texts.push_back({{lx + 44, ly + 10}, std::string(row->word) + " (" + label + ")", 13});
     ly += 24;
   }
   if (natural) {

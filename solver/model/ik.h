@@ -34,7 +34,13 @@ inline constexpr EnumTable<IkMode, 2> kIkModeNames{
 const char* ik_mode_name(IkMode mode);
 IkMode parse_ik_mode(const std::string& name);  // throws InputError
 
+struct Params;
+
 struct IkSettings {
+  // The one conversion from a walk's parameters: the leg, the knee's range, the
+  // pseudo-inverse's threshold and damping (the rest keeps its defaults).
+  static IkSettings from(const Params& p);
+
   double L = 0.5;  // both links' length
   double zeta_max = radians(150);
   double sv_threshold = 1e-8;  // relative: σ < threshold·σ₀ counts as 0

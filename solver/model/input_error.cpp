@@ -1,8 +1,11 @@
 #include "solver/model/input_error.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
+
+#include "solver/model/conventions.h"
 
 namespace walk {
 
@@ -142,6 +145,19 @@ std::string format_number(double value, int significant_digits) {
   out.precision(significant_digits);
   out << value;
   return out.str();
+}
+
+std::string format_degrees(double radians_value, int decimals, TinyAngles tiny) {
+  const double d = degrees(radians_value);
+  const double scale = std::pow(10.0, decimals);
+  if (tiny == TinyAngles::Shown && d != 0.0 && std::abs(d) < 0.5 / scale) {
+    return format_number(d, 3) + "°";
+  }
+  return format_number(std::round(d * scale) / scale) + "°";
+}
+
+std::string format_metres(double value) {
+  return format_number(value, 4) + " m";
 }
 
 }  // namespace walk

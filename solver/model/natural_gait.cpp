@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <vector>
@@ -36,11 +37,9 @@ constexpr double kHeelOff = 0.31;
 // The fewest frames a swing may take: fewer would skip the foot's flight (a coarse dt).
 constexpr int kMinSwingFrames = 8;
 
+// The natural gait's messages print angles to 0.01°.
 std::string deg(double radians_value) {
-  return format_number(std::round(degrees(radians_value) * 100) / 100) + "°";
-}
-std::string metres(double value) {
-  return format_number(value, 4) + " m";
+  return format_degrees(radians_value, 2, TinyAngles::RoundedToZero);
 }
 
 // A foot's time on the ground: its flat ankle at x = `at`, from the hip's x = `from`
@@ -82,6 +81,9 @@ struct Plan {
   double end = 0.0;  // the hip's x at the end, standing
   std::vector<Swing> swings;
   std::vector<Stance> stances[2];  // by side, in order
+  // The leading stances by `from` (the right foot's before the left's where equal): the
+  // hip's height asks for one at every x, so it is a search, not a scan.
+  std::vector<const Stance*> leading;
 };
 
 const std::vector<Stance>& stances_of(const Plan& plan, Side side) {
@@ -107,8 +109,8 @@ Vec2 toe_rocker_ankle(const Plan& plan, const Stance& st, double pitch) {
 
 [[noreturn]] void refuse_reach(const Plan& plan, double x, const char* what) {
   throw InputError(std::string("no natural walk: the ") + what +
-                   " cannot reach its foot with the hip at x = " + metres(x) +
-                   " (step S = " + metres(plan.timing.step) +
+                   " cannot reach its foot with the hip at x = " + format_metres(x) +
+                   " (step S = " + format_metres(plan.timing.step) +
                    "); make froude or duty smaller, or foot_length shorter");
 }
 
@@ -148,15 +150,15 @@ LeadingLeg leading_leg(const Plan& plan, const Stance& st, double x) {
   return leg;
 }
 
-// The leading stance at the hip's x: the last one to begin at or before x.
+// The leading stance at the hip's x: the last one to begin at or before x (the first of
+// those that begin there).
 const Stance& leading_stance(const Plan& plan, double x) {
-  const Stance* found = nullptr;
-  for (Side side : {Side::Right, Side::Left}) {
-    for (const Stance& st : stances_of(plan, side)) {
-      if (st.leading && st.from <= x && (!found || st.from > found->from)) found = &st;
-    }
-  }
-  return *found;  // the left foot's first stance leads from the start
+  auto after = std::upper_bound(plan.leading.begin(), plan.leading.end(), x,
+                                [](double at, const Stance* st) { return at < st->from; });
+  // The left foot's first stance leads from the start (from = −∞), so `after` is past it.
+  const double from = (*std::prev(after))->from;
+  return **std::lower_bound(plan.leading.begin(), after, from,
+                            [](const Stance* st, double at) { return st->from < at; });
 }
 
 // The hip's height over a leg whose ankle is at `ankle` with the knee at `knee`, the hip at
@@ -303,11 +305,12 @@ FootState foot_at(const Plan& plan, Side side, double x) {
   return {};  // not reached: every x of the walk is in a stance or a swing of each foot
 }
 
-// The footholds and the timing of every step (eq. N3), how each leading leg hands the body
-// over to the next, then each swing's path.
+// The footholds and the timing of every step (eq. N3), and how each leading leg hands the
+// body over to the next: all the hip's height needs (eq. N4). The swings' paths come after
+// (plan_swings), once the walk's frames are known to fit.
 Plan make_plan(const WalkSpec& spec) {
   const Params& p = spec.params;
-  Plan plan{p, natural_timing(p, standing_hip_height(p)), foot_shape(p), 0.0, {}, {}};
+  Plan plan{p, natural_timing(p, standing_hip_height(p)), foot_shape(p), 0.0, {}, {}, {}};
   const double S = plan.timing.step;
   const double beta = plan.timing.duty;
   const int K = spec.steps;
@@ -364,6 +367,23 @@ Plan make_plan(const WalkSpec& spec) {
           st.end_pitch < 0 ? kStanceKnee : knee_for(p.L, hip, Vec2(st.at, plan.foot.ankle_height));
     }
   }
+  return plan;
+}
+
+// The plan's leading stances by `from`, for leading_stance (the plan no longer moves).
+void index_leading_stances(Plan& plan) {
+  plan.leading.clear();
+  for (Side side : {Side::Right, Side::Left}) {
+    for (const Stance& st : stances_of(plan, side)) {
+      if (st.leading) plan.leading.push_back(&st);
+    }
+  }
+  std::stable_sort(plan.leading.begin(), plan.leading.end(),
+                   [](const Stance* a, const Stance* b) { return a->from < b->from; });
+}
+
+// Each swing's path (eq. N7): leaving as its foot's toe rocker left it, lifted by H.
+void plan_swings(Plan& plan) {
   for (Swing& sw : plan.swings) {
     // Leaving as the toe rocker leaves (the slope per unit u of the flight, by a difference).
     const Stance& leaving = *stance_at(plan, sw.leg, sw.lift_off);
@@ -377,7 +397,6 @@ Plan make_plan(const WalkSpec& spec) {
     sw.start_pitch_slope = (a.pitch - b.pitch) / h * span;
     sw.lift = swing_lift(plan, sw);
   }
-  return plan;
 }
 
 LegAngles& leg_of_pose(PoseAngles& pose, Side side) {
@@ -422,12 +441,12 @@ void validate_natural_walk(const WalkSpec& spec) {
         "] (a natural walk starts and stops standing: a first step and a closing one)");
   }
   if (p.foot_length > p.L) {
-    throw InputError("foot_length = " + metres(p.foot_length) +
-                     " is out of range; allowed (0, L = " + metres(p.L) + "]");
+    throw InputError("foot_length = " + format_metres(p.foot_length) +
+                     " is out of range; allowed (0, L = " + format_metres(p.L) + "]");
   }
   if (p.ankle_height > p.L / 2) {
-    throw InputError("ankle_height = " + metres(p.ankle_height) +
-                     " is out of range; allowed (0, L/2 = " + metres(p.L / 2) + "]");
+    throw InputError("ankle_height = " + format_metres(p.ankle_height) +
+                     " is out of range; allowed (0, L/2 = " + format_metres(p.L / 2) + "]");
   }
   const double knee = std::max(p.knee_swing, kToeOffKnee);
   if (knee > p.zeta_max) {
@@ -451,19 +470,18 @@ void validate_natural_walk(const WalkSpec& spec) {
 Timeline solve_natural_walk(const WalkSpec& spec) {
   validate_natural_walk(spec);
   const Params& p = spec.params;
-  const Plan plan = make_plan(spec);
+  Plan plan = make_plan(spec);
+  index_leading_stances(plan);
+  // The frames first: a walk too long for kMaxFrames is refused before its swings are planned.
   const std::vector<double> xs =
       hip_positions([&](double x) { return hip_height(plan, x); }, plan.end, plan.timing.step,
                     plan.timing, p.gravity, p.dt, kMaxFrames);
+  plan_swings(plan);
 
   Timeline tl;
   tl.spec = spec;
   tl.frames.reserve(xs.size());
-  IkSettings ik;
-  ik.L = p.L;
-  ik.zeta_max = p.zeta_max;
-  ik.sv_threshold = p.sv_threshold;
-  ik.damping = p.damping;
+  const IkSettings ik = IkSettings::from(p);
   const int K = spec.steps;
   PoseAngles pose;
   pose.feet = true;
@@ -490,10 +508,10 @@ Timeline solve_natural_walk(const WalkSpec& spec) {
         throw InputError("no exact solution: at frame " + std::to_string(k) +
                          " of the natural walk (step " + std::to_string(f.step) + ") the " +
                          (planted ? "stance" : "swing") + " leg's ankle is " +
-                         metres((foot.ankle - pose.hip).norm()) +
+                         format_metres((foot.ankle - pose.hip).norm()) +
                          " from its hip, outside the leg's reach [2L cos(zeta_max/2), 2L] = [" +
-                         metres(2 * p.L * std::cos(p.zeta_max / 2)) + ", " + metres(2 * p.L) +
-                         "]; make froude or knee_swing smaller");
+                         format_metres(2 * p.L * std::cos(p.zeta_max / 2)) + ", " +
+                         format_metres(2 * p.L) + "]; make froude or knee_swing smaller");
       }
       leg = {q[0], q[1], foot.pitch};
       (side == Side::Right ? f.planted_right : f.planted_left) = planted;

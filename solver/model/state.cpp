@@ -7,36 +7,34 @@
 
 namespace walk {
 
-// Appends frame i of `state` (of n) with the cursor's pose; IK diagnostics are in sagittal
-// coordinates relative to the step origin and moved to the world here. The arms are set
-// once the whole walk is known (arm_swing.h), and the joints with them.
-void emit(const State& state, WalkContext& ctx, const WalkCursor& cursor, int i, int n, IkReport ik,
-          const char* equation, bool planted_swing, bool planted_stance, double alpha,
-          double beta) {
+// Appends a frame of `state` with the cursor's pose; the IK diagnostics are moved from the
+// step origin to the world here. The arms are set once the whole walk is known
+// (arm_swing.h), and the joints with them.
+void emit(const State& state, WalkContext& ctx, const WalkCursor& cursor, const FrameFacts& facts) {
   const WalkSpec& spec = ctx.spec;
   Frame f;
   f.index = static_cast<int>(ctx.timeline.frames.size());
   f.step = state.step;
   f.swing = state.swing;
   f.state = state.kind;
-  f.frame_in_state = i;
-  f.frames_in_state = std::max(n, 1);
-  f.t = i * spec.params.dt;
+  f.frame_in_state = facts.i;
+  f.frames_in_state = std::max(facts.n, 1);
+  f.t = facts.i * spec.params.dt;
   f.time = f.index * spec.params.dt;
-  f.alpha = alpha;
-  f.beta = beta;
+  f.alpha = facts.alpha;
+  f.beta = facts.beta;
   f.pose = cursor.pose;
   f.joints = pose_joints(spec.figure, spec.params, f.pose);  // again with the arms, later
   const bool swing_right = state.swing == Side::Right;
-  f.planted_right = swing_right ? planted_swing : planted_stance;
-  f.planted_left = swing_right ? planted_stance : planted_swing;
+  f.planted_right = swing_right ? facts.planted_swing : facts.planted_stance;
+  f.planted_left = swing_right ? facts.planted_stance : facts.planted_swing;
   // The seed's point feet are flat on the ground or in the air.
   f.contact_right = f.planted_right ? Contact::Flat : Contact::Swing;
   f.contact_left = f.planted_left ? Contact::Flat : Contact::Swing;
-  ik.target += cursor.origin;
-  ik.reached += cursor.origin;
-  f.ik = ik;
-  f.equation = equation;
+  f.ik = facts.ik;
+  f.ik.target += cursor.origin;
+  f.ik.reached += cursor.origin;
+  f.equation = facts.equation;
   ctx.timeline.frames.push_back(f);
 }
 

@@ -54,11 +54,19 @@ inline Vec2 lerp(const Vec2& a, const Vec2& b, double u) {
   return a + u * (b - a);
 }
 
-// Appends frame i of `state` (of n) with the cursor's pose; IK diagnostics are in sagittal
-// coordinates relative to the step origin and moved to the world here.
-void emit(const State& state, WalkContext& ctx, const WalkCursor& cursor, int i, int n, IkReport ik,
-          const char* equation, bool planted_swing, bool planted_stance, double alpha = kPi / 2,
-          double beta = 0.0);
+// What a state says of one of its frames, beyond the cursor's pose.
+struct FrameFacts {
+  int i = 0, n = 0;           // frame i of the state's n (rest: 0 of 0)
+  IkReport ik;                // in sagittal coordinates relative to the step origin
+  const char* equation = "";  // where the IK target comes from, e.g. "eq. (3)"
+  bool planted_swing = false, planted_stance = true;
+  double alpha = kPi / 2;  // the support leg's angle with the ground
+  double beta = 0.0;       // eq. (13)'s β (pull-up only)
+};
+
+// Appends a frame of `state` with the cursor's pose; the IK diagnostics are moved from the
+// step origin to the world here.
+void emit(const State& state, WalkContext& ctx, const WalkCursor& cursor, const FrameFacts& facts);
 
 // Closes the state's span of frames [first, last frame], with the drift its mode reports.
 void close_span(const State& state, WalkContext& ctx, int first, double drift);

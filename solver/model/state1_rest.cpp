@@ -17,7 +17,13 @@ void run_rest(const State& state, WalkContext& ctx, WalkCursor& cursor) {
   cursor.pose = rest_pose(ctx.spec.params, cursor.origin);
   IkReport ik;
   describe(LiftChain{ctx.spec.params.L}, Vec2::Zero(), lift_start(), ik);
-  emit(state, ctx, cursor, 0, 0, ik, "Fig. 1", true, true);
+  emit(state, ctx, cursor,
+       {.i = 0,
+        .n = 0,
+        .ik = ik,
+        .equation = "Fig. 1",
+        .planted_swing = true,
+        .planted_stance = true});
   // Rest holds the pose the pull-up ended in. Where that was not the rest pose (seed mode's
   // open loop), the figure jumps into it here: the jump is part of the mode's drift.
   const double jump = first > 0

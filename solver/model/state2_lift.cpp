@@ -24,7 +24,13 @@ void run_lift(const State& state, WalkContext& ctx, WalkCursor& cursor) {
     previous = target;
     drift = std::max(drift, ik.residual / p.L);
     leg_of(cursor.pose, state.swing) = leg_from(q);
-    emit(state, ctx, cursor, i, p.N, ik, "eq. (3)", false, true);
+    emit(state, ctx, cursor,
+         {.i = i,
+          .n = p.N,
+          .ik = ik,
+          .equation = "eq. (3)",
+          .planted_swing = false,
+          .planted_stance = true});
   }
   close_span(state, ctx, first, drift);
 }

@@ -59,7 +59,14 @@ void run_step(const State& state, WalkContext& ctx, WalkCursor& cursor) {
     cursor.pose.pitch = kPi / 2 - alpha;
     leg_of(cursor.pose, state.swing) = leg_from(q);
     leg_of(cursor.pose, other(state.swing)) = LegAngles{};  // the rigid stance leg
-    emit(state, ctx, cursor, i, p.N, ik, "eq. (9)", i == p.N, true, alpha);
+    emit(state, ctx, cursor,
+         {.i = i,
+          .n = p.N,
+          .ik = ik,
+          .equation = "eq. (9)",
+          .planted_swing = i == p.N,
+          .planted_stance = true,
+          .alpha = alpha});
   }
   cursor.alpha1 = ctx.alphas.back();
   cursor.planted = Vec2(ik.reached.x(), 0.0);  // relative to the origin

@@ -91,7 +91,15 @@ void run_pullup(const State& state, WalkContext& ctx, WalkCursor& cursor) {
     // α is the support leg's angle with the ground ahead of its foot, as in State 3; the
     // support is now the planted swing leg, behind which the hip rises to 90°.
     const double support = std::atan2(hip.y(), hip.x() - s_landed);
-    emit(state, ctx, cursor, i, n, ik, "eq. (13)", true, trailing_planted, support, q[0]);
+    emit(state, ctx, cursor,
+         {.i = i,
+          .n = n,
+          .ik = ik,
+          .equation = "eq. (13)",
+          .planted_swing = true,
+          .planted_stance = trailing_planted,
+          .alpha = support,
+          .beta = q[0]});
   }
   // A stick that stopped early ends the state early: the frames know their count only now.
   const int last = static_cast<int>(ctx.timeline.frames.size()) - 1;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "solver/model/arm_swing.h"
 #include "solver/model/ground.h"
@@ -11,37 +13,19 @@
 #include "solver/model/state1_rest.h"
 #include "solver/model/state2_lift.h"
 #include "solver/model/state3_step.h"
-#include "solver/model/state4_pullup.h"
 
 namespace walk {
 
 namespace {
 
-// Runs one state: the seed's States 1–4, in state1_rest.h … state4_pullup.h.
+// Runs one of the seed's states (state1_rest.h … state4_pullup.h: its row's run_*).
 void run_state(const State& state, WalkContext& ctx, WalkCursor& cursor) {
-  switch (state.kind) {
-    case StateKind::Rest:
-      return run_rest(state, ctx, cursor);
-    case StateKind::Lift:
-      return run_lift(state, ctx, cursor);
-    case StateKind::Step:
-      return run_step(state, ctx, cursor);
-    case StateKind::Pullup:
-      return run_pullup(state, ctx, cursor);
-    case StateKind::Double:
-    case StateKind::Single:
-      break;  // the natural gait's phases: natural_gait.h runs them
-  }
+  state_info(state.kind).run(state, ctx, cursor);
 }
 
+// The seed's messages print angles to 0.001°, and a smaller one by its own digits.
 std::string deg(double radians_value) {
-  // To 0.001°, but a value under that by its own digits: zeta_max = 0.00018° read "0°".
-  const double d = degrees(radians_value);
-  if (d != 0.0 && std::abs(d) < 0.0005) return format_number(d, 3) + "°";
-  return format_number(std::round(d * 1000) / 1000) + "°";
-}
-std::string metres(double value) {
-  return format_number(value, 4) + " m";
+  return format_degrees(radians_value, 3, TinyAngles::Shown);
 }
 
 void validate_fall(const WalkSpec& spec, const std::vector<double>& alphas) {
@@ -85,19 +69,19 @@ void validate_reach(const WalkSpec& spec, const std::vector<double>& alphas) {
       const std::string where =
           i == p.N ? "at the end of the fall (alpha1 = " + deg(alpha) + ")"
                    : "at frame " + std::to_string(i) + " of the step (alpha = " + deg(alpha) + ")";
-      throw InputError("s = " + metres(p.s) + " is out of reach " + where +
-                       ": the foot target is " + metres(distance) +
-                       " from the hip but the leg reaches 2L = " + metres(reach) + " (short by " +
-                       metres(distance - reach) + "); " +
-                       (i == p.N ? "use s <= " + metres(s_max) +
+      throw InputError("s = " + format_metres(p.s) + " is out of reach " + where +
+                       ": the foot target is " + format_metres(distance) +
+                       " from the hip but the leg reaches 2L = " + format_metres(reach) +
+                       " (short by " + format_metres(distance - reach) + "); " +
+                       (i == p.N ? "use s <= " + format_metres(s_max) +
                                        ", or let the body fall further (more negative c1 or c2)"
                                  : "use a smaller s, or a larger theta1"));
     }
     if (i == p.N && hip.x() >= p.s) {
       throw InputError("the fall carries the hip past the landing spot: at alpha1 = " + deg(alpha) +
-                       " the hip is at x = " + metres(hip.x()) + " but s = " + metres(p.s) +
-                       "; the pull-up would move the body backward (use s > " + metres(hip.x()) +
-                       ", or a shallower fall: c1, c2 closer to 0)");
+                       " the hip is at x = " + format_metres(hip.x()) + " but s = " +
+                       format_metres(p.s) + "; the pull-up would move the body backward (use s > " +
+                       format_metres(hip.x()) + ", or a shallower fall: c1, c2 closer to 0)");
     }
     if (distance < fold * (1 - 1e-12)) {
       throw InputError("theta1 = " + deg(p.theta1) + " folds the knee past zeta_max = " +
@@ -107,13 +91,43 @@ void validate_reach(const WalkSpec& spec, const std::vector<double>& alphas) {
   }
 }
 
-// How many frames the walk has: a rest, then per step a lift and a step of N frames, a
-// pull-up of N or more, and a rest.
+// How many frames the walk has: per step each seed state's frames (a rest, a lift and a
+// step of N frames, a pull-up of N or more), and the closing rest.
 double frame_count(const WalkSpec& spec, double alpha1) {
-  const Params& p = spec.params;
   const bool trailing_knee = traits(spec.figure).left_knee;
-  const double pullup = pullup_frames(p, trailing_knee, alpha1);
-  return 1.0 + spec.steps * (2.0 * p.N + pullup + 1.0);
+  auto frames = [&](const StateInfo& row) {
+    return static_cast<double>(row.frames(spec.params, trailing_knee, alpha1));
+  };
+  double per_step = 0.0;
+  for (const StateInfo& row : kSeedStates) per_step += frames(row);
+  return frames(state_info(StateKind::Rest)) + spec.steps * per_step;
+}
+
+// frame_count as a formula, from the rows' terms: "steps × (2N + pull-up + 1) + 1" (like
+// terms counted, the numbers summed last).
+std::string frame_count_formula() {
+  std::vector<std::pair<std::string, int>> terms;  // a term and how many rows have it
+  int constant = 0;
+  for (const StateInfo& row : kSeedStates) {
+    const std::string term = row.frames_term;
+    if (std::all_of(term.begin(), term.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+      constant += std::stoi(term);
+      continue;
+    }
+    auto same =
+        std::find_if(terms.begin(), terms.end(), [&](const auto& t) { return t.first == term; });
+    if (same == terms.end()) {
+      terms.emplace_back(term, 1);
+    } else {
+      ++same->second;
+    }
+  }
+  std::string sum;
+  for (const auto& [term, count] : terms) {
+    sum += (sum.empty() ? "" : " + ") + (count > 1 ? std::to_string(count) : "") + term;
+  }
+  if (constant > 0) sum += (sum.empty() ? "" : " + ") + std::to_string(constant);
+  return "steps × (" + sum + ") + " + state_info(StateKind::Rest).frames_term;
 }
 
 // Each span's seam: the largest joint move from the frame before it into its first frame.
@@ -146,16 +160,16 @@ void validate_walk(const WalkSpec& spec) {
   const double frames = frame_count(spec, alphas.back());
   if (frames > kMaxFrames) {
     throw InputError("the walk would have " + format_number(frames, 6) + " frames, more than the " +
-                     std::to_string(kMaxFrames) +
-                     " a walk may have (steps × (2N + pull-up + 1) + 1); use fewer --steps, a "
-                     "smaller N" +
+                     std::to_string(kMaxFrames) + " a walk may have (" + frame_count_formula() +
+                     "); use fewer --steps, a smaller N" +
                      (traits(spec.figure).left_knee ? "" : ", or a larger dtheta4"));
   }
   validate_reach(spec, alphas);
   // The phase-2 trailing foot arcs up by `clearance`: it must stay within the knee's fold.
   if (traits(spec.figure).left_knee && p.clearance > p.L) {
-    throw InputError("clearance = " + metres(p.clearance) + " is out of range; allowed [0, L = " +
-                     metres(p.L) + "] (the trailing foot's arc in the pull-up)");
+    throw InputError("clearance = " + format_metres(p.clearance) +
+                     " is out of range; allowed [0, L = " + format_metres(p.L) +
+                     "] (the trailing foot's arc in the pull-up)");
   }
 }
 
@@ -165,11 +179,7 @@ Timeline solve_walk(const WalkSpec& spec) {
   Timeline timeline;
   timeline.spec = spec;
   const Params& p = spec.params;
-  WalkContext ctx{spec, IkSettings{}, fall_angles(p, spec.fall), timeline};
-  ctx.ik.L = p.L;
-  ctx.ik.zeta_max = p.zeta_max;
-  ctx.ik.sv_threshold = p.sv_threshold;
-  ctx.ik.damping = p.damping;
+  WalkContext ctx{spec, IkSettings::from(p), fall_angles(p, spec.fall), timeline};
   timeline.frames.reserve(static_cast<size_t>(frame_count(spec, ctx.alphas.back())));
 
   WalkCursor cursor;
@@ -178,9 +188,7 @@ Timeline solve_walk(const WalkSpec& spec) {
   for (int k = 0; k < spec.steps; ++k) {
     // Phase 1 always steps with the right leg; from phase 2 on the legs take turns.
     const Side swing = (alternates && k % 2 == 1) ? Side::Left : Side::Right;
-    for (StateKind kind : {StateKind::Rest, StateKind::Lift, StateKind::Step, StateKind::Pullup}) {
-      run_state(State{kind, k, swing}, ctx, cursor);
-    }
+    for (const StateInfo& row : kSeedStates) run_state(State{row.kind, k, swing}, ctx, cursor);
   }
   // The walk ends at rest, shifted by K·s (one more State 1, as part of the last step).
   const Side last = (alternates && (spec.steps - 1) % 2 == 1) ? Side::Left : Side::Right;

@@ -26,33 +26,36 @@ Gait parse_gait(const std::string& name) {
   return parse_enum(kGaitNames, name, "gait");
 }
 
+std::vector<const StateInfo*> gait_states(Gait gait) {
+  std::vector<const StateInfo*> rows;
+  if (gait == Gait::Natural) {
+    rows.push_back(&state_info(StateKind::Rest));
+    for (const StateInfo& row : kNaturalPhases) rows.push_back(&row);
+  } else {
+    for (const StateInfo& row : kSeedStates) rows.push_back(&row);
+  }
+  return rows;
+}
+
 int seed_state_number(StateKind state) {
-  return state <= StateKind::Pullup ? static_cast<int>(state) + 1 : 0;
+  return state_info(state).seed_number;
 }
 
 std::string state_label(StateKind state) {
-  if (state == StateKind::Double) return "double support";
-  if (state == StateKind::Single) return "single support";
-  return "State " + std::to_string(seed_state_number(state));
+  return state_info(state).label;
 }
 
 std::string describe_frame(StateKind state, int step, int i, int n) {
-  std::string text = std::string("the ") + state_name(state) + " (" + state_label(state) +
-                     ") of step " + std::to_string(step);
-  if (state != StateKind::Rest) text += ", frame " + std::to_string(i) + " of " + std::to_string(n);
+  const StateInfo& row = state_info(state);
+  std::string text =
+      std::string("the ") + row.name + " (" + row.label + ") of step " + std::to_string(step);
+  if (!row.hold) text += ", frame " + std::to_string(i) + " of " + std::to_string(n);
   return text;
 }
 
-const char* state_equations(StateKind state) {
-  static constexpr EnumTable<StateKind, kStateCount> kStateEquations{{
-      {StateKind::Rest, "State 1: at rest (Fig. 1)"},
-      {StateKind::Lift, "State 2: eqs. (1)-(6)"},
-      {StateKind::Step, "State 3: eqs. (7)-(10)"},
-      {StateKind::Pullup, "State 4: eqs. (11)-(14)"},
-      {StateKind::Double, "double support: eqs. (N1)-(N6)"},
-      {StateKind::Single, "single support: eqs. (N1)-(N7)"},
-  }};
-  return name_of(kStateEquations, state);
+std::string state_equations(StateKind state) {
+  const StateInfo& row = state_info(state);
+  return std::string(row.label) + ": " + row.equations;
 }
 
 StateAt parse_state_at(const std::string& text) {
@@ -90,7 +93,7 @@ const Frame& Timeline::at_state(StateKind state, double fraction, int step) cons
   }
   for (const StateSpan& span : spans) {
     if (span.state != state || span.step != step) continue;
-    if (span.state == StateKind::Rest) return frames[static_cast<size_t>(span.first)];
+    if (state_info(span.state).hold) return frames[static_cast<size_t>(span.first)];
     // Frames i = 0 … n of the state, its i = 0 the frame before its first (state.h).
     const int n = span.last - span.first + 1;
     const int i = std::clamp(static_cast<int>(std::lround(fraction * n)), 0, n);

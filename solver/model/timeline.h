@@ -11,23 +11,10 @@
 #include "solver/model/ik.h"
 #include "solver/model/params.h"
 #include "solver/model/pose.h"
+#include "solver/model/state_info.h"
 
 namespace walk {
 
-// The seed's four states, and the natural gait's two phases (natural_gait.h): double support
-// (both feet on the ground, the weight passing from the trailing leg to the leading one) and
-// single support (one foot on the ground, the other swinging). A natural walk stands (rest)
-// at its first and last frame.
-enum class StateKind { Rest, Lift, Step, Pullup, Double, Single };
-inline constexpr int kStateCount = 6;
-inline constexpr EnumTable<StateKind, kStateCount> kStateNames{{
-    {StateKind::Rest, "rest"},
-    {StateKind::Lift, "lift"},
-    {StateKind::Step, "step"},
-    {StateKind::Pullup, "pullup"},
-    {StateKind::Double, "double"},
-    {StateKind::Single, "single"},
-}};
 const char* state_name(StateKind state);         // "rest", "lift", "step", "pullup", ...
 StateKind parse_state(const std::string& name);  // throws InputError
 
@@ -37,6 +24,9 @@ enum class Gait { Seed, Natural };
 inline constexpr EnumTable<Gait, 2> kGaitNames{{{Gait::Seed, "seed"}, {Gait::Natural, "natural"}}};
 const char* gait_name(Gait gait);
 Gait parse_gait(const std::string& name);  // throws InputError
+// The states a walk of `gait` goes through, in the table's order (state_info.h): the seed's
+// four; the natural gait's rest (standing, at either end) and its two phases.
+std::vector<const StateInfo*> gait_states(Gait gait);
 
 // A place in the walk by state: "step:0.5" is half-way through the first step's state 3;
 // "step:0.5:1" names the step too (from 0). The --at of walk-render and walk-preview.
@@ -56,8 +46,8 @@ int seed_state_number(StateKind state);
 std::string state_label(StateKind state);
 // "the lift (State 2) of step 0, frame 3 of 25" (rest: no frame): where a refusal happened.
 std::string describe_frame(StateKind state, int step, int i, int n);
-// The equations a state runs on, for the preview's panel ("eqs. (1)–(6)").
-const char* state_equations(StateKind state);
+// The state and the equations it runs on, for the preview's panel ("State 2: eqs. (1)-(6)").
+std::string state_equations(StateKind state);
 
 struct Frame {
   int index = 0;             // frame number in the whole walk, from 0
