@@ -121,14 +121,6 @@ std::string number(const char* format, double v) {
   return fmt::sprintf(format, v);
 }
 
-// What the title calls the figure.
-constexpr EnumTable<FigureKind, 4> kFigureTitles{{
-    {FigureKind::Monster, "one-kneed monster (phase 1)"},
-    {FigureKind::Monster2, "two-kneed monster (phase 2)"},
-    {FigureKind::Snowman, "snowman (phase 3)"},
-    {FigureKind::Stick, "stick person (phase 3)"},
-}};
-
 // A rough text width for layout decisions (labels that do not fit are left out).
 double text_width(const std::string& s, double size) {
   return 0.6 * size * static_cast<double>(display_width(s));
@@ -166,7 +158,7 @@ PlotScene plot_scene(const Timeline& tl, int width, int height) {
 
   // Title and subtitle: what is plotted, for which walk.
   scene.texts.push_back({{left, 36},
-                         "Joint angles of the " + std::string(name_of(kFigureTitles, figure)) +
+                         "Joint angles of the " + std::string(traits(figure).title) +
                              " walking " + std::to_string(tl.spec.steps) +
                              (tl.spec.steps == 1 ? " step" : " steps"),
                          22,

@@ -12,27 +12,12 @@ constexpr SrgbColour kVermillion{0xd5, 0x5e, 0x00}, kOrange{0xe6, 0x9f, 0x00};
 constexpr SrgbColour kBlue{0x00, 0x72, 0xb2}, kSkyBlue{0x56, 0xb4, 0xe9};
 constexpr SrgbColour kYellow{0xf0, 0xe4, 0x42};
 
-// The class view's body colours, one a figure.
-SrgbColour body_colour(FigureKind figure) {
-  switch (figure) {
-    case FigureKind::Monster:
-      return {0x59, 0xb8, 0x52};  // green
-    case FigureKind::Monster2:
-      return {0x9e, 0x6b, 0xd1};  // violet
-    case FigureKind::Snowman:
-      return {0xeb, 0xed, 0xf5};  // snow
-    case FigureKind::Stick:
-      return {0xcc, 0xb3, 0x85};  // sand
-  }
-  return {0xcc, 0xcc, 0xcc};
-}
-
 }  // namespace
 
 SrgbColour material_colour(FigureKind figure, Material material) {
   switch (material) {
     case Material::Body:
-      return body_colour(figure);
+      return SrgbColour::of_hex(traits(figure).body_colour);
     case Material::Head:
       return {0xfa, 0xcc, 0x9e};  // skin
     case Material::LegRight:

@@ -16,14 +16,19 @@ namespace walk {
 struct SrgbColour {
   std::uint8_t r, g, b;
 
+  static constexpr SrgbColour of_hex(std::uint32_t rgb) {
+    return {static_cast<std::uint8_t>(rgb >> 16), static_cast<std::uint8_t>(rgb >> 8),
+            static_cast<std::uint8_t>(rgb)};
+  }
+
   constexpr std::uint32_t hex() const {
     return (std::uint32_t{r} << 16) | (std::uint32_t{g} << 8) | std::uint32_t{b};
   }
   friend constexpr bool operator==(const SrgbColour&, const SrgbColour&) = default;
 };
 
-// The colour of `material` on `figure`: only the body differs between figures (so a
-// class sees which phase is on screen); the limbs, head, joints and feet are the same.
+// The colour of `material` on `figure`: only the body differs between figures (its
+// FigureTraits::body_colour); the limbs, head, joints and feet are the same.
 SrgbColour material_colour(FigureKind figure, Material material);
 
 // One 8-bit sRGB channel as a fraction of full scale, still sRGB-encoded (what OpenGL's

@@ -196,7 +196,7 @@ void validate_ranges(const Params& params, FigureKind figure) {
     Params copy = params;
     set_param(copy, spec.name, written_value(spec, params), "");
   }
-  if (params.a >= 2 * params.w && figure != FigureKind::Stick) {
+  if (params.a >= 2 * params.w && !traits(figure).torso) {  // a body sphere
     throw InputError("a = " + format_number(params.a) +
                      " must be < 2w = " + format_number(2 * params.w) +
                      " m: the hips R and L sit inside the body sphere (Fig. 1)");

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <memory>
 #include <random>
+#include <set>
 #include <string>
 
 #include "solver/model/shapes.h"
@@ -21,8 +22,12 @@
 namespace walk {
 namespace {
 
-constexpr std::array<FigureKind, 4> kFigures = {FigureKind::Monster, FigureKind::Monster2,
-                                                FigureKind::Snowman, FigureKind::Stick};
+// Every figure of the table, so that a new one walks through every test here.
+constexpr auto kFigures = [] {
+  std::array<FigureKind, kFigureTraits.size()> all{};
+  for (size_t i = 0; i < all.size(); ++i) all[i] = kFigureTraits[i].value;
+  return all;
+}();
 
 double correlation(const std::vector<double>& a, const std::vector<double>& b) {
   const auto n = static_cast<double>(a.size());
@@ -149,6 +154,36 @@ Run walk_solve(const std::string& args) {
 }
 
 }  // namespace
+
+TEST_CASE("every figure's row is whole: a title, a help text, its own name, key and colour",
+          "[figures]") {
+  std::set<std::string> names, titles, keys;
+  std::set<std::uint32_t> colours;
+  for (const FigureTraits& figure : kFigureTraits) {
+    INFO("figure " << static_cast<int>(figure.value));
+    CHECK(&traits(figure.value) == &figure);
+    REQUIRE(figure.name != nullptr);
+    REQUIRE(figure.title != nullptr);
+    REQUIRE(figure.key != nullptr);
+    REQUIRE(figure.key_help != nullptr);
+    CHECK(std::string(figure.name) == figure_name(figure.value));
+    CHECK(parse_figure(figure.name) == figure.value);
+    // The plot's title and the help card name the figure and its phase.
+    const std::string phase = "(phase " + std::to_string(figure.phase) + ")";
+    CHECK(std::string(figure.title).find(phase) != std::string::npos);
+    CHECK(std::string(figure.key_help).find(phase) != std::string::npos);
+    CHECK(figure.phase >= 1);
+    CHECK(figure.phase <= 3);
+    // One key from 1 to 9 each: the class view switches figures with them.
+    CHECK(std::string(figure.key).size() == 1);
+    CHECK(figure.key[0] >= '1');
+    CHECK(figure.key[0] <= '9');
+    CHECK(names.insert(figure.name).second);
+    CHECK(titles.insert(figure.title).second);
+    CHECK(keys.insert(figure.key).second);
+    CHECK(colours.insert(figure.body_colour).second);  // a class tells the phases apart
+  }
+}
 
 TEST_CASE("every figure keeps every invariant over 200 random walks per IK mode", "[figures]") {
   std::mt19937 rng(31415);
