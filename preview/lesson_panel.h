@@ -1,19 +1,20 @@
 // The lesson's words for the class: its title and, per state, the narrative (and the
-// equation) the panel shows while that state plays. Reads only `title` and
-// `[states.<name>] narrative / equation` and ignores everything else, so it keeps working
-// while the lesson format grows.
+// equation) the panel shows while that state plays, as load_lesson (solver/course) reads
+// them: the one reader of lesson files.
 #pragma once
 
 #include <array>
 #include <string>
 
+#include "solver/course/lesson.h"
 #include "solver/model/timeline.h"
 
 namespace preview {
 
 class LessonPanel {
  public:
-  // Throws walk::InputError "FILE:LINE: ..." when the file cannot be read or parsed.
+  explicit LessonPanel(const walk::Lesson& lesson);
+  // Throws walk::InputError "FILE:LINE: ..." when the file cannot be read or is no lesson.
   static LessonPanel load(const std::string& path);
 
   const std::string& title() const { return title_; }
@@ -27,6 +28,9 @@ class LessonPanel {
 
  private:
   std::string title_;
+  // Every state the timeline can show, the natural gait's double and single support too
+  // (lesson 9's [states.double]: with only the seed's four, the panel indexed past its
+  // arrays there and the class view crashed as the walk left its first rest).
   std::array<std::string, walk::kStateCount> narratives_, equations_;
 };
 
