@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 
+#include "preview/keys.h"
 #include "solver/model/input_error.h"
 
 namespace preview {
@@ -49,6 +51,33 @@ void change_param(ViewState& state, std::string_view name,
   change_walk(state, edit, what + unused_note(name, state.session.spec().gait));
 }
 
+// What a figure switch keeps: every parameter the class has changed from the old figure's
+// defaults (with the keys, or --set at the start), put on the new figure's defaults.
+struct CarriedParams {
+  walk::Params params;
+  std::string names;  // "theta1, N", or empty when nothing was changed
+};
+
+CarriedParams carry_params(const walk::WalkSpec& current, walk::FigureKind figure) {
+  const walk::Params old_defaults = walk::default_params(current.figure);
+  CarriedParams carried{walk::default_params(figure), ""};
+  for (const walk::ParamSpec& spec : walk::param_specs()) {
+    const double value = walk::written_value(spec, current.params);
+    const double standard = walk::written_value(spec, old_defaults);
+    // In written units with a little slack: +5° then −5° is back at the default.
+    if (std::abs(value - standard) <= 1e-9 * std::max(1.0, std::abs(standard))) continue;
+    spec.set(carried.params, spec.get(current.params));
+    carried.names += (carried.names.empty() ? "" : ", ") + std::string(spec.name);
+  }
+  return carried;
+}
+
+std::string param_label(const walk::ParamSpec& spec, double value) {
+  return std::string(spec.name) + " = " + walk::format_number(value) + " " + spec.unit;
+}
+
+}  // namespace
+
 // A parameter moved by `delta` in its written unit (degrees, metres, frames), checked
 // by the solver's own table so the reason names the allowed range.
 void nudge_param(ViewState& state, const char* name, const char* label, double delta) {
@@ -86,27 +115,6 @@ void change_frames(ViewState& state, int delta) {
           walk::format_number(duration, 4) + " s a state)");
 }
 
-// What a figure switch keeps: every parameter the class has changed from the old figure's
-// defaults (with the keys, or --set at the start), put on the new figure's defaults.
-struct CarriedParams {
-  walk::Params params;
-  std::string names;  // "theta1, N", or empty when nothing was changed
-};
-
-CarriedParams carry_params(const walk::WalkSpec& current, walk::FigureKind figure) {
-  const walk::Params old_defaults = walk::default_params(current.figure);
-  CarriedParams carried{walk::default_params(figure), ""};
-  for (const walk::ParamSpec& spec : walk::param_specs()) {
-    const double value = walk::written_value(spec, current.params);
-    const double standard = walk::written_value(spec, old_defaults);
-    // In written units with a little slack: +5° then −5° is back at the default.
-    if (std::abs(value - standard) <= 1e-9 * std::max(1.0, std::abs(standard))) continue;
-    spec.set(carried.params, spec.get(current.params));
-    carried.names += (carried.names.empty() ? "" : ", ") + std::string(spec.name);
-  }
-  return carried;
-}
-
 // The class compares figures walking the same way: the changed parameters go along. If the
 // new figure cannot walk with them (a step beyond its shorter legs' reach, say), it starts
 // from its own defaults, and the notice says which parameters did not fit and why.
@@ -137,11 +145,69 @@ void switch_figure(ViewState& state, walk::FigureKind figure) {
                             " did not fit it: " + refusal + ")");
 }
 
-std::string param_label(const walk::ParamSpec& spec, double value) {
-  return std::string(spec.name) + " = " + walk::format_number(value) + " " + spec.unit;
+void toggle_ik_mode(ViewState& state) {
+  // A natural walk has no seed mode (walk-solve refuses it): its "seed" timeline is the
+  // seed's walk shown beside it by b, which m put in its place under "IK mode seed".
+  if (state.session.spec().gait == walk::Gait::Natural) {
+    state.notice =
+        "m: a natural walk solves its feet exactly, a planted foot must not slide (b: the "
+        "seed's walk beside it)";
+    return;
+  }
+  if (!state.session.companion_refused().empty()) {
+    state.notice = "m: " + companion_refusal(state.session);
+    return;
+  }
+  const bool exact = state.session.spec().ik == walk::IkMode::Exact;
+  state.session.set_ik_mode(exact ? walk::IkMode::Seed : walk::IkMode::Exact);
+  state.notice = std::string("IK mode ") + walk::ik_mode_name(state.session.spec().ik);
 }
 
-}  // namespace
+void toggle_compare(ViewState& state) {
+  if (!state.compare && !state.session.companion_refused().empty()) {
+    state.notice = "b: " + companion_refusal(state.session);
+    return;
+  }
+  state.compare = !state.compare;
+}
+
+void toggle_gait(ViewState& state) {
+  // The natural gait needs exact IK and two steps at least (a first and a closing one).
+  const bool natural = state.session.spec().gait == walk::Gait::Natural;
+  change_walk(
+      state,
+      [natural](walk::WalkSpec& s) {
+        s.gait = natural ? walk::Gait::Seed : walk::Gait::Natural;
+        s.ik = walk::IkMode::Exact;
+        if (!natural) s.steps = std::max(s.steps, 2);
+      },
+      natural ? "gait seed: the paper's four states"
+              : "gait natural: a person's walk (b: beside the seed's)");
+}
+
+void toggle_fall(ViewState& state) {
+  const bool quadratic = state.session.spec().fall == walk::FallModel::Quadratic;
+  const auto next = quadratic ? walk::FallModel::Pendulum : walk::FallModel::Quadratic;
+  change_param(
+      state, "fall", [next](walk::WalkSpec& s) { s.fall = next; },
+      std::string("fall ") + walk::fall_model_name(next));
+}
+
+void zoom(ViewState& state, int direction) {
+  if (state.params.open) {
+    step_param(state, state.params.selected, direction);
+  } else {
+    state.camera.zoom_by(direction > 0 ? 1.15 : 1 / 1.15);
+  }
+}
+
+void start_typing(ViewState& state) {
+  state.params.open = true;
+  state.params.typing = "";
+  state.notice = std::string("type ") + state.params.spec().name + " in " +
+                 state.params.spec().unit + ", allowed " + walk::range_text(state.params.spec()) +
+                 "; Enter sets it, Esc cancels";
+}
 
 void step_param(ViewState& state, int index, int direction) {
   state.params.select(index);
@@ -196,191 +262,7 @@ void press(ViewState& state, std::string_view key) {
     }
     return;
   }
-  if (const auto action = action_for_key(key)) apply(state, *action);
-}
-
-void apply(ViewState& state, Action action) {
-  Player& player = state.player;
-  const walk::Timeline& timeline = state.timeline();
-  switch (action) {
-    case Action::TogglePlay:
-      player.toggle_play(timeline);
-      break;
-    case Action::NextFrame:
-      player.step_frames(timeline, 1);
-      break;
-    case Action::PreviousFrame:
-      player.step_frames(timeline, -1);
-      break;
-    case Action::NextState:
-      player.next_state(timeline);
-      break;
-    case Action::PreviousState:
-      player.previous_state(timeline);
-      break;
-    case Action::Start:
-      player.to_start();
-      break;
-    case Action::End:
-      player.to_end(timeline);
-      break;
-    case Action::Slower:
-      player.slower();
-      break;
-    case Action::Faster:
-      player.faster();
-      break;
-    case Action::ToggleLoop:
-      player.toggle_loop();
-      break;
-    case Action::FigureMonster:
-      switch_figure(state, walk::FigureKind::Monster);
-      break;
-    case Action::FigureMonster2:
-      switch_figure(state, walk::FigureKind::Monster2);
-      break;
-    case Action::FigureSnowman:
-      switch_figure(state, walk::FigureKind::Snowman);
-      break;
-    case Action::FigureStick:
-      switch_figure(state, walk::FigureKind::Stick);
-      break;
-    case Action::ToggleIkMode: {
-      // A natural walk has no seed mode (walk-solve refuses it): its "seed" timeline is the
-      // seed's walk shown beside it by b, which m put in its place under "IK mode seed".
-      if (state.session.spec().gait == walk::Gait::Natural) {
-        state.notice =
-            "m: a natural walk solves its feet exactly, a planted foot must not slide (b: the "
-            "seed's walk beside it)";
-        break;
-      }
-      if (!state.session.companion_refused().empty()) {
-        state.notice = "m: " + companion_refusal(state.session);
-        break;
-      }
-      const bool exact = state.session.spec().ik == walk::IkMode::Exact;
-      state.session.set_ik_mode(exact ? walk::IkMode::Seed : walk::IkMode::Exact);
-      state.notice = std::string("IK mode ") + walk::ik_mode_name(state.session.spec().ik);
-      break;
-    }
-    case Action::ToggleCompare:
-      if (!state.compare && !state.session.companion_refused().empty()) {
-        state.notice = "b: " + companion_refusal(state.session);
-        break;
-      }
-      state.compare = !state.compare;
-      break;
-    case Action::ToggleGait: {
-      // The natural gait needs exact IK and two steps at least (a first and a closing one).
-      const bool natural = state.session.spec().gait == walk::Gait::Natural;
-      change_walk(
-          state,
-          [natural](walk::WalkSpec& s) {
-            s.gait = natural ? walk::Gait::Seed : walk::Gait::Natural;
-            s.ik = walk::IkMode::Exact;
-            if (!natural) s.steps = std::max(s.steps, 2);
-          },
-          natural ? "gait seed: the paper's four states"
-                  : "gait natural: a person's walk (b: beside the seed's)");
-      break;
-    }
-    case Action::TogglePlot:
-      state.plot = !state.plot;
-      break;
-    case Action::ToggleOnion:
-      state.onion.on = !state.onion.on;
-      state.notice = state.onion.on ? "onion skin: " + onion_name(state.onion) : "onion skin off";
-      break;
-    case Action::ViewOrbit:
-      state.camera.mode = ViewMode::Orbit;
-      break;
-    case Action::ViewSide:
-      state.camera.mode = ViewMode::Side;
-      break;
-    case Action::ViewFront:
-      state.camera.mode = ViewMode::Front;
-      break;
-    case Action::ResetCamera:
-      state.camera.reset();
-      break;
-    case Action::ZoomIn:  // with the panel open, + and − step its parameter
-      if (state.params.open) {
-        step_param(state, state.params.selected, +1);
-      } else {
-        state.camera.zoom_by(1.15);
-      }
-      break;
-    case Action::ZoomOut:
-      if (state.params.open) {
-        step_param(state, state.params.selected, -1);
-      } else {
-        state.camera.zoom_by(1 / 1.15);
-      }
-      break;
-    case Action::ToggleParams:
-      state.params.open = !state.params.open;
-      state.params.typing.reset();
-      break;
-    case Action::NextParam:
-      state.params.open = true;
-      state.params.select(state.params.selected + 1);
-      break;
-    case Action::PreviousParam:
-      state.params.open = true;
-      state.params.select(state.params.selected - 1);
-      break;
-    case Action::TypeParam:
-      state.params.open = true;
-      state.params.typing = "";
-      state.notice = std::string("type ") + state.params.spec().name + " in " +
-                     state.params.spec().unit + ", allowed " +
-                     walk::range_text(state.params.spec()) + "; Enter sets it, Esc cancels";
-      break;
-    case Action::LessonUp:
-      scroll_lesson(state, -3);
-      break;
-    case Action::LessonDown:
-      scroll_lesson(state, +3);
-      break;
-    case Action::Theta1Down:
-      nudge_param(state, "theta1", "\u03b8\u2081", -5);
-      break;
-    case Action::Theta1Up:
-      nudge_param(state, "theta1", "\u03b8\u2081", +5);
-      break;
-    case Action::StepDown:
-      nudge_param(state, "s", "s", -0.05);
-      break;
-    case Action::StepUp:
-      nudge_param(state, "s", "s", +0.05);
-      break;
-    case Action::FramesDown:
-      change_frames(state, -5);
-      break;
-    case Action::FramesUp:
-      change_frames(state, +5);
-      break;
-    case Action::ToggleFall: {
-      const bool quadratic = state.session.spec().fall == walk::FallModel::Quadratic;
-      const auto next = quadratic ? walk::FallModel::Pendulum : walk::FallModel::Quadratic;
-      change_param(
-          state, "fall", [next](walk::WalkSpec& s) { s.fall = next; },
-          std::string("fall ") + walk::fall_model_name(next));
-      break;
-    }
-    case Action::Screenshot:
-      state.requests.screenshot = true;
-      break;
-    case Action::Render:
-      state.requests.render = true;
-      break;
-    case Action::ToggleHelp:
-      state.help = !state.help;
-      break;
-    case Action::Quit:
-      state.requests.quit = true;
-      break;
-  }
+  if (const Key* bound = find_key(key)) bound->handler(state);
 }
 
 }  // namespace preview

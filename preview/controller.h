@@ -1,17 +1,19 @@
-// The whole state of the class view, and what each key does to it. Pure logic: the keys
-// that need GL or a process (screenshot, render, quit) are left as requests for the window.
+// The whole state of the class view, and the changes its keys make (keys.cpp says which key
+// makes which). Pure logic: the keys that need GL or a process (screenshot, render, quit)
+// are left as requests for the window.
 #pragma once
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "preview/camera.h"
-#include "preview/keys.h"
 #include "preview/lesson_panel.h"
 #include "preview/onion.h"
 #include "preview/param_panel.h"
 #include "preview/player.h"
 #include "preview/session.h"
+#include "solver/model/figure.h"
 
 namespace preview {
 
@@ -49,12 +51,34 @@ struct ViewState {
   const walk::Frame& frame() const { return timeline().frames[player.frame()]; }
 };
 
-// Applies one key's action; re-solves when it changes the walk.
-void apply(ViewState& state, Action action);
-
 // A key by name, as the window and --keys get it: while a value is being typed the keys
-// edit it (Enter sets it, Esc cancels), otherwise its action from the key table.
+// edit it (Enter sets it, Esc cancels), otherwise its handler from the key table.
 void press(ViewState& state, std::string_view key);
+
+// The class compares figures walking the same way: the parameters changed from the old
+// figure's defaults go along when the new figure can walk with them.
+void switch_figure(ViewState& state, walk::FigureKind figure);
+
+// A parameter moved by `delta` in its written unit (degrees, metres), the notice naming it
+// by `label`.
+void nudge_param(ViewState& state, const char* name, const char* label, double delta);
+
+// N ± delta frames a state over the same time (dt follows).
+void change_frames(ViewState& state, int delta);
+
+// m, b, g and F7: exact / seed IK, the companion walk beside this one, the seed's / the
+// natural gait, the quadratic / pendulum fall; each refused with a notice saying why.
+void toggle_ik_mode(ViewState& state);
+void toggle_compare(ViewState& state);
+void toggle_gait(ViewState& state);
+void toggle_fall(ViewState& state);
+
+// The camera zoomed in (direction +1) or out (−1); with the parameter panel open, its
+// selected parameter stepped instead.
+void zoom(ViewState& state, int direction);
+
+// Starts typing the selected parameter's value (the panel opens).
+void start_typing(ViewState& state);
 
 // The selected parameter moved by `direction` steps (nudge_step), or set to a typed value.
 void step_param(ViewState& state, int index, int direction);

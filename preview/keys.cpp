@@ -1,78 +1,138 @@
 #include "preview/keys.h"
 
-#include <GL/freeglut.h>
-
 #include <algorithm>
 
+#include "preview/controller.h"
+#include "solver/model/figure.h"
 #include "solver/model/input_error.h"
 
 namespace preview {
 
-const std::vector<KeyBinding>& key_bindings() {
-  static const std::vector<KeyBinding> bindings = {
-      {{"space"}, "space", Action::TogglePlay, "play / pause"},
-      {{"right"}, "\u2192", Action::NextFrame, "next frame"},
-      {{"left"}, "\u2190", Action::PreviousFrame, "previous frame"},
-      {{"up", "n"}, "\u2191 n", Action::NextState, "next state"},
-      {{"down", "p"}, "\u2193 p", Action::PreviousState, "previous state"},
-      {{"home"}, "Home", Action::Start, "start of the walk"},
-      {{"end"}, "End", Action::End, "end of the walk"},
-      {{"["}, "[", Action::Slower, "slower"},
-      {{"]"}, "]", Action::Faster, "faster"},
-      {{"l"}, "l", Action::ToggleLoop, "loop on / off"},
-      {{"1"}, "1", Action::FigureMonster, "monster (phase 1)"},
-      {{"2"}, "2", Action::FigureMonster2, "monster2 (phase 2)"},
-      {{"3"}, "3", Action::FigureSnowman, "snowman (phase 3)"},
-      {{"4"}, "4", Action::FigureStick, "stick person (phase 3)"},
-      {{"m"}, "m", Action::ToggleIkMode, "IK mode exact / seed"},
-      {{"b"}, "b", Action::ToggleCompare, "seed | exact (natural: seed | natural) side by side"},
-      {{"g"}, "g", Action::ToggleGait, "gait: the seed's / a person's (natural)"},
-      {{"a"}, "a", Action::TogglePlot, "joint-angle plot with a playhead"},
-      {{"k"}, "k", Action::ToggleOnion, "onion skin: the step's ghosts"},
-      {{"o"}, "o", Action::ViewOrbit, "3/4 orbit view (drag)"},
-      {{"v"}, "v", Action::ViewSide, "side view (y\u2013x), footprints"},
-      {{"f"}, "f", Action::ViewFront, "front view (y\u2013z)"},
-      {{"c"}, "c", Action::ResetCamera, "reset camera"},
-      {{"+", "="}, "+ wheel", Action::ZoomIn, "zoom in (panel: value +)"},
-      {{"-"}, "- wheel", Action::ZoomOut, "zoom out (panel: value \u2212)"},
-      {{"f1"}, "F1 F2", Action::Theta1Down, "\u03b8\u2081 \u2212 / + 5\u00b0"},
-      {{"f2"}, "", Action::Theta1Up, ""},
-      {{"f3"}, "F3 F4", Action::StepDown, "s \u2212 / + 0.05 m"},
-      {{"f4"}, "", Action::StepUp, ""},
-      {{"f5"}, "F5 F6", Action::FramesDown, "N \u2212 / + 5 frames, same time a state"},
-      {{"f6"}, "", Action::FramesUp, ""},
-      {{"f7"}, "F7", Action::ToggleFall, "fall quadratic / pendulum"},
-      {{"e"}, "e", Action::ToggleParams, "parameter panel (every parameter)"},
-      {{"tab", "."}, "Tab . ,", Action::NextParam, "next / previous parameter"},
-      {{",", "comma"}, "", Action::PreviousParam, ""},  // "comma" in --keys, whose lists it splits
-      {{"enter"}, "Enter", Action::TypeParam, "type the parameter's value"},
-      {{"pageup"}, "PgUp PgDn", Action::LessonUp, "scroll the lesson (or wheel)"},
-      {{"pagedown"}, "", Action::LessonDown, ""},
-      {{"s"}, "s", Action::Screenshot, "screenshot to out/"},
-      {{"r"}, "r", Action::Render, "ray-trace this frame"},
-      {{"h"}, "h", Action::ToggleHelp, "this help"},
-      {{"esc", "q"}, "Esc q", Action::Quit, "quit"},
-  };
-  return bindings;
-}
-
-std::optional<Action> action_for_key(std::string_view name) {
-  for (const KeyBinding& binding : key_bindings()) {
-    if (std::find(binding.names.begin(), binding.names.end(), name) != binding.names.end()) {
-      return binding.action;
-    }
-  }
-  return std::nullopt;
-}
-
 namespace {
-// Keys with no action of their own that a typed value uses.
+
+// A help-card row of one key.
+KeyBinding row(std::string_view label, std::string_view help, std::vector<std::string_view> names,
+               KeyHandler handler) {
+  return {label, help, {Key{std::move(names), std::move(handler)}}};
+}
+
+// A key, named as its label, that asks the window for a picture (Requests).
+KeyBinding picture_row(std::string_view label, std::string_view help, bool Requests::*request) {
+  return {
+      label, help, {Key{{label}, [request](ViewState& s) { s.requests.*request = true; }, true}}};
+}
+
+// A figure's key, from its traits: a figure added there gets its key here.
+KeyBinding figure_row(const walk::FigureTraits& figure) {
+  return row(figure.key, figure.key_help, {figure.key},
+             [kind = figure.value](ViewState& s) { switch_figure(s, kind); });
+}
+
+std::vector<KeyBinding> make_key_bindings() {
+  std::vector<KeyBinding> rows = {
+      row("space", "play / pause", {"space"},
+          [](ViewState& s) { s.player.toggle_play(s.timeline()); }),
+      row("\u2192", "next frame", {"right"},
+          [](ViewState& s) { s.player.step_frames(s.timeline(), 1); }),
+      row("\u2190", "previous frame", {"left"},
+          [](ViewState& s) { s.player.step_frames(s.timeline(), -1); }),
+      row("\u2191 n", "next state", {"up", "n"},
+          [](ViewState& s) { s.player.next_state(s.timeline()); }),
+      row("\u2193 p", "previous state", {"down", "p"},
+          [](ViewState& s) { s.player.previous_state(s.timeline()); }),
+      row("Home", "start of the walk", {"home"}, [](ViewState& s) { s.player.to_start(); }),
+      row("End", "end of the walk", {"end"}, [](ViewState& s) { s.player.to_end(s.timeline()); }),
+      row("[", "slower", {"["}, [](ViewState& s) { s.player.slower(); }),
+      row("]", "faster", {"]"}, [](ViewState& s) { s.player.faster(); }),
+      row("l", "loop on / off", {"l"}, [](ViewState& s) { s.player.toggle_loop(); }),
+  };
+  for (const walk::FigureTraits& figure : walk::kFigureTraits) rows.push_back(figure_row(figure));
+  const std::vector<KeyBinding> rest = {
+      row("m", "IK mode exact / seed", {"m"}, toggle_ik_mode),
+      row("b", "seed | exact (natural: seed | natural) side by side", {"b"}, toggle_compare),
+      row("g", "gait: the seed's / a person's (natural)", {"g"}, toggle_gait),
+      row("a", "joint-angle plot with a playhead", {"a"}, [](ViewState& s) { s.plot = !s.plot; }),
+      row("k", "onion skin: the step's ghosts", {"k"},
+          [](ViewState& s) {
+            s.onion.on = !s.onion.on;
+            s.notice = s.onion.on ? "onion skin: " + onion_name(s.onion) : "onion skin off";
+          }),
+      row("o", "3/4 orbit view (drag)", {"o"},
+          [](ViewState& s) { s.camera.mode = ViewMode::Orbit; }),
+      row("v", "side view (y\u2013x), footprints", {"v"},
+          [](ViewState& s) { s.camera.mode = ViewMode::Side; }),
+      row("f", "front view (y\u2013z)", {"f"},
+          [](ViewState& s) { s.camera.mode = ViewMode::Front; }),
+      row("c", "reset camera", {"c"}, [](ViewState& s) { s.camera.reset(); }),
+      row("+ wheel", "zoom in (panel: value +)", {"+", "="}, [](ViewState& s) { zoom(s, +1); }),
+      row("- wheel", "zoom out (panel: value \u2212)", {"-"}, [](ViewState& s) { zoom(s, -1); }),
+      {"F1 F2",
+       "\u03b8\u2081 \u2212 / + 5\u00b0",
+       {{{"f1"}, [](ViewState& s) { nudge_param(s, "theta1", "\u03b8\u2081", -5); }},
+        {{"f2"}, [](ViewState& s) { nudge_param(s, "theta1", "\u03b8\u2081", +5); }}}},
+      {"F3 F4",
+       "s \u2212 / + 0.05 m",
+       {{{"f3"}, [](ViewState& s) { nudge_param(s, "s", "s", -0.05); }},
+        {{"f4"}, [](ViewState& s) { nudge_param(s, "s", "s", +0.05); }}}},
+      {"F5 F6",
+       "N \u2212 / + 5 frames, same time a state",
+       {{{"f5"}, [](ViewState& s) { change_frames(s, -5); }},
+        {{"f6"}, [](ViewState& s) { change_frames(s, +5); }}}},
+      row("F7", "fall quadratic / pendulum", {"f7"}, toggle_fall),
+      row("e", "parameter panel (every parameter)", {"e"},
+          [](ViewState& s) {
+            s.params.open = !s.params.open;
+            s.params.typing.reset();
+          }),
+      {"Tab . ,",
+       "next / previous parameter",
+       {{{"tab", "."},
+         [](ViewState& s) {
+           s.params.open = true;
+           s.params.select(s.params.selected + 1);
+         }},
+        // "comma" in --keys, whose lists a ',' splits.
+        {{",", "comma"},
+         [](ViewState& s) {
+           s.params.open = true;
+           s.params.select(s.params.selected - 1);
+         }}}},
+      row("Enter", "type the parameter's value", {"enter"}, start_typing),
+      {"PgUp PgDn",
+       "scroll the lesson (or wheel)",
+       {{{"pageup"}, [](ViewState& s) { scroll_lesson(s, -3); }},
+        {{"pagedown"}, [](ViewState& s) { scroll_lesson(s, +3); }}}},
+      picture_row("s", "screenshot to out/", &Requests::screenshot),
+      picture_row("r", "ray-trace this frame", &Requests::render),
+      row("h", "this help", {"h"}, [](ViewState& s) { s.help = !s.help; }),
+      row("Esc q", "quit", {"esc", "q"}, [](ViewState& s) { s.requests.quit = true; }),
+  };
+  rows.insert(rows.end(), rest.begin(), rest.end());
+  return rows;
+}
+
+// Keys with no binding of their own that a typed value uses.
 bool is_typing_key(std::string_view name) {
   return name == "backspace" ||
          (name.size() == 1 &&
           std::string_view("0123456789.-+e").find(name[0]) != std::string_view::npos);
 }
+
 }  // namespace
+
+const std::vector<KeyBinding>& key_bindings() {
+  static const std::vector<KeyBinding> bindings = make_key_bindings();
+  return bindings;
+}
+
+const Key* find_key(std::string_view name) {
+  for (const KeyBinding& binding : key_bindings()) {
+    for (const Key& key : binding.keys) {
+      if (std::find(key.names.begin(), key.names.end(), name) != key.names.end()) return &key;
+    }
+  }
+  return nullptr;
+}
 
 std::vector<std::string> parse_key_list(std::string_view list) {
   std::vector<std::string> keys;
@@ -84,10 +144,12 @@ std::vector<std::string> parse_key_list(std::string_view list) {
       throw walk::InputError(
           "--keys: an empty key name between commas; the ',' key is written 'comma'");
     }
-    if (!action_for_key(name) && !is_typing_key(name)) {
+    if (!find_key(name) && !is_typing_key(name)) {
       std::vector<std::string> names;
       for (const KeyBinding& binding : key_bindings()) {
-        for (std::string_view n : binding.names) names.emplace_back(n);
+        for (const Key& key : binding.keys) {
+          for (std::string_view n : key.names) names.emplace_back(n);
+        }
       }
       std::string message = "--keys: unknown key '" + std::string(name) + "'";
       const std::string guess = walk::nearest_name(name, names);
@@ -98,40 +160,6 @@ std::vector<std::string> parse_key_list(std::string_view list) {
     begin = end + 1;
   }
   return keys;
-}
-
-std::string key_name_of_char(unsigned char key) {
-  if (key == ' ') return "space";
-  if (key == 27) return "esc";
-  if (key == '\t') return "tab";
-  if (key == '\r' || key == '\n') return "enter";
-  if (key == 8 || key == 127) return "backspace";
-  return std::string(1, static_cast<char>(key));
-}
-
-std::string key_name_of_special(int key) {
-  switch (key) {
-    case GLUT_KEY_LEFT:
-      return "left";
-    case GLUT_KEY_RIGHT:
-      return "right";
-    case GLUT_KEY_UP:
-      return "up";
-    case GLUT_KEY_DOWN:
-      return "down";
-    case GLUT_KEY_HOME:
-      return "home";
-    case GLUT_KEY_END:
-      return "end";
-    case GLUT_KEY_PAGE_UP:
-      return "pageup";
-    case GLUT_KEY_PAGE_DOWN:
-      return "pagedown";
-    default:
-      break;
-  }
-  if (key >= GLUT_KEY_F1 && key <= GLUT_KEY_F12) return "f" + std::to_string(key - GLUT_KEY_F1 + 1);
-  return "";
 }
 
 }  // namespace preview

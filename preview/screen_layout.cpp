@@ -503,20 +503,17 @@ int lesson_scroll_limit(const Layout& layout) {
 }
 
 HelpLayout help_layout(int width, int height, const SizedMeasure& measure) {
-  std::vector<const KeyBinding*> rows;
-  for (const KeyBinding& binding : key_bindings()) {
-    if (!binding.label.empty()) rows.push_back(&binding);
-  }
+  const std::vector<KeyBinding>& rows = key_bindings();
   const int count = static_cast<int>(rows.size());
   const int per_column = (count + 1) / 2;
   const double m = measure("M", 1);     // one column of the monospaced font at 1 px
   constexpr double kLabelColumns = 10;  // "PgUp PgDn" and a space
-  const auto wrapped = [&](const KeyBinding* row, double columns) {
-    return wrap_words(row->help, columns * m, [&](std::string_view t) { return measure(t, 1); });
+  const auto wrapped = [&](const KeyBinding& row, double columns) {
+    return wrap_words(row.help, columns * m, [&](std::string_view t) { return measure(t, 1); });
   };
   // Every wrap width from 24 columns to the longest text's: the one whose font is largest.
   double longest = 24;
-  for (const KeyBinding* row : rows) longest = std::max(longest, measure(row->help, 1) / m);
+  for (const KeyBinding& row : rows) longest = std::max(longest, measure(row.help, 1) / m);
   double best_px = 0, best_columns = longest;
   for (double columns = 24; columns <= std::ceil(longest); ++columns) {
     int tallest = 0;
@@ -559,7 +556,7 @@ HelpLayout help_layout(int width, int height, const SizedMeasure& measure) {
   for (int i = 0; i < count; ++i) {
     if (i % per_column == 0) y = help.panel.y + 2 * line;
     const double x = help.panel.x + px + (i / per_column) * column_width;
-    help.lines.push_back({x, y, std::string(rows[static_cast<size_t>(i)]->label), true});
+    help.lines.push_back({x, y, std::string(rows[static_cast<size_t>(i)].label), true});
     for (const std::string& text : texts[static_cast<size_t>(i)]) {
       help.lines.push_back({x + kLabelColumns * m * px, y, text, false});
       y += line;

@@ -8,6 +8,7 @@ find_package(Freetype)  # optional: crisp Greek text; without it GLUT's stroke f
 add_executable(walk-preview
   walk_preview.cpp
   window.cpp
+  glut_keys.cpp
   gl_context.cpp
   snapshot.cpp
   video.cpp

@@ -17,6 +17,7 @@
 #include "preview/gl/snapshot.h"
 #include "preview/gl/video.h"
 #include "preview/gl/window.h"
+#include "preview/keys.h"
 #include "preview/options.h"
 #include "preview/render_launcher.h"
 #include "preview/status_json.h"
@@ -61,8 +62,8 @@ int run(int argc, char** argv) {
   const std::vector<std::string> keys =
       options.keys.empty() ? std::vector<std::string>{} : parse_key_list(options.keys);
   const bool keys_draw = std::any_of(keys.begin(), keys.end(), [](const std::string& key) {
-    const auto action = action_for_key(key);
-    return action == Action::Screenshot || action == Action::Render;
+    const Key* pressed = find_key(key);
+    return pressed && pressed->draws;
   });
   // --video: ffmpeg and the target checked (and its temporary made) before any display.
   std::optional<VideoOutput> video;

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "preview/gl/frame_draw.h"
+#include "preview/gl/glut_keys.h"
 #include "preview/gl/offscreen.h"
 #include "preview/gl/snapshot.h"
 #include "preview/render_launcher.h"
@@ -77,7 +78,7 @@ void on_mouse(int button, int button_state, int x, int y) {
     } else if (const auto click = param_click(layout, x, y)) {
       step_param(w.state, click->index, direction);
     } else if (!layout.params.rect.contains(x, y)) {
-      apply(w.state, direction > 0 ? Action::ZoomIn : Action::ZoomOut);
+      zoom(w.state, direction);
     }
     glutPostRedisplay();
   } else if (button == GLUT_LEFT_BUTTON) {
@@ -88,7 +89,7 @@ void on_mouse(int button, int button_state, int x, int y) {
         step_param(w.state, click->index, click->direction);
       } else {
         w.state.params.select(click->index);
-        apply(w.state, Action::TypeParam);
+        start_typing(w.state);
       }
       glutPostRedisplay();
       return;

@@ -22,15 +22,15 @@ double value_of(const ViewState& state, const char* name) {
   return walk::written_value(*walk::find_param(name), state.session.spec().params);
 }
 void select(ViewState& state, const char* name) {
-  apply(state, Action::ToggleParams);
-  while (std::string(state.params.spec().name) != name) apply(state, Action::NextParam);
+  press(state, "e");
+  while (std::string(state.params.spec().name) != name) press(state, "tab");
 }
 }  // namespace
 
 TEST_CASE("Tab visits every parameter of param_specs(), c1, c2 and the fall's included",
           "[params]") {
   ViewState state = stick();
-  apply(state, Action::ToggleParams);
+  press(state, "e");
   std::set<std::string> seen;
   for (size_t i = 0; i < walk::param_specs().size(); ++i) {
     seen.insert(state.params.spec().name);
@@ -138,16 +138,16 @@ TEST_CASE("a parameter the gait does not use changes nothing, and the notice say
 
   // F2 in a natural walk: θ₁ is the seed's, so the notice says the walk does not use it.
   ViewState state = stick();
-  apply(state, Action::ToggleGait);
+  press(state, "g");
   REQUIRE(state.session.spec().gait == walk::Gait::Natural);
-  apply(state, Action::Theta1Up);
+  press(state, "f2");
   CHECK(state.notice.find("does not use it") != std::string::npos);
   CHECK(state.notice.find("froude") != std::string::npos);
-  apply(state, Action::ToggleFall);
+  press(state, "f7");
   CHECK(state.notice.find("does not use it") != std::string::npos);
   // Its own parameters say nothing more.
   select(state, "froude");
-  apply(state, Action::ZoomIn);
+  press(state, "+");
   CHECK(state.notice.find("does not use") == std::string::npos);
   CHECK(state.notice.rfind("froude = ", 0) == 0);
 }

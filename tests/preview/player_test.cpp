@@ -59,10 +59,10 @@ TEST_CASE("playback advances speed/dt frames a second") {
 
 TEST_CASE("a refused change keeps the last good walk and says why") {
   ViewState state{Session(monster_walk())};
-  apply(state, Action::NextState);
+  press(state, "n");
   const int frame = state.player.frame();
   // Longer and longer steps: 1.5 m more than the 1 m leg can ever reach.
-  for (int i = 0; i < 30; ++i) apply(state, Action::StepUp);
+  for (int i = 0; i < 30; ++i) press(state, "f4");
   CHECK(state.notice.rfind("refused: ", 0) == 0);
   const double s = state.session.spec().params.s;
   CHECK(s < 1.0);
@@ -72,10 +72,10 @@ TEST_CASE("a refused change keeps the last good walk and says why") {
 
 TEST_CASE("a re-solve with more frames keeps the state and its fraction") {
   ViewState state{Session(monster_walk())};
-  apply(state, Action::NextState);
-  apply(state, Action::NextState);  // the start of the step state
-  for (int i = 0; i < 10; ++i) apply(state, Action::NextFrame);
-  apply(state, Action::FramesUp);
+  press(state, "n");
+  press(state, "n");  // the start of the step state
+  for (int i = 0; i < 10; ++i) press(state, "right");
+  press(state, "f6");
   REQUIRE(state.session.spec().params.N == 30);
   const walk::Frame& frame = state.frame();
   CHECK(frame.state == walk::StateKind::Step);
@@ -87,16 +87,16 @@ TEST_CASE("a re-solve with more frames keeps the state and its fraction") {
 TEST_CASE("switching figure keeps the parameters the class changed, where they fit") {
   ViewState state{Session(monster_walk())};
   // Nothing changed: the stick person's own defaults.
-  apply(state, Action::FigureStick);
+  press(state, "4");
   CHECK(state.notice == "figure stick");
   CHECK(state.session.spec().params.theta1 == walk::default_params(walk::FigureKind::Stick).theta1);
   // θ₁ up twice (+10°) and more frames on the stick person: the monster walks with them too,
   // on its own body (L = 1 m, not the stick person's 0.43 m).
-  apply(state, Action::Theta1Up);
-  apply(state, Action::Theta1Up);
-  apply(state, Action::FramesUp);
+  press(state, "f2");
+  press(state, "f2");
+  press(state, "f6");
   const walk::Params stick = state.session.spec().params;
-  apply(state, Action::FigureMonster);
+  press(state, "1");
   INFO(state.notice);
   CHECK(state.notice == "figure monster, keeping theta1, N, dt");
   const walk::Params& monster = state.session.spec().params;
@@ -106,10 +106,10 @@ TEST_CASE("switching figure keeps the parameters the class changed, where they f
   CHECK(monster.L == walk::default_params(walk::FigureKind::Monster).L);
   CHECK(state.session.timeline().spec.params.theta1 == stick.theta1);  // the walk shown, too
   // Back to +5° then −5°: not a change, so not carried.
-  apply(state, Action::Theta1Down);
-  apply(state, Action::Theta1Down);
-  apply(state, Action::FramesDown);
-  apply(state, Action::FigureSnowman);
+  press(state, "f1");
+  press(state, "f1");
+  press(state, "f5");
+  press(state, "3");
   CHECK(state.notice == "figure snowman");
 }
 
@@ -117,10 +117,10 @@ TEST_CASE("a changed step the new figure cannot reach falls back to its defaults
   ViewState state{Session(monster_walk())};
   // s = 0.6 m: within the monster's reach at the end of its fall (1 m legs), beyond the
   // stick person's (0.43 m legs: 2·2L·cos α₁ = 0.53 m).
-  for (int i = 0; i < 2; ++i) apply(state, Action::StepUp);
+  for (int i = 0; i < 2; ++i) press(state, "f4");
   REQUIRE(state.notice.rfind("refused", 0) != 0);
   REQUIRE(state.session.spec().params.s == Approx(0.6));
-  apply(state, Action::FigureStick);
+  press(state, "4");
   INFO(state.notice);
   CHECK(state.session.spec().figure == walk::FigureKind::Stick);
   CHECK(state.session.spec().params.s == walk::default_params(walk::FigureKind::Stick).s);
@@ -137,8 +137,8 @@ TEST_CASE("fewer or more frames keep the time a state takes, at every figure's d
     spec.params = walk::default_params(figure);
     ViewState state{Session(spec)};
     const double duration = spec.params.N * spec.params.dt;
-    for (Action action : {Action::FramesDown, Action::FramesDown, Action::FramesUp}) {
-      apply(state, action);
+    for (const char* key : {"f5", "f5", "f6"}) {
+      press(state, key);
       INFO(walk::figure_name(figure) << ": " << state.notice);
       CHECK(state.notice.rfind("refused", 0) != 0);
       const walk::Params& p = state.session.spec().params;
@@ -165,16 +165,16 @@ TEST_CASE("a natural walk the seed's walk cannot match is still shown, without b
   ViewState state{Session(spec)};
   CHECK(state.timeline().frames.size() == alone.frames.size());
   CHECK_FALSE(state.session.companion_refused().empty());
-  apply(state, Action::ToggleCompare);
+  press(state, "b");
   CHECK_FALSE(state.compare);  // nothing to compare it with: said, not drawn
   CHECK(state.notice.find("seed's walk cannot walk") != std::string::npos);
 
   // From a walk both can do, b on, then dt = 0.04 s typed: the walk changes, b closes.
   options.sets.clear();
   ViewState both{Session(walk::make_walk_spec(options))};
-  apply(both, Action::ToggleCompare);
+  press(both, "b");
   REQUIRE(both.compare);
-  while (std::string(both.params.spec().name) != "dt") apply(both, Action::NextParam);
+  while (std::string(both.params.spec().name) != "dt") press(both, "tab");
   set_param_text(both, both.params.selected, "0.04");
   CHECK(both.session.spec().params.dt == 0.04);
   CHECK_FALSE(both.compare);
@@ -187,7 +187,7 @@ TEST_CASE("m leaves a natural walk exact, and says why", "[controller]") {
   options.gait = "natural";
   ViewState state{Session(walk::make_walk_spec(options))};
   const size_t frames = state.timeline().frames.size();
-  apply(state, Action::ToggleIkMode);
+  press(state, "m");
   // Still the natural walk (the seed's walk beside it has other frames), still exact.
   CHECK(state.timeline().spec.gait == walk::Gait::Natural);
   CHECK(state.timeline().frames.size() == frames);
@@ -207,10 +207,10 @@ TEST_CASE("an exact walk that seed IK cannot do is shown; m and b say why", "[co
   REQUIRE_THROWS_AS(walk::solve_walk(seed_ik), walk::InputError);
   ViewState state{Session(spec)};
   CHECK(state.timeline().frames.size() == walk::solve_walk(spec).frames.size());
-  apply(state, Action::ToggleIkMode);
+  press(state, "m");
   CHECK(state.session.spec().ik == walk::IkMode::Exact);
   CHECK(state.notice.find("seed IK cannot walk") != std::string::npos);
-  apply(state, Action::ToggleCompare);
+  press(state, "b");
   CHECK_FALSE(state.compare);
 }
 
@@ -221,8 +221,8 @@ TEST_CASE("F5 and F6 leave a natural walk as it is, and say what sets its frames
   ViewState state{Session(walk::make_walk_spec(options))};
   const walk::Params before = state.session.spec().params;
   const size_t frames = state.timeline().frames.size();
-  for (const Action action : {Action::FramesDown, Action::FramesUp}) {
-    apply(state, action);
+  for (const char* key : {"f5", "f6"}) {
+    press(state, key);
     CHECK(state.session.spec().params.N == before.N);
     CHECK(state.session.spec().params.dt == before.dt);  // F5 had made it 0.025 s
     CHECK(state.timeline().frames.size() == frames);

@@ -38,7 +38,7 @@ ViewState lesson_state(const char* name) {
 }
 
 void go_to_state(ViewState& state, walk::StateKind kind) {
-  while (state.frame().state != kind) apply(state, Action::NextState);
+  while (state.frame().state != kind) press(state, "n");
 }
 
 }  // namespace
@@ -51,14 +51,14 @@ TEST_CASE("lesson 3's State 3 text is shown whole: PgDn reaches its last sentenc
   for (const PanelLine& line : first.lesson.lines) {
     CHECK(line.text.find("\u2026") == std::string::npos);
   }
-  for (int i = 0; i < 40; ++i) apply(state, Action::LessonDown);
+  for (int i = 0; i < 40; ++i) press(state, "pagedown");
   const Layout end = layout_for(state, 1280, 720, kMono);
   CHECK_FALSE(end.lesson.scroll.more_below());
   CHECK(end.lesson.scroll.more_above());
   CHECK(end.lesson.lines.back().text.find("pitched forward by 90\u00b0 \u2212 \u03b1.") !=
         std::string::npos);
   // A new state starts at the top of its own text.
-  apply(state, Action::NextState);
+  press(state, "n");
   CHECK(layout_for(state, 1280, 720, kMono).lesson.scroll.first == 0);
 }
 
@@ -79,7 +79,7 @@ TEST_CASE("every lesson's panel stays inside the window, and every line inside t
             CHECK(kMono(line.text, line.px) <= panel.rect.width - 2 * panel.margin);
           }
         }
-        apply(state, Action::NextState);
+        press(state, "n");
       }
     }
   }
@@ -91,8 +91,8 @@ TEST_CASE("a long refusal is shown whole above the views and covers no part of t
   options.figure = "stick";
   ViewState state{Session(walk::make_walk_spec(options))};
   state.compare = true;
-  apply(state, Action::NextState);
-  for (int i = 0; i < 30; ++i) apply(state, Action::StepUp);  // far beyond the legs' reach
+  press(state, "n");
+  for (int i = 0; i < 30; ++i) press(state, "f4");  // far beyond the legs' reach
   REQUIRE(state.notice.rfind("refused: ", 0) == 0);
   for (const auto& [width, height] : {std::pair{640, 480}, {1280, 720}}) {
     const Layout layout = layout_for(state, width, height, kMono);
@@ -211,7 +211,7 @@ TEST_CASE("seed | exact titles fit their views whole words at a time, even narro
     for (const auto& [width, height] : {std::pair{640, 480}, {1280, 720}, {1920, 1080}}) {
       INFO(width << "x" << height << (panel ? " with the parameter panel" : ""));
       ViewState state{Session(walk::make_walk_spec(options))};
-      apply(state, Action::NextState);
+      press(state, "n");
       state.compare = true;
       state.params.open = panel;
       const Layout layout = layout_for(state, width, height, kMono);
@@ -299,7 +299,7 @@ TEST_CASE("a projector's window with everything on: every part inside, apart, an
         state.plot = true;
         state.compare = true;
         state.params.open = panel;
-        for (int s = 0; s < 5; ++s, apply(state, Action::NextState)) {
+        for (int s = 0; s < 5; ++s, press(state, "n")) {
           INFO(lesson << " at " << width << "x" << height << (panel ? ", panel open" : "")
                       << ", state " << walk::state_name(state.frame().state));
           const Layout layout = layout_for(state, width, height, kMono);
@@ -371,7 +371,7 @@ TEST_CASE("a panel over the HUD's column leaves the HUD's state, frame and equat
       state.compare = compare;
       state.plot = true;
       state.params.open = true;
-      for (int s = 0; s < 5; ++s, apply(state, Action::NextState)) {
+      for (int s = 0; s < 5; ++s, press(state, "n")) {
         const walk::Frame& f = state.frame();
         INFO(lesson << " at " << width << "x" << height << (compare ? " with b" : "") << ", state "
                     << walk::state_name(f.state));
@@ -476,7 +476,7 @@ TEST_CASE("the lesson's panel and the plot share the height at every height down
             CHECK(text.rect.y >= layout.plot_rect.bottom());
           }
           CHECK(layout.plot_rect.y >= layout.views.front().area.bottom());
-          apply(state, Action::NextState);
+          press(state, "n");
         }
       }
     }
@@ -561,7 +561,7 @@ TEST_CASE("a long refusal at a projector's size leaves the views their minimum h
     ViewState state = lesson_state("07-phase2.toml");
     state.plot = true;
     state.compare = true;
-    for (int i = 0; i < 12; ++i) apply(state, Action::StepUp);  // beyond the legs' reach
+    for (int i = 0; i < 12; ++i) press(state, "f4");  // beyond the legs' reach
     REQUIRE(state.notice.rfind("refused: ", 0) == 0);
     INFO(width << "x" << height << ": " << state.notice);
     const Layout layout = layout_for(state, width, height, kMono);
@@ -600,9 +600,7 @@ TEST_CASE("the help card at a projector's size: every key and its words inside, 
     }
     // Every key's words, whole and in order.
     std::string expected;
-    for (const KeyBinding& key : key_bindings()) {
-      if (!key.label.empty()) expected += std::string(key.help) + " ";
-    }
+    for (const KeyBinding& key : key_bindings()) expected += std::string(key.help) + " ";
     CHECK(all == expected);
   }
 }

@@ -40,8 +40,10 @@ const std::set<std::string> kNotPressed = {"q", "esc", "s", "r"};
 std::vector<std::string> key_names() {
   std::vector<std::string> names;
   for (const preview::KeyBinding& binding : preview::key_bindings()) {
-    for (std::string_view name : binding.names) {
-      if (name != "," && kNotPressed.count(std::string(name)) == 0) names.emplace_back(name);
+    for (const preview::Key& key : binding.keys) {
+      for (std::string_view name : key.names) {
+        if (name != "," && kNotPressed.count(std::string(name)) == 0) names.emplace_back(name);
+      }
     }
   }
   // A typed value: digits, a point, a sign, an exponent, backspace.
