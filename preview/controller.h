@@ -67,7 +67,7 @@ void nudge_param(ViewState& state, const char* name, const char* label, double d
 void change_frames(ViewState& state, int delta);
 
 // m, b, g and F7: exact / seed IK, the companion walk beside this one, the seed's / the
-// natural gait, the quadratic / pendulum fall; each refused with a notice saying why.
+// natural gait, the quadratic / pendulum fall; when one cannot be done, the notice says why.
 void toggle_ik_mode(ViewState& state);
 void toggle_compare(ViewState& state);
 void toggle_gait(ViewState& state);
