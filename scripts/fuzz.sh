@@ -15,7 +15,7 @@ root=$(pwd)
 seconds=${1:-60}
 shift || true
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(lesson scene solve_args render_args preview_args)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(lesson scene png solve_args render_args preview_args)
 hang_seconds=10  # one input running longer than this is a hang (libFuzzer's -timeout)
 
 cxx=$(command -v clang++-14 || command -v clang++ || true)
@@ -38,7 +38,8 @@ export LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp:print_suppress
 work=$root/build-fuzz/fuzz
 mkdir -p "$work"
 
-# The seeds: the lessons, dumped scenes, typical command lines (one argument a line).
+# The seeds: the lessons, dumped scenes, PNGs of every kind, typical command lines (one
+# argument a line).
 write_seeds() {
   local harness=$1 seeds=$work/$1/seeds
   rm -rf "$seeds" && mkdir -p "$seeds"
@@ -53,6 +54,7 @@ write_seeds() {
           -o "$work/scene/seed.png" --dump-scene "$seeds/still$((i++)).json"
       done
       ;;
+    png) cp tests/fuzz/seeds/png/*.png "$seeds"/ ;;
     *_args)
       local i=0
       while IFS= read -r line; do

@@ -12,6 +12,6 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libopenexr-dev openimageio-tools \
   freeglut3-dev libgl-dev libglu1-mesa-dev libgl1-mesa-dri mesa-utils \
   catch2 libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev libbenchmark-dev liborocos-kdl-dev \
-  librsvg2-dev libcairo2-dev libfreetype-dev fonts-dejavu-core zlib1g-dev hyperfine \
+  librsvg2-dev libcairo2-dev libfreetype-dev fonts-dejavu-core libspng-dev hyperfine \
   clang-format clang-tidy clang libclang-rt-14-dev \
   xvfb xauth ffmpeg python3 >/dev/null

@@ -1,5 +1,5 @@
 // The entry points of walk_image_codec.so, the module that encodes and decodes EXR images
-// with OpenEXR. PNG needs no module (solver/io/image_file.h encodes it with zlib), so
+// with OpenEXR. PNG needs no module (solver/io/image_file.h encodes it with libspng), so
 // walk-render does not link OpenEXR: image_io.cpp loads the module (LoadableModule) only
 // when an EXR is written or read, and a PNG-only run never maps it. (The module wrote
 // through OpenImageIO once, whose ~260 shared libraries took 0.35–0.4 s to load.) A C interface, so

@@ -243,12 +243,52 @@ std::optional<std::string> file_bytes(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-std::unique_ptr<AtomicFile> srgb8_file(const std::string& path, int width, int height,
-                                       const std::vector<uint8_t>& rgb, const Metadata& metadata) {
-  // PNG without OpenImageIO: loading it cost more than a small still takes to render.
-  if (format_of(path) == ImageFormat::Png) {
-    return write_checked_png(path, width, height, rgb, png_text_of(metadata));
+// PNG, without a module: libspng loads in well under a millisecond, and OpenImageIO, which
+// wrote it once, cost more than a small still takes to render.
+std::unique_ptr<AtomicFile> png_srgb8(const std::string& path, int width, int height,
+                                      const std::vector<uint8_t>& rgb, const Metadata& metadata) {
+  return write_checked_png(path, width, height, rgb, png_text_of(metadata));
+}
+
+std::unique_ptr<AtomicFile> png_image(const std::string& path, const Image& image,
+                                      const ToneSettings& tone, const Metadata& metadata) {
+  return png_srgb8(path, image.width, image.height, to_srgb8(image, tone), metadata);
+}
+
+std::optional<PngImage> png_of(const std::string& path, bool pixels) {
+  const std::optional<std::string> bytes = file_bytes(path);
+  if (!bytes) return std::nullopt;
+  return decode_png(*bytes, nullptr, pixels);
+}
+
+std::optional<Metadata> png_metadata(const std::string& path) {
+  std::optional<PngImage> png = png_of(path, false);
+  if (!png) return std::nullopt;
+  return metadata_of_png(std::move(png->text));
+}
+
+// Every chunk whole, each CRC right, every pixel inflated, up to IEND.
+bool png_reads_whole(const std::string& path) {
+  return png_of(path, true).has_value();
+}
+
+std::optional<std::vector<uint8_t>> png_read_srgb8(const std::string& path, int* width,
+                                                   int* height) {
+  std::optional<PngImage> png = png_of(path, true);
+  if (!png) return std::nullopt;
+  *width = png->width;
+  *height = png->height;
+  const size_t count = size_t(png->width) * size_t(png->height), n = size_t(png->channels);
+  if (n == 3) return std::move(png->pixels);
+  std::vector<uint8_t> rgb(count * 3);  // an alpha channel dropped
+  for (size_t i = 0; i < count; ++i) {
+    for (size_t c = 0; c < 3; ++c) rgb[i * 3 + c] = png->pixels[i * n + c];
   }
+  return rgb;
+}
+
+std::unique_ptr<AtomicFile> exr_srgb8(const std::string& path, int width, int height,
+                                      const std::vector<uint8_t>& rgb, const Metadata& metadata) {
   Layout layout;  // an EXR of 8-bit values (stored as halves)
   layout.width = width;
   layout.height = height;
@@ -256,12 +296,10 @@ std::unique_ptr<AtomicFile> srgb8_file(const std::string& path, int width, int h
   return write_checked(path, layout, rgb.data());
 }
 
-std::unique_ptr<AtomicFile> image_file(const std::string& path, const Image& image,
-                                       const ToneSettings& tone, const Metadata& metadata) {
-  if (format_of(path) == ImageFormat::Png) {
-    return srgb8_file(path, image.width, image.height, to_srgb8(image, tone), metadata);
-  }
-  // EXR: colour, then the auxiliary layers under their conventional names.
+// EXR: colour, then the auxiliary layers under their conventional names; linear, so the
+// tone map is not applied.
+std::unique_ptr<AtomicFile> exr_image(const std::string& path, const Image& image,
+                                      const ToneSettings& /*tone*/, const Metadata& metadata) {
   constexpr int kChannels = 10;
   Layout layout;
   layout.width = image.width;
@@ -284,13 +322,91 @@ std::unique_ptr<AtomicFile> image_file(const std::string& path, const Image& ima
   return write_checked(path, layout, pixels.data());
 }
 
+std::optional<Metadata> exr_metadata(const std::string& path) {
+  Decoded decoded = decode(path, false, -1, false);
+  if (decoded.status != kWalkImageRead) return std::nullopt;
+  return std::move(decoded.metadata);
+}
+
+// A short file is an answer here, not an error to report.
+bool exr_reads_whole(const std::string& path) {
+  return decode(path, true, -1, true).status == kWalkImageRead;
+}
+
+// Channels 0–2 whatever the file has (an alpha channel is dropped).
+std::optional<std::vector<uint8_t>> exr_read_srgb8(const std::string& path, int* width,
+                                                   int* height) {
+  Decoded decoded = decode(path, true, 3, false);
+  if (decoded.status != kWalkImageRead) return std::nullopt;
+  *width = decoded.width;
+  *height = decoded.height;
+  return std::vector<uint8_t>(decoded.pixels.begin(), decoded.pixels.end());
+}
+
+// OpenEXR's library and thread pool, loaded to write an EXR (OpenImageIO's took 130 MB).
+constexpr double kExrLibraryBytes = 2e6;
+
+constexpr ImageCodec kCodecs[] = {
+    {"png", ".png", false, 0.0, png_image, png_srgb8, png_metadata, png_reads_whole,
+     png_read_srgb8},
+    {"exr", ".exr", true, kExrLibraryBytes, exr_image, exr_srgb8, exr_metadata, exr_reads_whole,
+     exr_read_srgb8},
+};
+
 }  // namespace
 
-ImageFormat format_of(const std::string& path) {
+std::span<const ImageCodec> image_codecs() {
+  return kCodecs;
+}
+
+std::vector<std::string> image_format_names() {
+  std::vector<std::string> names;
+  for (const ImageCodec& codec : image_codecs()) names.emplace_back(codec.name);
+  names.emplace_back(kEveryFormat);
+  return names;
+}
+
+const ImageCodec* codec_named(std::string_view name) {
+  for (const ImageCodec& codec : image_codecs()) {
+    if (codec.name == name) return &codec;
+  }
+  return nullptr;
+}
+
+const ImageCodec* find_codec_of(const std::string& path) {
   const std::string ext = lower_extension(path);
-  if (ext == ".png") return ImageFormat::Png;
-  if (ext == ".exr") return ImageFormat::Exr;
-  throw InputError("-o " + path + ": unknown image type '" + ext + "' (allowed: .png, .exr)");
+  for (const ImageCodec& codec : image_codecs()) {
+    if (codec.extension == ext) return &codec;
+  }
+  return nullptr;
+}
+
+const ImageCodec& codec_of(const std::string& path) {
+  if (const ImageCodec* codec = find_codec_of(path)) return *codec;
+  std::string allowed;
+  for (const ImageCodec& codec : image_codecs()) {
+    allowed += (allowed.empty() ? "" : ", ") + std::string(codec.extension);
+  }
+  throw InputError("-o " + path + ": unknown image type '" + lower_extension(path) +
+                   "' (allowed: " + allowed + ")");
+}
+
+std::vector<const ImageCodec*> codecs_of_format(std::string_view format) {
+  std::vector<const ImageCodec*> codecs;
+  for (const ImageCodec& codec : image_codecs()) {
+    if (format == kEveryFormat || codec.name == format) codecs.push_back(&codec);
+  }
+  return codecs;
+}
+
+std::vector<std::string> image_paths(const std::string& path, std::string_view format) {
+  std::vector<std::string> paths{path};
+  if (format != kEveryFormat) return paths;  // a file's extension decides
+  const ImageCodec* own = &codec_of(path);
+  for (const ImageCodec* codec : codecs_of_format(format)) {
+    if (codec != own) paths.push_back(fs::path(path).replace_extension(codec->extension).string());
+  }
+  return paths;
 }
 
 OutputBatch::OutputBatch() = default;
@@ -298,12 +414,12 @@ OutputBatch::~OutputBatch() = default;
 
 void OutputBatch::add_image(const std::string& path, const Image& image, const ToneSettings& tone,
                             const Metadata& metadata) {
-  files_.push_back(image_file(path, image, tone, metadata));
+  files_.push_back(codec_of(path).write_image(path, image, tone, metadata));
 }
 
 void OutputBatch::add_srgb8(const std::string& path, int width, int height,
                             const std::vector<uint8_t>& rgb, const Metadata& metadata) {
-  files_.push_back(srgb8_file(path, width, height, rgb, metadata));
+  files_.push_back(codec_of(path).write_srgb8(path, width, height, rgb, metadata));
 }
 
 void OutputBatch::add_text(const std::string& path, std::string_view text) {
@@ -333,56 +449,17 @@ void write_image(const std::string& path, const Image& image, const ToneSettings
 }
 
 std::optional<Metadata> read_metadata(const std::string& path) {
-  if (lower_extension(path) == ".png") {
-    const std::optional<std::string> bytes = file_bytes(path);
-    if (!bytes) return std::nullopt;
-    PngProblem problem = PngProblem::None;
-    std::optional<PngImage> png = decode_png(*bytes, &problem, false);
-    if (png) return metadata_of_png(std::move(png->text));
-    if (problem == PngProblem::Broken) return std::nullopt;
-  }
-  Decoded decoded = decode(path, false, -1, false);
-  if (decoded.status != kWalkImageRead) return std::nullopt;
-  return std::move(decoded.metadata);
+  const ImageCodec* codec = find_codec_of(path);
+  return codec ? codec->read_metadata(path) : std::nullopt;
 }
 
 bool reads_whole(const std::string& path) {
-  if (format_of(path) == ImageFormat::Png) {
-    // Every chunk whole, each CRC right, up to IEND, and every pixel inflates.
-    const std::optional<std::string> bytes = file_bytes(path);
-    if (!bytes) return false;
-    PngProblem problem = PngProblem::None;
-    if (decode_png(*bytes, &problem)) return true;
-    if (problem == PngProblem::Broken) return false;
-  }
-  // A short file is an answer here, not an error to report.
-  return decode(path, true, -1, true).status == kWalkImageRead;
+  return codec_of(path).reads_whole(path);
 }
 
 std::optional<std::vector<uint8_t>> read_srgb8(const std::string& path, int* width, int* height) {
-  if (lower_extension(path) == ".png") {
-    const std::optional<std::string> bytes = file_bytes(path);
-    if (!bytes) return std::nullopt;
-    PngProblem problem = PngProblem::None;
-    if (const std::optional<PngImage> png = decode_png(*bytes, &problem)) {
-      // Channels 0–2 (grey repeated; an alpha channel dropped).
-      *width = png->width;
-      *height = png->height;
-      const size_t count = size_t(png->width) * size_t(png->height), n = size_t(png->channels);
-      std::vector<uint8_t> rgb(count * 3);
-      for (size_t i = 0; i < count; ++i) {
-        for (size_t c = 0; c < 3; ++c) rgb[i * 3 + c] = png->pixels[i * n + (n >= 3 ? c : 0)];
-      }
-      return rgb;
-    }
-    if (problem == PngProblem::Broken) return std::nullopt;
-  }
-  // Channels 0–2 whatever the file has (an alpha channel is dropped).
-  Decoded decoded = decode(path, true, 3, false);
-  if (decoded.status != kWalkImageRead) return std::nullopt;
-  *width = decoded.width;
-  *height = decoded.height;
-  return std::vector<uint8_t>(decoded.pixels.begin(), decoded.pixels.end());
+  const ImageCodec* codec = find_codec_of(path);
+  return codec ? codec->read_srgb8(path, width, height) : std::nullopt;
 }
 
 }  // namespace walk::rt

@@ -98,8 +98,9 @@ std::vector<std::string> JobContext::outputs(const std::string& folder, int numb
   char name[32];
   std::snprintf(name, sizeof name, "frame_%04d", number);
   std::vector<std::string> paths;
-  if (options.format != "exr") paths.push_back((fs::path(folder) / name).string() + ".png");
-  if (options.format != "png") paths.push_back((fs::path(folder) / name).string() + ".exr");
+  for (const ImageCodec* codec : codecs_of_format(options.format)) {
+    paths.push_back((fs::path(folder) / name).string() + std::string(codec->extension));
+  }
   return paths;
 }
 
@@ -115,7 +116,7 @@ std::string JobContext::single_output(const std::string& fallback) const {
   if (fs::is_directory(path, ec)) {
     path = (fs::path(path) / fs::path(fallback).filename()).string();
   }
-  format_of(path);  // throws for an unknown extension
+  codec_of(path);  // throws for an unknown extension
   return path;
 }
 

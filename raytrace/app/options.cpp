@@ -4,6 +4,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "raytrace/app/image_io.h"
 #include "solver/cli/option_checks.h"
 #include "solver/model/enum_names.h"
 #include "solver/model/input_error.h"
@@ -125,7 +126,7 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
   app.add_option("-o,--output", o.output, "output file (still, strip) or folder");
   check_name(
       app.add_option("--format", o.format, "image format in folders (a file's extension decides)"),
-      {"png", "exr", "both"}, "format")
+      image_format_names(), "format")
       ->capture_default_str();
   app.add_option("--dump-scene", o.dump_scene, "write the frame's scene as JSON (docs/render.md)");
   app.add_option("--scene", o.scene,

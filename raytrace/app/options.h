@@ -63,7 +63,7 @@ struct RenderOptions {
   std::string dump_scene;
   std::string scene;  // --scene FILE.json: render this dumped scene instead of a walk
   std::string video;
-  std::string format = "png";        // png | exr | both
+  std::string format = "png";        // an ImageCodec's name, or kEveryFormat (image_io.h)
   std::optional<FrameRange> frames;  // --frames A-B
   Shard shard;
   bool resume = false;

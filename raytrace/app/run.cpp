@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -126,11 +127,16 @@ void check_writable(const char* option, const std::string& path) {
 }
 
 // The frame number of a frame's temporary, as AtomicFile names it: ".frame_0042.tmp-" +
-// 12 letters or digits + ".png" or ".exr"; nothing for any other name.
+// 12 letters or digits + an image codec's extension; nothing for any other name.
 std::optional<int> frame_of_temporary(const std::string& name) {
-  static const std::regex pattern(R"(\.frame_([0-9]{4,9})\.tmp-[A-Za-z0-9]{12}\.(png|exr))");
+  static const std::regex pattern(R"(\.frame_([0-9]{4,9})\.tmp-[A-Za-z0-9]{12}(\.[a-z0-9]+))");
   std::smatch m;
   if (!std::regex_match(name, m, pattern)) return std::nullopt;
+  const auto codecs = image_codecs();
+  if (std::none_of(codecs.begin(), codecs.end(),
+                   [&](const ImageCodec& codec) { return codec.extension == m[2].str(); })) {
+    return std::nullopt;
+  }
   return std::stoi(m[1].str());
 }
 
@@ -142,12 +148,11 @@ constexpr auto kStaleTemporaryAge = std::chrono::minutes(10);
 // measured with /usr/bin/time's peak RSS of a 2000x2000 still less a 32x18 one's: at
 // --noise 0 to PNG 137 B a pixel (the renderer's sums, 88 B, and the Image's layers, 44 B,
 // at once); adaptively 57 B more (the half-buffers and their scratch); to EXR some 12 B a
-// pixel less than to PNG (the encoding now streams to the file), and OpenEXR's library
-// and thread pool 2 MB (OpenImageIO's took 130 MB). A scene file of 100 000 spheres took 170 MB
+// pixel less than to PNG (the encoding now streams to the file), and each codec's library
+// what its row says (ImageCodec::library_bytes). A scene file of 100 000 spheres took 170 MB
 // more than one of 20.
 constexpr double kFilmBytesPerPixel = 140;     // --noise 0, either format
 constexpr double kAdaptiveBytesPerPixel = 60;  // --noise > 0 (the default)
-constexpr double kExrLibraryBytes = 2e6;       // OpenEXR, loaded to write an EXR
 constexpr double kBytesPerPrimitive = 2000;    // the JSON document, its positions, the BVH
 
 // What this machine can give: MemAvailable, or WALK_RENDER_MEMORY_MB when that is lower
@@ -183,8 +188,8 @@ void Run::check_memory(const std::vector<ImageJob>& jobs) const {
   if (jobs.empty()) return;
   const double available = available_bytes();
   if (available <= 0.0) return;
-  bool exr = false;
-  for (const std::string& path : jobs.front().paths) exr |= format_of(path) == ImageFormat::Exr;
+  double libraries = 0.0;
+  for (const std::string& path : jobs.front().paths) libraries += codec_of(path).library_bytes;
   const double pixels = double(ctx_.width) * ctx_.height;
   size_t primitives = 0;
   if (file_) {
@@ -193,7 +198,7 @@ void Run::check_memory(const std::vector<ImageJob>& jobs) const {
   }
   const bool adaptive = options_.noise_target > 0.0f;
   const double needed = pixels * (kFilmBytesPerPixel + (adaptive ? kAdaptiveBytesPerPixel : 0.0)) +
-                        (exr ? kExrLibraryBytes : 0.0) + double(primitives) * kBytesPerPrimitive;
+                        libraries + double(primitives) * kBytesPerPrimitive;
   if (needed <= available) return;
   throw InputError(
       "--size " + std::to_string(ctx_.width) + "x" + std::to_string(ctx_.height) +
@@ -439,10 +444,10 @@ bool Run::render_plate(const ImageJob& job, int position, ProgressBar& bar,
   std::vector<std::string> written;
   for (const std::string& path : job.paths) {
     written.push_back(total.partial ? partial_path(path) : path);
-    if (format_of(path) == ImageFormat::Png) {
-      outputs.add_srgb8(written.back(), layout.width, layout.height, paper.rgb, md);
-    } else {
+    if (codec_of(path).linear) {
       outputs.add_image(written.back(), linear, ToneSettings{options_.exposure}, md);
+    } else {
+      outputs.add_srgb8(written.back(), layout.width, layout.height, paper.rgb, md);
     }
   }
   if (!dump.empty()) {
@@ -461,7 +466,9 @@ bool Run::render_plate(const ImageJob& job, int position, ProgressBar& bar,
 int Run::execute() {
   std::vector<ImageJob> jobs = select(make_jobs());
   if (!options_.video.empty()) {
-    if (options_.format == "exr")
+    // ffmpeg is handed the PNG frames.
+    const std::vector<const ImageCodec*> codecs = codecs_of_format(options_.format);
+    if (std::find(codecs.begin(), codecs.end(), codec_named("png")) == codecs.end())
       throw InputError("--video needs png frames; use --format png or both");
     require_ffmpeg();
   }

@@ -106,12 +106,7 @@ std::vector<ImageJob> strip_jobs(const JobContext& ctx) {
                                           ctx.options.size_given ? ctx.height : 0);
   std::vector<Panel> panels = plate_panels(ctx, frames, layout);
   const std::function<SceneDesc()> first = panels.front().scene;
-  std::vector<std::string> paths{path};
-  if (ctx.options.format == "both") {
-    paths.push_back(fs::path(path)
-                        .replace_extension(format_of(path) == ImageFormat::Png ? ".exr" : ".png")
-                        .string());
-  }
+  std::vector<std::string> paths = image_paths(path, ctx.options.format);
   jobs.push_back({0, first, paths, std::move(panels), layout});
   // The contact sheet: 12 frames evenly in time (where the strip is even in distance),
   // labelled the same way; PNG only, as wide as the strip.

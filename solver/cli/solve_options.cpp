@@ -6,11 +6,27 @@
 #include <iostream>
 #include <vector>
 
+#include "solver/io/bvh.h"
 #include "solver/model/params.h"
 
 namespace walk {
 
 namespace {
+
+constexpr TimelineFormat kTimelineFormats[] = {
+    {"csv", "writing the CSV, frame", to_csv},
+    {"json", "writing the JSON, frame", to_json},
+    {"bvh", "writing the BVH, frame",
+     [](const Timeline& timeline, const WriteProgress& /*progress: one pass, quick*/) {
+       return to_bvh(timeline);
+     }},
+};
+
+std::vector<std::string> timeline_format_names() {
+  std::vector<std::string> names;
+  for (const TimelineFormat& format : kTimelineFormats) names.emplace_back(format.name);
+  return names;
+}
 
 std::string parameter_help() {
   std::string text = "Parameters for --set NAME=VALUE (unit, allowed range, meaning):\n";
@@ -24,6 +40,17 @@ std::string parameter_help() {
 
 }  // namespace
 
+std::span<const TimelineFormat> timeline_formats() {
+  return kTimelineFormats;
+}
+
+const TimelineFormat& timeline_format(std::string_view name) {
+  for (const TimelineFormat& format : kTimelineFormats) {
+    if (format.name == name) return format;
+  }
+  throw InputError("--format: unknown timeline format " + quoted_text(std::string(name)));
+}
+
 std::optional<SolveOptions> parse_solve_options(int argc, char** argv, PlotTypes plot_types) {
   CLI::App app{
       "walk-solve: solve a walk cycle (the seed's IK state machine) and write its timeline.\n"
@@ -34,7 +61,7 @@ std::optional<SolveOptions> parse_solve_options(int argc, char** argv, PlotTypes
   check_name(app.add_option("--format", o.format,
                             "the timeline's format; bvh is for Blender (File > Import > Motion "
                             "Capture)"),
-             {"csv", "json", "bvh"}, "format")
+             timeline_format_names(), "format")
       ->capture_default_str();
   check_not_empty(
       app.add_option("-o,--output", o.output, "output file (default: standard output)"));

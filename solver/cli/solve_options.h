@@ -4,18 +4,36 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 
 #include "solver/cli/lesson_command.h"
 #include "solver/cli/walk_options.h"
+#include "solver/io/export.h"
 #include "solver/model/input_error.h"
 
 namespace walk {
 
+// One format walk-solve writes a timeline in: --format's name for it, its writer, and what
+// a long write's progress bar says. A new format is its writer (solver/io) and a row here.
+struct TimelineFormat {
+  std::string_view name;  // "csv"
+  // The bar's label, "writing the CSV, frame" (a writer without progress shows it at the end).
+  std::string_view progress_label;
+  std::string (*write)(const Timeline& timeline, const WriteProgress& progress);
+};
+
+// Every timeline format, in the order --format lists them; the first is the default.
+std::span<const TimelineFormat> timeline_formats();
+// The row of --format `name` (one parse_solve_options accepted); throws InputError for
+// another.
+const TimelineFormat& timeline_format(std::string_view name);
+
 struct SolveOptions {
   WalkOptions walk;
   LessonCommand lesson;        // its lesson is walk.lesson (one --lesson for both)
-  std::string format = "csv";  // csv, json or bvh
+  std::string format = "csv";  // a timeline_formats() name
   bool format_given = false;
   std::string output;  // -o; empty: standard output
   std::string plot;    // --plot; empty: none

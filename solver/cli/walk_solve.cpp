@@ -13,8 +13,6 @@
 #include "solver/cli/lesson_command.h"
 #include "solver/cli/output_set.h"
 #include "solver/cli/solve_options.h"
-#include "solver/io/bvh.h"
-#include "solver/io/export.h"
 #include "solver/io/gait_compare.h"
 #include "solver/io/plot.h"
 #include "solver/io/progress.h"
@@ -64,15 +62,12 @@ int run(int argc, char** argv) {
     bar.emplace("walk-solve", static_cast<int>(timeline.frames.size()), walk::ProgressStyle::Bar,
                 stderr);
   }
-  const std::string label =
-      std::string("writing the ") + (o.format == "json" ? "JSON" : "CSV") + ", frame";
+  const walk::TimelineFormat& format = walk::timeline_format(o.format);
+  const std::string label(format.progress_label);
   const walk::WriteProgress progress = [&](int frame) {
     if (bar) bar->update(frame, 0.0, label);
   };
-  std::string text = !write_timeline      ? std::string()
-                     : o.format == "json" ? walk::to_json(timeline, progress)
-                     : o.format == "bvh"  ? walk::to_bvh(timeline)
-                                          : walk::to_csv(timeline, progress);
+  std::string text = write_timeline ? format.write(timeline, progress) : std::string();
   if (bar) {
     bar->update(static_cast<int>(timeline.frames.size()) - 1, 1.0, label);
     bar->finish();

@@ -43,7 +43,8 @@ if(RSVG_FOUND AND CAIRO_FOUND)
 endif()
 
 # Image files (image_file.h): walk-render's and walk-preview's, checked on the way to disk;
-# PNG encoded and decoded with zlib (EXR is OpenEXR's, in walk-render's module).
-find_package(ZLIB REQUIRED)
+# PNG encoded and decoded by libspng (EXR is OpenEXR's, in walk-render's module).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 add_library(walk_image_file STATIC image_file.cpp)
-target_link_libraries(walk_image_file PUBLIC walk_io PRIVATE ZLIB::ZLIB)
+target_link_libraries(walk_image_file PUBLIC walk_io PRIVATE PkgConfig::SPNG)

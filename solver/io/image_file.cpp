@@ -1,14 +1,14 @@
 #include "solver/io/image_file.h"
 
-#include <zlib.h>
+#include <spng.h>
 
-#include <array>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <new>
 
 #include "solver/model/input_error.h"
 
@@ -54,172 +54,169 @@ std::unique_ptr<AtomicFile> write_checked(
 
 namespace {
 
-constexpr std::array<unsigned char, 8> kSignature{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-
-void put32(std::string& out, uint32_t v) {
-  for (int shift = 24; shift >= 0; shift -= 8) out += static_cast<char>((v >> shift) & 0xFFu);
-}
-
-uint32_t get32(std::string_view bytes, size_t at) {
-  const auto* b = reinterpret_cast<const unsigned char*>(bytes.data()) + at;
-  return uint32_t(b[0]) << 24 | uint32_t(b[1]) << 16 | uint32_t(b[2]) << 8 | uint32_t(b[3]);
-}
-
-// A chunk: length, type, data, and the CRC-32 of type and data.
-void put_chunk(std::string& out, const char* type, std::string_view data) {
-  put32(out, static_cast<uint32_t>(data.size()));
-  const size_t start = out.size();
-  out.append(type, 4);
-  out.append(data);
-  const auto* typed = reinterpret_cast<const Bytef*>(out.data() + start);
-  put32(out, static_cast<uint32_t>(crc32(0L, typed, static_cast<uInt>(4 + data.size()))));
-}
-
-// Paeth's predictor (PNG spec. 9.4): whichever of left, up, upper-left is nearest a + b − c.
-int paeth(int a, int b, int c) {
-  const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
-  return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
-}
-
-// The predictor of filter `type` for byte i of a row (`prior` is the row above, zeros for
-// the first), `bpp` bytes a pixel, from the unfiltered bytes `row`.
-int predict(int type, const uint8_t* row, const uint8_t* prior, size_t i, size_t bpp) {
-  const int a = i >= bpp ? row[i - bpp] : 0, b = prior[i], c = i >= bpp ? prior[i - bpp] : 0;
-  switch (type) {
-    case 1:
-      return a;
-    case 2:
-      return b;
-    case 3:
-      return (a + b) / 2;
-    case 4:
-      return paeth(a, b, c);
-    default:
-      return 0;
+// One libspng context, freed however the caller leaves.
+struct SpngContext {
+  explicit SpngContext(int flags) : ctx(spng_ctx_new(flags)) {
+    if (!ctx) throw std::bad_alloc();
   }
+  ~SpngContext() { spng_ctx_free(ctx); }
+  SpngContext(const SpngContext&) = delete;
+  SpngContext& operator=(const SpngContext&) = delete;
+  spng_ctx* ctx;
+};
+
+// The largest image decoded: walk-render's largest (16384 x 16384), whose RGBA is 1 GiB.
+constexpr std::uint64_t kMaxDecodedPixels = std::uint64_t(16384) * 16384;
+// Deflate shrinks data at most some 1032 to 1: a file whose pixels need more bytes than
+// that is refused before anything is allocated for them.
+constexpr std::uint64_t kMaxDeflateRatio = 1032;
+
+// Samples a pixel of PNG colour type `colour` (a palette index is one).
+int samples_of(std::uint8_t colour) {
+  switch (colour) {
+    case SPNG_COLOR_TYPE_TRUECOLOR:
+      return 3;
+    case SPNG_COLOR_TYPE_GRAYSCALE_ALPHA:
+      return 2;
+    case SPNG_COLOR_TYPE_TRUECOLOR_ALPHA:
+      return 4;
+    default:
+      return 1;
+  }
+}
+
+// Why a header's pixels cannot be decoded from `file_size` bytes, or "" when they can.
+std::string size_refusal(const spng_ihdr& ihdr, std::size_t file_size) {
+  const std::string size = std::to_string(ihdr.width) + "x" + std::to_string(ihdr.height);
+  if (std::uint64_t(ihdr.width) * ihdr.height > kMaxDecodedPixels) {
+    return size + " pixels, more than " + std::to_string(kMaxDecodedPixels) + " (16384x16384)";
+  }
+  // Each row: its filter byte, then its samples packed (interlacing adds a little).
+  const std::uint64_t row_bits =
+      std::uint64_t(ihdr.width) * samples_of(ihdr.color_type) * ihdr.bit_depth;
+  const std::uint64_t filtered = (row_bits + 7) / 8 * ihdr.height + ihdr.height;
+  if (filtered > kMaxDeflateRatio * file_size) {
+    return size + " pixels cannot fit in its " + std::to_string(file_size) + " bytes";
+  }
+  return "";
+}
+
+// The last chunk of every PNG, whole: no data, so always the same CRC.
+constexpr std::string_view kIend("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+
+// A decoding step's error as one line.
+std::string spng_error(int status) {
+  return status == SPNG_EOF || status == SPNG_IO_EOF ? std::string("cut short")
+                                                     : std::string(spng_strerror(status));
 }
 
 }  // namespace
 
 std::string encode_png(int width, int height, const std::vector<uint8_t>& rgb,
                        const PngText& text) {
-  constexpr size_t kBpp = 3;
-  const size_t stride = size_t(width) * kBpp;
-  std::string raw;  // each row: its filter type, then the filtered bytes
-  raw.reserve((stride + 1) * size_t(height));
-  const std::vector<uint8_t> zeros(stride, 0);
-  std::vector<uint8_t> best(stride), trial(stride);
-  for (int y = 0; y < height; ++y) {
-    const uint8_t* row = &rgb[size_t(y) * stride];
-    const uint8_t* prior = y > 0 ? row - stride : zeros.data();
-    // The filter whose output is smallest as signed bytes: the usual heuristic (libpng's).
-    long best_cost = -1;
-    int best_type = 0;
-    for (int type = 0; type <= 4; ++type) {
-      long cost = 0;
-      for (size_t i = 0; i < stride; ++i) {
-        trial[i] = static_cast<uint8_t>(row[i] - predict(type, row, prior, i, kBpp));
-        cost += std::abs(static_cast<int8_t>(trial[i]));
-      }
-      if (best_cost < 0 || cost < best_cost) best_cost = cost, best_type = type, best.swap(trial);
+  SpngContext encoder(SPNG_CTX_ENCODER);
+  spng_set_option(encoder.ctx, SPNG_ENCODE_TO_BUFFER, 1);
+  spng_ihdr ihdr{};
+  ihdr.width = static_cast<std::uint32_t>(width);
+  ihdr.height = static_cast<std::uint32_t>(height);
+  ihdr.bit_depth = 8;
+  ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR;
+  int status = spng_set_ihdr(encoder.ctx, &ihdr);
+  // libspng holds the texts' pointers until it encodes; the keywords it copies.
+  std::vector<std::string> values;
+  std::vector<spng_text> chunks;
+  values.reserve(text.size());
+  for (const auto& [key, value] : text) {
+    spng_text chunk{};
+    if (key.size() >= sizeof chunk.keyword) {
+      throw InputError("the PNG keyword '" + key + "' is longer than 79 characters");
     }
-    raw += static_cast<char>(best_type);
-    raw.append(reinterpret_cast<const char*>(best.data()), stride);
+    std::memcpy(chunk.keyword, key.data(), key.size());
+    chunk.type = SPNG_TEXT;
+    values.push_back(value);
+    chunk.text = values.back().data();
+    chunk.length = value.size();
+    chunks.push_back(chunk);
   }
-  uLongf packed_size = compressBound(static_cast<uLong>(raw.size()));
-  std::string packed(packed_size, '\0');
-  compress2(reinterpret_cast<Bytef*>(packed.data()), &packed_size,
-            reinterpret_cast<const Bytef*>(raw.data()), static_cast<uLong>(raw.size()),
-            Z_DEFAULT_COMPRESSION);
-  packed.resize(packed_size);
-
-  std::string out(reinterpret_cast<const char*>(kSignature.data()), kSignature.size());
-  std::string header;
-  put32(header, static_cast<uint32_t>(width));
-  put32(header, static_cast<uint32_t>(height));
-  header += std::string{8, 2, 0, 0, 0};  // 8 bits, RGB, deflate, adaptive filters, progressive
-  put_chunk(out, "IHDR", header);
-  for (const auto& [key, value] : text) put_chunk(out, "tEXt", key + '\0' + value);
-  put_chunk(out, "IDAT", packed);
-  put_chunk(out, "IEND", "");
+  if (status == 0 && !chunks.empty()) {
+    status = spng_set_text(encoder.ctx, chunks.data(), static_cast<std::uint32_t>(chunks.size()));
+  }
+  if (status == 0) {
+    status =
+        spng_encode_image(encoder.ctx, rgb.data(), rgb.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE);
+  }
+  if (status != 0) throw InputError("the PNG encoder refused it: " + spng_error(status));
+  std::size_t size = 0;
+  void* bytes = spng_get_png_buffer(encoder.ctx, &size, &status);
+  if (!bytes) throw InputError("the PNG encoder refused it: " + spng_error(status));
+  std::string out(static_cast<const char*>(bytes), size);
+  std::free(bytes);  // the buffer is the caller's, from libspng's malloc
   return out;
 }
 
-std::optional<PngImage> decode_png(std::string_view bytes, PngProblem* problem, bool pixels) {
-  PngProblem ignored;
-  PngProblem& why = problem ? *problem : ignored;
-  why = PngProblem::Broken;
-  if (bytes.size() < kSignature.size() ||
-      std::memcmp(bytes.data(), kSignature.data(), kSignature.size()) != 0) {
+std::optional<PngImage> decode_png(std::string_view bytes, std::string* why, bool pixels) {
+  std::string ignored;
+  std::string& reason = why ? *why : ignored;
+  SpngContext decoder(0);
+  // Every chunk's CRC is checked: a damaged text chunk is a damaged file, not one to skip.
+  spng_set_crc_action(decoder.ctx, SPNG_CRC_ERROR, SPNG_CRC_ERROR);
+  // Text chunks (zTXt and iTXt inflate) held to a few MB: our files' text is a few kB.
+  spng_set_chunk_limits(decoder.ctx, bytes.size(), std::size_t(4) << 20);
+  spng_set_png_buffer(decoder.ctx, bytes.data(), bytes.size());
+  PngImage image;
+  spng_ihdr ihdr{};
+  // The header, then every chunk up to the pixels (libspng checks a CRC when it reads on).
+  int status = spng_get_ihdr(decoder.ctx, &ihdr);
+  if (status == 0) status = spng_decode_chunks(decoder.ctx);
+  if (status != 0) {
+    reason = spng_error(status);
     return std::nullopt;
   }
-  PngImage image;
-  int depth = 0, colour = -1, interlace = 0;
-  std::string packed;
-  bool ended = false;
-  for (size_t at = kSignature.size(); at + 12 <= bytes.size();) {
-    const size_t length = get32(bytes, at);
-    // Without pixels, the header and the text before them are the answer: a file cut
-    // short in its pixels still says what made it (--resume reads that first).
-    if (!pixels && bytes.compare(at + 4, 4, "IDAT") == 0) {
-      ended = true;
-      break;
+  image.width = static_cast<int>(ihdr.width);
+  image.height = static_cast<int>(ihdr.height);
+  if (pixels) {
+    reason = size_refusal(ihdr, bytes.size());
+    if (!reason.empty()) return std::nullopt;
+    spng_trns transparency{};
+    const bool alpha = ihdr.color_type == SPNG_COLOR_TYPE_GRAYSCALE_ALPHA ||
+                       ihdr.color_type == SPNG_COLOR_TYPE_TRUECOLOR_ALPHA ||
+                       spng_get_trns(decoder.ctx, &transparency) == 0;
+    const int format = alpha ? SPNG_FMT_RGBA8 : SPNG_FMT_RGB8;
+    image.channels = alpha ? 4 : 3;
+    std::size_t size = 0;
+    status = spng_decoded_image_size(decoder.ctx, format, &size);
+    if (status == 0) {
+      image.pixels.resize(size);
+      status = spng_decode_image(decoder.ctx, image.pixels.data(), size, format,
+                                 alpha ? SPNG_DECODE_TRNS : 0);
     }
-    if (length > bytes.size() - at - 12) return std::nullopt;  // cut short inside it
-    const std::string_view type = bytes.substr(at + 4, 4), data = bytes.substr(at + 8, length);
-    const auto* typed = reinterpret_cast<const Bytef*>(bytes.data() + at + 4);
-    if (crc32(0L, typed, static_cast<uInt>(length + 4)) != get32(bytes, at + 8 + length)) {
+    // The chunks after the pixels, up to IEND: a file cut there is not whole either.
+    if (status == 0) status = spng_decode_chunks(decoder.ctx);
+    if (status != 0) {
+      reason = spng_error(status);
       return std::nullopt;
     }
-    if (type == "IHDR" && length == 13) {
-      image.width = static_cast<int>(get32(data, 0));
-      image.height = static_cast<int>(get32(data, 4));
-      depth = static_cast<unsigned char>(data[8]);
-      colour = static_cast<unsigned char>(data[9]);
-      interlace = static_cast<unsigned char>(data[12]);
-    } else if (type == "tEXt") {
-      const size_t nul = data.find('\0');
-      if (nul != std::string_view::npos) {
-        image.text[std::string(data.substr(0, nul))] = std::string(data.substr(nul + 1));
-      }
-    } else if (type == "IDAT") {
-      packed.append(data);
-    } else if (type == "IEND") {
-      ended = true;
-      break;
+    // libspng stops at IEND's type; its CRC (always the same, its data being empty) is
+    // what shows the file was not cut in its last bytes.
+    if (bytes.rfind(kIend) == std::string_view::npos) {
+      reason = "cut short";
+      return std::nullopt;
     }
-    at += 12 + length;
   }
-  if (!ended || image.width <= 0 || image.height <= 0) return std::nullopt;
-  const int channels_of[7] = {1, 0, 3, 0, 2, 0, 4};
-  image.channels = colour >= 0 && colour <= 6 ? channels_of[colour] : 0;
-  if (depth != 8 || image.channels == 0 || interlace != 0) {
-    why = PngProblem::Unsupported;
+  std::uint32_t count = 0;
+  status = spng_get_text(decoder.ctx, nullptr, &count);
+  if (status == 0 && count > 0) {
+    std::vector<spng_text> chunks(count);
+    status = spng_get_text(decoder.ctx, chunks.data(), &count);
+    for (std::uint32_t i = 0; status == 0 && i < count; ++i) {
+      image.text[chunks[i].keyword] = std::string(chunks[i].text, chunks[i].length);
+    }
+  }
+  if (status != 0 && status != SPNG_ECHUNKAVAIL) {  // no text is no error
+    reason = spng_error(status);
     return std::nullopt;
   }
-  if (pixels) {
-    const size_t bpp = size_t(image.channels), stride = size_t(image.width) * bpp;
-    const size_t expected = (stride + 1) * size_t(image.height);
-    std::vector<uint8_t> raw(expected + 1);  // one spare byte: more data than that is broken
-    uLongf raw_size = static_cast<uLongf>(raw.size());
-    const int status =
-        uncompress(raw.data(), &raw_size, reinterpret_cast<const Bytef*>(packed.data()),
-                   static_cast<uLong>(packed.size()));
-    if (status != Z_OK || raw_size != expected) return std::nullopt;
-    image.pixels.resize(stride * size_t(image.height));
-    const std::vector<uint8_t> zeros(stride, 0);
-    for (int y = 0; y < image.height; ++y) {
-      const uint8_t* in = &raw[size_t(y) * (stride + 1)];
-      const int type = in[0];
-      if (type > 4) return std::nullopt;
-      uint8_t* row = &image.pixels[size_t(y) * stride];
-      const uint8_t* prior = y > 0 ? row - stride : zeros.data();
-      for (size_t i = 0; i < stride; ++i) {
-        row[i] = static_cast<uint8_t>(in[1 + i] + predict(type, row, prior, i, bpp));
-      }
-    }
-  }
-  why = PngProblem::None;
+  reason.clear();
   return image;
 }
 

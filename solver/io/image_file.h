@@ -2,10 +2,10 @@
 // walk-preview's snapshot): the file's bytes written through an AtomicFile with every write
 // checked (a full disk is "no space left writing TARGET (N bytes)"), then read back before
 // it may replace anything; the caller commits it, alone or with the other outputs of its
-// run. PNG is encoded here, with zlib, and read back pixel for pixel; walk-render's EXRs are
-// encoded by OpenEXR in a module (raytrace/app/image_codec_module.h). OpenImageIO, which
-// wrote both once, cost some 260 shared libraries to load, more than a small still takes
-// to render.
+// run. PNG is encoded and decoded by libspng (one small library over zlib, loaded in well
+// under a millisecond) and read back pixel for pixel; walk-render's EXRs are encoded by
+// OpenEXR in a module (raytrace/app/image_codec_module.h). OpenImageIO, which wrote both
+// once, cost some 260 shared libraries to load, more than a small still takes to render.
 #pragma once
 
 #include <cstdint>
@@ -48,27 +48,26 @@ std::unique_ptr<AtomicFile> write_checked(
     const std::function<std::string(const std::string& written)>& read_back);
 
 // 8-bit RGB (`rgb`, top row first) as a PNG: IHDR, one tEXt chunk per `text` entry in key
-// order, IDAT (each row's filter chosen by the least sum of absolute differences, then
-// zlib), IEND. Keywords must be 1–79 Latin-1 characters, the text free of NUL.
+// order, IDAT, IEND. Keywords must be 1–79 Latin-1 characters without a leading, trailing
+// or double space, each text non-empty and free of NUL; throws InputError saying why not.
 std::string encode_png(int width, int height, const std::vector<std::uint8_t>& rgb,
                        const PngText& text = {});
 
-// A PNG's pixels (8 bits a channel) and text.
+// A PNG's pixels (8 bits a channel, whatever depth, palette or interlacing the file has)
+// and text.
 struct PngImage {
-  int width = 0, height = 0, channels = 0;  // 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA
+  int width = 0, height = 0, channels = 0;  // 3 RGB (grey repeated), 4 RGBA (the file has alpha)
   std::vector<std::uint8_t> pixels;         // channels interleaved, top row first
   PngText text;
 };
 
-// Why decode_png returned nothing: a file this decoder does not cover (16-bit, palette,
-// interlaced) is Unsupported, for which a caller may try another reader; a file cut short
-// or damaged (a chunk's CRC, a missing IEND, too few pixels) is Broken.
-enum class PngProblem { None, Unsupported, Broken };
-
-// Decodes a PNG's bytes: every chunk's CRC checked, up to IEND. On failure, nothing, and
-// `problem` (if given) says which kind. Without `pixels`, only the header and the text
-// chunks before the first IDAT (where writers put them), read up to that IDAT.
-std::optional<PngImage> decode_png(std::string_view bytes, PngProblem* problem = nullptr,
+// Decodes a PNG's bytes: every chunk's CRC checked (the text's too), every pixel
+// inflated, up to IEND. On failure, nothing, and `why` (if given) one line saying why ("cut
+// short", "invalid chunk checksum", "4000000000x1 pixels cannot fit in its 80 bytes", …).
+// Without `pixels`, only the header and the text chunks before the first IDAT (where
+// writers put them), read up to that IDAT: a file cut short in its pixels still says what
+// made it (--resume reads that first).
+std::optional<PngImage> decode_png(std::string_view bytes, std::string* why = nullptr,
                                    bool pixels = true);
 
 // write_checked of encode_png's bytes, read back pixel for pixel (and its text).

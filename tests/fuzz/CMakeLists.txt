@@ -1,8 +1,12 @@
 # The readers hostile input reaches, shared by the harnesses and the regression test
 # (tests/CMakeLists.txt runs every saved finding through them in the normal build).
+# feed_png alone, for the PNG harness: the image file reader without the programs.
+add_library(walk_fuzz_png_reader STATIC png_reader.cpp)
+walk_layer(walk_fuzz_png_reader tests/fuzz)
+target_link_libraries(walk_fuzz_png_reader PUBLIC walk_image_file)
 add_library(walk_fuzz_readers STATIC readers.cpp)
 walk_layer(walk_fuzz_readers tests/fuzz)
-target_link_libraries(walk_fuzz_readers PUBLIC walk_cli)
+target_link_libraries(walk_fuzz_readers PUBLIC walk_cli walk_fuzz_png_reader)
 if(WALK_BUILD_RENDER)
   target_link_libraries(walk_fuzz_readers PUBLIC walk_render_app)
 endif()
@@ -26,5 +30,8 @@ if(WALK_FUZZ)
     target_link_libraries(${harness} PRIVATE walk_fuzz_readers)
     target_link_options(${harness} PRIVATE -fsanitize=fuzzer)
   endforeach()
-  add_custom_target(fuzz_harnesses DEPENDS ${harnesses})
+  add_executable(png_fuzz png_fuzz.cpp)
+  target_link_libraries(png_fuzz PRIVATE walk_fuzz_png_reader)
+  target_link_options(png_fuzz PRIVATE -fsanitize=fuzzer)
+  add_custom_target(fuzz_harnesses DEPENDS ${harnesses} png_fuzz)
 endif()

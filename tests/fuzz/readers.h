@@ -18,6 +18,11 @@ bool feed_lesson(std::string_view text, const std::string& scratch_path);
 // The scene reader of walk-render --scene (a --dump-scene file).
 bool feed_scene(std::string_view text);
 
+// The PNG reader (walk::decode_png) that walk-render --resume runs on the files it finds:
+// the header and text alone, then the pixels. A refusal must say why in one line, and what
+// it accepts must be as large as it says; anything else throws std::logic_error.
+bool feed_png(std::string_view bytes);
+
 // A command line, one argument per line of `text` (argv[0] is the program's name). Each
 // parses it as its program does, then turns the walk options into a walk (make_walk_spec),
 // but with --lesson dropped: the lesson loader is fuzzed on its own, and a fuzzed path

@@ -50,6 +50,7 @@ const Harness kHarnesses[] = {
     {"scene", WALK_HAVE_RENDER,
      [](const std::string& text) { return walk::fuzz::feed_scene(text); }},
     {"solve_args", true, [](const std::string& text) { return walk::fuzz::feed_solve_args(text); }},
+    {"png", true, [](const std::string& bytes) { return walk::fuzz::feed_png(bytes); }},
     {"render_args", WALK_HAVE_RENDER,
      [](const std::string& text) { return walk::fuzz::feed_render_args(text); }},
     {"preview_args", WALK_HAVE_PREVIEW,

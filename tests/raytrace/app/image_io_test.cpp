@@ -14,14 +14,19 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <set>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "raytrace/app/image_io.h"
+#include "raytrace/app/options.h"
+#include "solver/io/atomic_file.h"
+#include "solver/model/input_error.h"
 #include "tests/support/shell_run.h"
 
 namespace fs = std::filesystem;
@@ -236,4 +241,113 @@ TEST_CASE("writing an EXR maps OpenEXR's few libraries, not OpenImageIO's hundre
   CHECK_FALSE(has("libOpenImageIO"));
   INFO(before.size() << " libraries before the first EXR, " << after.size() << " after");
   CHECK(after.size() <= before.size() + 12);
+}
+
+namespace {
+
+// walk-render --help, as parse_options prints it.
+std::string render_help() {
+  std::vector<std::string> words{"walk-render", "--help"};
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  std::ostringstream captured;
+  std::streambuf* saved = std::cout.rdbuf(captured.rdbuf());
+  const auto parsed = walk::rt::parse_options(static_cast<int>(argv.size()), argv.data());
+  std::cout.rdbuf(saved);
+  CHECK_FALSE(parsed.has_value());
+  return captured.str();
+}
+
+std::string upper(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("image codecs: each extension and name finds its row, --format both every row") {
+  const auto codecs = walk::rt::image_codecs();
+  REQUIRE(codecs.size() >= 2);
+  std::set<std::string_view> names, extensions;
+  for (const walk::rt::ImageCodec& codec : codecs) {
+    INFO(codec.name);
+    names.insert(codec.name);
+    extensions.insert(codec.extension);
+    CHECK(&walk::rt::codec_of("out/a" + std::string(codec.extension)) == &codec);
+    CHECK(&walk::rt::codec_of("A" + upper(codec.extension)) == &codec);  // any case
+    CHECK(walk::rt::codec_named(codec.name) == &codec);
+    CHECK(walk::rt::codecs_of_format(codec.name) ==
+          std::vector<const walk::rt::ImageCodec*>{&codec});
+    // A one-image driver writes the file -o names, and with --format both the others too.
+    const std::string path = "out/a" + std::string(codec.extension);
+    CHECK(walk::rt::image_paths(path, codec.name) == std::vector<std::string>{path});
+    const std::vector<std::string> every = walk::rt::image_paths(path, walk::rt::kEveryFormat);
+    REQUIRE(every.size() == codecs.size());
+    CHECK(every.front() == path);
+    std::set<const walk::rt::ImageCodec*> seen;
+    for (const std::string& p : every) seen.insert(&walk::rt::codec_of(p));
+    CHECK(seen.size() == codecs.size());
+  }
+  CHECK(names.size() == codecs.size());
+  CHECK(extensions.size() == codecs.size());
+  CHECK(walk::rt::codecs_of_format(walk::rt::kEveryFormat).size() == codecs.size());
+  CHECK(walk::rt::codec_named(walk::rt::kEveryFormat) == nullptr);
+  CHECK(walk::rt::find_codec_of("a.tif") == nullptr);
+  try {
+    walk::rt::codec_of("a.tif");
+    FAIL("a .tif had a codec");
+  } catch (const walk::InputError& e) {
+    CHECK(std::string(e.what()) == "-o a.tif: unknown image type '.tif' (allowed: .png, .exr)");
+  }
+}
+
+TEST_CASE("image codecs: --help's --format set and its -o extensions are the table's rows") {
+  const std::string help = render_help();
+  // "--format TEXT:{png,exr,both}": every codec's name, then both.
+  std::string set;
+  for (const std::string& name : walk::rt::image_format_names())
+    set += (set.empty() ? "" : ",") + name;
+  CHECK(set == "png,exr,both");
+  CHECK(help.find("{" + set + "}") != std::string::npos);
+  // The still's "-o FILE.png|FILE.exr" is written by hand: a codec without a row there, or a
+  // row without its codec, fails here.
+  const size_t at = help.find("-o FILE.");
+  REQUIRE(at != std::string::npos);
+  const std::string files = help.substr(at + 3, help.find(' ', at + 3) - at - 3);
+  std::string expected;
+  for (const walk::rt::ImageCodec& codec : walk::rt::image_codecs()) {
+    expected += (expected.empty() ? "FILE" : "|FILE") + std::string(codec.extension);
+  }
+  CHECK(files == expected);
+}
+
+TEST_CASE("image codecs: every row writes its file and reads it back, pixels and text") {
+  const fs::path folder = fresh_folder("codecs");
+  const int width = 16, height = 8;
+  std::vector<uint8_t> rgb(size_t(width) * height * 3);
+  for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = uint8_t(i * 7 % 256);
+  const walk::rt::Metadata metadata{{"walk:seed", "9"}, {"ImageDescription", "a test"}};
+  for (const walk::rt::ImageCodec& codec : walk::rt::image_codecs()) {
+    INFO(codec.name);
+    const std::string path = (folder / ("a" + std::string(codec.extension))).string();
+    codec.write_srgb8(path, width, height, rgb, metadata)->commit();
+    CHECK(codec.reads_whole(path));
+    int w = 0, h = 0;
+    CHECK(codec.read_srgb8(path, &w, &h) == rgb);
+    CHECK(w == width);
+    CHECK(h == height);
+    const auto back = codec.read_metadata(path);
+    REQUIRE(back.has_value());
+    CHECK(back->at("walk:seed") == "9");
+    CHECK(back->at("ImageDescription") == "a test");
+    CHECK(back->at("Software") == "walk-render");
+    // Cut short, it is not whole, and the top-level readers say so through the row.
+    fs::resize_file(path, fs::file_size(path) / 2);
+    CHECK_FALSE(codec.reads_whole(path));
+    CHECK_FALSE(walk::rt::reads_whole(path));
+    const walk::rt::Image image = pattern();
+    codec.write_image(path, image, {}, metadata)->commit();
+    CHECK(walk::rt::reads_whole(path));
+  }
 }

@@ -3,11 +3,19 @@
 // is written.
 #include "solver/cli/solve_options.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cctype>
+#include <fstream>
 #include <iostream>
+#include <iterator>
+#include <map>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "solver/model/state_machine.h"
 
 namespace {
 
@@ -117,4 +125,46 @@ TEST_CASE("walk-solve writes the timeline unless a lesson, report or plot alone 
   CHECK(walk::writes_timeline(*parse({"--report", "-o", "w.csv"})));
   CHECK(walk::writes_timeline(*parse({"--lesson", "l.toml", "--format", "csv"})));
   CHECK(walk::writes_timeline(*parse({"--plot", "a.svg", "--format", "json"})));
+}
+
+TEST_CASE("timeline formats: --format's set and the documented one are the table's rows") {
+  std::ostringstream out;
+  std::streambuf* const was = std::cout.rdbuf(out.rdbuf());
+  parse({"--help"});
+  std::cout.rdbuf(was);
+  std::string set;
+  for (const walk::TimelineFormat& format : walk::timeline_formats()) {
+    set += (set.empty() ? "" : ",") + std::string(format.name);
+  }
+  CHECK(out.str().find("{" + set + "}") != std::string::npos);
+  // The contract in docs/design.md is written by hand ("[--format csv|json|bvh]"): a format
+  // without a row, or a row the contract does not promise, fails here.
+  std::ifstream design(std::string(WALK_SOURCE_DIR) + "/docs/design.md");
+  const std::string text((std::istreambuf_iterator<char>(design)),
+                         std::istreambuf_iterator<char>());
+  const size_t at = text.find("[--format ");
+  REQUIRE(at != std::string::npos);
+  std::string documented = text.substr(at + 10, text.find(']', at) - at - 10);
+  std::replace(documented.begin(), documented.end(), '|', ',');
+  CHECK(documented == set);
+  CHECK(parse({})->format == walk::timeline_formats().front().name);  // the default
+}
+
+TEST_CASE("timeline formats: each row's writer writes its format, its label names it") {
+  const walk::Timeline timeline = walk::solve_walk(walk::make_walk_spec(walk::WalkOptions{}));
+  const std::map<std::string_view, std::string> starts{
+      {"csv", "frame,step,leg,state,"}, {"json", "{"}, {"bvh", "HIERARCHY"}};
+  for (const walk::TimelineFormat& format : walk::timeline_formats()) {
+    INFO(format.name);
+    REQUIRE(starts.count(format.name) == 1);
+    int last = -1;
+    const std::string written = format.write(timeline, [&](int frame) { last = frame; });
+    CHECK(written.rfind(starts.at(format.name), 0) == 0);
+    CHECK(last < static_cast<int>(timeline.frames.size()));
+    std::string upper(format.name);
+    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    CHECK(format.progress_label == "writing the " + upper + ", frame");
+    CHECK(&walk::timeline_format(format.name) == &format);
+  }
+  CHECK_THROWS_AS(walk::timeline_format("yaml"), walk::InputError);
 }

@@ -5,7 +5,6 @@
 
 #include <sys/mount.h>
 #include <unistd.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -53,6 +52,45 @@ std::vector<std::uint8_t> noise(size_t count) {
     b = static_cast<std::uint8_t>(state >> 24);
   }
   return bytes;
+}
+
+// PNG's CRC-32 (ISO 3309, as the spec's annex D computes it), to build hostile files.
+std::uint32_t crc32_of(std::string_view bytes) {
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (const char c : bytes) {
+    crc ^= static_cast<std::uint8_t>(c);
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return crc ^ 0xFFFFFFFFu;
+}
+
+std::string be32(std::uint32_t v) {
+  return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
+          static_cast<char>(v)};
+}
+
+// A chunk: its length, type, data and CRC.
+std::string chunk(const std::string& type, const std::string& data) {
+  return be32(static_cast<std::uint32_t>(data.size())) + type + data + be32(crc32_of(type + data));
+}
+
+// `png` with its IHDR's fields replaced (and the CRC fixed): a file whole but for them.
+std::string with_header(const std::string& png, std::uint32_t width, std::uint32_t height,
+                        std::uint8_t depth, std::uint8_t colour) {
+  const std::string header = be32(width) + be32(height) +
+                             std::string{static_cast<char>(depth), static_cast<char>(colour)} +
+                             png.substr(26, 3);
+  return png.substr(0, 8) + chunk("IHDR", header) + png.substr(33);
+}
+
+// The refusal `decode_png` gives for `bytes`: one line, not empty. "" when it decodes.
+std::string refusal(const std::string& bytes, bool pixels = true) {
+  std::string why;
+  const bool decoded = walk::decode_png(bytes, &why, pixels).has_value();
+  if (decoded) return "";
+  CHECK_FALSE(why.empty());
+  CHECK(why.find('\n') == std::string::npos);
+  return why;
 }
 
 // The file's pixels as decode_png reads them (checked against an independent decoder,
@@ -129,31 +167,96 @@ open(sys.argv[2], 'wb').write(out)
   }
 }
 
-TEST_CASE("image file: a PNG cut short or damaged is Broken, another kind Unsupported") {
+TEST_CASE("image file: a PNG cut short anywhere is refused in one line") {
   const std::vector<std::uint8_t> rgb = noise(16 * 16 * 3);
   const std::string png = walk::encode_png(16, 16, rgb, {{"k", "v"}});
-  walk::PngProblem problem = walk::PngProblem::None;
-  REQUIRE(walk::decode_png(png, &problem).has_value());
-  CHECK(problem == walk::PngProblem::None);
-  for (const size_t keep : {size_t(8), size_t(40), png.size() / 2, png.size() - 1}) {
+  REQUIRE(refusal(png).empty());
+  for (size_t keep = 0; keep < png.size(); ++keep) {
     INFO("cut to " << keep << " of " << png.size() << " bytes");
-    CHECK_FALSE(walk::decode_png(png.substr(0, keep), &problem).has_value());
-    CHECK(problem == walk::PngProblem::Broken);
+    CHECK_FALSE(refusal(png.substr(0, keep)).empty());
   }
+  // Cut in its pixels, it still says what made it: the header and the text before them.
+  const size_t idat = png.find("IDAT");
+  const std::string cut = png.substr(0, idat + 100);
+  std::string why;
+  const std::optional<walk::PngImage> head = walk::decode_png(cut, &why, false);
+  REQUIRE(head.has_value());
+  CHECK(head->width == 16);
+  CHECK(head->text == walk::PngText{{"k", "v"}});
+  CHECK(refusal(cut) == "cut short");
+}
+
+TEST_CASE("image file: a PNG with a wrong CRC, in any chunk, is refused in one line") {
+  const std::string png = walk::encode_png(16, 16, noise(16 * 16 * 3), {{"k", "v"}});
+  // The last byte of each chunk's CRC: IHDR's, the text's, IDAT's, IEND's.
+  for (const char* type : {"IHDR", "tEXt", "IDAT", "IEND"}) {
+    INFO(type);
+    const size_t at = png.find(type);
+    REQUIRE(at != std::string::npos);
+    const size_t crc_end =
+        at + 4 +
+        (static_cast<std::uint8_t>(png[at - 1]) | static_cast<std::uint8_t>(png[at - 2]) << 8) + 4;
+    std::string damaged = png;
+    damaged[crc_end - 1] = static_cast<char>(damaged[crc_end - 1] ^ 1);
+    CHECK(refusal(damaged) == "invalid chunk checksum");
+  }
+  // A flipped bit in the pixels' compressed bytes: zlib or the CRC, whichever sees it first.
   std::string flipped = png;
-  flipped[png.size() / 2] = static_cast<char>(flipped[png.size() / 2] ^ 1);  // a CRC fails
-  CHECK_FALSE(walk::decode_png(flipped, &problem).has_value());
-  CHECK(problem == walk::PngProblem::Broken);
-  // 16 bits a channel: whole, but not this decoder's (the caller may try another).
-  std::string deep = png;
-  deep[24] = 16;
-  CHECK_FALSE(walk::decode_png(deep, &problem).has_value());
-  CHECK(problem == walk::PngProblem::Broken);  // its IHDR's CRC no longer matches
-  const uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(deep.data() + 12), 17);
-  for (int k = 0; k < 4; ++k)
-    deep[size_t(29 + k)] = static_cast<char>((crc >> (24 - 8 * k)) & 0xFF);
-  CHECK_FALSE(walk::decode_png(deep, &problem).has_value());
-  CHECK(problem == walk::PngProblem::Unsupported);
+  flipped[png.size() / 2] = static_cast<char>(flipped[png.size() / 2] ^ 1);
+  CHECK_FALSE(refusal(flipped).empty());
+}
+
+TEST_CASE("image file: huge dimensions are refused in one line before any pixel is allocated") {
+  const std::string png = walk::encode_png(16, 16, noise(16 * 16 * 3));
+  // More pixels than the largest render, in a file of a few hundred bytes.
+  CHECK(refusal(with_header(png, 100000, 100000, 8, 2)) ==
+        "100000x100000 pixels, more than 268435456 (16384x16384)");
+  // Within that, but more than its bytes could inflate to.
+  CHECK(refusal(with_header(png, 16384, 16384, 8, 2)) ==
+        "16384x16384 pixels cannot fit in its " + std::to_string(png.size()) + " bytes");
+  // PNG's own limit: a side of at most 2^31 - 1.
+  CHECK(refusal(with_header(png, 0x80000000u, 1, 8, 2)) == "invalid image width");
+  CHECK(refusal(with_header(png, 16, 0, 8, 2)) == "invalid image height");
+  // The header alone is still read when the pixels are not asked for.
+  CHECK(refusal(with_header(png, 16384, 16384, 8, 2), false).empty());
+}
+
+TEST_CASE("image file: not a PNG, or a PNG without IHDR or IEND, is refused in one line") {
+  const std::string png = walk::encode_png(4, 4, noise(4 * 4 * 3));
+  CHECK(refusal("") == "cut short");
+  CHECK(refusal("GIF89a: not a PNG at all, though long enough to be one") == "invalid signature");
+  CHECK_FALSE(refusal(png.substr(0, 8) + chunk("IEND", "")).empty());
+  const size_t iend = png.find("IEND") - 4;
+  CHECK(refusal(png.substr(0, iend)) == "cut short");
+  // A bad header field: 16 bits a channel is fine, 7 is not.
+  CHECK(refusal(with_header(png, 4, 4, 7, 2)) == "invalid bit depth");
+}
+
+TEST_CASE("image file: another kind of PNG (grey, 16-bit, with alpha) reads as 8-bit RGB(A)") {
+  // 2 x 1 grey, 16 bits: 0x0000 and 0xFFFF; unfiltered rows, deflate's stored block.
+  const std::string raw = std::string("\0", 1) + std::string("\0\0\xff\xff", 4);
+  const std::string stored = std::string("\x78\x01\x01", 3) + std::string{5, 0, ~5, ~0} + raw;
+  auto adler = [](const std::string& data) {
+    std::uint32_t a = 1, b = 0;
+    for (const char c : data) a = (a + static_cast<std::uint8_t>(c)) % 65521, b = (b + a) % 65521;
+    return b << 16 | a;
+  };
+  const std::string grey = std::string("\x89PNG\r\n\x1a\n", 8) +
+                           chunk("IHDR", be32(2) + be32(1) + std::string{16, 0, 0, 0, 0}) +
+                           chunk("IDAT", stored + be32(adler(raw))) + chunk("IEND", "");
+  std::string why;
+  const std::optional<walk::PngImage> image = walk::decode_png(grey, &why);
+  INFO(why);
+  REQUIRE(image.has_value());
+  CHECK(image->channels == 3);
+  CHECK(image->pixels == std::vector<std::uint8_t>{0, 0, 0, 255, 255, 255});
+  // Grey with alpha: four channels.
+  const std::string ga = with_header(grey, 1, 1, 16, 4);  // 1 pixel of grey 0x0000, alpha 0xFFFF
+  const std::optional<walk::PngImage> alpha = walk::decode_png(ga, &why);
+  INFO(why);
+  REQUIRE(alpha.has_value());
+  CHECK(alpha->channels == 4);
+  CHECK(alpha->pixels == std::vector<std::uint8_t>{0, 0, 0, 255});
 }
 
 TEST_CASE("image file: a file that does not read back is refused, nothing left, the old kept") {
