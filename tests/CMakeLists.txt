@@ -19,7 +19,8 @@ function(walk_add_tests name folder)
     WALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}" WALK_BINARY_DIR="${CMAKE_BINARY_DIR}"
     WALK_SOLVE="$<TARGET_FILE:walk-solve>")
   add_dependencies(${name} walk-solve)
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600)
+  # A case that skipped for a missing tool exits 77 (tests/support/tool_check.h): "Skipped".
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 endfunction()
 
 walk_add_tests(model_tests solver/model LIBS walk_model)
@@ -53,19 +54,39 @@ endif()
 # The layout: the include rules read from the sources, and the build itself refusing a
 # model file that includes an I/O header (and the engine one that includes the model).
 walk_add_tests(layout_tests layout)
-function(walk_layer_probe name source lib expect_failure)
+# walk_layer_probe(NAME SOURCE LIB [MISSING HEADER]): SOURCE compiled against LIB alone must
+# compile, or with MISSING must fail because HEADER is not found (gcc: "HEADER: No such file
+# or directory", clang: "'HEADER' file not found"), not for any other compile error. The
+# probes build in the build folder itself, so they take turns (RESOURCE_LOCK).
+function(walk_layer_probe name source lib)
+  cmake_parse_arguments(P "" "MISSING" "" ${ARGN})
   add_library(${name} OBJECT EXCLUDE_FROM_ALL ${source})
   target_link_libraries(${name} PRIVATE ${lib})
-  add_test(NAME layout:${name}
-           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${name})
-  set_tests_properties(layout:${name} PROPERTIES WILL_FAIL ${expect_failure})
+  if(P_MISSING)
+    string(REGEX REPLACE "([.+])" "\\\\\\1" header "${P_MISSING}")
+    add_test(NAME layout:${name}
+             COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DTARGET=${name}
+                     "-DEXPECT=${header}'?:? (No such file or directory|file not found)"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/expect_compile_error.cmake)
+  else()
+    add_test(NAME layout:${name}
+             COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${name})
+  endif()
+  set_tests_properties(layout:${name} PROPERTIES RESOURCE_LOCK walk_build_folder)
 endfunction()
-walk_layer_probe(probe_model_includes_model layout/probes/model_includes_model.cpp walk_model FALSE)
-walk_layer_probe(probe_model_includes_io layout/probes/model_includes_io.cpp walk_model TRUE)
+walk_layer_probe(probe_model_includes_model layout/probes/model_includes_model.cpp walk_model)
+walk_layer_probe(probe_model_includes_io layout/probes/model_includes_io.cpp walk_model
+                 MISSING solver/io/export.h)
 if(WALK_BUILD_RENDER)
   walk_layer_probe(probe_engine_includes_model layout/probes/engine_includes_model.cpp
-                   walk_raytrace TRUE)
+                   walk_raytrace MISSING solver/model/timeline.h)
 endif()
+# The check of the check: a probe that fails to compile for another reason (though its
+# error names solver/io/export.h) is not taken for the missing header.
+walk_layer_probe(probe_check_of_the_check layout/probes/model_fails_otherwise.cpp walk_model
+                 MISSING solver/io/export.h)
+set_tests_properties(layout:probe_check_of_the_check PROPERTIES
+                     PASS_REGULAR_EXPRESSION "failed to compile, but not with the expected error")
 
 # Every saved fuzzer finding (tests/fuzz/regressions/<harness>/*) through its reader, in the
 # normal build; the libFuzzer harnesses themselves only with WALK_FUZZ (scripts/fuzz.sh).
