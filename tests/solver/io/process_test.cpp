@@ -134,11 +134,17 @@ TEST_CASE("the input pipe is not inherited by the next child, so end-of-file sti
   const fs::path dir = scratch("pipe-cloexec");
   ChildProcess reader = ChildProcess::start({"cat"}, {"/dev/null"}, ProcessInput::Pipe);
   // A second child started while the pipe is open: if it held the write end, cat would
-  // never see end-of-file and wait() would hang (the sleep outlives the test's wait).
-  ChildProcess sleeper = ChildProcess::start({"sleep", "5"});
+  // never see end-of-file and wait() would hang. The second one lives until its own input
+  // ends, which the test closes only once the first has ended (or, were the first to hang,
+  // until `timeout` ends it 5 s on: then the check of the time fails instead of the suite
+  // hanging). It used to be a `sleep 5`, which held the test's output open, so ctest
+  // waited out all five seconds every run.
+  ChildProcess holder =
+      ChildProcess::start({"timeout", "5", "cat"}, {"/dev/null"}, ProcessInput::Pipe);
   const auto start = std::chrono::steady_clock::now();
   CHECK(reader.wait() == 0);
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(4));
+  CHECK(holder.wait() == 0);  // its input closed: it ends at once, and timeout exits 0
   fs::remove_all(dir);
 }
 
