@@ -23,6 +23,7 @@
 #include "solver/io/image_file.h"
 #include "tests/support/documented_options.h"
 #include "tests/support/shell_run.h"
+#include "tests/support/tool_check.h"
 
 namespace fs = std::filesystem;
 using walk::testing::Documented;
@@ -52,10 +53,7 @@ std::vector<std::string> key_names() {
 }  // namespace
 
 TEST_CASE("walk-preview over random options and keys: a picture or a refusal in one line") {
-  if (!walk::testing::have_command("xvfb-run")) {
-    WARN("skipped: xvfb-run is not installed");
-    return;
-  }
+  if (!walk::testing::have_tools({"xvfb-run"}, "xvfb")) return;
   const std::vector<Documented> options =
       walk::testing::options_of(walk::testing::help_of(kProgram));
   const std::vector<Documented> params =
@@ -120,7 +118,7 @@ TEST_CASE("walk-preview over random options and keys: a picture or a refusal in 
     if (status == 2) {
       ++refused;
       ++reasons[err.substr(0, std::min(err.find_first_of(":=(", 14), err.find('\n')))];
-      CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+      CHECK(walk::testing::is_one_line(err));
       CHECK(err.rfind("walk-preview: ", 0) == 0);
       CHECK_FALSE(fs::exists(shot));
       continue;
@@ -134,7 +132,7 @@ TEST_CASE("walk-preview over random options and keys: a picture or a refusal in 
     CHECK(png->width == sizes[static_cast<size_t>(run)].first);
     CHECK(png->height == sizes[static_cast<size_t>(run)].second);
     // One status line; every number in it finite, the frame inside the walk.
-    CHECK(std::count(out.begin(), out.end(), '\n') == 1);
+    CHECK(walk::testing::is_one_line(out));
     CHECK(out.find("nan") == std::string::npos);
     CHECK(out.find("inf") == std::string::npos);
     const size_t frame = out.find("\"frame\": "), frames = out.find("\"frames\": ");

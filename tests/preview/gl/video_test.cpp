@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "tests/support/shell_run.h"
+#include "tests/support/tool_check.h"
 
 namespace fs = std::filesystem;
 
@@ -102,10 +103,9 @@ void check_interrupted_film(const fs::path& dir, const std::string& env, const s
   CHECK(run.err.find("interrupted; no video written") != std::string::npos);
 }
 
+// What every test here drives: the encoder, its probe, and a display to draw on.
 bool have_tools() {
-  return std::system(
-             "command -v ffmpeg >/dev/null && command -v ffprobe >/dev/null && "
-             "command -v xvfb-run >/dev/null") == 0;
+  return walk::testing::have_tools({"ffmpeg", "ffprobe", "xvfb-run"}, "ffmpeg, xvfb");
 }
 
 }  // namespace
@@ -113,10 +113,7 @@ bool have_tools() {
 TEST_CASE(
     "walk-preview --video writes an H.264 mp4 and a GIF with one frame per timeline frame at "
     "1/dt") {
-  if (!have_tools()) {
-    WARN("skipped: ffmpeg, ffprobe or xvfb-run is not installed");
-    return;
-  }
+  if (!have_tools()) return;
   const fs::path dir = scratch("films");
   const std::string walk = "--figure stick --steps 1";
   const int frames = timeline_frames(dir, walk);
@@ -144,10 +141,7 @@ TEST_CASE(
 }
 
 TEST_CASE("a GIF's memory does not grow with its frames: the palette is a pass of its own") {
-  if (!have_tools()) {
-    WARN("skipped: ffmpeg, ffprobe or xvfb-run is not installed");
-    return;
-  }
+  if (!have_tools()) return;
   const fs::path dir = scratch("gif-memory");
   // ffmpeg's own peak varies by about 35 MB from run to run whatever the film's length (88 to
   // 123 MB measured for the same 4-step GIF), so the films differ by enough frames (532) that
@@ -193,7 +187,7 @@ TEST_CASE(
     INFO(args << " -> " << run.err);
     CHECK(run.status == 2);
     CHECK(run.err.find(says) != std::string::npos);
-    CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
+    CHECK(walk::testing::is_one_line(run.err));
     CHECK(outputs(dir).empty());
   }
   // Without ffmpeg on PATH: the package to install, and no temporary made.
@@ -210,10 +204,7 @@ TEST_CASE(
 }
 
 TEST_CASE("Ctrl-C during --video exits 130 and leaves neither the video nor its temporary") {
-  if (!have_tools()) {
-    WARN("skipped: ffmpeg, ffprobe or xvfb-run is not installed");
-    return;
-  }
+  if (!have_tools()) return;
   const fs::path dir = scratch("interrupted");
   check_interrupted_film(dir, "", "walk.mp4", ".", "'^\\.walk'");
   CHECK(outputs(dir).empty());
@@ -221,10 +212,7 @@ TEST_CASE("Ctrl-C during --video exits 130 and leaves neither the video nor its 
 }
 
 TEST_CASE("Ctrl-C during a GIF's palette pass leaves no GIF, no temporary and no palette") {
-  if (!have_tools()) {
-    WARN("skipped: ffmpeg, ffprobe or xvfb-run is not installed");
-    return;
-  }
+  if (!have_tools()) return;
   const fs::path dir = scratch("interrupted-gif");
   fs::create_directories(dir / "tmp");
   check_interrupted_film(dir, "TMPDIR=\"$PWD/tmp\" ", "walk.gif", "tmp", "palette");

@@ -69,10 +69,10 @@ TEST_CASE("an EXR holds every value written, bit for bit, as another reader read
   walk::rt::write_image(exr.string(), image, {}, {{"walk:seed", "3"}});
   REQUIRE(walk::rt::reads_whole(exr.string()));
 
-  const fs::path listing = folder / "listing.txt";
-  REQUIRE(std::system(("oiiotool --info -v --dumpdata " + exr.string() + " > " + listing.string())
-                          .c_str()) == 0);
-  std::ifstream in(listing);
+  const walk::testing::ShellRun listing =
+      walk::testing::run_command("oiiotool --info -v --dumpdata " + exr.string());
+  REQUIRE(listing.status == 0);
+  std::istringstream in(listing.out);
   std::string line;
   std::vector<std::string> channels;  // in the order oiiotool prints them
   int pixels = 0;

@@ -20,6 +20,7 @@
 #include "solver/model/input_error.h"
 #include "tests/support/shell_run.h"
 #include "tests/support/signal_wait.h"
+#include "tests/support/tool_check.h"
 
 namespace fs = std::filesystem;
 using walk::rt::read_metadata;
@@ -29,21 +30,11 @@ namespace {
 const std::string kRender = std::string(WALK_BINARY_DIR) + "/walk-render";
 const char* kTiny = " --size 32x18 --spp 1 --noise 0 --steps 1";
 
-struct Outcome {
-  int status;
-  std::string err;
-};
+using Outcome = walk::testing::ShellRun;
+using walk::testing::is_one_line;
 
 Outcome run(const std::string& args, const std::string& env = "") {
-  const fs::path err =
-      fs::temp_directory_path() / ("walk-render-outputs-err-" + std::to_string(getpid()));
-  const std::string command = env + kRender + " " + args + " -q 2>" + err.string() + " >/dev/null";
-  const int raw = std::system(command.c_str());
-  std::ifstream in(err);
-  std::stringstream text;
-  text << in.rdbuf();
-  fs::remove(err);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str()};
+  return walk::testing::run_command(env + kRender + " " + args + " -q");
 }
 
 fs::path fresh_folder(const std::string& name) {
@@ -61,10 +52,6 @@ std::vector<std::string> names_in(const fs::path& folder) {
   }
   std::sort(names.begin(), names.end());
   return names;
-}
-
-size_t lines(const std::string& s) {
-  return static_cast<size_t>(std::count(s.begin(), s.end(), '\n'));
 }
 
 }  // namespace
@@ -102,7 +89,7 @@ TEST_CASE("every output is checked before rendering: one line, exit 2, nothing w
   const Outcome both = run("still --format both -o " + old_png.string() + kTiny);
   CHECK(both.status == 2);
   CHECK(both.err.find("s.exr") != std::string::npos);
-  CHECK(lines(both.err) == 1);
+  CHECK(is_one_line(both.err));
   CHECK(read_bytes(old_png) == old_bytes);  // was replaced, though the EXR failed
 
   const fs::path out = fresh_folder("check-first-out");
@@ -110,7 +97,7 @@ TEST_CASE("every output is checked before rendering: one line, exit 2, nothing w
                            (out / "x.png").string() + kTiny);
   CHECK(dump.status == 2);
   CHECK(dump.err.find("--dump-scene") != std::string::npos);
-  CHECK(lines(dump.err) == 1);
+  CHECK(is_one_line(dump.err));
   CHECK(names_in(out).empty());
 
   // Found only after every frame had rendered, in two lines.
@@ -120,7 +107,7 @@ TEST_CASE("every output is checked before rendering: one line, exit 2, nothing w
   CHECK(video.status == 2);
   CHECK(video.err.find("--video") != std::string::npos);
   CHECK(video.err.find("none") != std::string::npos);
-  CHECK(lines(video.err) == 1);
+  CHECK(is_one_line(video.err));
   CHECK((!fs::exists(out / "t") || fs::is_empty(out / "t")));
 }
 
@@ -137,7 +124,7 @@ TEST_CASE("Ctrl-C on a still keeps the complete image and writes the partial one
   CHECK(m->at("walk:partial") == "1");
   const std::string said = read_bytes(err);
   CHECK(said.find("still.partial.png") != std::string::npos);
-  CHECK(lines(said) == 1);
+  CHECK(is_one_line(said));
 }
 
 TEST_CASE("a run into a folder removes stale frame temporaries of killed runs, and only those") {
@@ -235,12 +222,10 @@ TEST_CASE("onto a full disk: one line 'no space left writing', no temporary, the
        " --size 64x64 --spp 1 --noise 0 --steps 2"},  // two 29 x 32 panels, captioned
       {"sequence --frames 0-0 -o " + (disk.root / "seq").string(), "seq/frame_0000.png"},
   };
-  if (walk::program_exists("ffmpeg")) {
+  if (walk::testing::have_tools({"ffmpeg"}, "ffmpeg")) {
     cases.push_back({"turntable --turntable-frames 2 -o " + (elsewhere / "turn").string() +
                          " --video " + (disk.root / "old.mp4").string(),
                      "old.mp4"});
-  } else {
-    WARN("video onto a full disk skipped: ffmpeg is not on PATH");
   }
   for (const Case& c : cases) {
     INFO("walk-render " << c.args);
@@ -250,7 +235,7 @@ TEST_CASE("onto a full disk: one line 'no space left writing', no temporary, the
     CHECK(o.status != 0);
     CHECK(o.err.rfind("walk-render: no space left writing ", 0) == 0);
     CHECK(o.err.find(c.target) != std::string::npos);
-    CHECK(lines(o.err) == 1);
+    CHECK(is_one_line(o.err));
     CHECK(read_bytes(disk.root / c.target) == old_bytes);
     CHECK(names_in(disk.root) == before);  // no temporary left behind
   }
@@ -266,7 +251,7 @@ TEST_CASE("a job that will not fit in memory is refused before it starts, naming
   // 3.202 GB, to three figures.
   CHECK(big.err.find("--size 4000x4000 needs about 3.2 GB") != std::string::npos);
   CHECK(big.err.find("0.1 GB available") != std::string::npos);
-  CHECK(lines(big.err) == 1);
+  CHECK(is_one_line(big.err));
   CHECK(names_in(folder).empty());
   CHECK(run(std::string("still -o ") + (folder / "small.png").string() + kTiny, cap).status == 0);
 }
@@ -312,7 +297,7 @@ TEST_CASE("an -o the file system refuses is one line and exit 2, not an internal
     CHECK(o.status == 2);  // was 1: "internal error: filesystem error: status: File name too long"
     CHECK(o.err.find("File name too long") != std::string::npos);
     CHECK(o.err.find("internal error") == std::string::npos);
-    CHECK(lines(o.err) == 1);
+    CHECK(is_one_line(o.err));
   }
   CHECK(names_in(folder).empty());
 }

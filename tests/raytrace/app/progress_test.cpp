@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "solver/io/progress.h"
+#include "tests/support/shell_run.h"
 
 using walk::ProgressBar;
 using walk::ProgressStyle;
@@ -80,20 +81,17 @@ TEST_CASE("progress on a terminal is one bar redrawn in place; quiet writes noth
 
 TEST_CASE("walk-render's stderr into a file has progress lines, and none with -q") {
   const std::string render = std::string(WALK_BINARY_DIR) + "/walk-render";
-  const std::filesystem::path folder =
-      std::filesystem::temp_directory_path() / ("walk-render-progress-" + std::to_string(getpid()));
-  std::filesystem::create_directories(folder);
-  const std::string log = (folder / "log").string(), image = (folder / "a.png").string();
+  const std::filesystem::path folder = walk::testing::scratch_folder("walk-render-progress", "log");
+  const std::string image = (folder / "a.png").string();
   const std::string base = render + " still --figure stick --size 32x18 --spp 1 -o " + image;
-  REQUIRE(std::system((base + " 2>" + log).c_str()) == 0);
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::vector<std::string> lines = lines_of(text.str());
+  const walk::testing::ShellRun shown = walk::testing::run_command(base);
+  REQUIRE(shown.status == 0);
+  const std::vector<std::string> lines = lines_of(shown.err);
   REQUIRE(!lines.empty());
   CHECK(lines.back().rfind("walk-render: frame ", 0) == 0);
   CHECK(lines.back().find("(1/1), 100 %") != std::string::npos);
-  REQUIRE(std::system((base + " -q 2>" + log).c_str()) == 0);
-  CHECK(std::filesystem::file_size(log) == 0);
-  std::filesystem::remove_all(folder);
+  const walk::testing::ShellRun quiet = walk::testing::run_command(base + " -q");
+  REQUIRE(quiet.status == 0);
+  CHECK(quiet.err.empty());
+  std::filesystem::remove_all(folder.parent_path());
 }

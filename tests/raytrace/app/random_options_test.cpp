@@ -23,6 +23,7 @@
 
 #include "tests/support/documented_options.h"
 #include "tests/support/shell_run.h"
+#include "tests/support/tool_check.h"
 
 namespace fs = std::filesystem;
 using walk::testing::Documented;
@@ -79,10 +80,7 @@ std::vector<fs::path> files_under(const fs::path& dir) {
 }  // namespace
 
 TEST_CASE("walk-render over random options: whole images or a refusal in one line") {
-  if (!walk::testing::have_command("oiiotool")) {
-    WARN("skipped: oiiotool (openimageio-tools) is not installed");
-    return;
-  }
+  if (!walk::testing::have_tools({"oiiotool"}, "openimageio-tools")) return;
   {
     // The check itself sees what it looks for: NaN and infinity in colour, not in depth.
     const fs::path dir = walk::testing::scratch_folder("walk-render-random", "check");
@@ -154,7 +152,7 @@ TEST_CASE("walk-render over random options: whole images or a refusal in one lin
     if (r.status == 2) {
       ++refused;
       ++reasons[r.err.substr(0, std::min(r.err.find_first_of(":=(", 13), r.err.find('\n')))];
-      CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+      CHECK(walk::testing::is_one_line(r.err));
       CHECK(r.err.rfind("walk-render: ", 0) == 0);
       CHECK(files.empty());
       continue;

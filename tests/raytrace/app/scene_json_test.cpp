@@ -29,26 +29,12 @@ fs::path fresh_folder(const std::string& name) {
   return walk::testing::scratch_folder("walk-scene-json-test", name);
 }
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-struct Outcome {
-  int status;
-  std::string err;
-};
+using Outcome = walk::testing::ShellRun;
+using walk::testing::is_one_line;
+using walk::testing::read_text;
 
 Outcome run(const std::string& args) {
-  const fs::path err =
-      fs::temp_directory_path() / ("walk-scene-json-err-" + std::to_string(getpid()));
-  const std::string command = kRender + " " + args + " -q 2>" + err.string() + " >/dev/null";
-  const int raw = std::system(command.c_str());
-  const std::string text = read_text(err);
-  fs::remove(err);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text};
+  return walk::testing::run_command(kRender + " " + args + " -q");
 }
 
 // The still `walk-render still --figure stick --size 64x36` renders (mid-stride).
@@ -448,7 +434,7 @@ TEST_CASE(
                     0) == 0);
   CHECK(o.err.find("materials[2].roughness is -3, out of range; allowed [0, 1]") !=
         std::string::npos);
-  CHECK(std::count(o.err.begin(), o.err.end(), '\n') == 1);
+  CHECK(is_one_line(o.err));
   CHECK(fs::is_empty(out));
 
   const Outcome missing =
@@ -482,7 +468,7 @@ TEST_CASE("walk-render still --scene with a degenerate camera: exit 2, one line,
       run("still --scene " + scene.string() + " --spp 1 -o " + (out / "x.png").string());
   CHECK(o.status == 2);  // was 134: SIGABRT in Embree's ray validity assertion
   CHECK(o.err.find("camera.up = [1e-30, 0, 0]") != std::string::npos);
-  CHECK(std::count(o.err.begin(), o.err.end(), '\n') == 1);
+  CHECK(is_one_line(o.err));
   CHECK(fs::is_empty(out));
 }
 
@@ -499,7 +485,7 @@ TEST_CASE("walk-render --scene refuses walk and look options and other drivers (
     const Outcome o = run(args);
     CHECK(o.status == 2);
     CHECK(o.err.find("--scene") != std::string::npos);
-    CHECK(std::count(o.err.begin(), o.err.end(), '\n') == 1);
+    CHECK(is_one_line(o.err));
   }
   CHECK_FALSE(fs::exists(dir / "x.png"));
 }

@@ -23,9 +23,7 @@ const std::string kRender = std::string(WALK_BINARY_DIR) + "/walk-render";
 const char* kTiny = " --size 32x18 --spp 1 --noise 0 --steps 1";
 
 int run(const std::string& args) {
-  const std::string command = kRender + " " + args + " -q 2>/dev/null >/dev/null";
-  const int raw = std::system(command.c_str());
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return walk::testing::run_command(kRender + " " + args + " -q").status;
 }
 
 fs::path fresh_folder(const std::string& name) {

@@ -26,21 +26,12 @@ namespace {
 
 const std::string kRender = std::string(WALK_BINARY_DIR) + "/walk-render";
 
-struct Outcome {
-  int status;
-  std::string err;
-};
+using Outcome = walk::testing::ShellRun;
+using walk::testing::is_one_line;
 
-// Runs walk-render with `args` (a shell word list), capturing stderr; `env` prefixes it.
+// Runs walk-render with `args` (a shell word list), capturing its output; `env` prefixes it.
 Outcome run(const std::string& args, const std::string& env = "") {
-  const fs::path err = fs::temp_directory_path() / ("walk-render-err-" + std::to_string(getpid()));
-  const std::string command = env + kRender + " " + args + " -q 2>" + err.string() + " >/dev/null";
-  const int raw = std::system(command.c_str());
-  std::ifstream in(err);
-  std::stringstream text;
-  text << in.rdbuf();
-  fs::remove(err);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str()};
+  return walk::testing::run_command(env + kRender + " " + args + " -q");
 }
 
 fs::path fresh_folder(const std::string& name) {
@@ -127,16 +118,12 @@ TEST_CASE("images carry their parameters; EXR has albedo, normal and depth layer
     CHECK(m->at("walk:partial") == "0");
     CHECK(m->at("walk:params").find("L=") != std::string::npos);
   }
-  const std::string listing = folder.string() + "/listing.txt";
-  REQUIRE(std::system(
-              ("oiiotool --info -v " + (folder / "s.exr").string() + " > " + listing).c_str()) ==
-          0);
-  std::ifstream in(listing);
-  std::stringstream text;
-  text << in.rdbuf();
-  CHECK(text.str().find("albedo.R") != std::string::npos);
-  CHECK(text.str().find("normal.Z") != std::string::npos);
-  CHECK(text.str().find("10 channel") != std::string::npos);
+  const walk::testing::ShellRun listing =
+      walk::testing::run_command("oiiotool --info -v " + (folder / "s.exr").string());
+  REQUIRE(listing.status == 0);
+  CHECK(listing.out.find("albedo.R") != std::string::npos);
+  CHECK(listing.out.find("normal.Z") != std::string::npos);
+  CHECK(listing.out.find("10 channel") != std::string::npos);
 }
 
 TEST_CASE("Ctrl-C writes the image so far, marked partial, and exits 130") {
@@ -185,7 +172,7 @@ TEST_CASE("bad input: one line naming it, exit status 2, nothing written") {
     const Outcome o = run(c.args);
     CHECK(o.status == 2);
     CHECK(o.err.find(c.mentions) != std::string::npos);
-    CHECK(std::count(o.err.begin(), o.err.end(), '\n') == 1);
+    CHECK(is_one_line(o.err));
     CHECK(o.err.rfind("walk-render: ", 0) == 0);
   }
   // ffmpeg missing: said before anything is rendered.
@@ -199,13 +186,9 @@ TEST_CASE("bad input: one line naming it, exit status 2, nothing written") {
 namespace {
 // walk-render --help, the line of `option` and its wrapped continuation.
 std::string help_of(const std::string& option) {
-  const fs::path out = fs::temp_directory_path() / ("walk-render-help-" + std::to_string(getpid()));
-  REQUIRE(std::system((kRender + " --help >" + out.string()).c_str()) == 0);
-  std::ifstream in(out);
-  std::stringstream text;
-  text << in.rdbuf();
-  fs::remove(out);
-  const std::string help = text.str();
+  const walk::testing::ShellRun shown = walk::testing::run_command(kRender + " --help");
+  REQUIRE(shown.status == 0);
+  const std::string help = shown.out;
   const size_t at = help.find("  " + option + " ");
   REQUIRE(at != std::string::npos);
   return help.substr(at, help.find("\n  -", at + 1) - at);

@@ -14,34 +14,24 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/shell_run.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
-  int status = -1;
-  std::string err;
-};
+using Run = walk::testing::ShellRun;
+using walk::testing::is_one_line;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("walk-solve-hostile-" + std::to_string(getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return walk::testing::scratch_folder("walk-solve-hostile", name);
 }
 
 // walk-solve ARGS in `dir`, through bash (for $'...'), with a time limit: a FIFO must not
-// block it.
+// block it. Its output is captured outside `dir`, which holds only what walk-solve wrote.
 Run walk_solve_in(const fs::path& dir, const std::string& args) {
-  const std::string command = "cd '" + dir.string() + "' && timeout 20 bash -c \"" +
-                              std::string(WALK_SOLVE) + " " + args + "\" >/dev/null 2>stderr.txt";
-  const int raw = std::system(command.c_str());
-  std::ifstream in(dir / "stderr.txt");
-  std::stringstream err;
-  err << in.rdbuf();
-  fs::remove(dir / "stderr.txt");
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, err.str()};
+  return walk::testing::run_command("cd '" + dir.string() + "' && timeout 20 bash -c \"" +
+                                    std::string(WALK_SOLVE) + " " + args + "\"");
 }
 
 bool has_control_byte(const std::string& text) {
@@ -81,7 +71,7 @@ TEST_CASE("walk-solve refuses hostile options in one clean line with exit 2 and 
     const Run run = walk_solve_in(dir, args);
     INFO(run.err);
     CHECK(run.status == 2);
-    CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
+    CHECK(is_one_line(run.err));
     CHECK_FALSE(has_control_byte(run.err));
     CHECK(run.err.find(words) != std::string::npos);
     CHECK_FALSE(fs::exists(dir / "out.csv"));

@@ -12,30 +12,17 @@
 
 #include "solver/cli/walk_options.h"
 #include "solver/model/timeline.h"
+#include "tests/support/shell_run.h"
+#include "tests/support/tool_check.h"
 
 namespace {
 
-struct Run {
-  int status;
-  std::string err;
-};
+using Run = walk::testing::ShellRun;
+using walk::testing::is_one_line;
 
-// Runs walk-solve with `args`, stdout to `output_flag`'s file or /dev/null, stderr captured.
+// Runs walk-solve with `args`, capturing its standard output and error.
 Run walk_solve(const std::string& args) {
-  const std::string command = std::string(WALK_SOLVE) + " " + args + " 2>&1 >/dev/null";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe);
-  std::string err;
-  std::array<char, 512> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) err += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err};
-}
-
-int lines(const std::string& text) {
-  int n = 0;
-  for (char c : text) n += c == '\n';
-  return n;
+  return walk::testing::run_command(std::string(WALK_SOLVE) + " " + args);
 }
 
 void check_rejected(const std::string& args, std::initializer_list<const char*> words) {
@@ -44,7 +31,7 @@ void check_rejected(const std::string& args, std::initializer_list<const char*> 
   const Run run = walk_solve(args + " -o " + out.string());
   INFO("walk-solve " << args << "\n -> " << run.err);
   CHECK(run.status == 2);
-  CHECK(lines(run.err) == 1);
+  CHECK(is_one_line(run.err));
   for (const char* word : words) CHECK(run.err.find(word) != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(out));
 }
@@ -127,7 +114,7 @@ TEST_CASE("walk-solve refuses --example and --handout without --lesson") {
 TEST_CASE("walk-solve refuses an unwritable output path and leaves nothing") {
   const Run run = walk_solve("-o /nonexistent-dir/walk.csv");
   CHECK(run.status == 2);
-  CHECK(lines(run.err) == 1);
+  CHECK(is_one_line(run.err));
   CHECK(run.err.find("/nonexistent-dir/walk.csv") != std::string::npos);
 }
 
@@ -174,19 +161,13 @@ TEST_CASE("walk-solve --gait natural keeps the contract's columns and adds the f
   // A figure without arms writes them in the natural block; the monster is refused.
   const Run monster = walk_solve("--figure monster --gait natural -o " + out.string());
   CHECK(monster.status == 2);
-  CHECK(lines(monster.err) == 1);
+  CHECK(is_one_line(monster.err));
 }
 
 namespace {
 // The --help line of `option` and the lines that continue it (CLI11 wraps long ones).
 std::string help_of(const std::string& option) {
-  const std::string command = std::string(WALK_SOLVE) + " --help";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe);
-  std::string help;
-  std::array<char, 512> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) help += buffer.data();
-  pclose(pipe);
+  const std::string help = walk::testing::run_command(std::string(WALK_SOLVE) + " --help").out;
   const size_t at = help.find("  " + option + " ");
   REQUIRE(at != std::string::npos);
   const size_t end = help.find("\n  -", at + 1);
@@ -213,7 +194,7 @@ TEST_CASE("a failing --plot leaves no -o file, and an existing -o file untouched
   // The plot's folder does not exist.
   Run run = walk_solve("-o " + out.string() + " --plot " + (dir / "no" / "p.svg").string());
   CHECK(run.status == 2);
-  CHECK(lines(run.err) == 1);
+  CHECK(is_one_line(run.err));
   CHECK(run.err.find("no/p.svg") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
   // The plot's path is a folder; the old -o file keeps its contents.
@@ -221,7 +202,7 @@ TEST_CASE("a failing --plot leaves no -o file, and an existing -o file untouched
   fs::create_directories(dir / "folder.svg");
   run = walk_solve("-o " + out.string() + " --plot " + (dir / "folder.svg").string());
   CHECK(run.status == 2);
-  CHECK(lines(run.err) == 1);
+  CHECK(is_one_line(run.err));
   std::ifstream in(out);
   std::stringstream text;
   text << in.rdbuf();
@@ -237,15 +218,12 @@ TEST_CASE("a failing --plot leaves no -o file, and an existing -o file untouched
 TEST_CASE("a long walk-solve write shows a bar on a terminal and nothing into a pipe") {
   // 54 301 frames (over the 20 000 that show progress); the JSON at the frame cap took 12 s
   // with nothing on the screen. CSV here, the quicker of the two writers that show it.
-  if (std::system("command -v script >/dev/null") != 0) {
-    WARN("skipped: script (bsdutils) is not installed");
-    return;
-  }
+  if (!walk::testing::have_tools({"script"}, "bsdutils")) return;
   const auto dir = std::filesystem::temp_directory_path() / "walk_cli_test_progress";
   std::filesystem::create_directories(dir);
   const std::string walk = " --figure stick --steps 300 --set N=60 --set dt=0.0083 --format csv";
   const std::string piped = (dir / "piped.csv").string(), tty = (dir / "tty.csv").string();
-  // Into a pipe: standard error stays empty.
+  // Not a terminal (standard error into a file, as into a pipe): it stays empty.
   const Run quiet = walk_solve(walk + " -o " + piped);
   CHECK(quiet.status == 0);
   CHECK(quiet.err.empty());

@@ -11,6 +11,7 @@
 #include "solver/course/lesson.h"
 #include "solver/course/lesson_check.h"
 #include "solver/model/input_error.h"
+#include "tests/support/shell_run.h"
 #include "tests/support/text_file.h"
 
 namespace {
@@ -68,8 +69,7 @@ std::string lift_lesson() {
 }
 
 int run(const std::string& command) {
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return walk::testing::run_command(command).status;
 }
 
 }  // namespace

@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "solver/io/process.h"
+#include "tests/support/shell_run.h"
+#include "tests/support/tool_check.h"
 
 namespace walk {
 namespace {
@@ -55,10 +57,7 @@ struct Targets {
     const fs::path log = dir / "run.log";
     Result result;
     result.status = run_process(argv, {log.string()});
-    std::ifstream in(log);
-    std::stringstream text;
-    text << in.rdbuf();
-    result.output = text.str();
+    result.output = testing::read_text(log);
     fs::remove(log);
     return result;
   }
@@ -84,8 +83,7 @@ bool have(const std::string& program) {
 
 bool one_line_naming(const std::string& output, const std::string& name) {
   return output.find(name) != std::string::npos &&
-         output.find("No space left") != std::string::npos &&
-         output.find('\n') == output.size() - 1;
+         output.find("No space left") != std::string::npos && testing::is_one_line(output);
 }
 
 bool starts_with(const fs::path& file, const std::string& head) {
@@ -162,10 +160,7 @@ TEST_CASE("walk-render still -o onto a device, a link and /dev/full") {
 TEST_CASE("walk-preview --snapshot onto a device, a link and /dev/full") {
   const std::string preview = binary("walk-preview");
   if (!have(preview)) return;
-  if (!program_exists("xvfb-run")) {
-    WARN("xvfb-run is not installed; skipped");
-    return;
-  }
+  if (!testing::have_tools({"xvfb-run"}, "xvfb")) return;
   const Targets t("preview");
   auto with = [&](const fs::path& target) {
     // -n: parallel tests start on different server numbers; -a still finds a free one.

@@ -18,18 +18,16 @@
 #include <vector>
 
 #include "solver/io/process.h"
+#include "tests/support/shell_run.h"
+#include "tests/support/tool_check.h"
 
 namespace walk {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_all(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing::is_one_line;
+using testing::read_text;
 
 // A small tmpfs at a fresh folder, unmounted (lazily, so a failed test never leaves it
 // busy) when the test ends.
@@ -39,7 +37,6 @@ class FullDisk {
     base_ = fs::temp_directory_path() / ("walk-disk-full-" + std::to_string(getpid())) / name;
     fs::remove_all(base_);
     fs::create_directories(base_ / "mnt");
-    logs_ = base_;
     mounted_ = ::mount("tmpfs", mnt().c_str(), "tmpfs", 0, "size=64k") == 0;
     if (!mounted_) reason_ = std::strerror(errno);
   }
@@ -80,26 +77,19 @@ class FullDisk {
     return names;
   }
 
-  struct Result {
-    int status;
-    std::string err;
-  };
-  // Runs `command` (a shell line) with its standard error captured, standard output dropped.
-  Result run(const std::string& command) const {
-    const fs::path err = logs_ / "stderr.log";
-    const int status = run_process({"sh", "-c", command + " 2>'" + err.string() + "' >/dev/null"});
-    return {status, read_all(err)};
-  }
+  using Result = testing::ShellRun;
+  // Runs `command` (a shell line) with its output captured off the full disk.
+  Result run(const std::string& command) const { return testing::run_command(command); }
 
  private:
-  fs::path base_, logs_;
+  fs::path base_;
   bool mounted_ = false;
   std::string reason_;
 };
 
 bool one_line_no_space(const std::string& err, const std::string& name) {
   return err.find(name) != std::string::npos && err.find("No space left") != std::string::npos &&
-         err.find('\n') == err.size() - 1;
+         is_one_line(err);
 }
 
 // walk-solve with `arguments` onto a full disk, the old `target` (under the mount) kept.
@@ -118,7 +108,7 @@ void check_solve_output(const std::string& test, const std::string& target,
   INFO(run.err);
   CHECK(one_line_no_space(run.err, target));
   CHECK(disk.names() == before);  // no temporary left
-  CHECK(read_all(old) == "old " + target);
+  CHECK(read_text(old) == "old " + target);
 }
 
 TEST_CASE("walk-solve's CSV, JSON and BVH onto a full disk: one line, the old file kept",
@@ -146,8 +136,8 @@ TEST_CASE("walk-solve --handout onto a full disk: one line, the old handout kept
   INFO(run.err);
   CHECK(one_line_no_space(run.err, "handout/"));
   CHECK(disk.names() == before);
-  CHECK(read_all(index) == "old handout/index.html");
-  CHECK(read_all(plot) == "old handout/angles.svg");
+  CHECK(read_text(index) == "old handout/index.html");
+  CHECK(read_text(plot) == "old handout/angles.svg");
 
   // A new handout folder that cannot be written is not left behind, empty or half-written.
   const FullDisk::Result fresh = disk.run(std::string(WALK_SOLVE) + " --lesson '" + lesson +
@@ -158,10 +148,11 @@ TEST_CASE("walk-solve --handout onto a full disk: one line, the old handout kept
 
 TEST_CASE("walk-preview --snapshot onto a full disk: one line, the old PNG kept", "[disk-full]") {
   const std::string preview = std::string(WALK_BINARY_DIR) + "/walk-preview";
-  if (!fs::exists(preview) || !program_exists("xvfb-run")) {
-    WARN("walk-preview or xvfb-run is missing; skipped");
+  if (!fs::exists(preview)) {
+    WARN("walk-preview is not built; skipped");
     return;
   }
+  if (!testing::have_tools({"xvfb-run"}, "xvfb")) return;
   const FullDisk disk("png");
   if (!disk.mounted()) return;
   const fs::path old = disk.old_file("snap.png");
@@ -173,12 +164,12 @@ TEST_CASE("walk-preview --snapshot onto a full disk: one line, the old PNG kept"
   CHECK(run.status == 2);
   INFO(run.err);
   CHECK(run.err.find("snap.png") != std::string::npos);
-  CHECK(run.err.find('\n') == run.err.size() - 1);
+  CHECK(is_one_line(run.err));
   // The image writer walk-render uses too (solver/io/image_file.h) names the full disk; it
   // said "does not read back" of the cut file when OIIO wrote it.
   CHECK(run.err.rfind("walk-preview: no space left writing " + old.string() + " (", 0) == 0);
   CHECK(disk.names() == before);
-  CHECK(read_all(old) == "old snap.png");
+  CHECK(read_text(old) == "old snap.png");
 }
 
 }  // namespace
