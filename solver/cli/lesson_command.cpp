@@ -24,9 +24,8 @@ void add_lesson_options(CLI::App& app, LessonCommand& command) {
       ->needs(lesson);
 }
 
-int run_lesson_command(const LessonCommand& command, const Timeline& timeline,
+int run_lesson_command(const LessonCommand& command, const Lesson& lesson, const Timeline& timeline,
                        std::ostream& report) {
-  const Lesson lesson = load_lesson(command.lesson);
   const LessonReport checked = check_lesson(lesson, command.example);
   report << format_report(lesson, checked);
   if (!command.handout.empty()) {

@@ -25,6 +25,8 @@ class App;
 
 namespace walk {
 
+struct Lesson;
+
 struct LessonCommand {
   std::string lesson;   // the lesson file (walk-solve's --lesson)
   std::string example;  // check only this example's id
@@ -35,9 +37,10 @@ struct LessonCommand {
 // (walk_options.h), so that one given without a lesson is bad input (exit 2), not ignored.
 void add_lesson_options(CLI::App& app, LessonCommand& command);
 
-// Runs the checks (and the handout); `timeline` is the walk walk-solve solved. Returns
-// the exit status above.
-int run_lesson_command(const LessonCommand& command, const Timeline& timeline,
+// Runs the checks (and the handout) of `lesson`, the file command.lesson names as walk-solve
+// loaded it once for both its walk and this; `timeline` is the walk walk-solve solved.
+// Returns the exit status above.
+int run_lesson_command(const LessonCommand& command, const Lesson& lesson, const Timeline& timeline,
                        std::ostream& report);
 
 }  // namespace walk

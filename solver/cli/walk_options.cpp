@@ -81,9 +81,15 @@ CLI::Option* add_size_option(CLI::App& app, int& width, int& height, SideLimits 
 }
 
 WalkSpec make_walk_spec(const WalkOptions& options) {
+  if (options.lesson.empty()) return make_walk_spec(options, nullptr);
+  const WalkSpec lesson_walk = load_lesson(options.lesson).walk;
+  return make_walk_spec(options, &lesson_walk);
+}
+
+WalkSpec make_walk_spec(const WalkOptions& options, const WalkSpec* lesson_walk) {
   WalkSpec spec;
-  if (!options.lesson.empty()) {
-    spec = load_lesson(options.lesson).walk;
+  if (lesson_walk != nullptr) {
+    spec = *lesson_walk;
     if (options.figure_given) {
       spec.figure = parse_figure(options.figure);
       spec.params = default_params(spec.figure);
@@ -92,10 +98,11 @@ WalkSpec make_walk_spec(const WalkOptions& options) {
     spec.figure = parse_figure(options.figure);
     spec.params = default_params(spec.figure);
   }
-  if (options.steps_given || options.lesson.empty()) spec.steps = options.steps;
-  if (options.ik_given || options.lesson.empty()) spec.ik = parse_ik_mode(options.ik);
-  if (options.fall_given || options.lesson.empty()) spec.fall = parse_fall_model(options.fall);
-  if (options.gait_given || options.lesson.empty()) spec.gait = parse_gait(options.gait);
+  const bool no_lesson = lesson_walk == nullptr;
+  if (options.steps_given || no_lesson) spec.steps = options.steps;
+  if (options.ik_given || no_lesson) spec.ik = parse_ik_mode(options.ik);
+  if (options.fall_given || no_lesson) spec.fall = parse_fall_model(options.fall);
+  if (options.gait_given || no_lesson) spec.gait = parse_gait(options.gait);
   for (const std::string& assignment : options.sets) {
     const auto equals = assignment.find('=');
     if (equals == std::string::npos || equals == 0) {

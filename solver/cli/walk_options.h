@@ -46,6 +46,11 @@ CLI::Option* add_size_option(CLI::App& app, int& width, int& height, SideLimits 
 // any), then each --set in order. Throws InputError naming the bad option.
 WalkSpec make_walk_spec(const WalkOptions& options);
 
+// The same, with the walk of the lesson --lesson names already loaded (`lesson_walk`, its
+// Lesson::walk; null without --lesson): for a program that reads the lesson for more than
+// its walk, so that it parses the file once.
+WalkSpec make_walk_spec(const WalkOptions& options, const WalkSpec* lesson_walk);
+
 // Every CLI's main(): runs `body`, turning an InputError into its one-line message and exit
 // status 2, and anything unexpected into "internal error" and status 1 — never a crash.
 int guarded_main(const char* program, const std::function<int()>& body);

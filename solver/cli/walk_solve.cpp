@@ -13,6 +13,7 @@
 #include "solver/cli/lesson_command.h"
 #include "solver/cli/output_set.h"
 #include "solver/cli/solve_options.h"
+#include "solver/course/lesson.h"
 #include "solver/io/bvh.h"
 #include "solver/io/export.h"
 #include "solver/io/gait_compare.h"
@@ -54,7 +55,10 @@ int run(int argc, char** argv) {
   }
   if (!parsed) return 0;  // --help
   const walk::SolveOptions& o = *parsed;
-  const walk::WalkSpec spec = walk::make_walk_spec(o.walk);
+  // The lesson file, parsed once: its walk, then its worked examples and handout.
+  std::optional<walk::Lesson> lesson;
+  if (!o.walk.lesson.empty()) lesson = walk::load_lesson(o.walk.lesson);
+  const walk::WalkSpec spec = walk::make_walk_spec(o.walk, lesson ? &lesson->walk : nullptr);
   const walk::Timeline timeline = walk::solve_walk(spec);
   const bool write_timeline = walk::writes_timeline(o);
   // A long write shows a bar on a terminal (a JSON at the frame cap takes ~12 s); into a
@@ -99,8 +103,9 @@ int run(int argc, char** argv) {
               << timeline.max_drift << " L (see the JSON spans for each state)\n";
   }
   int status = 0;
-  if (!o.walk.lesson.empty()) {
-    status = walk::run_lesson_command(o.lesson, timeline, write_timeline ? std::cerr : std::cout);
+  if (lesson) {
+    status = walk::run_lesson_command(o.lesson, *lesson, timeline,
+                                      write_timeline ? std::cerr : std::cout);
   }
   // Last, so that a bad lesson or handout leaves no file either.
   files.write_all();
