@@ -1,5 +1,7 @@
 // walk-solve's bad-input contract: one line naming the parameter, its value and the
 // allowed range; exit status 2; no output file left behind.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include <sys/wait.h>
@@ -26,7 +28,8 @@ Run walk_solve(const std::string& args) {
 }
 
 void check_rejected(const std::string& args, std::initializer_list<const char*> words) {
-  const auto out = std::filesystem::temp_directory_path() / "walk_cli_test_out.csv";
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("walk_cli_test_out-" + std::to_string(getpid()) + ".csv");
   std::filesystem::remove(out);
   const Run run = walk_solve(args + " -o " + out.string());
   INFO("walk-solve " << args << "\n -> " << run.err);
@@ -105,7 +108,8 @@ TEST_CASE("walk-solve rejects unknown figures, modes and step counts") {
 TEST_CASE("walk-solve refuses --example and --handout without --lesson") {
   // Both act on a lesson; without one they would be silently ignored.
   check_rejected("--example rest-height", {"--example", "--lesson"});
-  const auto handout = std::filesystem::temp_directory_path() / "walk_cli_orphan_handout";
+  const auto handout = std::filesystem::temp_directory_path() /
+                       ("walk_cli_orphan_handout-" + std::to_string(getpid()));
   std::filesystem::remove_all(handout);
   check_rejected("--handout " + handout.string(), {"--handout", "--lesson"});
   CHECK_FALSE(std::filesystem::exists(handout));
@@ -119,7 +123,8 @@ TEST_CASE("walk-solve refuses an unwritable output path and leaves nothing") {
 }
 
 TEST_CASE("walk-solve writes the contract's CSV header") {
-  const auto out = std::filesystem::temp_directory_path() / "walk_cli_header.csv";
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("walk_cli_header-" + std::to_string(getpid()) + ".csv");
   const Run run = walk_solve("--steps 1 -o " + out.string());
   REQUIRE(run.status == 0);
   FILE* f = std::fopen(out.c_str(), "r");
@@ -135,7 +140,8 @@ TEST_CASE("walk-solve writes the contract's CSV header") {
 }
 
 TEST_CASE("walk-solve --gait natural keeps the contract's columns and adds the feet's (issue 12)") {
-  const auto out = std::filesystem::temp_directory_path() / "walk_cli_natural.csv";
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("walk_cli_natural-" + std::to_string(getpid()) + ".csv");
   const Run run = walk_solve("--figure stick --gait natural --steps 3 -o " + out.string());
   REQUIRE(run.status == 0);
   FILE* f = std::fopen(out.c_str(), "r");
@@ -187,7 +193,8 @@ TEST_CASE("walk-solve --help shows the defaults and ranges the code uses") {
 
 TEST_CASE("a failing --plot leaves no -o file, and an existing -o file untouched") {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "walk_cli_all_or_none";
+  const fs::path dir =
+      fs::temp_directory_path() / ("walk_cli_all_or_none-" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path out = dir / "walk.csv";
@@ -219,7 +226,8 @@ TEST_CASE("a long walk-solve write shows a bar on a terminal and nothing into a 
   // 54 301 frames (over the 20 000 that show progress); the JSON at the frame cap took 12 s
   // with nothing on the screen. CSV here, the quicker of the two writers that show it.
   if (!walk::testing::have_tools({"script"}, "bsdutils")) return;
-  const auto dir = std::filesystem::temp_directory_path() / "walk_cli_test_progress";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("walk_cli_test_progress-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const std::string walk = " --figure stick --steps 300 --set N=60 --set dt=0.0083 --format csv";
   const std::string piped = (dir / "piped.csv").string(), tty = (dir / "tty.csv").string();

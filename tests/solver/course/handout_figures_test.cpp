@@ -5,6 +5,8 @@
 // lessons derive by hand.
 #include "solver/course/handout_figures.h"
 
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -167,7 +169,8 @@ TEST_CASE("seed mode's drift is plotted against N for the lesson about it", "[ha
 }
 
 TEST_CASE("the handout page shows the pictures it wrote, and only those", "[handout]") {
-  const fs::path tmp = fs::temp_directory_path() / "walk-handout-figures-test";
+  const fs::path tmp =
+      fs::temp_directory_path() / ("walk-handout-figures-test-" + std::to_string(getpid()));
   fs::remove_all(tmp);
   for (const auto& [name, fall, drift] :
        {std::tuple{"03-step.toml", true, false}, std::tuple{"06-seed-vs-exact.toml", false, true},

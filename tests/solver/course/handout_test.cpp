@@ -1,5 +1,7 @@
 // The handout page: written, with MathML, the examples table and the plot, and a note in
 // place of the ray-traced figures when walk-render is missing or fails.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -71,7 +73,8 @@ TEST_CASE("a lesson's handout has its narrative, equations, examples, plot and q
       walk::load_lesson((fs::path(WALK_SOURCE_DIR) / "lessons" / "01-monster.toml").string());
   const walk::LessonReport report = walk::check_lesson(lesson);
   const walk::Timeline timeline = walk::solve_walk(lesson.walk);
-  const fs::path dir = fs::temp_directory_path() / "walk-handout-test";
+  const fs::path dir =
+      fs::temp_directory_path() / ("walk-handout-test-" + std::to_string(getpid()));
   fs::remove_all(dir);
 
   SECTION("without walk-render: a note instead of figures") {
@@ -115,7 +118,8 @@ TEST_CASE("the examples' numbers: decimals in threes, breakable between groups, 
   const walk::Lesson lesson =
       walk::load_lesson((fs::path(WALK_SOURCE_DIR) / "lessons" / "03-step.toml").string());
   const walk::LessonReport report = walk::check_lesson(lesson);
-  const fs::path dir = fs::temp_directory_path() / "walk-handout-numbers-test";
+  const fs::path dir =
+      fs::temp_directory_path() / ("walk-handout-numbers-test-" + std::to_string(getpid()));
   fs::remove_all(dir);
   const std::string html = read_text(
       walk::write_handout(lesson, report, walk::solve_walk(lesson.walk), dir.string(), ""));
@@ -144,7 +148,8 @@ TEST_CASE("the examples' numbers: decimals in threes, breakable between groups, 
 
 TEST_CASE("every lesson's handout is the whole template filled and its tags balanced",
           "[lessons][handout]") {
-  const fs::path tmp = fs::temp_directory_path() / "walk-handout-pages-test";
+  const fs::path tmp =
+      fs::temp_directory_path() / ("walk-handout-pages-test-" + std::to_string(getpid()));
   fs::remove_all(tmp);
   fs::create_directories(tmp);
   const std::string css = read_text(fs::path(WALK_SOURCE_DIR) / "solver/course/handout.css");

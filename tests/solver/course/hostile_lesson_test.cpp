@@ -2,6 +2,8 @@
 // ints, loops and allocations a file controls are capped, text toml++ 3.3 cannot handle
 // never reaches it, and user text in messages is escaped. One line each, naming the file.
 #include <sys/stat.h>
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -21,7 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_folder() {
-  const fs::path dir = fs::temp_directory_path() / "walk-hostile-lessons-test";
+  const fs::path dir =
+      fs::temp_directory_path() / ("walk-hostile-lessons-test-" + std::to_string(getpid()));
   fs::create_directories(dir);
   return dir;
 }

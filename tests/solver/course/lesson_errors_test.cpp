@@ -1,4 +1,6 @@
 // The checker can fail, and bad lesson files get one-line errors with file, line and key.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -21,7 +23,8 @@ using walk::testing::read_text;
 
 // Writes `text` to a fresh file in the temporary folder and returns its path.
 std::string write_temp(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "walk-lessons-test";
+  const fs::path dir =
+      fs::temp_directory_path() / ("walk-lessons-test-" + std::to_string(getpid()));
   fs::create_directories(dir);
   const fs::path path = dir / name;
   std::ofstream(path) << text;

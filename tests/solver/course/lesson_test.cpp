@@ -1,5 +1,7 @@
 // A lesson may walk the natural gait: `gait` in [walk] and in an example's inputs, and
 // narratives for its phases (double, single).
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -16,7 +18,8 @@ namespace fs = std::filesystem;
 using Catch::Contains;
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "walk-lesson-gait-test";
+  const fs::path dir =
+      fs::temp_directory_path() / ("walk-lesson-gait-test-" + std::to_string(getpid()));
   fs::create_directories(dir);
   const fs::path path = dir / name;
   std::ofstream(path) << text;
