@@ -121,8 +121,12 @@ TEST_CASE("a walk's states are its gait's rows") {
 }
 
 TEST_CASE("the frame cap's message spells out the rows' frames") {
+  // 1 + 1000 · (1 + 100 + 100 + 100) frames: the rows' frames, summed as the machine runs them.
   WalkSpec spec = seed_walk(FigureKind::Monster2, kMaxSteps);
-  spec.params.N = 200;
-  CHECK_THROWS_WITH(validate_walk(spec),
-                    Catch::Contains("a walk may have (steps × (2N + pull-up + 1) + 1)"));
+  spec.params.N = 100;
+  spec.params.dt = 0.0025;  // the fall as long as at the defaults
+  CHECK_THROWS_WITH(
+      validate_walk(spec),
+      Catch::Contains("the walk would have 301001 frames, more than the 250000 a walk "
+                      "may have (steps × (2N + pull-up + 1) + 1)"));
 }
