@@ -1,7 +1,5 @@
 #include "preview/lesson_panel.h"
 
-#include <toml++/toml.h>
-#include "solver/base/input_error.h"
 namespace preview {
 
 LessonPanel::LessonPanel(const walk::Lesson& lesson) : title_(lesson.title) {

@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "solver/base/utf8.h"
-#include "solver/model/conventions.h"
 
 namespace walk {
 
@@ -117,8 +116,7 @@ std::string format_number(double value, int significant_digits) {
   return out.str();
 }
 
-std::string format_degrees(double radians_value, int decimals, TinyAngles tiny) {
-  const double d = degrees(radians_value);
+std::string format_degrees(double d, int decimals, TinyAngles tiny) {
   const double scale = std::pow(10.0, decimals);
   if (tiny == TinyAngles::Shown && d != 0.0 && std::abs(d) < 0.5 / scale) {
     return format_number(d, 3) + "°";

@@ -37,11 +37,11 @@ std::string nearest_name(std::string_view word, const std::vector<std::string>& 
 // `significant_digits` (advice such as "use s <= 0.5298 m" reads better with 4).
 std::string format_number(double value, int significant_digits = 10);
 
-// An angle (radians) as a message prints it: in degrees rounded to `decimals` places, so
-// "72.5°", not "72.49999999°". With TinyAngles::Shown a nonzero angle that would round to 0
-// keeps 3 significant digits instead ("zeta_max = 0.00018°" must not read "0°").
+// An angle in degrees (the caller converts with degrees()) as a message prints it: rounded to
+// `decimals` places, so "72.5°", not "72.49999999°". With TinyAngles::Shown a nonzero angle that
+// would round to 0 keeps 3 significant digits instead ("zeta_max = 0.00018°" must not read "0°").
 enum class TinyAngles { RoundedToZero, Shown };
-std::string format_degrees(double radians_value, int decimals, TinyAngles tiny);
+std::string format_degrees(double degrees_value, int decimals, TinyAngles tiny);
 
 // A length for a message, to 4 significant digits: "0.5298 m".
 std::string format_metres(double value);

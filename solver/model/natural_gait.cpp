@@ -39,7 +39,7 @@ constexpr int kMinSwingFrames = 8;
 
 // The natural gait's messages print angles to 0.01°.
 std::string deg(double radians_value) {
-  return format_degrees(radians_value, 2, TinyAngles::RoundedToZero);
+  return format_degrees(degrees(radians_value), 2, TinyAngles::RoundedToZero);
 }
 
 // A foot's time on the ground: its flat ankle at x = `at`, from the hip's x = `from`

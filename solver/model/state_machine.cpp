@@ -25,7 +25,7 @@ void run_state(const State& state, WalkContext& ctx, WalkCursor& cursor) {
 
 // The seed's messages print angles to 0.001°, and a smaller one by its own digits.
 std::string deg(double radians_value) {
-  return format_degrees(radians_value, 3, TinyAngles::Shown);
+  return format_degrees(degrees(radians_value), 3, TinyAngles::Shown);
 }
 
 void validate_fall(const WalkSpec& spec, const std::vector<double>& alphas) {
