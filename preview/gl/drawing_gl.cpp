@@ -42,12 +42,7 @@ struct MarkDrawer {
   void operator()(const walk::Rect& r) const {
     if (!r.fill) return;  // an outline only: the handout's, never on screen
     colour(*r.fill, r.opacity);
-    glBegin(GL_QUADS);
-    glVertex2d(r.x, r.y);
-    glVertex2d(r.x + r.w, r.y);
-    glVertex2d(r.x + r.w, r.y + r.h);
-    glVertex2d(r.x, r.y + r.h);
-    glEnd();
+    fill_rect(r.x, r.y, r.w, r.h);
   }
   void operator()(const walk::Polyline& l) const {
     stroke(l.points, l.colour, l.width, l.dash, l.opacity);
@@ -85,6 +80,15 @@ void draw_drawing(const TextRenderer& text, const walk::Drawing& drawing) {
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   const MarkDrawer draw{text};
   for (const walk::Mark& mark : drawing.marks) std::visit(draw, mark);
+}
+
+void fill_rect(double x, double y, double w, double h) {
+  glBegin(GL_QUADS);
+  glVertex2d(x, y);
+  glVertex2d(x + w, y);
+  glVertex2d(x + w, y + h);
+  glVertex2d(x, y + h);
+  glEnd();
 }
 
 }  // namespace preview

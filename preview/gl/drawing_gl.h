@@ -11,4 +11,7 @@ namespace preview {
 
 void draw_drawing(const TextRenderer& text, const walk::Drawing& drawing);
 
+// A filled axis-aligned rectangle in the current colour, from (x, y), w wide and h high.
+void fill_rect(double x, double y, double w, double h);
+
 }  // namespace preview

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <utility>
 
+#include "preview/gl/drawing_gl.h"
 #include "preview/keys.h"
 #include "preview/param_panel.h"
 
@@ -46,12 +47,7 @@ void draw_panel(const PixelRect& r, float opacity) {
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glColor4f(0.02f, 0.03f, 0.05f, opacity);
-  glBegin(GL_QUADS);
-  glVertex2d(r.x, r.y);
-  glVertex2d(r.x + r.width, r.y);
-  glVertex2d(r.x + r.width, r.y + r.height);
-  glVertex2d(r.x, r.y + r.height);
-  glEnd();
+  fill_rect(r.x, r.y, r.width, r.height);
 }
 
 // The HUD's font size follows the panel, never its text: sized so that kHudColumns

@@ -23,6 +23,7 @@
 #include "preview/status_json.h"
 #include "solver/base/input_error.h"
 #include "solver/cli/walk_options.h"
+#include "solver/course/lesson.h"
 #include "solver/model/natural_gait.h"
 
 namespace {
@@ -48,7 +49,10 @@ int start_frame(const PreviewOptions& options, const walk::Timeline& timeline) {
 int run(int argc, char** argv) {
   const PreviewOptions options = parse_options(argc, argv);
   if (options.help_shown) return 0;
-  const walk::WalkSpec spec = walk::make_walk_spec(options.walk);
+  // A --lesson file is read once: its walk and its words for the panel.
+  std::optional<walk::Lesson> lesson;
+  if (!options.walk.lesson.empty()) lesson = walk::load_lesson(options.walk.lesson);
+  const walk::WalkSpec spec = walk::make_walk_spec(options.walk, lesson ? &lesson->walk : nullptr);
   // The command line's walk as walk-solve takes it: a natural one with --ik seed is refused
   // there, not solved exactly without a word (m and g in the window say why they do not).
   if (spec.gait == walk::Gait::Natural) walk::validate_natural_walk(spec);
@@ -57,7 +61,7 @@ int run(int argc, char** argv) {
   state.camera.mode = options.view;
   state.plot = options.plot;
   state.onion = options.onion;
-  if (!options.walk.lesson.empty()) state.lesson = LessonPanel::load(options.walk.lesson);
+  if (lesson) state.lesson = LessonPanel(*lesson);
   state.player.seek(start_frame(options, state.timeline()));
   const std::vector<std::string> keys =
       options.keys.empty() ? std::vector<std::string>{} : parse_key_list(options.keys);

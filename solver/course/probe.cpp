@@ -108,9 +108,14 @@ std::vector<ProbeSegment> parse_path(const std::string& probe, const std::string
   }
 }
 
+// A timeline probe starts at a state (every row of state_info.h, by its name) or the walk.
 const std::vector<std::string>& timeline_heads() {
-  static const std::vector<std::string> heads = {"rest",   "lift",   "step", "pullup",
-                                                 "double", "single", "walk"};
+  static const std::vector<std::string> heads = [] {
+    std::vector<std::string> names;
+    for (const auto& state : kStateNames) names.emplace_back(state.name);
+    names.emplace_back("walk");
+    return names;
+  }();
   return heads;
 }
 const std::vector<std::string>& equation_heads() {
