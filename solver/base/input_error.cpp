@@ -109,6 +109,15 @@ std::optional<double> parse_whole_number(const std::string& text) {
   return std::nullopt;
 }
 
+std::string spoken_list(const std::vector<std::string>& words, std::string_view last_joiner) {
+  std::string text;
+  for (size_t i = 0; i < words.size(); ++i) {
+    if (i > 0) text += i + 1 == words.size() ? " " + std::string(last_joiner) + " " : ", ";
+    text += words[i];
+  }
+  return text;
+}
+
 std::string format_number(double value, int significant_digits) {
   std::ostringstream out;
   out.precision(significant_digits);

@@ -33,6 +33,9 @@ std::string quoted_text(std::string_view text, size_t max_code_points = kMaxShow
 // be a plausible typo (used for "did you mean ...?").
 std::string nearest_name(std::string_view word, const std::vector<std::string>& candidates);
 
+// Words as a sentence lists them: "a", "a or b", "a, b or c" (`last_joiner` "or", "and").
+std::string spoken_list(const std::vector<std::string>& words, std::string_view last_joiner);
+
 // Formats a double for messages without trailing noise ("0.5", "1e-09", "90"), to
 // `significant_digits` (advice such as "use s <= 0.5298 m" reads better with 4).
 std::string format_number(double value, int significant_digits = 10);

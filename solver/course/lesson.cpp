@@ -294,9 +294,8 @@ Lesson load_lesson(const std::string& path) {
   const toml::table& walk_table = as_table(path, *walk_node, "walk");
   lesson.walk_overrides = read_overrides(path, walk_table, "walk.", false);
   if (lesson.walk_overrides.figure.empty()) {
-    throw InputError(where(path, walk_table) +
-                     ": missing 'walk.figure' (monster, monster2, "
-                     "snowman or stick)");
+    throw InputError(where(path, walk_table) + ": missing 'walk.figure' (" +
+                     spoken_list(figure_names(), "or") + ")");
   }
   WalkSpec base;
   base.steps = 1;  // a lesson walks one step unless it says otherwise

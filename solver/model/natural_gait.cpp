@@ -426,9 +426,12 @@ void validate_natural_walk(const WalkSpec& spec) {
   validate_ranges(spec.params, spec.figure);
   const Params& p = spec.params;
   if (!traits(spec.figure).left_knee) {
-    throw InputError(
-        "--gait natural needs a knee in each leg: use --figure monster2, snowman or stick (the "
-        "phase-1 monster drags a straight left leg)");
+    std::vector<std::string> kneed;  // the figures the natural gait can walk
+    for (const FigureTraits& figure : kFigureTraits) {
+      if (figure.left_knee) kneed.emplace_back(figure.name);
+    }
+    throw InputError("--gait natural needs a knee in each leg: use --figure " +
+                     spoken_list(kneed, "or") + " (the phase-1 monster drags a straight left leg)");
   }
   if (spec.ik != IkMode::Exact) {
     throw InputError(

@@ -82,3 +82,12 @@ TEST_CASE("names, parameters and values with control characters give one clean l
       [&] { walk::parse_enum(walk::kFigureNames, std::string(1 << 20, 'x'), "figure"); });
   CHECK(huge.size() < 400);
 }
+
+TEST_CASE("spoken_list joins words as a sentence does") {
+  CHECK(walk::spoken_list({}, "or").empty());
+  CHECK(walk::spoken_list({"stick"}, "or") == "stick");
+  CHECK(walk::spoken_list({"png", "exr"}, "and") == "png and exr");
+  CHECK(walk::spoken_list({"monster2", "snowman", "stick"}, "or") == "monster2, snowman or stick");
+  // The figures' names from their table, as lesson.cpp's message lists them.
+  CHECK(walk::spoken_list(walk::figure_names(), "or") == "monster, monster2, snowman or stick");
+}
