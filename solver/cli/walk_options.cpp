@@ -11,8 +11,9 @@ namespace walk {
 
 void add_walk_options(CLI::App& app, WalkOptions& options) {
   auto given = [](bool& flag) { return [&flag](const std::string&) { flag = true; }; };
-  check_name(app.add_option("--figure", options.figure, "the figure that walks"), figure_names(),
-             "figure")
+  check_name(app.add_option("--figure", options.figure,
+                            "the figure that walks (with --gait natural: stick unless given)"),
+             figure_names(), "figure")
       ->capture_default_str()
       ->each(given(options.figure_given));
   check_range(app.add_option("--steps", options.steps, "number of steps K"), 1, kMaxSteps)
@@ -95,7 +96,10 @@ WalkSpec make_walk_spec(const WalkOptions& options, const WalkSpec* lesson_walk)
       spec.params = default_params(spec.figure);
     }
   } else {
-    spec.figure = parse_figure(options.figure);
+    // The natural gait needs a knee in each leg: asked for alone it walks the stick person,
+    // the figure it is a person's walk for, rather than refusing the default monster.
+    const bool natural_alone = !options.figure_given && parse_gait(options.gait) == Gait::Natural;
+    spec.figure = natural_alone ? FigureKind::Stick : parse_figure(options.figure);
     spec.params = default_params(spec.figure);
   }
   const bool no_lesson = lesson_walk == nullptr;

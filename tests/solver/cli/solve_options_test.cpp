@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "solver/cli/walk_options.h"
 #include "solver/model/state_machine.h"
 
 namespace {
@@ -167,4 +168,24 @@ TEST_CASE("timeline formats: each row's writer writes its format, its label name
     CHECK(&walk::timeline_format(format.name) == &format);
   }
   CHECK_THROWS_AS(walk::timeline_format("yaml"), walk::InputError);
+}
+
+TEST_CASE("--gait natural alone walks the stick person; a figure given or a lesson's is kept") {
+  using walk::FigureKind;
+  const walk::WalkSpec natural = walk::make_walk_spec(parse({"--gait", "natural"})->walk);
+  CHECK(natural.figure == FigureKind::Stick);
+  // With the figure's own proportions, not the monster's: the stick person's defaults.
+  CHECK(natural.params.L == walk::default_params(FigureKind::Stick).L);
+  CHECK(walk::make_walk_spec(parse({"--gait", "natural", "--figure", "snowman"})->walk).figure ==
+        FigureKind::Snowman);
+  // The monster asked for by name is still refused by the natural gait, not swapped.
+  CHECK(walk::make_walk_spec(parse({"--gait", "natural", "--figure", "monster"})->walk).figure ==
+        FigureKind::Monster);
+  CHECK(walk::make_walk_spec(parse({})->walk).figure == FigureKind::Monster);
+  // A lesson's walk keeps its figure (lesson 1 walks the monster, the seed's gait).
+  walk::WalkSpec lesson_walk;
+  lesson_walk.figure = FigureKind::Monster2;
+  lesson_walk.params = walk::default_params(FigureKind::Monster2);
+  CHECK(walk::make_walk_spec(parse({"--gait", "natural"})->walk, &lesson_walk).figure ==
+        FigureKind::Monster2);
 }
