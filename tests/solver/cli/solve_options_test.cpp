@@ -170,7 +170,9 @@ TEST_CASE("timeline formats: each row's writer writes its format, its label name
   CHECK_THROWS_AS(walk::timeline_format("yaml"), walk::InputError);
 }
 
-TEST_CASE("--gait natural alone walks the stick person; a figure given or a lesson's is kept") {
+TEST_CASE(
+    "the walk options: --gait natural alone walks the stick person, a figure given or a lesson's "
+    "is kept") {
   using walk::FigureKind;
   const walk::WalkSpec natural = walk::make_walk_spec(parse({"--gait", "natural"})->walk);
   CHECK(natural.figure == FigureKind::Stick);
