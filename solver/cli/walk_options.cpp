@@ -6,6 +6,7 @@
 #include "solver/base/enum_names.h"
 #include "solver/base/input_error.h"
 #include "solver/course/lesson.h"
+#include "solver/io/standard_output.h"
 
 namespace walk {
 
@@ -123,8 +124,11 @@ WalkSpec make_walk_spec(const WalkOptions& options, const WalkSpec* lesson_walk)
 }
 
 int guarded_main(const char* program, const std::function<int()>& body) {
+  const CheckedStandardOutput standard_output;
   try {
-    return body();
+    const int status = body();
+    flush_standard_output();  // a full disk or a closed stdout is a failure, not exit 0
+    return status;
   } catch (const InputError& e) {
     // Messages quote user text already; escaping the whole line once more keeps any that a
     // library wrote (an OS error naming a path) to one line too.

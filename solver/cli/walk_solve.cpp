@@ -20,6 +20,7 @@
 #include "solver/io/gait_compare.h"
 #include "solver/io/plot.h"
 #include "solver/io/progress.h"
+#include "solver/io/standard_output.h"
 #include "solver/model/state_machine.h"
 #ifdef WALK_HAVE_PNG_PLOT
 #include "solver/io/plot_png.h"
@@ -90,7 +91,7 @@ int run(int argc, char** argv) {
   }
   if (!o.plot.empty()) files.add(o.plot, plot_contents(timeline, o.plot));
   files.check_all();  // before anything is printed, too
-  std::cout << printed;
+  walk::write_standard_output(printed);
   if (o.report) {
     const bool timeline_on_stdout = write_timeline && o.output.empty();
     (timeline_on_stdout ? std::cerr : std::cout) << walk::compare_gaits(spec);
@@ -104,7 +105,9 @@ int run(int argc, char** argv) {
     status = walk::run_lesson_command(o.lesson, *lesson, timeline,
                                       write_timeline ? std::cerr : std::cout);
   }
-  // Last, so that a bad lesson or handout leaves no file either.
+  // Last, so that a bad lesson or handout, or a standard output that took less than all it
+  // was given, leaves no file either.
+  walk::flush_standard_output();
   files.write_all();
   return status;
 }

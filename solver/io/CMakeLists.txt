@@ -15,6 +15,7 @@ add_library(walk_io STATIC
   loadable_module.cpp
   progress.cpp
   interrupt.cpp
+  standard_output.cpp
 )
 walk_layer(walk_io solver/io)
 target_link_libraries(walk_io PUBLIC walk_model fmt::fmt nlohmann_json::nlohmann_json
