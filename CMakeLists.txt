@@ -52,6 +52,7 @@ if(WALK_FUZZ)
 endif()
 
 include(cmake/WalkLayers.cmake)
+include(cmake/WalkEmbedText.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)

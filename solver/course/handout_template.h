@@ -1,5 +1,5 @@
 // The handout's page template and stylesheet, solver/course/handout.html and handout.css,
-// compiled in at build time (embed_text.cmake), so a handout needs no source tree.
+// compiled in at build time (cmake/embed_text.cmake), so a handout needs no source tree.
 #pragma once
 
 #include <string_view>

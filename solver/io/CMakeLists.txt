@@ -11,12 +11,22 @@ add_library(walk_io STATIC
   svg_writer.cpp
   gait_report.cpp
   gait_compare.cpp
+  gait_lab_angles.cpp
+  gait_norms.cpp
+  gait_cycle.cpp
+  gait_lab_score.cpp
   json_layout.cpp
   loadable_module.cpp
   progress.cpp
   interrupt.cpp
 )
 walk_layer(walk_io solver/io)
+# The gait lab's normal data (data/norms/README.md), compiled in: walk-solve needs no data
+# folder beside it.
+walk_embed_text(walk_io kSchwartz2008Curves ${CMAKE_SOURCE_DIR}/data/norms/schwartz2008.csv
+                solver/io/gait_norms.h)
+walk_embed_text(walk_io kSchwartz2008Events
+                ${CMAKE_SOURCE_DIR}/data/norms/schwartz2008-events.csv solver/io/gait_norms.h)
 target_link_libraries(walk_io PUBLIC walk_model fmt::fmt nlohmann_json::nlohmann_json
                       PRIVATE ${CMAKE_DL_LIBS})
 

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "solver/base/number_text.h"
+#include "solver/io/gait_lab_angles.h"
 #include "solver/io/json_layout.h"
 
 namespace walk {
@@ -41,6 +42,7 @@ std::vector<std::string> natural_columns(FigureKind figure) {
                                       "ankle_r_deg", "ankle_l_deg", "trunk_deg"};
   if (!traits(figure).arms) columns.insert(columns.end(), {"arm_r_deg", "arm_l_deg"});
   columns.insert(columns.end(), {"contact_r", "contact_l"});
+  for (const std::string& name : gait_angle_columns()) columns.push_back(name);
   return columns;
 }
 
@@ -116,6 +118,9 @@ std::string to_csv(const Timeline& timeline, const WriteProgress& progress) {
             << full_number(degrees(f.pose.arm_left.swing));
       }
       out << ',' << contact_name(f.contact_right) << ',' << contact_name(f.contact_left);
+      for (double angle : gait_angle_values(f.joints, has_trunk(figure))) {
+        out << ',' << full_number(angle);
+      }
     }
     out << '\n';
   }
@@ -137,54 +142,64 @@ ordered_json vector_json(const Vector& v) {
   return out;
 }
 
-ordered_json frame_json(const Frame& f) {
+ordered_json frame_json(const Frame& f, FigureKind figure, Gait gait) {
   ordered_json joints = ordered_json::object();
   for (int k = 0; k < kJointCount; ++k) {
     joints[std::string(joint_name(static_cast<Joint>(k)))] =
         vector_json(f.joints[static_cast<size_t>(k)]);
   }
   const IkReport& ik = f.ik;
-  return {{"frame", f.index},
-          {"step", f.step},
-          {"leg", side_letter(f.swing)},
-          {"state", state_name(f.state)},
-          {"frame_in_state", f.frame_in_state},
-          {"frames_in_state", f.frames_in_state},
-          {"t", number_json(f.t)},
-          {"time", number_json(f.time)},
-          {"alpha_deg", number_json(degrees(f.alpha))},
-          {"beta_deg", number_json(degrees(f.beta))},
-          {"pitch_deg", number_json(degrees(f.pose.pitch))},
-          {"theta_r_deg", number_json(degrees(f.pose.right.theta))},
-          {"zeta_r_deg", number_json(degrees(f.pose.right.zeta))},
-          {"theta_l_deg", number_json(degrees(f.pose.left.theta))},
-          {"zeta_l_deg", number_json(degrees(f.pose.left.zeta))},
-          {"arm_r_deg", number_json(degrees(f.pose.arm_right.swing))},
-          {"arm_l_deg", number_json(degrees(f.pose.arm_left.swing))},
-          {"planted_r", f.planted_right},
-          {"planted_l", f.planted_left},
-          {"contact_r", contact_name(f.contact_right)},
-          {"contact_l", contact_name(f.contact_left)},
-          {"foot_r_pitch_deg", number_json(degrees(f.pose.right.foot))},
-          {"foot_l_pitch_deg", number_json(degrees(f.pose.left.foot))},
-          {"joints", std::move(joints)},
-          {"ik",
-           {{"equation", f.equation},
-            {"target", vector_json(ik.target)},
-            {"reached", vector_json(ik.reached)},
-            {"J", {vector_json(ik.J.row(0)), vector_json(ik.J.row(1))}},
-            {"sigma", vector_json(ik.sigma)},
-            {"condition", number_json(ik.condition)},
-            {"residual", number_json(ik.residual)},
-            {"iterations", ik.iterations},
-            {"branch", ik.branch},
-            {"limited", ik.limited}}}};
+  ordered_json frame = {{"frame", f.index},
+                        {"step", f.step},
+                        {"leg", side_letter(f.swing)},
+                        {"state", state_name(f.state)},
+                        {"frame_in_state", f.frame_in_state},
+                        {"frames_in_state", f.frames_in_state},
+                        {"t", number_json(f.t)},
+                        {"time", number_json(f.time)},
+                        {"alpha_deg", number_json(degrees(f.alpha))},
+                        {"beta_deg", number_json(degrees(f.beta))},
+                        {"pitch_deg", number_json(degrees(f.pose.pitch))},
+                        {"theta_r_deg", number_json(degrees(f.pose.right.theta))},
+                        {"zeta_r_deg", number_json(degrees(f.pose.right.zeta))},
+                        {"theta_l_deg", number_json(degrees(f.pose.left.theta))},
+                        {"zeta_l_deg", number_json(degrees(f.pose.left.zeta))},
+                        {"arm_r_deg", number_json(degrees(f.pose.arm_right.swing))},
+                        {"arm_l_deg", number_json(degrees(f.pose.arm_left.swing))},
+                        {"planted_r", f.planted_right},
+                        {"planted_l", f.planted_left},
+                        {"contact_r", contact_name(f.contact_right)},
+                        {"contact_l", contact_name(f.contact_left)},
+                        {"foot_r_pitch_deg", number_json(degrees(f.pose.right.foot))},
+                        {"foot_l_pitch_deg", number_json(degrees(f.pose.left.foot))},
+                        {"joints", std::move(joints)},
+                        {"ik",
+                         {{"equation", f.equation},
+                          {"target", vector_json(ik.target)},
+                          {"reached", vector_json(ik.reached)},
+                          {"J", {vector_json(ik.J.row(0)), vector_json(ik.J.row(1))}},
+                          {"sigma", vector_json(ik.sigma)},
+                          {"condition", number_json(ik.condition)},
+                          {"residual", number_json(ik.residual)},
+                          {"iterations", ik.iterations},
+                          {"branch", ik.branch},
+                          {"limited", ik.limited}}}};
+  // A natural walk's gait-lab angles, as the CSV names them, on a line of their own.
+  if (gait == Gait::Natural) {
+    ordered_json angles = ordered_json::object();
+    const auto names = gait_angle_columns();
+    const auto values = gait_angle_values(f.joints, has_trunk(figure));
+    for (size_t k = 0; k < names.size(); ++k) angles[names[k]] = number_json(values[k]);
+    frame["gait_lab"] = std::move(angles);
+  }
+  return frame;
 }
 
 // A line per parameter, span and frame (the joints and the IK each on a line of their own).
 const JsonLayout& timeline_layout() {
-  static const JsonLayout layout{
-      {"", "/params", "/spans", "/frames"}, {"/frames/*/joints", "/frames/*/ik"}, true};
+  static const JsonLayout layout{{"", "/params", "/spans", "/frames"},
+                                 {"/frames/*/joints", "/frames/*/ik", "/frames/*/gait_lab"},
+                                 true};
   return layout;
 }
 
@@ -222,7 +237,9 @@ ordered_json timeline_head_json(const Timeline& timeline) {
 nlohmann::ordered_json timeline_json(const Timeline& timeline) {
   ordered_json doc = timeline_head_json(timeline);
   ordered_json& frames = doc["frames"];
-  for (const Frame& f : timeline.frames) frames.push_back(frame_json(f));
+  for (const Frame& f : timeline.frames) {
+    frames.push_back(frame_json(f, timeline.spec.figure, timeline.spec.gait));
+  }
   return doc;
 }
 
@@ -238,7 +255,8 @@ std::string to_json(const Timeline& timeline, const WriteProgress& progress) {
   for (size_t i = 0; i < timeline.frames.size(); ++i) {
     if (progress) progress(static_cast<int>(i));
     text += i == 0 ? "\n    " : ",\n    ";
-    append_json_at(text, frame_json(timeline.frames[i]), timeline_layout(), "/frames/*", 4);
+    append_json_at(text, frame_json(timeline.frames[i], timeline.spec.figure, timeline.spec.gait),
+                   timeline_layout(), "/frames/*", 4);
     // Room for the rest at the first frame's length and a tenth: one allocation, not ~30.
     if (i == 0) text.reserve(head + (text.size() - head) * timeline.frames.size() * 11 / 10);
   }

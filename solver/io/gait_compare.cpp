@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "solver/base/text_table.h"
+#include "solver/io/gait_cycle.h"
+#include "solver/io/gait_lab_score.h"
 #include "solver/io/gait_report.h"
 #include "solver/model/state_machine.h"
 
@@ -26,13 +28,8 @@ struct Window {
 };
 
 Window window_of(const Timeline& tl) {
-  std::vector<size_t> strikes;  // right heel strikes: the foot comes down after a swing
-  for (size_t i = 1; i < tl.frames.size(); ++i) {
-    if (!down(tl.frames[i - 1].contact_right) && down(tl.frames[i].contact_right)) {
-      strikes.push_back(i);
-    }
-  }
-  if (tl.spec.gait == Gait::Natural && strikes.size() >= 3) return {strikes[1], strikes[2], 2};
+  if (const std::optional<GaitCycle> cycle = steady_cycle(tl))
+    return {cycle->first, cycle->last, 2};
   return {0, tl.frames.size() - 1, tl.spec.steps};
 }
 
@@ -260,8 +257,14 @@ std::string compare_gaits(const WalkSpec& spec) {
       why = std::string("refused: ") + e.what();
     }
   }
-  return format_gait_comparison(seed, natural, why) + "\n" +
-         format_gait_report(seed, measure_gait(seed));
+  std::string out = format_gait_comparison(seed, natural, why) + "\n";
+  // A natural walk's report scores it as a gait lab does; the seed's report stays as it was.
+  if (spec.gait == Gait::Natural && natural) {
+    if (const auto score = score_gait(*natural, schwartz2008_norms())) {
+      out += format_gait_lab(*natural, *score, schwartz2008_norms()) + "\n";
+    }
+  }
+  return out + format_gait_report(seed, measure_gait(seed));
 }
 
 }  // namespace walk
