@@ -16,27 +16,17 @@ Vec3 cross(const Vec3& a, const Vec3& b) {
 }
 
 // A segment's frame: orthonormal columns forward, up, right — the world's x, y, z for a
-// segment as it stands in the rest pose. Built from one axis the segment defines exactly
-// and a hint of its right axis, made square to it.
-Mat3 frame_from_up(const Vec3& up, const Vec3& right_hint) {
-  const Vec3 u = up.normalized();
-  const Vec3 r = (right_hint - right_hint.dot(u) * u).normalized();
+// segment as it stands in the rest pose. Built from the one axis the segment defines
+// exactly (`along`) and a hint of another, made square to it; the third completes the
+// right-handed set (forward × up = right, and cyclically).
+enum Axis { kForward = 0, kUp = 1, kRight = 2 };
+Mat3 segment_frame(Axis exact, const Vec3& along, Axis hinted, const Vec3& hint) {
   Mat3 m;
-  m << cross(u, r), u, r;
-  return m;
-}
-Mat3 frame_from_right(const Vec3& right, const Vec3& up_hint) {
-  const Vec3 r = right.normalized();
-  const Vec3 u = (up_hint - up_hint.dot(r) * r).normalized();
-  Mat3 m;
-  m << cross(u, r), u, r;
-  return m;
-}
-Mat3 frame_from_forward(const Vec3& forward, const Vec3& right_hint) {
-  const Vec3 f = forward.normalized();
-  const Vec3 r = (right_hint - right_hint.dot(f) * f).normalized();
-  Mat3 m;
-  m << f, cross(r, f), r;
+  const Vec3 a = along.normalized();
+  m.col(exact) = a;
+  m.col(hinted) = (hint - hint.dot(a) * a).normalized();
+  const int third = 3 - exact - hinted;
+  m.col(third) = cross(m.col((third + 1) % 3), m.col((third + 2) % 3));
   return m;
 }
 
@@ -74,7 +64,7 @@ GaitAngles gait_angles(const Joints& joints, Side side, bool trunk) {
   const Vec3 pelvis_right = hips.norm() > kNoLength ? hips : Vec3::UnitZ();
   const Vec3 pelvis_up =
       trunk ? Vec3(at(joints, Joint::Neck) - at(joints, Joint::Hip)) : Vec3::UnitY();
-  const Mat3 pelvis = frame_from_right(pelvis_right, pelvis_up);
+  const Mat3 pelvis = segment_frame(kRight, pelvis_right, kUp, pelvis_up);
 
   // The knee is a hinge: its axis is square to the plane of hip, knee and ankle, pointing
   // right when the knee bends backward. A straight leg has no plane; then the pelvis's axis.
@@ -82,12 +72,13 @@ GaitAngles gait_angles(const Joints& joints, Side side, bool trunk) {
   const Vec3 bend = cross(shank_down, thigh_down);
   const Vec3 knee_axis =
       bend.norm() > 1e-9 * thigh_down.norm() * shank_down.norm() ? bend : pelvis.col(2);
-  const Mat3 thigh = frame_from_up(-thigh_down, knee_axis);
-  const Mat3 shank = frame_from_up(-shank_down, knee_axis);
+  const Mat3 thigh = segment_frame(kUp, -thigh_down, kRight, knee_axis);
+  const Mat3 shank = segment_frame(kUp, -shank_down, kRight, knee_axis);
   // The foot's long axis is its sole, heel to toe; a point foot (the seed's) stands at
   // right angles to the shank.
-  const Mat3 foot =
-      heel_to_toe.norm() > kNoLength ? frame_from_forward(heel_to_toe, knee_axis) : shank;
+  const Mat3 foot = heel_to_toe.norm() > kNoLength
+                        ? segment_frame(kForward, heel_to_toe, kRight, knee_axis)
+                        : shank;
 
   // A left limb's adduction and internal rotation turn it the other way about the same axes.
   const double mirror = right ? 1.0 : -1.0;

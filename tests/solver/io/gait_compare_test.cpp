@@ -7,6 +7,7 @@
 
 #include "solver/io/gait_compare.h"
 #include "solver/model/state_machine.h"
+#include "tests/support/hand_made_gait.h"
 
 namespace walk {
 
@@ -15,26 +16,16 @@ TEST_CASE("measure_cycle reads a hand-made gait: 1 s cycles, 60 % stance, 20 % d
   // [0, 60) of each cycle, the left for [50, 100) and [0, 10): both down 20 % of the time.
   // The hip moves 1.4 m a cycle at a standing height of 1 m; the right knee has two humps
   // (20° at 15 %, 60° at 75 %); the right arm is minus the right thigh.
-  Timeline tl;
-  tl.spec.figure = FigureKind::Stick;
-  tl.spec.gait = Gait::Natural;
-  tl.spec.steps = 6;
-  tl.spec.params.dt = 0.01;
-  tl.spec.params.gravity = 9.81;
-  for (int i = 0; i < 400; ++i) {
-    Frame f;
-    f.index = i;
-    f.time = i * 0.01;
+  Timeline tl = testing::hand_made_gait();
+  for (Frame& f : tl.frames) {
+    const int i = f.index;
     const double c = std::fmod(i / 100.0, 1.0);
-    f.contact_right = c < 0.6 ? Contact::Flat : Contact::Swing;
-    f.contact_left = (c >= 0.5 || c < 0.1) ? Contact::Flat : Contact::Swing;
     const double x = 1.4 * i / 100.0;
     at(f.joints, Joint::Hip) = Vec3(x, 1.0 - 0.02 * std::cos(4 * kPi * c), 0);
     f.pose.right.zeta = radians(20 * std::exp(-std::pow((c - 0.15) / 0.05, 2)) +
                                 60 * std::exp(-std::pow((c - 0.75) / 0.08, 2)));
     f.pose.right.theta = radians(25 * std::cos(2 * kPi * c));
     f.pose.arm_right.swing = -0.8 * f.pose.right.theta;
-    tl.frames.push_back(f);
   }
   // Right heel strikes at frames 100, 200, 300: the window is [200, 300).
   const CycleMeasures m = measure_cycle(tl);

@@ -10,6 +10,7 @@
 #include "solver/io/gait_compare.h"
 #include "solver/io/gait_lab_score.h"
 #include "solver/model/state_machine.h"
+#include "tests/support/hand_made_gait.h"
 
 namespace walk {
 
@@ -22,25 +23,9 @@ NormCurve norm_of(double mean, double sd) {
   return n;
 }
 
-// A natural walk's contacts made by hand: 100 frames (1 s) a cycle, the right foot down
-// for [0, 60 %), the left for [50 %, 100 %) and [0, 10 %): right heel strikes at frames 100,
-// 200, 300, so the steady cycle is 200 … 300, its left foot off at 10 %, on at 50 %, the
-// right foot off at 60 %.
-Timeline hand_made_walk() {
-  Timeline tl;
-  tl.spec.figure = FigureKind::Stick;
-  tl.spec.gait = Gait::Natural;
-  tl.spec.steps = 6;
-  for (int i = 0; i < 400; ++i) {
-    Frame f;
-    f.index = i;
-    f.time = i * 0.01;
-    const double c = std::fmod(i / 100.0, 1.0);
-    f.contact_right = c < 0.6 ? Contact::Flat : Contact::Swing;
-    f.contact_left = (c >= 0.5 || c < 0.1) ? Contact::Flat : Contact::Swing;
-    tl.frames.push_back(f);
-  }
-  return tl;
+Timeline natural_walk(FigureKind figure, int steps) {
+  return solve_walk(
+      {.figure = figure, .params = default_params(figure), .steps = steps, .gait = Gait::Natural});
 }
 
 }  // namespace
@@ -84,7 +69,9 @@ TEST_CASE("the share inside ±1 SD counts the points within the band, its edge i
 }
 
 TEST_CASE("the steady cycle is the second right heel strike to the third, with its events") {
-  const Timeline tl = hand_made_walk();
+  // Right heel strikes at frames 100, 200, 300 (hand_made_gait.h): the steady cycle is
+  // 200 … 300, its left foot off at 10 %, on at 50 %, the right foot off at 60 %.
+  const Timeline tl = testing::hand_made_gait();
   const auto cycle = steady_cycle(tl);
   REQUIRE(cycle);
   CHECK(cycle->first == 200);
@@ -94,7 +81,8 @@ TEST_CASE("the steady cycle is the second right heel strike to the third, with i
   CHECK(cycle->foot_off == Approx(0.60));
   // Resampled at 2 % steps: the cycle's time runs from 2 s to 3 s in 51 even points.
   const CycleCurve t = resample_cycle(tl, *cycle, [](const Frame& f) { return f.time; });
-  for (size_t k = 0; k < kCyclePoints; ++k) CHECK(t[k] == Approx(2.0 + static_cast<double>(k) / 50.0));
+  for (size_t k = 0; k < kCyclePoints; ++k)
+    CHECK(t[k] == Approx(2.0 + static_cast<double>(k) / 50.0));
   Timeline seed = tl;
   seed.spec.gait = Gait::Seed;
   CHECK_FALSE(steady_cycle(seed));
@@ -105,12 +93,7 @@ TEST_CASE("the steady cycle is the second right heel strike to the third, with i
 
 TEST_CASE(
     "the stick person's natural walk: the angles are the model's, its pelvis scored as upright") {
-  WalkSpec spec;
-  spec.figure = FigureKind::Stick;
-  spec.params = default_params(spec.figure);
-  spec.gait = Gait::Natural;
-  spec.steps = 6;
-  const Timeline tl = solve_walk(spec);
+  const Timeline tl = natural_walk(FigureKind::Stick, 6);
   const auto score = score_gait(tl, schwartz2008_norms());
   REQUIRE(score);
   // Fr = 0.18 is v/√(g·l) = √0.18 = 0.424: the Free group's 0.429 is the nearest.
@@ -140,10 +123,8 @@ TEST_CASE(
 }
 
 TEST_CASE("--report: the natural walk gains the gait lab's section, the seed's report does not") {
-  WalkSpec spec;
-  spec.figure = FigureKind::Stick;
-  spec.params = default_params(spec.figure);
-  spec.steps = 2;
+  WalkSpec spec{
+      .figure = FigureKind::Stick, .params = default_params(FigureKind::Stick), .steps = 2};
   const std::string seed = compare_gaits(spec);
   CHECK(seed.find("Gait lab") == std::string::npos);
   spec.gait = Gait::Natural;
@@ -161,17 +142,12 @@ TEST_CASE("--report: the natural walk gains the gait lab's section, the seed's r
 
 TEST_CASE(
     "a natural CSV ends in the gait lab's angles, the knee's equal to ζ; a seed CSV has none") {
-  WalkSpec spec;
-  spec.figure = FigureKind::Snowman;
-  spec.params = default_params(spec.figure);
-  spec.gait = Gait::Natural;
-  spec.steps = 3;
-  const Timeline tl = solve_walk(spec);
-  const auto columns = csv_columns(spec.figure, Gait::Natural);
+  const Timeline tl = natural_walk(FigureKind::Snowman, 3);
+  const auto columns = csv_columns(tl.spec.figure, Gait::Natural);
   const auto angles = gait_angle_columns();
   REQUIRE(columns.size() > angles.size());
   CHECK(std::equal(angles.begin(), angles.end(), columns.end() - static_cast<long>(angles.size())));
-  const auto seed = csv_columns(spec.figure, Gait::Seed);
+  const auto seed = csv_columns(tl.spec.figure, Gait::Seed);
   CHECK(std::find(seed.begin(), seed.end(), "knee_flexion_r_deg") == seed.end());
   // Read the CSV's rows back: knee_flexion_*_deg is zeta_*_deg, ankle_dorsiflexion_*_deg
   // is ankle_*_deg (eq. of docs/conventions.md), hip_flexion_*_deg is theta_*_deg.

@@ -37,6 +37,13 @@ std::string one_group_curves(int rows) {
   }
   return text;
 }
+// The 51 rows with the first `from` replaced by `to`.
+std::string edited(const std::string& from, const std::string& to) {
+  std::string text = one_group_curves(51);
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
 const std::string kFreeEvents =
     "speed,dimensionless_speed,opposite_foot_off,opposite_foot_contact,foot_off\n"
     "Free,0.429,10,50,59\n";
@@ -92,25 +99,17 @@ TEST_CASE("a bad norm file is refused in one line naming the file, the line and 
   CHECK(refusal(one_group_curves(51)) == "accepted");
   CHECK(refusal(one_group_curves(50)) ==
         "norms.csv:51: Free has 50 rows, expected 51 (0, 2, …, 100 %)");
-  std::string text = one_group_curves(51);
-  // Line 4 (percent 4): a negative SD.
-  text.replace(text.find("Free,4,0,1"), 10, "Free,4,0,-1");
-  CHECK(refusal(text) == "norms.csv:4: pelvis_tilt_sd: -1 < 0");
-  text = one_group_curves(51);
-  text.replace(text.find("Free,4,0,1"), 10, "Free,6,0,1");
-  CHECK(refusal(text) == "norms.csv:4: percent 6 where Free's row 3 is 4 %");
-  text = one_group_curves(51);
-  text.replace(text.find("Free,4,0,1"), 10, "Free,4,zero,1");
-  CHECK(refusal(text) == "norms.csv:4: pelvis_tilt_mean: 'zero' is not a number");
-  text = one_group_curves(51);
-  text.replace(text.find("Free,4,0,1"), 6, "Slow,4");
-  CHECK(refusal(text) == "norms.csv:4: speed group 'Slow' is not in the events");
-  text = one_group_curves(51);
-  text.replace(text.find("Free,4,0,1"), 10, "Free,4,0");
-  CHECK(refusal(text) == "norms.csv:4: 19 fields, expected 20");
-  text = one_group_curves(51);
-  text.replace(text.find("pelvis_tilt_sd"), 14, "pelvis_tilt_SD");
-  CHECK(refusal(text) == "norms.csv:1: column 4 is 'pelvis_tilt_SD', expected pelvis_tilt_sd");
+  // Line 4 is percent 4's row, "Free,4,0,1,…".
+  CHECK(refusal(edited("Free,4,0,1", "Free,4,0,-1")) == "norms.csv:4: pelvis_tilt_sd: -1 < 0");
+  CHECK(refusal(edited("Free,4,0,1", "Free,6,0,1")) ==
+        "norms.csv:4: percent 6 where Free's row 3 is 4 %");
+  CHECK(refusal(edited("Free,4,0,1", "Free,4,zero,1")) ==
+        "norms.csv:4: pelvis_tilt_mean: 'zero' is not a number");
+  CHECK(refusal(edited("Free,4,", "Slow,4,")) ==
+        "norms.csv:4: speed group 'Slow' is not in the events");
+  CHECK(refusal(edited("Free,4,0,1,", "Free,4,0,")) == "norms.csv:4: 19 fields, expected 20");
+  CHECK(refusal(edited("pelvis_tilt_sd", "pelvis_tilt_SD")) ==
+        "norms.csv:1: column 4 is 'pelvis_tilt_SD', expected pelvis_tilt_sd");
   CHECK(refusal(one_group_curves(51), kFreeEvents + "Fast,0.56,8,50,158\n") ==
         "events.csv:3: foot_off: 158 is outside [0, 100] %");
   CHECK(refusal(one_group_curves(51), kFreeEvents + "Fast,0.56,8,50\n") ==
