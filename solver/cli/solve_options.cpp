@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "solver/io/bvh.h"
+#include "solver/io/trc.h"
 #include "solver/model/params.h"
 
 namespace walk {
@@ -20,6 +21,7 @@ constexpr TimelineFormat kTimelineFormats[] = {
      [](const Timeline& timeline, const WriteProgress& /*progress: one pass, quick*/) {
        return to_bvh(timeline);
      }},
+    {"trc", "writing the TRC, frame", to_trc},
 };
 
 std::vector<std::string> timeline_format_names() {
@@ -60,7 +62,7 @@ std::optional<SolveOptions> parse_solve_options(int argc, char** argv, PlotTypes
   add_walk_options(app, o.walk);
   check_name(app.add_option("--format", o.format,
                             "the timeline's format; bvh is for Blender (File > Import > Motion "
-                            "Capture)"),
+                            "Capture), trc (a natural walk's gait-lab markers) for OpenSim"),
              timeline_format_names(), "format")
       ->capture_default_str();
   check_not_empty(

@@ -15,6 +15,8 @@ add_library(walk_io STATIC
   gait_norms.cpp
   gait_cycle.cpp
   gait_lab_score.cpp
+  gait_lab_markers.cpp
+  trc.cpp
   json_layout.cpp
   loadable_module.cpp
   progress.cpp

@@ -7,8 +7,6 @@ namespace walk {
 
 namespace {
 
-using Mat3 = Eigen::Matrix3d;
-
 // a × b (Eigen's cross() is in its Geometry module, which this layer does not use).
 Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(),
@@ -50,35 +48,42 @@ constexpr double kNoLength = 1e-12;
 
 }  // namespace
 
-GaitAngles gait_angles(const Joints& joints, Side side, bool trunk) {
+Mat3 pelvis_frame(const Joints& joints, bool trunk) {
+  // Its right axis through the hip joints (as the CGM's runs through the ASIS markers), its
+  // up axis the trunk's, made square to it.
+  const Vec3 hips = at(joints, Joint::HipR) - at(joints, Joint::HipL);
+  const Vec3 right = hips.norm() > kNoLength ? hips : Vec3::UnitZ();
+  const Vec3 up = trunk ? Vec3(at(joints, Joint::Neck) - at(joints, Joint::Hip)) : Vec3::UnitY();
+  return segment_frame(kRight, right, kUp, up);
+}
+
+LegFrames leg_frames(const Joints& joints, Side side, const Mat3& pelvis) {
   const bool right = side == Side::Right;
   const Vec3& hip = at(joints, right ? Joint::HipR : Joint::HipL);
   const Vec3& knee = at(joints, right ? Joint::KneeR : Joint::KneeL);
   const Vec3& ankle = at(joints, right ? Joint::FootR : Joint::FootL);
   const Vec3 heel_to_toe = at(joints, right ? Joint::ToeR : Joint::ToeL) -
                            at(joints, right ? Joint::HeelR : Joint::HeelL);
-
-  // The pelvis: its right axis through the hip joints (as the CGM's runs through the
-  // ASIS markers), its up axis the trunk's, made square to it.
-  const Vec3 hips = at(joints, Joint::HipR) - at(joints, Joint::HipL);
-  const Vec3 pelvis_right = hips.norm() > kNoLength ? hips : Vec3::UnitZ();
-  const Vec3 pelvis_up =
-      trunk ? Vec3(at(joints, Joint::Neck) - at(joints, Joint::Hip)) : Vec3::UnitY();
-  const Mat3 pelvis = segment_frame(kRight, pelvis_right, kUp, pelvis_up);
-
   // The knee is a hinge: its axis is square to the plane of hip, knee and ankle, pointing
   // right when the knee bends backward. A straight leg has no plane; then the pelvis's axis.
   const Vec3 thigh_down = knee - hip, shank_down = ankle - knee;
   const Vec3 bend = cross(shank_down, thigh_down);
   const Vec3 knee_axis =
-      bend.norm() > 1e-9 * thigh_down.norm() * shank_down.norm() ? bend : pelvis.col(2);
-  const Mat3 thigh = segment_frame(kUp, -thigh_down, kRight, knee_axis);
-  const Mat3 shank = segment_frame(kUp, -shank_down, kRight, knee_axis);
+      bend.norm() > 1e-9 * thigh_down.norm() * shank_down.norm() ? bend : pelvis.col(kRight);
+  LegFrames f;
+  f.thigh = segment_frame(kUp, -thigh_down, kRight, knee_axis);
+  f.shank = segment_frame(kUp, -shank_down, kRight, knee_axis);
   // The foot's long axis is its sole, heel to toe; a point foot (the seed's) stands at
   // right angles to the shank.
-  const Mat3 foot = heel_to_toe.norm() > kNoLength
-                        ? segment_frame(kForward, heel_to_toe, kRight, knee_axis)
-                        : shank;
+  f.foot = heel_to_toe.norm() > kNoLength ? segment_frame(kForward, heel_to_toe, kRight, knee_axis)
+                                          : f.shank;
+  return f;
+}
+
+GaitAngles gait_angles(const Joints& joints, Side side, bool trunk) {
+  const bool right = side == Side::Right;
+  const Mat3 pelvis = pelvis_frame(joints, trunk);
+  const auto [thigh, shank, foot] = leg_frames(joints, side, pelvis);
 
   // A left limb's adduction and internal rotation turn it the other way about the same axes.
   const double mirror = right ? 1.0 : -1.0;

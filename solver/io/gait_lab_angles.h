@@ -66,6 +66,20 @@ constexpr bool has_trunk(FigureKind figure) {
   return traits(figure).head || traits(figure).torso;
 }
 
+// A segment's orientation: orthonormal columns forward, up, right (the world's x, y, z for a
+// segment as it stands in the rest pose).
+using Mat3 = Eigen::Matrix3d;
+// The pelvis: its right axis through the hip joints, its up axis the trunk's (`trunk`: a
+// neck above the hips; else the vertical).
+Mat3 pelvis_frame(const Joints& joints, bool trunk);
+// A leg's thigh and shank (their up axis along the bone, their right axis the knee's hinge
+// axis, square to the plane of hip, knee and ankle; the pelvis's for a straight leg) and its
+// foot (forward along the sole, heel to toe; the shank's for a point foot).
+struct LegFrames {
+  Mat3 thigh, shank, foot;
+};
+LegFrames leg_frames(const Joints& joints, Side side, const Mat3& pelvis);
+
 // A frame's angles from its joints. `trunk`: the figure has a trunk segment (a neck above
 // the hips), whose axis is the pelvis's up axis; without one the pelvis stands upright
 // (tilt 0), as the model has no pelvis of its own. The walking direction is +x.

@@ -151,12 +151,21 @@ TEST_CASE("timeline formats: --format's set and the documented one are the table
 }
 
 TEST_CASE("timeline formats: each row's writer writes its format, its label names it") {
-  const walk::Timeline timeline = walk::solve_walk(walk::make_walk_spec(walk::WalkOptions{}));
-  const std::map<std::string_view, std::string> starts{
-      {"csv", "frame,step,leg,state,"}, {"json", "{"}, {"bvh", "HIERARCHY"}};
+  const walk::Timeline seed = walk::solve_walk(walk::make_walk_spec(walk::WalkOptions{}));
+  // TRC writes the gait lab's markers, which only a natural walk's feet have.
+  const walk::Timeline natural =
+      walk::solve_walk({.figure = walk::FigureKind::Stick,
+                        .params = default_params(walk::FigureKind::Stick),
+                        .steps = 3,
+                        .gait = walk::Gait::Natural});
+  const std::map<std::string_view, std::string> starts{{"csv", "frame,step,leg,state,"},
+                                                       {"json", "{"},
+                                                       {"bvh", "HIERARCHY"},
+                                                       {"trc", "PathFileType\t4\t(X/Y/Z)"}};
   for (const walk::TimelineFormat& format : walk::timeline_formats()) {
     INFO(format.name);
     REQUIRE(starts.count(format.name) == 1);
+    const walk::Timeline& timeline = format.name == "trc" ? natural : seed;
     int last = -1;
     const std::string written = format.write(timeline, [&](int frame) { last = frame; });
     CHECK(written.rfind(starts.at(format.name), 0) == 0);

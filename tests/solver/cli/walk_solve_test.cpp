@@ -157,13 +157,15 @@ TEST_CASE("walk-solve --gait natural keeps the contract's columns and adds the f
             "knee_l_x,knee_l_y,foot_l_x,foot_l_y,theta_r_deg,zeta_r_deg,theta_l_deg,zeta_l_deg",
             0) == 0);
   CHECK(header.find(",heel_r_x,heel_r_y,toe_r_x,toe_r_y,heel_l_x,heel_l_y,toe_l_x,toe_l_y,"
-                    "ankle_r_deg,ankle_l_deg,trunk_deg,contact_r,contact_l\n") !=
+                    "ankle_r_deg,ankle_l_deg,trunk_deg,contact_r,contact_l,pelvis_tilt_deg,") !=
         std::string::npos);
+  // Last, the gait lab's angles (issue 26), the left foot's progression at the end.
+  CHECK(header.ends_with(",ankle_dorsiflexion_l_deg,foot_progression_l_deg\n"));
   // The stick person has arms: arm_r_deg and arm_l_deg once, with the other arm columns.
   CHECK(header.find("arm_r_deg") == header.rfind("arm_r_deg"));
   // The first frame stands: rest, both feet flat.
   CHECK(first.find(",rest,") != std::string::npos);
-  CHECK(first.substr(first.size() - 11) == ",flat,flat\n");
+  CHECK(first.find(",flat,flat,") != std::string::npos);
   // A figure without arms writes them in the natural block; the monster is refused.
   const Run monster = walk_solve("--figure monster --gait natural -o " + out.string());
   CHECK(monster.status == 2);

@@ -122,7 +122,9 @@ TEST_CASE(
   CHECK(score->cycle.opposite_foot_contact == Approx(0.5).margin(frame + 1e-9));
 }
 
-TEST_CASE("--report: the natural walk gains the gait lab's section, the seed's report does not") {
+TEST_CASE(
+    "walk-solve --report: the natural walk gains the gait lab's section, the seed's report does "
+    "not") {
   WalkSpec spec{
       .figure = FigureKind::Stick, .params = default_params(FigureKind::Stick), .steps = 2};
   const std::string seed = compare_gaits(spec);
