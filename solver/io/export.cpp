@@ -5,6 +5,7 @@
 
 #include "solver/base/number_text.h"
 #include "solver/io/gait_lab_angles.h"
+#include "solver/io/gait_lab_markers.h"
 #include "solver/io/json_layout.h"
 
 namespace walk {
@@ -43,6 +44,9 @@ std::vector<std::string> natural_columns(FigureKind figure) {
   if (!traits(figure).arms) columns.insert(columns.end(), {"arm_r_deg", "arm_l_deg"});
   columns.insert(columns.end(), {"contact_r", "contact_l"});
   for (const std::string& name : gait_angle_columns()) columns.push_back(name);
+  for (const std::string& name : marker_names()) {
+    columns.insert(columns.end(), {name + "_x", name + "_y", name + "_z"});
+  }
   return columns;
 }
 
@@ -77,6 +81,7 @@ std::vector<std::string> csv_columns(FigureKind figure, Gait gait) {
 
 std::string to_csv(const Timeline& timeline, const WriteProgress& progress) {
   const FigureKind figure = timeline.spec.figure;
+  const MarkerPlacement placement = marker_placement(timeline.spec.params);
   std::ostringstream out;
   const Gait gait = timeline.spec.gait;
   const auto columns = csv_columns(figure, gait);
@@ -121,6 +126,9 @@ std::string to_csv(const Timeline& timeline, const WriteProgress& progress) {
       for (double angle : gait_angle_values(f.joints, has_trunk(figure))) {
         out << ',' << full_number(angle);
       }
+      for (const Vec3& m : place_markers(f.joints, has_trunk(figure), placement)) {
+        out << ',' << full_number(m.x()) << ',' << full_number(m.y()) << ',' << full_number(m.z());
+      }
     }
     out << '\n';
   }
@@ -142,7 +150,7 @@ ordered_json vector_json(const Vector& v) {
   return out;
 }
 
-ordered_json frame_json(const Frame& f, FigureKind figure, Gait gait) {
+ordered_json frame_json(const Frame& f, const WalkSpec& spec) {
   ordered_json joints = ordered_json::object();
   for (int k = 0; k < kJointCount; ++k) {
     joints[std::string(joint_name(static_cast<Joint>(k)))] =
@@ -185,21 +193,27 @@ ordered_json frame_json(const Frame& f, FigureKind figure, Gait gait) {
                           {"branch", ik.branch},
                           {"limited", ik.limited}}}};
   // A natural walk's gait-lab angles, as the CSV names them, on a line of their own.
-  if (gait == Gait::Natural) {
+  if (spec.gait == Gait::Natural) {
     ordered_json angles = ordered_json::object();
+    const bool trunk = has_trunk(spec.figure);
     const auto names = gait_angle_columns();
-    const auto values = gait_angle_values(f.joints, has_trunk(figure));
+    const auto values = gait_angle_values(f.joints, trunk);
     for (size_t k = 0; k < names.size(); ++k) angles[names[k]] = number_json(values[k]);
     frame["gait_lab"] = std::move(angles);
+    ordered_json markers = ordered_json::object();
+    const Markers placed = place_markers(f.joints, trunk, marker_placement(spec.params));
+    for (size_t k = 0; k < kMarkerCount; ++k) markers[marker_names()[k]] = vector_json(placed[k]);
+    frame["markers"] = std::move(markers);
   }
   return frame;
 }
 
 // A line per parameter, span and frame (the joints and the IK each on a line of their own).
 const JsonLayout& timeline_layout() {
-  static const JsonLayout layout{{"", "/params", "/spans", "/frames"},
-                                 {"/frames/*/joints", "/frames/*/ik", "/frames/*/gait_lab"},
-                                 true};
+  static const JsonLayout layout{
+      {"", "/params", "/spans", "/frames"},
+      {"/frames/*/joints", "/frames/*/ik", "/frames/*/gait_lab", "/frames/*/markers"},
+      true};
   return layout;
 }
 
@@ -238,7 +252,7 @@ nlohmann::ordered_json timeline_json(const Timeline& timeline) {
   ordered_json doc = timeline_head_json(timeline);
   ordered_json& frames = doc["frames"];
   for (const Frame& f : timeline.frames) {
-    frames.push_back(frame_json(f, timeline.spec.figure, timeline.spec.gait));
+    frames.push_back(frame_json(f, timeline.spec));
   }
   return doc;
 }
@@ -255,8 +269,8 @@ std::string to_json(const Timeline& timeline, const WriteProgress& progress) {
   for (size_t i = 0; i < timeline.frames.size(); ++i) {
     if (progress) progress(static_cast<int>(i));
     text += i == 0 ? "\n    " : ",\n    ";
-    append_json_at(text, frame_json(timeline.frames[i], timeline.spec.figure, timeline.spec.gait),
-                   timeline_layout(), "/frames/*", 4);
+    append_json_at(text, frame_json(timeline.frames[i], timeline.spec), timeline_layout(),
+                   "/frames/*", 4);
     // Room for the rest at the first frame's length and a tenth: one allocation, not ~30.
     if (i == 0) text.reserve(head + (text.size() - head) * timeline.frames.size() * 11 / 10);
   }

@@ -10,6 +10,21 @@ Vec3& at(Markers& markers, Marker m) {
 
 }  // namespace
 
+MarkerPlacement marker_placement(const Params& p) {
+  return {p.a, p.L};
+}
+
+const std::array<std::string, kMarkerCount>& marker_names() {
+  static const std::array<std::string, kMarkerCount> names = [] {
+    std::array<std::string, kMarkerCount> lower;
+    for (size_t k = 0; k < kMarkerCount; ++k) {
+      for (const char* c = kMarkerNames[k]; *c; ++c) lower[k] += static_cast<char>(*c - 'A' + 'a');
+    }
+    return lower;
+  }();
+  return names;
+}
+
 Markers place_markers(const Joints& joints, bool trunk, const MarkerPlacement& placement) {
   const Mat3 pelvis = pelvis_frame(joints, trunk);
   const Vec3 forward = pelvis.col(0), up = pelvis.col(1), right = pelvis.col(2);

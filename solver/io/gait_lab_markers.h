@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 
 #include "solver/io/gait_lab_angles.h"
 
@@ -30,6 +31,11 @@ using Markers = std::array<Vec3, kMarkerCount>;
 struct MarkerPlacement {
   double hip_separation = 0.0, L = 0.0;
 };
+
+// A walk's placement: its hip separation `a` and thigh `L`.
+MarkerPlacement marker_placement(const Params& p);
+// The names as CSV and JSON columns have them: "rasi", …, "ltoe".
+const std::array<std::string, kMarkerCount>& marker_names();
 
 // The markers of a frame, from its joints (`trunk` as gait_angles takes it).
 Markers place_markers(const Joints& joints, bool trunk, const MarkerPlacement& placement);

@@ -27,7 +27,7 @@ std::string to_trc(const Timeline& tl, const WriteProgress& progress) {
     axes += "\tX" + n + "\tY" + n + "\tZ" + n;
   }
   out += names + "\n" + axes + "\n\n";
-  const MarkerPlacement placement{p.a, p.L};
+  const MarkerPlacement placement = marker_placement(p);
   const bool trunk = has_trunk(tl.spec.figure);
   for (size_t i = 0; i < tl.frames.size(); ++i) {
     const Frame& f = tl.frames[i];

@@ -159,8 +159,10 @@ TEST_CASE("walk-solve --gait natural keeps the contract's columns and adds the f
   CHECK(header.find(",heel_r_x,heel_r_y,toe_r_x,toe_r_y,heel_l_x,heel_l_y,toe_l_x,toe_l_y,"
                     "ankle_r_deg,ankle_l_deg,trunk_deg,contact_r,contact_l,pelvis_tilt_deg,") !=
         std::string::npos);
-  // Last, the gait lab's angles (issue 26), the left foot's progression at the end.
-  CHECK(header.ends_with(",ankle_dorsiflexion_l_deg,foot_progression_l_deg\n"));
+  // Then the gait lab's angles and markers (issue 26), the left toe's last.
+  CHECK(header.find(",ankle_dorsiflexion_l_deg,foot_progression_l_deg,rasi_x,") !=
+        std::string::npos);
+  CHECK(header.ends_with(",ltoe_x,ltoe_y,ltoe_z\n"));
   // The stick person has arms: arm_r_deg and arm_l_deg once, with the other arm columns.
   CHECK(header.find("arm_r_deg") == header.rfind("arm_r_deg"));
   // The first frame stands: rest, both feet flat.

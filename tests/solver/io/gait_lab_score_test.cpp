@@ -8,6 +8,7 @@
 
 #include "solver/io/export.h"
 #include "solver/io/gait_compare.h"
+#include "solver/io/gait_lab_markers.h"
 #include "solver/io/gait_lab_score.h"
 #include "solver/model/state_machine.h"
 #include "tests/support/hand_made_gait.h"
@@ -143,12 +144,14 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "a natural CSV ends in the gait lab's angles, the knee's equal to ζ; a seed CSV has none") {
+    "a natural CSV ends in the gait lab's angles (the knee's ζ) and markers; a seed CSV has none") {
   const Timeline tl = natural_walk(FigureKind::Snowman, 3);
   const auto columns = csv_columns(tl.spec.figure, Gait::Natural);
   const auto angles = gait_angle_columns();
   REQUIRE(columns.size() > angles.size());
-  CHECK(std::equal(angles.begin(), angles.end(), columns.end() - static_cast<long>(angles.size())));
+  CHECK(std::equal(angles.begin(), angles.end(),
+                   columns.end() - static_cast<long>(angles.size() + 3 * kMarkerCount)));
+  CHECK(columns.back() == "ltoe_z");
   const auto seed = csv_columns(tl.spec.figure, Gait::Seed);
   CHECK(std::find(seed.begin(), seed.end(), "knee_flexion_r_deg") == seed.end());
   // Read the CSV's rows back: knee_flexion_*_deg is zeta_*_deg, ankle_dorsiflexion_*_deg
@@ -176,6 +179,15 @@ TEST_CASE(
             Approx(std::stod(f[index("ankle_" + s + "_deg")])).margin(1e-6));
       CHECK(std::stod(f[index("hip_flexion_" + s + "_deg")]) ==
             Approx(std::stod(f[index("theta_" + s + "_deg")])).margin(1e-6));
+    }
+    // Then the markers, where place_markers puts them.
+    const Markers markers =
+        place_markers(tl.frames[rows].joints, true, marker_placement(tl.spec.params));
+    for (size_t k = 0; k < kMarkerCount; ++k) {
+      const size_t x = index(marker_names()[k] + "_x");
+      for (size_t c = 0; c < 3; ++c) {
+        CHECK(std::stod(f[x + c]) == Approx(markers[k][static_cast<Eigen::Index>(c)]).margin(1e-9));
+      }
     }
     ++rows;
     start = end + 1;
