@@ -1,4 +1,4 @@
-// walk-solve: the solver on the command line. Writes the timeline as CSV, JSON or BVH.
+// walk-solve: the solver on the command line. Writes the timeline as CSV, JSON, BVH or TRC.
 //
 //   walk-solve [--lesson F] [--figure NAME] [--steps K] [--ik exact|seed]
 //              [--fall pendulum|quadratic] [--set NAME=VALUE]... [--format csv|json|bvh|trc] [-o FILE]
