@@ -42,7 +42,9 @@ std::string format_gait_comparison(const Timeline& seed, const std::optional<Tim
 
 // walk-solve --report: solves `spec` as the seed's walk and as the natural one (with at
 // least 6 steps, so that it has a steady cycle between its first and closing steps; same figure and
-// parameters), and returns the comparison, then the seed walk's own report (gait_report.h).
+// parameters), and returns the comparison, then (when `spec` is a natural walk) the gait
+// lab's scores of its steady cycle (gait_lab_score.h), then the seed walk's own report
+// (gait_report.h).
 std::string compare_gaits(const WalkSpec& spec);
 
 }  // namespace walk

@@ -1,6 +1,7 @@
 #include "solver/io/gait_cycle.h"
 
 #include <algorithm>
+#include <vector>
 
 namespace walk {
 

@@ -86,7 +86,12 @@ LegFrames leg_frames(const Joints& joints, Side side, const Mat3& pelvis);
 GaitAngles gait_angles(const Joints& joints, Side side, bool trunk);
 
 // The pelvis's three once, a side's six for each side.
-inline constexpr size_t kGaitAngleColumns = 3 + 2 * 6;
+inline constexpr size_t kGaitAngleColumns = [] {
+  size_t pelvis = 0;
+  for (const GaitVariableInfo& v : kGaitVariables) pelvis += v.pelvis;
+  return pelvis + 2 * (kGaitVariables.size() - pelvis);
+}();
+static_assert(kGaitAngleColumns == 15);
 
 // The natural CSV's and JSON's names of these columns, in the order they are written:
 // pelvis_tilt_deg, pelvis_obliquity_deg, pelvis_rotation_deg, then hip_flexion_r_deg …

@@ -1,7 +1,9 @@
 #include "solver/io/gait_norms.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "solver/base/input_error.h"
 
