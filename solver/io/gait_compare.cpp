@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <vector>
 
 #include "solver/base/text_table.h"
+#include "solver/io/correlation.h"
 #include "solver/io/gait_cycle.h"
 #include "solver/io/gait_lab_score.h"
 #include "solver/io/gait_report.h"
@@ -50,19 +50,6 @@ int humps(const std::vector<double>& v, double prominence, bool cyclic) {
     if (at(i) - std::max(left, right) >= prominence) ++count;
   }
   return count;
-}
-
-double correlation(const std::vector<double>& a, const std::vector<double>& b) {
-  const double n = static_cast<double>(a.size());
-  const double ma = std::accumulate(a.begin(), a.end(), 0.0) / n;
-  const double mb = std::accumulate(b.begin(), b.end(), 0.0) / n;
-  double ab = 0, aa = 0, bb = 0;
-  for (size_t i = 0; i < a.size(); ++i) {
-    ab += (a[i] - ma) * (b[i] - mb);
-    aa += (a[i] - ma) * (a[i] - ma);
-    bb += (b[i] - mb) * (b[i] - mb);
-  }
-  return aa > 0 && bb > 0 ? ab / std::sqrt(aa * bb) : 0.0;
 }
 
 }  // namespace

@@ -29,6 +29,9 @@ struct GaitLabScore {
   const NormGroup* group = nullptr;  // the nearest group of the norms scored against
   std::array<CycleCurve, kGaitVariableCount> curves;  // the model's, right side, radians
   std::array<double, kGaitVariableCount> gvs{}, within_sd{};
+  // Each curve's correlation with the group's mean: its shape, whatever its offset (0 for
+  // a constant curve, which has none).
+  std::array<double, kGaitVariableCount> shape{};
   double gps = 0.0;           // nine variables
   double gps_sagittal = 0.0;  // pelvic tilt, hip flexion, knee flexion, ankle dorsiflexion
 };
@@ -39,8 +42,8 @@ std::optional<GaitLabScore> score_gait(const Timeline& timeline, const GaitNorms
 // The curves against another group of the same norms.
 GaitLabScore rescored(const GaitLabScore& score, const NormGroup& group);
 
-// The report's section: each variable's GVS and share inside ±1 SD, the two GPS, the GPS
-// against every group, and the events against the group's.
+// The report's section: each variable's GVS, share inside ±1 SD and correlation, the two GPS, the
+// GPS against every group, and the events against the group's.
 std::string format_gait_lab(const Timeline& timeline, const GaitLabScore& score,
                             const GaitNorms& norms);
 
