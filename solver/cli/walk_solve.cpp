@@ -1,7 +1,8 @@
 // walk-solve: the solver on the command line. Writes the timeline as CSV, JSON, BVH or TRC.
 //
 //   walk-solve [--lesson F] [--figure NAME] [--steps K] [--ik exact|seed]
-//              [--fall pendulum|quadratic] [--set NAME=VALUE]... [--format csv|json|bvh|trc] [-o FILE]
+//              [--fall pendulum|quadratic] [--set NAME=VALUE]...
+//              [--format csv|json|bvh|trc] [-o FILE]
 //              [--example ID] [--handout DIR] [--plot FILE.svg|FILE.png] [--report]
 // With --lesson it also checks the lesson's worked examples (solver/lesson_command.h).
 #include <unistd.h>
