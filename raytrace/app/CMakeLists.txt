@@ -14,6 +14,8 @@ add_library(walk_render_app STATIC
   options.cpp
   video.cpp
   job.cpp
+  drivers.cpp
+  frame_check.cpp
   still.cpp
   turntable.cpp
   sequence.cpp

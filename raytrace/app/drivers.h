@@ -1,13 +1,35 @@
-// The four drivers of walk-render, one file each (still.cpp, turntable.cpp, sequence.cpp,
+// The drivers of walk-render, one file each (still.cpp, turntable.cpp, sequence.cpp,
 // strip.cpp): each turns the solved walk into a list of images to render, each image with
 // its scene, camera and output files. One loop (run.cpp) then renders them with --frames,
 // --shard and --resume applied, a progress bar, Ctrl-C handling, and --video at the end.
+// `assemble` renders nothing: it checks a sequence's frames and makes its video.
 #pragma once
+
+#include <span>
 
 #include "raytrace/app/job.h"
 #include "raytrace/app/options.h"
 
 namespace walk::rt {
+
+// One driver, described once: the run (run.cpp) and the options read these rows.
+struct DriverInfo {
+  Driver driver;
+  // The images it makes (assemble: the sequence's frames it checks).
+  std::vector<ImageJob> (*jobs)(const JobContext& ctx);
+  int width, height;  // its size without --size
+  // Whether --video assembles its frames, and at what rate without --fps: the walk's own
+  // 1/dt, or a fixed one (a turntable's 24).
+  bool video;
+  bool walk_rate;
+  int fps;
+  // false: assemble, which renders nothing (it checks the frames, then makes the video).
+  bool renders;
+};
+
+// Every driver --driver names, in kDriverNames' order.
+std::span<const DriverInfo> driver_infos();
+const DriverInfo& driver_info(Driver driver);
 
 // still: one image of one frame (--frame or --at), or of a scene file (--scene).
 std::vector<ImageJob> still_jobs(const JobContext& ctx);

@@ -1,9 +1,12 @@
 #include "raytrace/app/options.h"
 
 #include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
+#include "raytrace/app/drivers.h"
 #include "raytrace/app/image_io.h"
 #include "solver/base/enum_names.h"
 #include "solver/base/input_error.h"
@@ -25,6 +28,11 @@ constexpr const char* kDrivers = R"(Drivers:
              a grid read left to right, top to bottom; and a contact sheet of 12 frames even
              in time, captioned the same way: -o FILE.png (default out/strip.png) and
              FILE_contact.png.
+  assemble DIR checks that DIR holds every frame `sequence` would render with the same
+             walk and options (each file there, not partial, its fingerprint this walk's
+             and settings', its pixels whole), names each one that is not in a line and
+             exits 2 without writing anything; else writes --video (default DIR.mp4) at
+             the walk's frame rate, 1/dt exactly (dt = 0.0083: 10000/83 fps).
   still --scene FILE.json renders a scene written by --dump-scene (its camera, lights and
              image size; --size, --spp, --seed, -o ... still apply) instead of a walk.
   --bench    traces the default still (--size, default 320x180, 8 spp) and prints rays/s
@@ -47,8 +55,9 @@ Adaptive sampling (--noise 0.01, --min-spp 8): at 8, 16, 32... samples, each pix
 Bias, on by default (both remove fireflies, both darken what they touch a little):
   --clamp 20 caps each camera sample's radiance at 20, and --regularize 0.3 makes glossy
   lobes after the first bounce at least GGX alpha 0.3 rough. --unbiased turns both off.
-Scale past one machine: --frames A-B and --shard i/n (0 <= i < n) split a job into
-independent pieces; --resume skips frames already written complete. Ctrl-C writes the
+Scale past one machine: --frames A-B and --shard i/n (0 <= i < n; auto/n takes i from
+SLURM_ARRAY_TASK_ID) split a job into independent pieces; --resume skips frames already
+written complete; assemble checks them all and makes the video. Ctrl-C writes the
 image so far, marked partial in its metadata, and keeps every finished frame.)";
 
 int parse_int(const std::string& option, const std::string& text) {
@@ -80,15 +89,42 @@ FrameRange parse_frames(const std::string& text) {
   return r;
 }
 
+// i/n, or auto/n: i is the Slurm job array's task index. The count stays explicit: a
+// re-submitted task is an array of one (SLURM_ARRAY_TASK_COUNT=1), not one shard of one.
 Shard parse_shard(const std::string& text) {
   const size_t slash = text.find('/');
   if (slash == std::string::npos) throw InputError("--shard " + text + " is not i/n");
-  Shard s{parse_int("--shard", text.substr(0, slash)),
-          parse_int("--shard", text.substr(slash + 1))};
+  const std::string index = text.substr(0, slash);
+  Shard s{0, parse_int("--shard", text.substr(slash + 1))};
+  if (index == "auto") {
+    const char* task = std::getenv("SLURM_ARRAY_TASK_ID");
+    if (task == nullptr || *task == '\0') {
+      throw InputError("--shard " + text +
+                       ": SLURM_ARRAY_TASK_ID is not set (auto takes the index from a Slurm "
+                       "job array's task; elsewhere give i/n)");
+    }
+    s.index = parse_int("--shard " + text + ": SLURM_ARRAY_TASK_ID", task);
+  } else {
+    s.index = parse_int("--shard", index);
+  }
   if (s.count < 1 || s.index < 0 || s.index >= s.count) {
-    throw InputError("--shard " + text + " is out of range; allowed i/n with 0 <= i < n");
+    throw InputError("--shard " + text +
+                     (index == "auto" ? " (" + std::to_string(s.index) + ")" : "") +
+                     " is out of range; allowed i/n with 0 <= i < n");
   }
   return s;
+}
+
+// assemble's default video: DIR.mp4 beside the folder DIR ("out/seq/" → "out/seq.mp4";
+// "." → the current folder's name, one up).
+std::string video_beside(const std::string& folder) {
+  namespace fs = std::filesystem;
+  fs::path dir = (fs::path(folder).lexically_normal() / "").parent_path();
+  if (dir.filename().empty() || dir.filename() == "." || dir.filename() == "..") {
+    std::error_code ec;
+    dir = (fs::absolute(folder, ec).lexically_normal() / "").parent_path();
+  }
+  return dir.string() + ".mp4";
 }
 
 constexpr EnumTable<SampleSequence, 2> kSamplerNames{
@@ -110,6 +146,8 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
   bool bench = false;
   check_name(app.add_option("driver", driver, "what to render (see Drivers below)"),
              names(kDriverNames), "driver");
+  std::string folder;
+  app.add_option("folder", folder, "assemble: the sequence's folder (as -o)");
   add_walk_options(app, o.walk);
   add_frame_options(app, o.frame, o.at);
   const CLI::Option* size =
@@ -137,7 +175,9 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
       240)
       ->capture_default_str();
   app.add_option("--frames", frames, "A-B: only frames A to B (inclusive)");
-  app.add_option("--shard", shard, "i/n: only every n-th frame from the i-th (0 <= i < n)");
+  app.add_option("--shard", shard,
+                 "i/n: only every n-th frame from the i-th (0 <= i < n); auto/n: i from "
+                 "SLURM_ARRAY_TASK_ID");
   app.add_flag("--resume", o.resume, "skip frames whose output is already complete");
   app.add_flag("-q,--quiet", o.quiet, "no progress bar");
   check_range(
@@ -287,9 +327,27 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
       }
     }
   }
+  if (!folder.empty()) {
+    if (o.driver != Driver::Assemble) {
+      throw InputError("unexpected argument " + quoted_text(folder) + " after the driver " +
+                       driver + " (only assemble takes a folder; the others -o)");
+    }
+    if (!o.output.empty() && o.output != folder) {
+      throw InputError("assemble " + quoted_text(folder) + ": -o " + quoted_text(o.output) +
+                       " names another folder; give one");
+    }
+    o.output = folder;
+  }
+  if (o.driver == Driver::Assemble) {
+    if (o.output.empty()) throw InputError("assemble needs the sequence's folder: assemble DIR");
+    if (o.shard.count > 1)
+      throw InputError("assemble checks every frame; --shard is for rendering");
+    if (o.video.empty()) o.video = video_beside(o.output);
+  }
   if (!o.video.empty()) {
-    if (o.driver != Driver::Turntable && o.driver != Driver::Sequence) {
-      throw InputError("--video " + o.video + ": only turntable and sequence make videos");
+    if (o.driver == Driver::Bench || !driver_info(o.driver).video) {
+      throw InputError("--video " + o.video +
+                       ": only turntable, sequence and assemble make videos");
     }
     if (o.shard.count > 1) throw InputError("--video cannot be combined with --shard");
     const std::string ext = o.video.size() > 4 ? o.video.substr(o.video.size() - 4) : "";

@@ -17,13 +17,15 @@
 
 namespace walk::rt {
 
-enum class Driver { Still, Turntable, Sequence, Strip, Bench };
-// The drivers the positional argument names; Bench is --bench's.
-inline constexpr EnumTable<Driver, 4> kDriverNames{{
+enum class Driver { Still, Turntable, Sequence, Strip, Assemble, Bench };
+// The drivers the positional argument names; Bench is --bench's. What each does is its
+// row of driver_infos() (drivers.h).
+inline constexpr EnumTable<Driver, 5> kDriverNames{{
     {Driver::Still, "still"},
     {Driver::Turntable, "turntable"},
     {Driver::Sequence, "sequence"},
     {Driver::Strip, "strip"},
+    {Driver::Assemble, "assemble"},
 }};
 const char* driver_name(Driver driver);  // the names above, and "bench"
 
@@ -59,7 +61,7 @@ struct RenderOptions {
   double time_budget = 0.0;
   uint32_t seed = 1;
   int threads = 0;
-  std::string output;  // file (still, strip) or folder (turntable, sequence)
+  std::string output;  // file (still, strip) or folder (turntable, sequence, assemble)
   std::string dump_scene;
   std::string scene;  // --scene FILE.json: render this dumped scene instead of a walk
   std::string video;
@@ -83,7 +85,7 @@ struct RenderOptions {
   float shutter = 0.5f;   // sequence: open for this fraction of a frame (0: no blur)
   int turntable_frames = 48;
   int strip_poses = 7;
-  int fps = 0;  // 0: the walk's own 1/dt (sequence) or 24
+  int fps = 0;  // 0: the driver's own (DriverInfo: the walk's 1/dt, or 24)
   std::string command_line;
 };
 

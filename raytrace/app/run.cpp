@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "raytrace/app/frame_check.h"
 #include "raytrace/app/image_io.h"
 #include "raytrace/app/plate.h"
 #include "raytrace/app/scene_json.h"
@@ -56,12 +56,8 @@ class Run {
     int& height = ctx_.height;
     if (file_) {
       width = file_->width, height = file_->height;
-    } else if (options_.driver == Driver::Still) {
-      width = 1280, height = 720;
-    } else if (options_.driver == Driver::Strip) {
-      width = 1600, height = 600;
     } else {
-      width = 640, height = 360;
+      width = info_.width, height = info_.height;
     }
     if (options_.size_given) width = options_.width, height = options_.height;
   }
@@ -76,11 +72,15 @@ class Run {
   bool render_job(const ImageJob& job, int position, ProgressBar& bar, const std::string& dump);
   bool render_plate(const ImageJob& job, int position, ProgressBar& bar, const std::string& dump);
   void prepare_folder(const std::string& folder) const;
-  void remove_stale_temporaries(const std::string& folder, const std::set<int>& own) const;
+  void remove_stale_temporaries(const std::string& folder) const;
   void check_memory(const std::vector<ImageJob>& jobs) const;
   bool complete(const ImageJob& job) const;
+  FrameRate video_rate() const;
+  void make_video_of(const std::vector<ImageJob>& frames) const;
+  int assemble(const std::vector<ImageJob>& frames) const;
 
   const RenderOptions& options_;
+  const DriverInfo& info_ = driver_info(options_.driver);
   Walk walk_;                      // empty when rendering a scene file
   std::optional<SceneFile> file_;  // still --scene
   JobContext ctx_{options_, walk_, file_, 0, 0};
@@ -89,19 +89,8 @@ class Run {
 };
 
 std::vector<ImageJob> Run::make_jobs() const {
-  switch (options_.driver) {
-    case Driver::Still:
-      return still_jobs(ctx_);
-    case Driver::Turntable:
-      return turntable_jobs(ctx_);
-    case Driver::Sequence:
-      return sequence_jobs(ctx_);
-    case Driver::Strip:
-      return strip_jobs(ctx_);
-    case Driver::Bench:
-      break;
-  }
-  return {};
+  if (options_.driver == Driver::Bench) return {};
+  return info_.jobs(ctx_);
 }
 
 void Run::prepare_folder(const std::string& folder) const {
@@ -139,10 +128,6 @@ std::optional<int> frame_of_temporary(const std::string& name) {
   }
   return std::stoi(m[1].str());
 }
-
-// How old a frame's temporary must be to count as left behind by a killed run: a shard
-// writing into the same folder holds its temporary only while it writes one frame.
-constexpr auto kStaleTemporaryAge = std::chrono::minutes(10);
 
 // The memory a job holds at its peak, by what it holds per pixel and per primitive,
 // measured with /usr/bin/time's peak RSS of a 2000x2000 still less a 32x18 one's: at
@@ -208,22 +193,16 @@ void Run::check_memory(const std::vector<ImageJob>& jobs) const {
 }
 
 // SIGKILL while a frame is written leaves its temporary; the next run into the folder
-// removes those that are old enough not to be another shard's write in progress, and a
-// --resume run those of its `own` frames whatever their age (no other run writes them).
-void Run::remove_stale_temporaries(const std::string& folder, const std::set<int>& own) const {
+// removes those whose writer is gone (AtomicFile's lock), whatever their age, and never
+// one another run is writing now: a shard beside it, or a second run of the same frame.
+void Run::remove_stale_temporaries(const std::string& folder) const {
   std::error_code ec;
-  const auto now = fs::file_time_type::clock::now();
   int removed = 0;
   for (const fs::directory_entry& entry :
        fs::directory_iterator(folder.empty() ? "." : folder, ec)) {
     if (!entry.is_regular_file(ec)) continue;
-    const std::optional<int> frame = frame_of_temporary(entry.path().filename().string());
-    if (!frame) continue;
-    const auto written = entry.last_write_time(ec);
-    const bool ours = options_.resume && own.count(*frame) > 0;
-    if (!ec && (ours || now - written > kStaleTemporaryAge) && fs::remove(entry.path(), ec)) {
-      ++removed;
-    }
+    if (!frame_of_temporary(entry.path().filename().string())) continue;
+    if (remove_abandoned_temporary(entry.path().string())) ++removed;
   }
   if (removed > 0 && !options_.quiet) {
     std::fprintf(stderr, "walk-render: removed %d stale temporar%s in %s\n", removed,
@@ -343,19 +322,76 @@ Metadata Run::metadata_of_run(int number, const RenderResult& result) const {
                                    (result.partial ? " (partial)" : "")}};
 }
 
+// Every file of the job is the frame this run would render (frame_check.h).
 bool Run::complete(const ImageJob& job) const {
   std::string expected;  // built once, only if a file is there to compare
-  for (const std::string& path : job.paths) {
-    const std::optional<Metadata> m = read_metadata(path);
-    if (!m || m->count("walk:partial") == 0 || m->at("walk:partial") != "0") return false;
-    // Made by another command or scene (the snowman's frame 3 in the monster's folder).
+  const auto fingerprint_once = [&] {
     if (expected.empty()) expected = fingerprint(job);
-    const auto made = m->find("walk:fingerprint");
-    if (made == m->end() || made->second != expected) return false;
-    // The header and metadata come first in the file: a truncated frame still has them.
-    if (!reads_whole(path)) return false;
+    return expected;
+  };
+  return std::all_of(job.paths.begin(), job.paths.end(), [&](const std::string& path) {
+    return frame_state(path, fingerprint_once) == FrameState::Complete;
+  });
+}
+
+// The driver's own rate (a sequence's the walk's 1/dt, exactly), unless --fps gives one.
+FrameRate Run::video_rate() const {
+  if (options_.fps > 0) return {options_.fps, 1};
+  if (info_.walk_rate) return frame_rate_of_step(walk_.timeline.spec.params.dt);
+  return {info_.fps, 1};
+}
+
+// The video of `frames`, numbered from the first, in the folder of the first's PNG.
+void Run::make_video_of(const std::vector<ImageJob>& frames) const {
+  if (frames.empty()) return;
+  const fs::path first(frames.front().paths.front());
+  const std::string pattern = (first.parent_path() / "frame_%04d.png").string();
+  make_video(pattern, frames.front().number, video_rate(), options_.video);
+}
+
+// assemble: every frame's files against the frames `sequence` would render with these
+// options, each one that is not a line naming it and why; any such, and nothing is
+// written (exit 2); else the video. The frames' pixels are read (a cut file shows only
+// there): about what writing the video costs again.
+int Run::assemble(const std::vector<ImageJob>& frames) const {
+  std::vector<int> counts(frame_state_infos().size());
+  const FrameStateInfo* worst = nullptr;
+  for (const ImageJob& job : frames) {
+    std::string expected;
+    const auto fingerprint_once = [&] {
+      if (expected.empty()) expected = fingerprint(job);
+      return expected;
+    };
+    for (const std::string& path : job.paths) {
+      const FrameStateInfo& state = frame_state_info(frame_state(path, fingerprint_once));
+      ++counts[static_cast<size_t>(state.state)];
+      if (state.state == FrameState::Complete) continue;
+      if (worst == nullptr) worst = &state;
+      std::fprintf(stderr, "walk-render: %s: %s\n", escaped_text(path).c_str(),
+                   std::string(state.why).c_str());
+    }
   }
-  return true;
+  if (worst != nullptr) {
+    std::string tally;
+    int files = 0, bad = 0;
+    for (const FrameStateInfo& state : frame_state_infos()) {
+      const int n = counts[static_cast<size_t>(state.state)];
+      files += n;
+      if (state.state == FrameState::Complete || n == 0) continue;
+      bad += n;
+      tally += (tally.empty() ? "" : ", ") + std::to_string(n) + " " + std::string(state.name);
+    }
+    throw InputError("assemble " + escaped_text(options_.output) + ": " + std::to_string(bad) +
+                     " of " + std::to_string(files) + " frame files are not ready (" + tally +
+                     "); no video written (render them with sequence --resume and the "
+                     "same options)");
+  }
+  make_video_of(frames);
+  if (!options_.quiet) {
+    std::fprintf(stderr, "walk-render: %zu frames checked; wrote %s at %s fps\n", frames.size(),
+                 options_.video.c_str(), video_rate().text().c_str());
+  }
+  return 0;
 }
 
 // Where an interrupted render's image goes: its own path, unless a file is there already,
@@ -476,22 +512,24 @@ int Run::execute() {
   // Every output is checked before the work starts (a missing folder for --video was found
   // only after the last frame).
   std::set<std::string> folders;
-  std::set<int> own;  // this run's frame numbers
   for (const ImageJob& job : jobs) {
-    own.insert(job.number);
     for (const std::string& path : job.paths) {
       const std::string folder = fs::path(path).parent_path().string();
       if (folders.insert(folder).second) prepare_folder(folder);
     }
   }
-  for (const std::string& folder : folders) remove_stale_temporaries(folder, own);
+  for (const std::string& folder : folders) remove_stale_temporaries(folder);
   if (!jobs.empty()) {
     for (const std::string& path : jobs.front().paths) check_writable("-o", path);
   }
   check_writable("--dump-scene", options_.dump_scene);
   check_writable("--video", options_.video);
+  if (!info_.renders) return assemble(jobs);
   // --dump-scene is the first job's scene, written with that job's images.
   std::string dump = jobs.empty() ? "" : options_.dump_scene;
+  // The video is of every frame selected, also those --resume finds complete: after a
+  // farm run every one is, and the video was not made (issue 28).
+  const std::vector<ImageJob> frames = options_.video.empty() ? std::vector<ImageJob>{} : jobs;
   if (options_.resume) {
     if (!dump.empty() && complete(jobs.front())) {
       write_file_atomically(dump, scene_to_json(jobs.front().scene(), ctx_.width, ctx_.height));
@@ -506,16 +544,7 @@ int Run::execute() {
     if (!render_job(jobs[i], static_cast<int>(i), bar, i == 0 ? dump : "")) return 130;
   }
   bar.finish();
-  if (!options_.video.empty() && !jobs.empty()) {
-    const fs::path first(jobs.front().paths.front());
-    const std::string pattern = (first.parent_path() / "frame_%04d.png").string();
-    const int fps =
-        options_.fps > 0 ? options_.fps
-        : options_.driver == Driver::Sequence
-            ? std::max(1, static_cast<int>(std::lround(1.0 / walk_.timeline.spec.params.dt)))
-            : 24;
-    make_video(pattern, options_.frames ? options_.frames->first : 0, fps, options_.video);
-  }
+  make_video_of(frames);
   return 0;
 }
 

@@ -2,12 +2,16 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <numeric>
 #include <sstream>
 #include <vector>
 
@@ -25,21 +29,84 @@ void require_ffmpeg() {
   }
 }
 
-void make_video(const std::string& pattern, int first_number, int fps, const std::string& video) {
+std::string FrameRate::text() const {
+  return std::to_string(num) + "/" + std::to_string(den);
+}
+
+namespace {
+
+// The fraction nearest num/den with both terms at most `bound`: the better of the last
+// convergent of its continued fraction within the bound and the semiconvergent after it.
+FrameRate nearest_fraction(std::int64_t num, std::int64_t den, std::int64_t bound) {
+  std::int64_t p0 = 0, q0 = 1, p1 = 1, q1 = 0;  // convergents h/k, the last two
+  std::int64_t n = num, d = den;
+  while (d != 0) {
+    const std::int64_t a = n / d;
+    const std::int64_t p2 = a * p1 + p0, q2 = a * q1 + q0;
+    if (p2 > bound || q2 > bound) {
+      // The largest semiconvergent within the bound, against the last convergent.
+      const std::int64_t t = std::min(p1 == 0 ? a : (bound - p0) / p1, (bound - q0) / q1);
+      const std::int64_t ps = t * p1 + p0, qs = t * q1 + q0;
+      const long double x = static_cast<long double>(num) / static_cast<long double>(den);
+      auto error = [&](std::int64_t p, std::int64_t q) {
+        return std::abs(x - static_cast<long double>(p) / static_cast<long double>(q));
+      };
+      if (t > 0 && error(ps, qs) < error(p1, q1)) return {ps, qs};
+      return {p1, q1};
+    }
+    p0 = p1, q0 = q1, p1 = p2, q1 = q2;
+    const std::int64_t r = n - a * d;
+    n = d, d = r;
+  }
+  return {p1, q1};
+}
+
+}  // namespace
+
+FrameRate frame_rate_of_step(double dt) {
+  // Faster than the bound: the nearest fraction within it is the bound itself.
+  if (dt < 1.0 / static_cast<double>(kMaxFrameRateTerm)) return {kMaxFrameRateTerm, 1};
+  // dt = digits × 10^exponent, from the shortest decimal that reads back as dt ("0.0083",
+  // "1.5e-05"): the number the user wrote, not the binary double nearest it.
+  char buffer[32];
+  const std::string shortest(buffer, std::to_chars(buffer, buffer + sizeof buffer, dt).ptr);
+  std::int64_t digits = 0;
+  int exponent = 0;
+  bool point = false;
+  const size_t e = std::min(shortest.find_first_of("eE"), shortest.size());
+  for (size_t i = 0; i < e; ++i) {
+    const char c = shortest[i];
+    if (c == '.') {
+      point = true;
+    } else if (c >= '0' && c <= '9') {
+      digits = digits * 10 + (c - '0');
+      if (point) --exponent;
+    }
+  }
+  if (e < shortest.size()) exponent += std::stoi(shortest.substr(e + 1));
+  // 10^-exponent must fit 64 bits: digits past 10^-18 s are rounded off (such a rate is
+  // beyond the bound anyway, and ends as the nearest fraction within it).
+  for (; exponent < -18; ++exponent) digits = (digits + 5) / 10;
+  // 1/dt = 10^-exponent / digits, in lowest terms.
+  std::int64_t num = 1, den = digits;
+  for (int i = 0; i < -exponent; ++i) num *= 10;
+  for (int i = 0; i < exponent; ++i) den *= 10;
+  const std::int64_t g = std::gcd(num, den);
+  num /= g, den /= g;
+  if (num <= kMaxFrameRateTerm && den <= kMaxFrameRateTerm) return {num, den};
+  return nearest_fraction(num, den, kMaxFrameRateTerm);
+}
+
+void make_video(const std::string& pattern, int first_number, FrameRate rate,
+                const std::string& video) {
   require_ffmpeg();
   // ffmpeg writes the temporary (it has the video's extension, which picks the container);
   // -y because the temporary exists already, created empty and exclusively.
   AtomicFile file(video);
-  std::vector<std::string> args = {"ffmpeg",
-                                   "-y",
-                                   "-loglevel",
-                                   "error",
-                                   "-framerate",
-                                   std::to_string(fps),
-                                   "-start_number",
-                                   std::to_string(first_number),
-                                   "-i",
-                                   pattern};
+  std::vector<std::string> args = {
+      "ffmpeg",     "-y",        "-loglevel",     "error",
+      "-framerate", rate.text(), "-start_number", std::to_string(first_number),
+      "-i",         pattern};
   if (fs::path(video).extension() == ".gif") {
     args.insert(args.end(), {"-vf", "split[a][b];[a]palettegen[p];[b][p]paletteuse"});
   } else {

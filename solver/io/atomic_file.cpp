@@ -1,6 +1,7 @@
 #include "solver/io/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -124,6 +125,11 @@ AtomicFile::AtomicFile(std::string target, NameSource names) : target_(std::move
       temporary_.clear();
       fail(reason);
     }
+    if (fd_ >= 0 && !lock_temporary()) {
+      // remove_abandoned_temporary took it in the instant before the lock: another name.
+      ::close(fd_);
+      fd_ = -1;
+    }
   }
   if (fd_ < 0) {
     temporary_.clear();
@@ -140,6 +146,18 @@ AtomicFile::AtomicFile(std::string target, NameSource names) : target_(std::move
       fail(reason);
     }
   }
+}
+
+// The lock says the temporary's writer is alive: the kernel drops it when the process
+// ends, however it ends (a SIGKILL, a node's crash on NFS, where Linux takes flock as a
+// POSIX lock the server holds). Taken after the exclusive create, so a cleaner may have
+// found the file unlocked in between and removed it: then it has no link, and is not ours.
+bool AtomicFile::lock_temporary() {
+  if (retry([&] { return ::flock(fd_, LOCK_EX); }) != 0) return true;  // no locks: as before
+  struct stat ours {
+  }, named{};
+  return ::fstat(fd_, &ours) == 0 && ours.st_nlink > 0 &&
+         ::lstat(temporary_.c_str(), &named) == 0 && same_file(ours, named);
 }
 
 AtomicFile::~AtomicFile() {
@@ -232,6 +250,24 @@ void AtomicFile::commit() {
   committed_ = true;
   ::close(fd_);
   fd_ = -1;
+}
+
+bool remove_abandoned_temporary(const std::string& path) {
+  const int fd = retry([&] { return ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC); });
+  if (fd < 0) return false;
+  bool removed = false;
+  if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
+    // Unlocked: its writer is gone (or has just created it and not yet locked it, and will
+    // find it unlinked and take another name). The name must still be this file: a writer
+    // that committed renamed it onto its target, which is no temporary.
+    struct stat held {
+    }, named{};
+    if (::fstat(fd, &held) == 0 && ::lstat(path.c_str(), &named) == 0 && same_file(held, named)) {
+      removed = ::unlink(path.c_str()) == 0;
+    }
+  }
+  ::close(fd);
+  return removed;
 }
 
 void write_file_atomically(const std::string& path, std::string_view contents) {

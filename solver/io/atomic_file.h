@@ -23,6 +23,11 @@ namespace walk {
 // temporary in TMPDIR whose bytes commit() copies into the device. So a writer that cannot
 // seek or does not check its writes still writes to a plain file the
 // caller can check before commit().
+//
+// The temporary is held under an exclusive flock(2) while it exists, so a run that finds
+// one in a folder tells a write in progress (locked: another process, maybe on another
+// machine of a shared folder, is writing it) from one a killed run left (unlocked):
+// remove_abandoned_temporary below removes only the latter.
 class AtomicFile {
  public:
   // Candidate suffixes for the temporary's name; the default is random. Tests give their
@@ -55,6 +60,7 @@ class AtomicFile {
  private:
   void fail(const std::string& reason) const;  // throws InputError naming the target
   void discard() noexcept;                     // removes an uncommitted temporary and closes it
+  bool lock_temporary();  // false: the temporary was removed before it was locked
 
   std::string target_;     // as given, for messages
   std::string final_;      // where commit() puts it: the target, symlinks resolved
@@ -63,6 +69,13 @@ class AtomicFile {
   bool direct_ = false;    // a device or FIFO: copied into, not renamed over
   bool committed_ = false;
 };
+
+// Removes `path`, a temporary an AtomicFile made, if no process holds it (its writer was
+// killed); leaves it when one does, or when it is gone already. Returns whether it removed
+// it. A run over a folder that others write into at the same time calls this on their
+// temporaries, never plain remove: that removed a second run's frame in the middle of
+// its write, and that run failed (issue 28).
+bool remove_abandoned_temporary(const std::string& path);
 
 // Writes `contents` to `path` through an AtomicFile. Throws InputError naming the path
 // when it cannot be written.
