@@ -2,7 +2,9 @@
 // work starts, a run's outputs are written all or none, Ctrl-C never replaces a complete
 // image with a partial one, stale temporaries of killed runs are removed, and a full disk
 // is one line, no temporary left and the old file untouched (issue 16).
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -131,26 +133,30 @@ TEST_CASE("a run into a folder removes stale frame temporaries of killed runs, a
   const fs::path folder = fresh_folder("stale");
   const std::string args = "sequence --frames 0-1 -o " + folder.string() + kTiny;
   REQUIRE(run(args).status == 0);
-  const fs::path stale = folder / ".frame_0001.tmp-a1B2c3D4e5F6.exr";
-  const fs::path own = folder / ".frame_0000.tmp-Z9y8X7w6V5u4.png";     // a shard writing now?
-  const fs::path theirs = folder / ".frame_0005.tmp-Q9y8X7w6V5u4.png";  // another shard's frame
+  const fs::path stale = folder / ".frame_0001.tmp-a1B2c3D4e5F6.exr";   // a SIGKILL left it
+  const fs::path own = folder / ".frame_0000.tmp-Z9y8X7w6V5u4.png";     // a second run's write
+  const fs::path theirs = folder / ".frame_0005.tmp-Q9y8X7w6V5u4.png";  // another shard's
   const fs::path other = folder / ".notes.tmp-a1B2c3D4e5F6.txt";        // not ours
   for (const fs::path& p : {stale, own, theirs, other}) std::ofstream(p) << "half a frame";
-  const auto hour_ago = fs::file_time_type::clock::now() - std::chrono::hours(1);
-  fs::last_write_time(stale, hour_ago);
-  fs::last_write_time(other, hour_ago);
-  // Without --resume only what is old enough not to be a write in progress goes.
+  // A write in progress holds its temporary under AtomicFile's lock, here this process's,
+  // whatever its age; a killed writer's lock is gone, so its temporary is stale at once.
+  const int held = ::open(own.c_str(), O_RDONLY), held_too = ::open(theirs.c_str(), O_RDONLY);
+  REQUIRE(::flock(held, LOCK_EX) == 0);
+  REQUIRE(::flock(held_too, LOCK_EX) == 0);
+  fs::last_write_time(own, fs::file_time_type::clock::now() - std::chrono::hours(1));
   REQUIRE(run(args).status == 0);
   CHECK_FALSE(fs::exists(stale));
+  CHECK(fs::exists(own));  // even with --resume over its frame, and an hour old
+  REQUIRE(run(args + " --resume").status == 0);
   CHECK(fs::exists(own));
   CHECK(fs::exists(theirs));
-  CHECK(fs::exists(other));
-  // --resume takes over its own frames: their temporaries go whatever their age (a SIGKILL
-  // a minute ago left them); another frame's, and what is not a frame's, stay.
+  CHECK(fs::exists(other));  // not a frame's temporary: never looked at
+  // Its writer gone (the lock closed), the next run removes it.
+  ::close(held);
   REQUIRE(run(args + " --resume").status == 0);
   CHECK_FALSE(fs::exists(own));
   CHECK(fs::exists(theirs));
-  CHECK(fs::exists(other));
+  ::close(held_too);
 }
 
 namespace {

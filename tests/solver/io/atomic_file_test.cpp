@@ -8,6 +8,7 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -287,4 +288,58 @@ TEST_CASE("nothing is left behind when a write is abandoned or fails") {
 }
 
 }  // namespace
+}  // namespace walk
+
+namespace walk {
+namespace {
+
+// A temporary as a killed writer leaves it: the child makes one and ends without a word
+// (no destructor, no unlink), as SIGKILL would end it.
+std::string temporary_of_a_killed_writer(const fs::path& target) {
+  int pipe_fds[2];
+  REQUIRE(::pipe(pipe_fds) == 0);
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::close(pipe_fds[0]);
+    auto* file = new AtomicFile(target.string());  // never destroyed: _exit below
+    const std::string name = file->path();
+    const ssize_t wrote = ::write(pipe_fds[1], name.data(), name.size());
+    ::_exit(wrote == static_cast<ssize_t>(name.size()) ? 0 : 1);
+  }
+  ::close(pipe_fds[1]);
+  std::string name;
+  char buffer[512];
+  for (ssize_t n; (n = ::read(pipe_fds[0], buffer, sizeof buffer)) > 0;)
+    name.append(buffer, size_t(n));
+  ::close(pipe_fds[0]);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  REQUIRE(WIFEXITED(status));
+  REQUIRE(WEXITSTATUS(status) == 0);
+  return name;
+}
+
+}  // namespace
+
+TEST_CASE("a temporary is removed as abandoned only once its writer is gone") {
+  const Scratch s("abandoned-by-owner");
+  const fs::path target = s.dir / "frame.png";
+  {
+    AtomicFile live(target.string());
+    std::ofstream(live.path()) << "half a frame";
+    // A writer in this very process still holds it: another run must leave it.
+    CHECK_FALSE(remove_abandoned_temporary(live.path()));
+    CHECK(fs::exists(live.path()));
+    std::ofstream(live.path(), std::ios::app) << ", the rest";
+    live.commit();
+  }
+  CHECK(read_file(target) == "half a frame, the rest");
+  const std::string left = temporary_of_a_killed_writer(target);
+  REQUIRE(fs::exists(left));
+  CHECK(remove_abandoned_temporary(left));
+  CHECK_FALSE(fs::exists(left));
+  CHECK_FALSE(remove_abandoned_temporary(left));         // gone already: nothing to say
+  CHECK(read_file(target) == "half a frame, the rest");  // the finished file is no temporary
+}
+
 }  // namespace walk
