@@ -14,4 +14,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   catch2 libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev libbenchmark-dev liborocos-kdl-dev \
   librsvg2-dev libcairo2-dev libfreetype-dev fonts-dejavu-core libspng-dev hyperfine \
   clang-format clang-tidy clang libclang-rt-14-dev \
-  xvfb xauth ffmpeg python3 >/dev/null
+  xvfb xauth ffmpeg python3 \
+  slurm-wlm munge parallel >/dev/null

@@ -45,6 +45,19 @@ if(WALK_BUILD_RENDER)
   add_dependencies(render_app_tests walk-render)
   add_dependencies(io_tests walk-render)  # atomic_file_cli_test writes through every program
 endif()
+if(WALK_BUILD_RENDER)
+  # The render farm's recipes end to end (tests/farm/): a one-node Slurm cluster the test
+  # starts itself (root, slurm-wlm, munge), and GNU parallel over shards. Each says why and
+  # exits 77 (Skipped) where it cannot run; under WALK_REQUIRE_TOOLS=1 a missing tool
+  # fails it. They take turns: each wants both cores for its timing.
+  foreach(farm slurm parallel)
+    add_test(NAME farm:${farm}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/${farm}_test.sh
+                     $<TARGET_FILE:walk-render> $<TARGET_FILE:walk-solve> ${CMAKE_SOURCE_DIR})
+    set_tests_properties(farm:${farm} PROPERTIES LABELS farm SKIP_RETURN_CODE 77 TIMEOUT 300
+                         RESOURCE_LOCK walk_farm)
+  endforeach()
+endif()
 if(WALK_BUILD_PREVIEW)
   walk_add_tests(preview_tests preview LIBS walk_preview_logic)
   walk_add_tests(preview_gl_tests preview/gl LIBS walk_image_file walk_preview_logic)
