@@ -75,6 +75,7 @@ class Run {
   void remove_stale_temporaries(const std::string& folder) const;
   void check_memory(const std::vector<ImageJob>& jobs) const;
   bool complete(const ImageJob& job) const;
+  std::function<std::string()> fingerprint_once(const ImageJob& job) const;
   FrameRate video_rate() const;
   void make_video_of(const std::vector<ImageJob>& frames) const;
   int assemble(const std::vector<ImageJob>& frames) const;
@@ -324,14 +325,19 @@ Metadata Run::metadata_of_run(int number, const RenderResult& result) const {
 
 // Every file of the job is the frame this run would render (frame_check.h).
 bool Run::complete(const ImageJob& job) const {
-  std::string expected;  // built once, only if a file is there to compare
-  const auto fingerprint_once = [&] {
+  const std::function<std::string()> expected = fingerprint_once(job);
+  return std::all_of(job.paths.begin(), job.paths.end(), [&](const std::string& path) {
+    return frame_state(path, expected) == FrameState::Complete;
+  });
+}
+
+// The job's fingerprint, built on the first call only: frame_state asks for it once a
+// file with our metadata is there, and building it builds the frame's scene.
+std::function<std::string()> Run::fingerprint_once(const ImageJob& job) const {
+  return [this, &job, expected = std::string()]() mutable {
     if (expected.empty()) expected = fingerprint(job);
     return expected;
   };
-  return std::all_of(job.paths.begin(), job.paths.end(), [&](const std::string& path) {
-    return frame_state(path, fingerprint_once) == FrameState::Complete;
-  });
 }
 
 // The driver's own rate (a sequence's the walk's 1/dt, exactly), unless --fps gives one.
@@ -357,13 +363,9 @@ int Run::assemble(const std::vector<ImageJob>& frames) const {
   std::vector<int> counts(frame_state_infos().size());
   const FrameStateInfo* worst = nullptr;
   for (const ImageJob& job : frames) {
-    std::string expected;
-    const auto fingerprint_once = [&] {
-      if (expected.empty()) expected = fingerprint(job);
-      return expected;
-    };
+    const std::function<std::string()> expected = fingerprint_once(job);
     for (const std::string& path : job.paths) {
-      const FrameStateInfo& state = frame_state_info(frame_state(path, fingerprint_once));
+      const FrameStateInfo& state = frame_state_info(frame_state(path, expected));
       ++counts[static_cast<size_t>(state.state)];
       if (state.state == FrameState::Complete) continue;
       if (worst == nullptr) worst = &state;
@@ -508,6 +510,15 @@ int Run::execute() {
       throw InputError("--video needs png frames; use --format png or both");
     require_ffmpeg();
   }
+  if (!info_.renders) {
+    // assemble reads the frames and writes the video only: no folder made, nothing removed.
+    std::error_code ec;
+    if (!fs::is_directory(options_.output, ec)) {
+      throw InputError("assemble " + escaped_text(options_.output) + ": no such folder");
+    }
+    check_writable("--video", options_.video);
+    return assemble(jobs);
+  }
   check_memory(jobs);
   // Every output is checked before the work starts (a missing folder for --video was found
   // only after the last frame).
@@ -524,7 +535,6 @@ int Run::execute() {
   }
   check_writable("--dump-scene", options_.dump_scene);
   check_writable("--video", options_.video);
-  if (!info_.renders) return assemble(jobs);
   // --dump-scene is the first job's scene, written with that job's images.
   std::string dump = jobs.empty() ? "" : options_.dump_scene;
   // The video is of every frame selected, also those --resume finds complete: after a

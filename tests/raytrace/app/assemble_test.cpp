@@ -181,12 +181,15 @@ TEST_CASE(
   CHECK(beyond.status == 2);
   CHECK(beyond.err.find("--shard auto/4 (4) is out of range") != std::string::npos);
   // assemble reads every frame: a shard of it, or a folder given to another driver, is refused.
-  for (const std::string& args :
-       {"assemble " + folder.string() + " --shard 1/4", "sequence " + folder.string()}) {
+  const fs::path nowhere = folder / "never-rendered";
+  for (const std::string& args : {"assemble " + folder.string() + " --shard 1/4",
+                                  "sequence " + folder.string(), "assemble " + nowhere.string()}) {
     const Outcome r = run(args);
     CHECK(r.status == 2);
     CHECK(walk::testing::is_one_line(r.err));
   }
+  CHECK_FALSE(fs::exists(nowhere));  // assemble makes no folder
+  CHECK_FALSE(fs::exists(nowhere.string() + ".mp4"));
 }
 
 TEST_CASE("two runs of the same frame at once both succeed and leave one whole frame") {
