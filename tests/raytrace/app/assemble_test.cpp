@@ -160,7 +160,7 @@ TEST_CASE("sequence --resume --video over a folder whose frames are all complete
 }
 
 TEST_CASE(
-    "sequence --shard auto/N takes the index from SLURM_ARRAY_TASK_ID; the count stays given") {
+    "sequence --shard auto/N takes the index from SLURM_ARRAY_TASK_ID, the count stays given") {
   const fs::path folder = fresh_folder("auto");
   REQUIRE(
       run("sequence --shard auto/4" + kWalk + " -o " + folder.string(), "SLURM_ARRAY_TASK_ID=1 ")
