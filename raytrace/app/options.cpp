@@ -30,8 +30,8 @@ constexpr const char* kDrivers = R"(Drivers:
              FILE_contact.png.
   assemble DIR checks that DIR holds every frame `sequence` would render with the same
              walk and options (each file there, not partial, its fingerprint this walk's
-             and settings', its pixels whole), names each one that is not in a line and
-             exits 2 without writing anything; else writes --video (default DIR.mp4) at
+             and settings', its pixels whole), names each one that is not, a line each,
+             and exits 2 without writing anything; else writes --video (default DIR.mp4) at
              the walk's frame rate, 1/dt exactly (dt = 0.0083: 10000/83 fps).
   still --scene FILE.json renders a scene written by --dump-scene (its camera, lights and
              image size; --size, --spp, --seed, -o ... still apply) instead of a walk.

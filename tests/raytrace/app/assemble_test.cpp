@@ -194,27 +194,36 @@ TEST_CASE(
 
 TEST_CASE("two runs of the same frame at once both succeed and leave one whole frame") {
   const fs::path folder = fresh_folder("together");
-  // Big enough that the two overlap: each renders, then writes, the same frame.
+  // The second run starts while the first writes its frame (its temporary is there: an EXR
+  // of 640x360 takes a while to encode and read back), and removed it before issue 28:
+  // the first then failed, 3 runs in 3.
   const std::string one = kRender +
-                          " sequence --figure stick --steps 1 --size 160x90 --spp 4 --noise 0 "
-                          "--frames 3-4 --resume -q -o " +
+                          " sequence --figure stick --steps 1 --size 640x360 --spp 1 --noise 0 "
+                          "--format both --frames 3-3 --resume -q -o " +
                           folder.string();
+  const std::string status_a = (folder / "a.status").string();
+  const std::string status_b = (folder / "b.status").string();
+  int overlapped = 0;
   for (int round = 0; round < 3; ++round) {
     INFO("round " << round);
-    fs::remove(frame(folder, 3));
-    fs::remove(frame(folder, 4));
+    for (const char* ext : {".png", ".exr"}) fs::remove(folder / ("frame_0003" + std::string(ext)));
     const Outcome both = walk::testing::run_command(
-        "(" + one + "; echo $? > " + (folder / "a.status").string() + ") & (" + one +
-        "; echo $? > " + (folder / "b.status").string() + ") & wait; cat " +
-        (folder / "a.status").string() + " " + (folder / "b.status").string());
-    CHECK(both.out == "0\n0\n");
+        "(" + one + "; echo $? >" + status_a + ") &\n" + "i=0; until ls -A '" + folder.string() +
+        "' | grep -q '^\\.frame_0003\\.tmp-' || " +
+        "[ $i -ge 2000 ]; do sleep 0.005; i=$((i+1)); done\n" +
+        "[ $i -lt 2000 ] && echo overlapped\n" + "(" + one + "; echo $? >" + status_b +
+        ") & wait; cat " + status_a + " " + status_b);
+    overlapped += both.out.rfind("overlapped\n", 0) == 0;
+    CHECK(both.out.substr(both.out.find('\n') + 1) == "0\n0\n");
     CHECK(both.err.empty());
-    for (int f : {3, 4}) {
-      const std::optional<Metadata> m = read_metadata(frame(folder, f).string());
+    for (const char* ext : {".png", ".exr"}) {
+      const std::string path = (folder / ("frame_0003" + std::string(ext))).string();
+      const std::optional<Metadata> m = read_metadata(path);
       REQUIRE(m.has_value());
       CHECK(m->at("walk:partial") == "0");
-      CHECK(reads_whole(frame(folder, f).string()));
+      CHECK(reads_whole(path));
     }
     CHECK(temporaries_in(folder) == 0);
   }
+  CHECK(overlapped > 0);  // the second run did start during the first's write
 }
