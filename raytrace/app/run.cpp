@@ -352,7 +352,8 @@ void Run::make_video_of(const std::vector<ImageJob>& frames) const {
   if (frames.empty()) return;
   const fs::path first(frames.front().paths.front());
   const std::string pattern = (first.parent_path() / "frame_%04d.png").string();
-  make_video(pattern, frames.front().number, video_rate(), options_.video);
+  make_video(pattern, frames.front().number, static_cast<int>(frames.size()), video_rate(),
+             options_.video);
 }
 
 // assemble: every frame's files against the frames `sequence` would render with these

@@ -97,7 +97,25 @@ FrameRate frame_rate_of_step(double dt) {
   return nearest_fraction(num, den, kMaxFrameRateTerm);
 }
 
-void make_video(const std::string& pattern, int first_number, FrameRate rate,
+namespace {
+
+// The frames ffprobe decodes from `video`'s first stream, or -1 when it cannot tell.
+long decoded_frames(const std::string& video) {
+  if (!program_exists("ffprobe")) return -1;
+  const ProcessLog out("walk-render-ffprobe");
+  const int status =
+      run_process({"ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+                   "-show_entries", "stream=nb_read_frames", "-of", "csv=p=0", video},
+                  {out.path()});
+  const std::string text = out.text();
+  char* end = nullptr;
+  const long frames = std::strtol(text.c_str(), &end, 10);
+  return status == 0 && end != text.c_str() ? frames : -1;
+}
+
+}  // namespace
+
+void make_video(const std::string& pattern, int first_number, int frames, FrameRate rate,
                 const std::string& video) {
   require_ffmpeg();
   // ffmpeg writes the temporary (it has the video's extension, which picks the container);
@@ -126,6 +144,11 @@ void make_video(const std::string& pattern, int first_number, FrameRate rate,
     }
     throw InputError("--video " + video + ": ffmpeg failed (exit status " + std::to_string(status) +
                      (why.empty() ? "" : ": " + why) + ")");
+  }
+  if (const long decoded = decoded_frames(file.path()); decoded >= 0 && decoded != frames) {
+    throw InputError("--video " + video + ": ffmpeg wrote " + std::to_string(decoded) +
+                     " frames of " + std::to_string(frames) + " (a frame of " + pattern +
+                     " missing or unreadable); no video written");
   }
   file.commit();
 }

@@ -27,8 +27,11 @@ FrameRate frame_rate_of_step(double dt);
 void require_ffmpeg();
 
 // `pattern` is printf-style ("out/turntable/frame_%04d.png"); writes `video` (.mp4: H.264,
-// .gif: with its own palette) atomically. Throws InputError when ffmpeg fails.
-void make_video(const std::string& pattern, int first_number, FrameRate rate,
+// .gif: with its own palette) of `frames` frames from `first_number` atomically. Throws
+// InputError when ffmpeg fails, or when the video it wrote does not decode to `frames`
+// frames (ffprobe, before it is put in place): ffmpeg stops at the first frame missing
+// and exits 0.
+void make_video(const std::string& pattern, int first_number, int frames, FrameRate rate,
                 const std::string& video);
 
 }  // namespace walk::rt

@@ -146,6 +146,20 @@ TEST_CASE("assemble writes the video at a walk's own rate, 1/dt as a fraction") 
   CHECK(probe(folder / "walk.mp4") == "10000/83,6");
 }
 
+TEST_CASE("the video writer refuses a video ffmpeg cut short at a missing frame") {
+  if (!walk::testing::have_tools({"ffmpeg", "ffprobe"}, "ffmpeg")) return;
+  const fs::path folder = fresh_folder("gap");
+  for (int f : {0, 1, 3}) write_image(frame(folder, f).string(), Image(32, 18), {}, {});
+  const fs::path video = folder / "walk.mp4";
+  // ffmpeg stops at frame 2 and exits 0: two frames, where four were asked for.
+  CHECK_THROWS_WITH(make_video((folder / "frame_%04d.png").string(), 0, 4, {50, 1}, video.string()),
+                    Catch::Contains("ffmpeg wrote 2 frames of 4"));
+  CHECK_FALSE(fs::exists(video));
+  CHECK(temporaries_in(folder) == 0);
+  make_video((folder / "frame_%04d.png").string(), 0, 2, {50, 1}, video.string());
+  CHECK(probe(video) == "50/1,2");
+}
+
 TEST_CASE("sequence --resume --video over a folder whose frames are all complete makes the video") {
   if (!walk::testing::have_tools({"ffmpeg", "ffprobe"}, "ffmpeg")) return;
   const fs::path folder = fresh_folder("resume-video");
