@@ -45,7 +45,8 @@ FrameRate nearest_fraction(std::int64_t num, std::int64_t den, std::int64_t boun
     const std::int64_t p2 = a * p1 + p0, q2 = a * q1 + q0;
     if (p2 > bound || q2 > bound) {
       // The largest semiconvergent within the bound, against the last convergent.
-      const std::int64_t t = std::min(p1 == 0 ? a : (bound - p0) / p1, (bound - q0) / q1);
+      if (q1 == 0) return {bound, 1};  // the whole part alone is past the bound
+      const std::int64_t t = std::min((bound - p0) / p1, (bound - q0) / q1);
       const std::int64_t ps = t * p1 + p0, qs = t * q1 + q0;
       const long double x = static_cast<long double>(num) / static_cast<long double>(den);
       auto error = [&](std::int64_t p, std::int64_t q) {
