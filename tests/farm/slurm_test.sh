@@ -57,7 +57,7 @@ pids+=($!)
 export SLURM_CONF=$WORK/slurm.conf
 cat >"$SLURM_CONF" <<CONF
 ClusterName=walktest
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmctldPort=$ctld_port
 SlurmdPort=$d_port
 SlurmUser=root
@@ -86,7 +86,7 @@ SlurmctldTimeout=30
 SlurmdTimeout=30
 InactiveLimit=0
 KillWait=2
-NodeName=$host CPUs=$cpus State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
 PartitionName=walk Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
 # munged's socket first: the Slurm daemons authenticate through it from their start.
