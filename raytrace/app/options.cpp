@@ -280,7 +280,10 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
   if (bench) {
     o.driver = Driver::Bench;
   } else if (driver.empty()) {
-    throw InputError("no driver given; allowed: still, turntable, sequence, strip (or --bench)");
+    std::string allowed;
+    for (const std::string& name : names(kDriverNames)) allowed += name + ", ";
+    throw InputError("no driver given; allowed: " + allowed.substr(0, allowed.size() - 2) +
+                     " (or --bench)");
   } else {
     o.driver = parse_enum(kDriverNames, driver, "driver");
   }

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "raytrace/app/drivers.h"
 #include "raytrace/app/image_io.h"
 #include "raytrace/app/video.h"
 #include "tests/support/shell_run.h"
@@ -83,6 +84,19 @@ TEST_CASE("a walk's frame rate is 1/dt exactly, in lowest terms") {
   CHECK(double(far.num) / double(far.den) == Approx(1.0 / 0.1234567).epsilon(1e-12));
   CHECK_FALSE(far == FrameRate{10000000, 1234567});
   CHECK(frame_rate_of_step(1e-7) == FrameRate{kMaxFrameRateTerm, 1});
+}
+
+TEST_CASE("every driver the command line names has its row, in the names' order") {
+  const std::span<const DriverInfo> rows = driver_infos();
+  REQUIRE(rows.size() == kDriverNames.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    CHECK(rows[i].driver == kDriverNames[i].value);
+    CHECK(&driver_info(rows[i].driver) == &rows[i]);
+  }
+  // assemble checks the sequence's own frames and renders none; a turntable runs at 24.
+  CHECK(driver_info(Driver::Assemble).jobs == driver_info(Driver::Sequence).jobs);
+  CHECK_FALSE(driver_info(Driver::Assemble).renders);
+  CHECK(driver_info(Driver::Turntable).fps == 24);
 }
 
 TEST_CASE("assemble names every frame that is not the sequence's and writes no video") {
