@@ -362,19 +362,19 @@ void Run::make_video_of(const std::vector<ImageJob>& frames) const {
 // there): about what writing the video costs again.
 int Run::assemble(const std::vector<ImageJob>& frames) const {
   std::vector<int> counts(frame_state_infos().size());
-  const FrameStateInfo* worst = nullptr;
+  bool refused = false;
   for (const ImageJob& job : frames) {
     const std::function<std::string()> expected = fingerprint_once(job);
     for (const std::string& path : job.paths) {
       const FrameStateInfo& state = frame_state_info(frame_state(path, expected));
       ++counts[static_cast<size_t>(state.state)];
       if (state.state == FrameState::Complete) continue;
-      if (worst == nullptr) worst = &state;
+      refused = true;
       std::fprintf(stderr, "walk-render: %s: %s\n", escaped_text(path).c_str(),
                    std::string(state.why).c_str());
     }
   }
-  if (worst != nullptr) {
+  if (refused) {
     std::string tally;
     int files = 0, bad = 0;
     for (const FrameStateInfo& state : frame_state_infos()) {
