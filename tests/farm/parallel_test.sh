@@ -18,7 +18,17 @@ parallel --version 2>/dev/null | grep -q "GNU parallel" ||
   require_tools "parallel (GNU's, not moreutils')" parallel.gnu-is-missing
 
 WORK=$(mktemp -d /tmp/walk-parallel-test-XXXXXX)
-trap 'rm -rf "$WORK"' EXIT
+farm=""
+stop() {
+  # A failed check may leave parallel and its shards running: each by its PID, then the folder.
+  if [ -n "$farm" ] && kill -0 "$farm" 2>/dev/null; then
+    kill -TERM "$farm" 2>/dev/null || true
+    for pid in "$WORK"/shard-*.pid; do [ -f "$pid" ] && kill -KILL "$(cat "$pid")" 2>/dev/null; done
+    wait "$farm" 2>/dev/null || true
+  fi
+  rm -rf "$WORK"
+}
+trap stop EXIT
 out=$WORK/sequence
 # One shard's command for parallel: its shell leaves its PID (walk-render's, after exec).
 shard() {
