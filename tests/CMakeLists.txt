@@ -20,7 +20,10 @@ function(walk_add_tests name folder)
     WALK_SOLVE="$<TARGET_FILE:walk-solve>")
   add_dependencies(${name} walk-solve)
   # A case that skipped for a missing tool exits 77 (tests/support/tool_check.h): "Skipped".
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+  # --warn NoTests: a case whose name ctest mangled (CMake cuts a name at ';') matches
+  # nothing, and Catch would pass it without running a line; this way it fails.
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests
+                       PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 endfunction()
 
 walk_add_tests(base_tests solver/base LIBS walk_base)

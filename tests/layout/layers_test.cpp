@@ -228,8 +228,11 @@ TEST_CASE("the rules cover every source folder") {
 }
 
 // ctest runs each case by passing its name to the test binary, so a name that starts with
-// '-' is read as an option ("Unrecognised token: --video") and the case fails without running.
-TEST_CASE("no test case name starts with a dash") {
+// '-' is read as an option ("Unrecognised token: --video") and the case fails without running,
+// and a ';' is CMake's list separator: the name is cut there, matches no case, and 18 cases
+// passed that way without running until 2026-12-25 (tests/CMakeLists.txt's --warn NoTests
+// now fails such a run too).
+TEST_CASE("no test case name starts with a dash or holds a semicolon") {
   const fs::path root = WALK_SOURCE_DIR;
   const std::regex name(R"re(TEST_CASE\(\s*"([^"]*))re");
   int cases = 0;
@@ -242,6 +245,7 @@ TEST_CASE("no test case name starts with a dash") {
       const std::string found = (*it)[1].str();
       INFO(fs::relative(entry.path(), root).string() << ": \"" << found << "\"");
       CHECK((found.empty() || found[0] != '-'));
+      CHECK(found.find(';') == std::string::npos);
       ++cases;
     }
   }

@@ -83,7 +83,7 @@ TEST_CASE("walk-preview --keys: every named key parses to its key, ',' written a
   CHECK(parse_key_list("enter,1,.,5,backspace,enter").size() == 6);
 }
 
-TEST_CASE("comma selects the previous parameter, tab the next; only s and r need a picture") {
+TEST_CASE("comma selects the previous parameter, tab the next, only s and r need a picture") {
   ViewState state = stick();
   press(state, "tab");
   press(state, "tab");

@@ -71,7 +71,7 @@ TEST_CASE("onion skin every K frames: K apart from the step's first frame", "[on
   CHECK(static_cast<int>(ghosts.size()) == (last - first) / 10 + 1);
 }
 
-TEST_CASE("walk-preview --onion takes states or a number of frames; k turns it on and off",
+TEST_CASE("walk-preview --onion takes states or a number of frames, k turns it on and off",
           "[onion][cli]") {
   CHECK(parse_onion("states").every == 0);
   CHECK(parse_onion("5").every == 5);
@@ -97,7 +97,7 @@ TEST_CASE("walk-preview --onion takes states or a number of frames; k turns it o
   CHECK(status_json(state).find("\"plot\": true") != std::string::npos);
 }
 
-TEST_CASE("the side view is the default; o is the 3/4 view and c keeps the view", "[camera]") {
+TEST_CASE("the side view is the default, o is the 3/4 view and c keeps the view", "[camera]") {
   CHECK(parse({}).view == ViewMode::Side);
   CHECK(parse({"--view", "orbit"}).view == ViewMode::Orbit);
   ViewState state = stick_walk();

@@ -40,7 +40,7 @@ double point_segment_distance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
 
 }  // namespace
 
-TEST_CASE("α's label stays by its fan; the target's gives way above its point", "[overlay]") {
+TEST_CASE("α's label stays by its fan, the target's gives way above its point", "[overlay]") {
   for (const char* figure : {"monster", "monster2", "stick"}) {
     ViewState state = walk_of(figure);
     for (int frame = 0; frame < static_cast<int>(state.timeline().frames.size()); frame += 3) {

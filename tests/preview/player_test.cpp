@@ -195,7 +195,7 @@ TEST_CASE("m leaves a natural walk exact, and says why", "[controller]") {
   CHECK(state.notice.find("exactly") != std::string::npos);
 }
 
-TEST_CASE("an exact walk that seed IK cannot do is shown; m and b say why", "[controller]") {
+TEST_CASE("an exact walk that seed IK cannot do is shown, m and b say why", "[controller]") {
   // damping = 1 m: exact IK walks (walk-solve solves it), one damped step a frame (seed IK)
   // misses its touch-down, so the walk beside it is refused.
   walk::WalkOptions options;

@@ -127,7 +127,7 @@ TEST_CASE("each foot leaves one footprint per plant, where it stood", "[side]") 
   }
 }
 
-TEST_CASE("contacts: both feet flat at rest, the swing foot none; a natural heel strike",
+TEST_CASE("contacts: both feet flat at rest, the swing foot none, a natural heel strike",
           "[side]") {
   ViewState state = state_of(walk::FigureKind::Stick);
   const double r = foot_radius(state);

@@ -167,7 +167,7 @@ TEST_CASE("bsdf: reciprocity f(wo, wi) = f(wi, wo)") {
   }
 }
 
-TEST_CASE("bsdf: eval_pdf gives eval and pdf; no light below the surface") {
+TEST_CASE("bsdf: eval_pdf gives eval and pdf, no light below the surface") {
   std::mt19937 rng(4);
   std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
   for (const Case& c : cases()) {

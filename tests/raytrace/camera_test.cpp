@@ -45,7 +45,7 @@ CameraDesc oblique_camera() {
 }
 }  // namespace
 
-TEST_CASE("camera: the centre ray looks at the target; the corner ray is hand-computed") {
+TEST_CASE("camera: the centre ray looks at the target, the corner ray is hand-computed") {
   CameraDesc c;
   c.eye = {0.0f, 1.0f, 5.0f};
   c.target = {0.0f, 1.0f, 0.0f};

@@ -46,7 +46,7 @@ TEST_CASE("1 thread and 2 threads give bit-identical images") {
   CHECK(same_bytes(render_threads(1, 3), render_threads(2, 3)));
 }
 
-TEST_CASE("the same seed twice gives the same bytes; another seed does not") {
+TEST_CASE("the same seed twice gives the same bytes, another seed does not") {
   const Image a = render_threads(2, 3);
   CHECK(same_bytes(a, render_threads(2, 3)));
   CHECK_FALSE(same_bytes(a, render_threads(2, 4)));

@@ -20,7 +20,7 @@ float middle(int i, int n) {
 }
 }  // namespace
 
-TEST_CASE("distribution1d: the integral is the weights' mean; the pdf integrates to 1") {
+TEST_CASE("distribution1d: the integral is the weights' mean, the pdf integrates to 1") {
   const Distribution1D d(kWeights);
   double sum = 0.0;
   for (const float w : kWeights) sum += w;

@@ -290,7 +290,7 @@ TEST_CASE("Sobol' dimensions 2 and 3 equal their definition") {
   CHECK(sobol_point(kSobolDimension3, 4) == 0x20000000u);
 }
 
-TEST_CASE("a draw taken with the previous one makes a 4-D net with it; two plain draws do not") {
+TEST_CASE("a draw taken with the previous one makes a 4-D net with it, two plain draws do not") {
   // Sobol's t-value over its first s dimensions is at most Σ (degree − 1) of their
   // polynomials: x, x + 1, x² + x + 1, x³ + x + 1 give t ≤ 0 + 0 + 1 + 2 = 3. The scramble
   // and the shared shuffle keep nets nets.

@@ -37,7 +37,7 @@ SceneDesc bright_sky_scene() {
 
 }  // namespace
 
-TEST_CASE("options: the clamp and the regularisation are on by default; --unbiased clears both") {
+TEST_CASE("options: the clamp and the regularisation are on by default, --unbiased clears both") {
   const auto plain = parse({"still"});
   REQUIRE(plain.has_value());
   CHECK(plain->integrator.clamp == 20.0f);
@@ -78,7 +78,7 @@ TEST_CASE("options: --help says the render is biased by default and how to turn 
   CHECK(text.find("--regularize 0.3") != std::string::npos);
 }
 
-TEST_CASE("options: --unbiased changes the estimator where the clamp matters; default clamps") {
+TEST_CASE("options: --unbiased changes the estimator where the clamp matters, default clamps") {
   const EmbreeDevice device;
   const SceneDesc desc = bright_sky_scene();
   RenderSettings settings = tiny(16);

@@ -68,7 +68,7 @@ TEST_CASE("progress into a log: a plain line at every 10 % mark, the last at 100
   CHECK(three.back().find("(3/3), 100 %") != std::string::npos);
 }
 
-TEST_CASE("progress on a terminal is one bar redrawn in place; quiet writes nothing") {
+TEST_CASE("progress on a terminal is one bar redrawn in place, quiet writes nothing") {
   const std::string bar = written(ProgressStyle::Bar, 2);
   CHECK(bar.rfind("\r[", 0) == 0);
   CHECK(lines_of(bar).size() == 1);  // redrawn with \r, one newline at the end

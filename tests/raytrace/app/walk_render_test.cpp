@@ -106,7 +106,7 @@ TEST_CASE("resuming re-renders a frame cut short (truncated PNG and EXR)") {
   }
 }
 
-TEST_CASE("images carry their parameters; EXR has albedo, normal and depth layers") {
+TEST_CASE("images carry their parameters, EXR has albedo, normal and depth layers") {
   const fs::path folder = fresh_folder("meta");
   REQUIRE(run("still --seed 5 --format both -o " + (folder / "s.png").string() + kTiny).status ==
           0);

@@ -91,7 +91,7 @@ TEST_CASE("a thigh 30° forward, a knee bent 40°, a flat foot: hip 30°, knee 4
   CHECK(deg(gait_angles(j, Side::Left, true), GaitVariable::KneeFlexion) == exactly(40));
 }
 
-TEST_CASE("a foot at right angles to the shank is 0; toe down 20° is 20° of plantarflexion") {
+TEST_CASE("a foot at right angles to the shank is 0, toe down 20° is 20° of plantarflexion") {
   Joints j = standing();
   // A shank leaning 25° forward, the sole square to it (toe 25° down): 0 whatever the
   // shank's tilt.

@@ -62,7 +62,7 @@ TEST_CASE("the pelvis's tilt, obliquity and rotation come back from ASIS and PSI
   }
 }
 
-TEST_CASE("the ASIS are 1/0.72 of the hip separation apart; knee and ankle markers lateral") {
+TEST_CASE("the ASIS are 1/0.72 of the hip separation apart, knee and ankle markers lateral") {
   const Params p = default_params(FigureKind::Stick);
   const Joints j = pelvis_turned(0, 0, 0);
   const Markers m = place_markers(j, true, {p.a, p.L});

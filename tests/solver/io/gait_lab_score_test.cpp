@@ -144,7 +144,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "a natural CSV ends in the gait lab's angles (the knee's ζ) and markers; a seed CSV has none") {
+    "a natural CSV ends in the gait lab's angles (the knee's ζ) and markers, a seed CSV has none") {
   const Timeline tl = natural_walk(FigureKind::Snowman, 3);
   const auto columns = csv_columns(tl.spec.figure, Gait::Natural);
   const auto angles = gait_angle_columns();

@@ -70,7 +70,7 @@ TEST_CASE("every state has one row, in the enum's order, named as kStateNames na
   }
 }
 
-TEST_CASE("the seed's rows run their states, numbered 1-4; the natural gait's phases are its own") {
+TEST_CASE("the seed's rows run their states, numbered 1-4, the natural gait's phases are its own") {
   int number = 0;
   for (const StateInfo& row : kSeedStates) {
     INFO(row.name);
