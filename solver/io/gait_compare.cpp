@@ -225,10 +225,36 @@ std::string format_gait_comparison(const Timeline& seed, const std::optional<Tim
   return out;
 }
 
+namespace {
+// The report of a natural walk whose seed counterpart is refused: the gait lab's scores
+// alone, with the refusal said in place of the comparison.
+std::string natural_report_alone(const WalkSpec& spec, const std::string& seed_refusal) {
+  WalkSpec natural_spec = spec;
+  natural_spec.steps = std::max(spec.steps, 6);
+  const Timeline natural = solve_walk(natural_spec);
+  std::string out = "Gait report: " + std::string(figure_name(spec.figure)) +
+                    ", the natural walk; no comparison with the seed's walk, which these "
+                    "parameters do not let walk:\n  " +
+                    seed_refusal + "\n\n";
+  if (const auto score = score_gait(natural, schwartz2008_norms())) {
+    out += format_gait_lab(natural, *score, schwartz2008_norms()) + "\n";
+  }
+  return out;
+}
+}  // namespace
+
 std::string compare_gaits(const WalkSpec& spec) {
   WalkSpec seed_spec = spec;
   seed_spec.gait = Gait::Seed;
-  const Timeline seed = solve_walk(seed_spec);
+  std::optional<Timeline> seed;
+  try {
+    seed = solve_walk(seed_spec);
+  } catch (const InputError& e) {
+    // A natural walk is reported on its own when the seed's walk with its parameters (a
+    // finer dt, a longer stride) is refused; a seed walk's refusal is the walk's own.
+    if (spec.gait != Gait::Natural) throw;
+    return natural_report_alone(spec, e.what());
+  }
   std::optional<Timeline> natural;
   std::string why;
   if (!traits(spec.figure).left_knee) {
@@ -244,14 +270,14 @@ std::string compare_gaits(const WalkSpec& spec) {
       why = std::string("refused: ") + e.what();
     }
   }
-  std::string out = format_gait_comparison(seed, natural, why) + "\n";
+  std::string out = format_gait_comparison(*seed, natural, why) + "\n";
   // A natural walk's report scores it as a gait lab does; the seed's report stays as it was.
   if (spec.gait == Gait::Natural && natural) {
     if (const auto score = score_gait(*natural, schwartz2008_norms())) {
       out += format_gait_lab(*natural, *score, schwartz2008_norms()) + "\n";
     }
   }
-  return out + format_gait_report(seed, measure_gait(seed));
+  return out + format_gait_report(*seed, measure_gait(*seed));
 }
 
 }  // namespace walk

@@ -63,4 +63,21 @@ TEST_CASE("the report puts seed, natural and the norms side by side, a verdict a
   CHECK(monster.find("seed outside") != std::string::npos);
 }
 
+TEST_CASE("a natural walk whose seed counterpart is refused is reported alone") {
+  WalkSpec spec;
+  spec.figure = FigureKind::Stick;
+  spec.gait = Gait::Natural;
+  spec.params = default_params(spec.figure);
+  spec.params.dt = 0.005;  // the seed's fall then overshoots its reach: refused
+  WalkSpec seed = spec;
+  seed.gait = Gait::Seed;
+  REQUIRE_THROWS_AS(solve_walk(seed), InputError);
+  const std::string text = compare_gaits(spec);
+  CHECK(text.find("no comparison with the seed's walk") != std::string::npos);
+  CHECK(text.find("out of reach") != std::string::npos);  // the seed's refusal, said
+  CHECK(text.find("Gait Profile Score") != std::string::npos);
+  // A seed walk's own refusal stays the walk's: thrown, not reported.
+  CHECK_THROWS_AS(compare_gaits(seed), InputError);
+}
+
 }  // namespace walk
