@@ -11,8 +11,8 @@
 # clang-tidy takes ~12 s a unit (Eigen), so a unit whose inputs are exactly those of a clean
 # run is not tidied again: scripts/tidy-keys.sh hashes everything its verdict depends on
 # (clang-tidy's version, .clang-tidy, the compile command, every included file's contents),
-# and .ci/tidy-clean lists the keys of the last clean run. `lint.sh BUILD --record` tidies
-# what changed and, when all is clean, rewrites that list (commit it with the change);
+# and .ci/tidy-clean lists the keys of units tidied clean. `lint.sh BUILD --record` tidies
+# what changed and rewrites that list with every clean unit's key (commit it with the change);
 # `lint.sh BUILD --all` tidies every unit whatever the list says.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -45,24 +45,43 @@ while read -r key unit; do
   fi
 done <<<"$keys"
 jobs=$(nproc)
-# shellcheck disable=SC2086  # tidy_args is a list of words
-if [ ${#units[@]} -gt 0 ] && ! printf '%s\n' "${units[@]}" |
-  xargs -P "$jobs" -n 4 clang-tidy $tidy_args 2>/dev/null |
-  grep -E '(warning|error):' | sort -u > /tmp/walk-tidy.$$; then
-  :  # grep found nothing: clean
+# Each unit tidied on its own, its findings in a log of its own: a unit is clean when its log
+# has none (a header's finding shows in every unit that includes it), so --record keeps the
+# clean units' keys even when another unit has findings, and the next run tidies only those.
+logs=$(mktemp -d)
+trap 'rm -rf "$logs"' EXIT
+if [ ${#units[@]} -gt 0 ]; then
+  # shellcheck disable=SC2016  # $0 and $1 are the inner shell's
+  printf '%s\n' "${units[@]}" | LOGS=$logs TIDY_ARGS="$tidy_args" xargs -P "$jobs" -I{} sh -c \
+    'clang-tidy $TIDY_ARGS "$1" 2>/dev/null | grep -E "(warning|error):" > "$LOGS/$(printf %s "$1" | md5sum | cut -c1-16).log"; true' _ {}
 fi
-if [ -s /tmp/walk-tidy.$$ ]; then
-  cat /tmp/walk-tidy.$$
-  echo "lint: clang-tidy: $(wc -l < /tmp/walk-tidy.$$) findings"
+clean_units=()
+for unit in "${units[@]}"; do
+  log="$logs/$(printf %s "$unit" | md5sum | cut -c1-16).log"
+  if [ -f "$log" ] && [ ! -s "$log" ]; then clean_units+=("$unit"); fi
+done
+sort -u "$logs"/*.log > "$logs/all" 2>/dev/null || true
+if [ -s "$logs/all" ]; then
+  cat "$logs/all"
+  echo "lint: clang-tidy: $(wc -l < "$logs/all") findings in $((${#units[@]} - ${#clean_units[@]})) units"
   status=1
 fi
-rm -f /tmp/walk-tidy.$$
+if [ "$mode" = --record ]; then
+  # The vouched units and the ones tidied clean now; a unit with findings is left out.
+  {
+    while read -r key unit; do
+      [ "$key" = unbuilt ] && continue
+      if [ -f .ci/tidy-clean ] && grep -qxF "$key $unit" .ci/tidy-clean; then
+        echo "$key $unit"
+      elif printf '%s\n' "${clean_units[@]}" | grep -qxF "$unit"; then
+        echo "$key $unit"
+      fi
+    done <<<"$keys"
+  } | sort -k2 > .ci/tidy-clean.tmp.$$
+  mv .ci/tidy-clean.tmp.$$ .ci/tidy-clean
+  echo "lint: recorded $(wc -l < .ci/tidy-clean) clean units in .ci/tidy-clean"
+fi
 if [ $status -eq 0 ]; then
   echo "lint: clang-format and clang-tidy clean (${#sources[@]} files formatted, ${#units[@]} units tidied, $vouched unchanged since a clean run in .ci/tidy-clean)"
-  if [ "$mode" = --record ]; then
-    grep -v '^unbuilt ' <<<"$keys" | sort -k2 > .ci/tidy-clean.tmp.$$
-    mv .ci/tidy-clean.tmp.$$ .ci/tidy-clean
-    echo "lint: recorded $(wc -l < .ci/tidy-clean) clean units in .ci/tidy-clean"
-  fi
 fi
 exit $status

@@ -10,6 +10,8 @@ namespace walk {
 PoseAngles rest_pose(const Params& p, const Vec2& origin);
 
 // One frame of rest: the rest pose at the cursor's origin.
+// Also declared in state_info.h, for its row (which cannot include this header).
+// NOLINTNEXTLINE(readability-redundant-declaration)
 void run_rest(const State& state, WalkContext& ctx, WalkCursor& cursor);
 
 }  // namespace walk

@@ -55,6 +55,8 @@ struct LiftChain {
 static_assert(IkChain<LiftChain>);
 
 // The lift, frame by frame: the foot from eq. (1) to eq. (2) in N steps, the hip still.
+// Also declared in state_info.h, for its row (which cannot include this header).
+// NOLINTNEXTLINE(readability-redundant-declaration)
 void run_lift(const State& state, WalkContext& ctx, WalkCursor& cursor);
 
 }  // namespace walk

@@ -66,6 +66,8 @@ struct StepChain {
 static_assert(IkChain<StepChain>);
 
 // The step, frame by frame: the foot from eq. (2) to eq. (7) while the body falls by α.
+// Also declared in state_info.h, for its row (which cannot include this header).
+// NOLINTNEXTLINE(readability-redundant-declaration)
 void run_step(const State& state, WalkContext& ctx, WalkCursor& cursor);
 
 }  // namespace walk

@@ -67,10 +67,14 @@ static_assert(IkChain<PullupChain>);
 
 // How many frames the pull-up takes: N for the hip, more when the phase-1 dragged stick
 // (pulled in by dtheta4 a frame) needs them.
+// Also declared in state_info.h, for its row (which cannot include this header).
+// NOLINTNEXTLINE(readability-redundant-declaration)
 int pullup_frames(const Params& p, bool trailing_knee, double alpha1);
 
 // The pull-up, frame by frame: the hip from eq. (11) to eq. (12) over the planted foot, the
 // trailing leg brought up beside it.
+// Also declared in state_info.h, for its row (which cannot include this header).
+// NOLINTNEXTLINE(readability-redundant-declaration)
 void run_pullup(const State& state, WalkContext& ctx, WalkCursor& cursor);
 
 }  // namespace walk
