@@ -58,14 +58,18 @@ struct CarriedParams {
   std::string names;  // "theta1, N", or empty when nothing was changed
 };
 
+// In written units with a little slack: +5° then −5° is back where it was.
+bool same_written(const walk::ParamSpec& spec, const walk::Params& a, const walk::Params& b) {
+  const double value = walk::written_value(spec, a);
+  const double standard = walk::written_value(spec, b);
+  return std::abs(value - standard) <= 1e-9 * std::max(1.0, std::abs(standard));
+}
+
 CarriedParams carry_params(const walk::WalkSpec& current, walk::FigureKind figure) {
   const walk::Params old_defaults = walk::default_params(current.figure);
   CarriedParams carried{walk::default_params(figure), ""};
   for (const walk::ParamSpec& spec : walk::param_specs()) {
-    const double value = walk::written_value(spec, current.params);
-    const double standard = walk::written_value(spec, old_defaults);
-    // In written units with a little slack: +5° then −5° is back at the default.
-    if (std::abs(value - standard) <= 1e-9 * std::max(1.0, std::abs(standard))) continue;
+    if (same_written(spec, current.params, old_defaults)) continue;
     spec.set(carried.params, spec.get(current.params));
     carried.names += (carried.names.empty() ? "" : ", ") + std::string(spec.name);
   }
@@ -233,6 +237,59 @@ void set_param_text(ViewState& state, int index, const std::string& text) {
       std::string(spec.name) + " = " + text + " " + spec.unit);
 }
 
+std::string changes_since_start(const ViewState& state) {
+  const walk::WalkSpec& now = state.session.spec();
+  const walk::WalkSpec& start = state.start;
+  std::string changes;
+  const auto add = [&](std::string_view what) {
+    changes += (changes.empty() ? "" : ", ") + std::string(what);
+  };
+  if (now.figure != start.figure) add("the figure");
+  if (now.gait != start.gait) add("the gait");
+  if (now.ik != start.ik) add("the IK mode");
+  if (now.fall != start.fall) add("the fall");
+  if (now.steps != start.steps) add("the steps");
+  for (const walk::ParamSpec& spec : walk::param_specs()) {
+    if (!same_written(spec, now.params, start.params)) add(spec.name);
+  }
+  return changes;
+}
+
+void close_topmost(ViewState& state) {
+  if (state.params.open) {
+    state.params.open = false;
+    state.notice = "parameter panel closed (e opens it)";
+  } else if (state.help) {
+    state.help = false;
+    state.notice = "help closed (h opens it)";
+  } else {
+    state.notice = "Esc closes the panel and the help; q quits";
+  }
+}
+
+void ask_quit(ViewState& state) {
+  const std::string changes = changes_since_start(state);
+  if (changes.empty()) {
+    state.requests.quit = true;
+    return;
+  }
+  state.quit_asked = true;
+  state.notice = "press q again to quit: your changes will be lost (" + changes +
+                 "); any other key keeps them";
+}
+
+void reset_walk(ViewState& state) {
+  const std::string changes = changes_since_start(state);
+  if (changes.empty()) {
+    state.notice = "0: the walk is already the one it started with";
+    return;
+  }
+  const walk::WalkSpec start = state.start;
+  change_walk(
+      state, [&](walk::WalkSpec& s) { s = start; },
+      "reset to the walk it started with (" + changes + " undone)");
+}
+
 void scroll_lesson(ViewState& state, int lines) {
   LessonScroll& scroll = state.lesson_scroll;
   const int span = span_of(state.timeline(), state.player.frame());
@@ -242,6 +299,17 @@ void scroll_lesson(ViewState& state, int lines) {
 }
 
 void press(ViewState& state, std::string_view key) {
+  // After q asked: a second q quits; any other key only keeps the program (a key meant for
+  // the walk would otherwise act under a notice that speaks of quitting).
+  if (state.quit_asked) {
+    state.quit_asked = false;
+    if (key == "q") {
+      state.requests.quit = true;
+    } else {
+      state.notice = "still here: quit cancelled";
+    }
+    return;
+  }
   ParamEditor& editor = state.params;
   if (editor.typing) {
     std::string& text = *editor.typing;

@@ -30,9 +30,13 @@ struct LessonScroll {
 };
 
 struct ViewState {
-  explicit ViewState(Session walk) : session(std::move(walk)) {}
+  explicit ViewState(Session walk) : session(std::move(walk)), start(session.spec()) {}
 
   Session session;
+  // The walk the command line (or the lesson) asked for: what 0 goes back to, and what q
+  // compares with before it quits.
+  walk::WalkSpec start;
+  bool quit_asked = false;  // q with changes said what would be lost: a second q quits
   Player player;
   Camera camera;
   bool help = false;
@@ -83,6 +87,22 @@ void start_typing(ViewState& state);
 // The selected parameter moved by `direction` steps (nudge_step), or set to a typed value.
 void step_param(ViewState& state, int index, int direction);
 void set_param_text(ViewState& state, int index, const std::string& text);
+
+// What differs from the start's walk ("the figure, theta1, the gait"), "" when nothing does.
+std::string changes_since_start(const ViewState& state);
+
+// Esc: closes the topmost thing open (the panel, then the help card); it never quits, since
+// a class loses every change when the program ends. (A value being typed is cancelled by
+// press.)
+void close_topmost(ViewState& state);
+
+// q: quits at once when nothing was changed, else says what would be lost and quits on a
+// second q (press: any other key keeps the program).
+void ask_quit(ViewState& state);
+
+// 0: back to the start's walk (figure, gait, IK, fall, steps, parameters); the view, the
+// overlays and the place in the walk stay.
+void reset_walk(ViewState& state);
 
 // Scrolls the lesson by `lines` (the layout clamps it to the text it has).
 void scroll_lesson(ViewState& state, int lines);

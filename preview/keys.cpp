@@ -105,7 +105,9 @@ std::vector<KeyBinding> make_key_bindings() {
       picture_row("s", "screenshot to out/", &Requests::screenshot),
       picture_row("r", "ray-trace this frame", &Requests::render),
       row("h", "this help", {"h"}, [](ViewState& s) { s.help = !s.help; }),
-      row("Esc q", "quit", {"esc", "q"}, [](ViewState& s) { s.requests.quit = true; }),
+      row("0", "reset: the walk it started with", {"0"}, reset_walk),
+      row("Esc", "close: typing, panel, help", {"esc"}, close_topmost),
+      row("q", "quit (asks if changed)", {"q"}, ask_quit),
   };
   rows.insert(rows.end(), rest.begin(), rest.end());
   return rows;

@@ -551,7 +551,8 @@ HelpLayout help_layout(int width, int height, const SizedMeasure& measure) {
   const double panel_height = (tallest + 2) * line;
   help.panel = {(width - 2 * column_width - 2 * px) / 2, (height - panel_height) / 2,
                 2 * column_width + 2 * px, panel_height};
-  help.lines.push_back({help.panel.x + px, help.panel.y + px * 1.1, "keys (h closes)", true});
+  help.lines.push_back(
+      {help.panel.x + px, help.panel.y + px * 1.1, "keys (h or Esc closes)", true});
   double y = 0;
   for (int i = 0; i < count; ++i) {
     if (i % per_column == 0) y = help.panel.y + 2 * line;

@@ -52,6 +52,8 @@ std::string status_json(const ViewState& state) {
                    {"help", state.help},
                    {"plot", state.plot},
                    {"onion", state.onion.on ? onion_name(state.onion) : "off"},
+                   {"panel", state.params.open},
+                   {"quit", state.requests.quit},
                    {"notice", state.notice}});
 }
 

@@ -75,7 +75,11 @@ int run(int argc, char** argv) {
   const bool headless = !options.snapshot.empty() || options.bench_frames > 0 ||
                         options.print_status || options.print_joints || video;
   if (options.print_status && options.snapshot.empty() && options.bench_frames == 0 && !keys_draw) {
-    for (const std::string& key : keys) press(state, key);  // no picture wanted: no display
+    // No picture wanted: no display. A quit ends the replay, as it ends the window.
+    for (const std::string& key : keys) {
+      if (state.requests.quit) break;
+      press(state, key);
+    }
     std::cout << status_json(state) << std::endl;
     return 0;
   }
@@ -100,6 +104,7 @@ int run(int argc, char** argv) {
     std::cout << joints_json(path, joint_pixels(state, layout, options.size.height)) << std::endl;
   };
   for (const std::string& key : keys) {
+    if (state.requests.quit) break;
     press(state, key);
     serve_requests(state, drawer, launcher, options.size, options.picture_samples, print_joints);
   }

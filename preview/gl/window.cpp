@@ -162,7 +162,10 @@ void run_window(ViewState& state, const PreviewOptions& options,
                 options.size.width,
                 options.size.height};
   g_window = &window;
-  for (const std::string& key : replay) act(window, key);
+  for (const std::string& key : replay) {
+    if (state.requests.quit) break;  // the keys after q would act on a closed program
+    act(window, key);
+  }
   if (state.requests.quit) return;  // glutMainLoop would forget a quit asked before it ran
   glutDisplayFunc(on_display);
   glutReshapeFunc(on_reshape);

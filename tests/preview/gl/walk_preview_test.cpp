@@ -220,6 +220,43 @@ TEST_CASE("replayed keys step the player like a user (status without a display)"
   CHECK(json_text(fewer.out, "notice").rfind("N = 20", 0) == 0);
 }
 
+TEST_CASE("Esc closes and never quits, q asks once after a change, 0 resets (the program)") {
+  const fs::path dir = scratch("forgiving-keys");
+  const auto status = [&](const std::string& args) {
+    const Run run = without_display(dir, args + " --print-status");
+    INFO(args << "\n" << run.err);
+    REQUIRE(run.status == 0);
+    return run.out;
+  };
+  // Esc closed the panel and quit with it (every change lost); now one Esc a thing.
+  const std::string closed = status("--figure stick --keys e,h,f2,esc,esc,esc");
+  CHECK(closed.find("\"quit\": false") != std::string::npos);
+  CHECK(closed.find("\"panel\": false") != std::string::npos);
+  CHECK(closed.find("\"help\": false") != std::string::npos);
+  CHECK(json_text(closed, "notice") == "Esc closes the panel and the help; q quits");
+
+  const std::string asked = status("--figure stick --keys f1,q");
+  CHECK(asked.find("\"quit\": false") != std::string::npos);
+  CHECK(json_text(asked, "notice").rfind("press q again to quit: your changes will be lost", 0) ==
+        0);
+  const std::string kept = status("--figure stick --keys f1,q,space");
+  CHECK(kept.find("\"quit\": false") != std::string::npos);
+  CHECK(kept.find("\"playing\": false") != std::string::npos);  // space only cancelled
+  // A quit ends the replay: the keys after it are not pressed.
+  const std::string quit = status("--figure stick --keys f1,q,q,right");
+  CHECK(quit.find("\"quit\": true") != std::string::npos);
+  CHECK(json_number(quit, "frame") == 0);
+  CHECK(status("--keys q,right").find("\"quit\": true") != std::string::npos);
+
+  // 0: the command line's walk again (its --set too), the view and the state kept.
+  const std::string reset = status("--figure stick --set theta1=30 --keys v,n,f2,g,2,0");
+  CHECK(json_text(reset, "figure") == "stick");
+  CHECK(json_number(reset, "theta1_deg") == Approx(30));
+  CHECK(json_text(reset, "view") == "side");
+  CHECK(json_text(reset, "state") == "lift");
+  CHECK(json_text(reset, "notice").rfind("reset to the walk it started with", 0) == 0);
+}
+
 TEST_CASE("each figure is drawn where its projected joints are in every state") {
   const fs::path dir = scratch("joints");
   // One run a figure: a screenshot (s) at rest and in the middle of lift, step and pull-up.
