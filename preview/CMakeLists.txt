@@ -5,6 +5,7 @@ find_package(glm REQUIRED)
 
 add_library(walk_preview_logic STATIC
   session.cpp
+  session_file.cpp
   player.cpp
   keys.cpp
   controller.cpp

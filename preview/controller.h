@@ -36,7 +36,8 @@ struct ViewState {
   // The walk the command line (or the lesson) asked for: what 0 goes back to, and what q
   // compares with before it quits.
   walk::WalkSpec start;
-  bool quit_asked = false;  // q with changes said what would be lost: a second q quits
+  bool quit_asked = false;   // q with changes said what would be lost: a second q quits
+  std::string session_path;  // --session FILE: where w saves the class's state
   Player player;
   Camera camera;
   bool help = false;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "preview/controller.h"
+#include "preview/session_file.h"
 #include "solver/base/input_error.h"
 #include "solver/model/figure.h"
 
@@ -105,6 +106,7 @@ std::vector<KeyBinding> make_key_bindings() {
       picture_row("s", "screenshot to out/", &Requests::screenshot),
       picture_row("r", "ray-trace this frame", &Requests::render),
       row("h", "this help", {"h"}, [](ViewState& s) { s.help = !s.help; }),
+      row("w", "save the session (--session FILE)", {"w"}, save_session),
       row("0", "reset: the walk it started with", {"0"}, reset_walk),
       row("Esc", "close: typing, panel, help", {"esc"}, close_topmost),
       row("q", "quit (asks if changed)", {"q"}, ask_quit),

@@ -27,6 +27,12 @@ PreviewOptions parse_options(int argc, char** argv) {
   walk::add_size_option(app, options.size.width, options.size.height, kSideLimits,
                         "the snapshot's or the window's size in pixels");
   app.add_option("--keys", options.keys, "keys replayed first, e.g. \"space,right,n\"");
+  walk::check_not_empty(
+      app.add_option(
+          "--session", options.session,
+          "the class's state (walk, frame, view, overlays): opened from FILE if it exists, saved "
+          "there by w"))
+      ->type_name("FILE");
   app.add_flag("--print-status", options.print_status,
                "print one JSON status line (after --keys; without --snapshot, then exit)");
   app.add_flag("--print-joints", options.print_joints,

@@ -23,7 +23,8 @@ struct PreviewOptions {
   std::optional<int> frame;  // --frame K
   std::string at;            // --at STATE:FRACTION[:STEP]; empty: not given
   Size size;
-  std::string keys;  // replayed before anything is shown
+  std::string keys;     // replayed before anything is shown
+  std::string session;  // --session FILE: restored at the start when it exists, saved by w
   bool print_status = false;
   bool print_joints = false;
   bool flat = false;

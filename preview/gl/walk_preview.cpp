@@ -2,10 +2,12 @@
 //
 //   walk-preview [--figure NAME] [--lesson F] [--steps K] [--ik M] [--fall F] [--set N=V]...
 //                [--snapshot FILE.png [--frame K | --at STATE:FRACTION[:STEP]] [--size WxH]]
-//                [--keys K1,K2,...] [--print-status] [--print-joints] [--bench-fps N]
+//                [--keys K1,K2,...] [--session FILE] [--print-status] [--print-joints] [--bench-fps
+//                N]
 //                [--video FILE.mp4|FILE.gif [--size WxH]]
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -20,6 +22,7 @@
 #include "preview/keys.h"
 #include "preview/options.h"
 #include "preview/render_launcher.h"
+#include "preview/session_file.h"
 #include "preview/status_json.h"
 #include "solver/base/input_error.h"
 #include "solver/cli/walk_options.h"
@@ -63,6 +66,11 @@ int run(int argc, char** argv) {
   state.onion = options.onion;
   if (lesson) state.lesson = LessonPanel(*lesson);
   state.player.seek(start_frame(options, state.timeline()));
+  // A saved session puts the class back where it was (its frame over --frame and --at).
+  state.session_path = options.session;
+  if (!options.session.empty() && std::filesystem::exists(options.session)) {
+    open_session(state, options.session);
+  }
   const std::vector<std::string> keys =
       options.keys.empty() ? std::vector<std::string>{} : parse_key_list(options.keys);
   const bool keys_draw = std::any_of(keys.begin(), keys.end(), [](const std::string& key) {

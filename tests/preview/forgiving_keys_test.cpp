@@ -6,6 +6,7 @@
 #include "preview/controller.h"
 #include "solver/model/params.h"
 #include "solver/model/state_info.h"
+#include "stick_view.h"
 
 using namespace preview;
 
@@ -13,11 +14,7 @@ namespace {
 
 // The stick person as the command line `--figure stick --set theta1=30` gives it.
 ViewState stick_at_30() {
-  walk::WalkSpec spec;
-  spec.figure = walk::FigureKind::Stick;
-  spec.params = walk::default_params(spec.figure);
-  walk::set_param(spec.params, "theta1", 30.0, "test");
-  return ViewState{Session(spec)};
+  return stick_view([](walk::Params& p) { walk::set_param(p, "theta1", 30.0, "test"); });
 }
 
 void press_all(ViewState& state, std::initializer_list<const char*> keys) {

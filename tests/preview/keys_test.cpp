@@ -10,6 +10,7 @@
 #include "preview/keys.h"
 #include "solver/base/input_error.h"
 #include "solver/model/figure.h"
+#include "stick_view.h"
 
 using namespace preview;
 
@@ -25,10 +26,7 @@ std::string refusal(std::string_view list) {
 }
 
 ViewState stick() {
-  walk::WalkSpec spec;
-  spec.figure = walk::FigureKind::Stick;
-  spec.params = walk::default_params(spec.figure);
-  return ViewState{Session(spec)};
+  return stick_view();
 }
 
 }  // namespace

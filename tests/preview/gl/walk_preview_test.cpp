@@ -257,6 +257,34 @@ TEST_CASE("Esc closes and never quits, q asks once after a change, 0 resets (the
   CHECK(json_text(reset, "notice").rfind("reset to the walk it started with", 0) == 0);
 }
 
+TEST_CASE(
+    "walk-preview --session FILE: w saves the class's state, the next run opens where it was "
+    "left") {
+  const fs::path dir = scratch("session");
+  const Run saved =
+      without_display(dir,
+                      "--figure stick --session class.json --keys 2,f2,n,right,a,o,w,q,q "
+                      "--print-status");
+  INFO(saved.err);
+  REQUIRE(saved.status == 0);
+  REQUIRE(fs::exists(dir / "class.json"));
+  const Run opened = without_display(dir, "--session class.json --print-status");
+  INFO(opened.err);
+  REQUIRE(opened.status == 0);
+  for (const char* key : {"figure", "state", "view"})
+    CHECK(json_text(opened.out, key) == json_text(saved.out, key));
+  CHECK(json_text(opened.out, "figure") == "monster2");
+  CHECK(json_number(opened.out, "frame") == json_number(saved.out, "frame"));
+  CHECK(json_number(opened.out, "theta1_deg") == json_number(saved.out, "theta1_deg"));
+  CHECK(opened.out.find("\"plot\": true") != std::string::npos);
+  // A broken file: one line naming it, exit 2.
+  std::ofstream(dir / "broken.json") << "{\"figure\": \"dog\"}";
+  const Run broken = without_display(dir, "--session broken.json --print-status");
+  CHECK(broken.status == 2);
+  CHECK(lines_of(broken.err).size() == 1);
+  CHECK(broken.err.find("broken.json") != std::string::npos);
+}
+
 TEST_CASE("each figure is drawn where its projected joints are in every state") {
   const fs::path dir = scratch("joints");
   // One run a figure: a screenshot (s) at rest and in the middle of lift, step and pull-up.
