@@ -220,6 +220,71 @@ TEST_CASE("replayed keys step the player like a user (status without a display)"
   CHECK(json_text(fewer.out, "notice").rfind("N = 20", 0) == 0);
 }
 
+TEST_CASE("Esc closes and never quits, q asks once after a change, 0 resets (the program)") {
+  const fs::path dir = scratch("forgiving-keys");
+  const auto status = [&](const std::string& args) {
+    const Run run = without_display(dir, args + " --print-status");
+    INFO(args << "\n" << run.err);
+    REQUIRE(run.status == 0);
+    return run.out;
+  };
+  // Esc closed the panel and quit with it (every change lost); now one Esc a thing.
+  const std::string closed = status("--figure stick --keys e,h,f2,esc,esc,esc");
+  CHECK(closed.find("\"quit\": false") != std::string::npos);
+  CHECK(closed.find("\"panel\": false") != std::string::npos);
+  CHECK(closed.find("\"help\": false") != std::string::npos);
+  CHECK(json_text(closed, "notice") == "Esc closes the panel and the help; q quits");
+
+  const std::string asked = status("--figure stick --keys f1,q");
+  CHECK(asked.find("\"quit\": false") != std::string::npos);
+  CHECK(json_text(asked, "notice").rfind("press q again to quit: your changes will be lost", 0) ==
+        0);
+  const std::string kept = status("--figure stick --keys f1,q,space");
+  CHECK(kept.find("\"quit\": false") != std::string::npos);
+  CHECK(kept.find("\"playing\": false") != std::string::npos);  // space only cancelled
+  // A quit ends the replay: the keys after it are not pressed.
+  const std::string quit = status("--figure stick --keys f1,q,q,right");
+  CHECK(quit.find("\"quit\": true") != std::string::npos);
+  CHECK(json_number(quit, "frame") == 0);
+  CHECK(status("--keys q,right").find("\"quit\": true") != std::string::npos);
+
+  // 0: the command line's walk again (its --set too), the view and the state kept.
+  const std::string reset = status("--figure stick --set theta1=30 --keys v,n,f2,g,2,0");
+  CHECK(json_text(reset, "figure") == "stick");
+  CHECK(json_number(reset, "theta1_deg") == Approx(30));
+  CHECK(json_text(reset, "view") == "side");
+  CHECK(json_text(reset, "state") == "lift");
+  CHECK(json_text(reset, "notice").rfind("reset to the walk it started with", 0) == 0);
+}
+
+TEST_CASE(
+    "walk-preview --session FILE: w saves the class's state, the next run opens where it was "
+    "left") {
+  const fs::path dir = scratch("session");
+  const Run saved =
+      without_display(dir,
+                      "--figure stick --session class.json --keys 2,f2,n,right,a,o,w,q,q "
+                      "--print-status");
+  INFO(saved.err);
+  REQUIRE(saved.status == 0);
+  REQUIRE(fs::exists(dir / "class.json"));
+  const Run opened = without_display(dir, "--session class.json --print-status");
+  INFO(opened.err);
+  REQUIRE(opened.status == 0);
+  for (const char* key : {"figure", "state", "view"})
+    CHECK(json_text(opened.out, key) == json_text(saved.out, key));
+  CHECK(json_text(opened.out, "figure") == "monster2");
+  CHECK(json_number(opened.out, "frame") == json_number(saved.out, "frame"));
+  CHECK(json_number(opened.out, "theta1_deg") == json_number(saved.out, "theta1_deg"));
+  CHECK(opened.out.find("\"plot\": true") != std::string::npos);
+  // A broken file: one line naming it, exit 2.
+  std::ofstream(dir / "broken.json") << "{\"figure\": \"dog\"}";
+  const Run broken = without_display(dir, "--session broken.json --print-status");
+  CHECK(broken.status == 2);
+  CHECK(lines_of(broken.err).size() == 1);
+  CHECK(broken.err.find("broken.json") != std::string::npos);
+}
+
 TEST_CASE("each figure is drawn where its projected joints are in every state") {
   const fs::path dir = scratch("joints");
   // One run a figure: a screenshot (s) at rest and in the middle of lift, step and pull-up.
