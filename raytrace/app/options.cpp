@@ -1,6 +1,10 @@
 #include "raytrace/app/options.h"
 
+#include <tbb/info.h>
+
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -131,6 +135,10 @@ constexpr EnumTable<SampleSequence, 2> kSamplerNames{
     {{SampleSequence::Sobol, "sobol"}, {SampleSequence::Independent, "independent"}}};
 
 }  // namespace
+
+int cores_here() {
+  return std::max(1, tbb::info::default_concurrency());
+}
 
 const char* driver_name(Driver driver) {
   return driver == Driver::Bench ? "bench" : name_of(kDriverNames, driver);
@@ -357,6 +365,15 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
     if (ext != ".mp4" && ext != ".gif") {
       throw InputError("--video " + o.video + ": allowed endings .mp4, .gif");
     }
+  }
+  // More threads than cores would only be TBB's warning (printed through -q) and no faster:
+  // clamped here, said in one line unless quiet.
+  if (const int cores = cores_here(); o.threads > cores) {
+    if (!o.quiet) {
+      std::fprintf(stderr, "walk-render: --threads %d is more than the %d core%s here; using %d\n",
+                   o.threads, cores, cores == 1 ? "" : "s", cores);
+    }
+    o.threads = cores;
   }
   return o;
 }

@@ -89,6 +89,10 @@ struct RenderOptions {
   std::string command_line;
 };
 
+// The cores this process may run on (its affinity mask, as TBB counts them): TBB runs no
+// more workers than that, and says so on stderr when asked for more.
+int cores_here();
+
 // Parses argv. Returns nothing when --help was printed. Throws InputError on bad input.
 std::optional<RenderOptions> parse_options(int argc, char** argv);
 

@@ -135,6 +135,31 @@ TEST_CASE("Ctrl-C writes the image so far, marked partial, and exits 130") {
   CHECK(m->at("walk:partial") == "1");
 }
 
+TEST_CASE("walk-render clamps --threads above the cores: one line, none under -q, no TBB warning") {
+  const fs::path folder = fresh_folder("threads");
+  const int cores = walk::rt::cores_here();
+  const std::string args = kRender + " still --threads " + std::to_string(cores + 1) +
+                           " --size 32x18 --spp 1 --noise 0 -o " + (folder / "s.png").string();
+  const Outcome loud = walk::testing::run_command(args);
+  REQUIRE(loud.status == 0);
+  const std::string line = "walk-render: --threads " + std::to_string(cores + 1) +
+                           " is more than the " + std::to_string(cores) + " core" +
+                           (cores == 1 ? "" : "s") + " here; using " + std::to_string(cores) + "\n";
+  CHECK(loud.err.substr(0, line.size()) == line);
+  CHECK(loud.err.find("--threads", line.size()) == std::string::npos);  // said once
+  CHECK(loud.err.find("TBB") == std::string::npos);
+  const Outcome quiet = run(args.substr(kRender.size() + 1));
+  REQUIRE(quiet.status == 0);
+  CHECK(quiet.err.empty());
+  CHECK(fs::exists(folder / "s.png"));
+  // At the cores, nothing is said.
+  const Outcome exact = walk::testing::run_command(
+      kRender + " still --threads " + std::to_string(cores) +
+      " --size 32x18 --spp 1 --noise 0 -o " + (folder / "t.png").string());
+  REQUIRE(exact.status == 0);
+  CHECK(exact.err.find("--threads") == std::string::npos);
+}
+
 TEST_CASE("bad input: one line naming it, exit status 2, nothing written") {
   const fs::path folder = fresh_folder("bad");
   const fs::path corrupt = folder.parent_path() / "corrupt.toml";
