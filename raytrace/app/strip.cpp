@@ -109,7 +109,8 @@ std::vector<ImageJob> strip_jobs(const JobContext& ctx) {
   std::vector<std::string> paths = image_paths(path, ctx.options.format);
   jobs.push_back({0, first, paths, std::move(panels), layout});
   // The contact sheet: 12 frames evenly in time (where the strip is even in distance),
-  // labelled the same way; PNG only, as wide as the strip.
+  // labelled the same way; PNG only, the strip's size (--size, or as wide as the strip and
+  // as tall as its panels need).
   const fs::path strip(path);
   const std::string sheet =
       (strip.parent_path() / (strip.stem().string() + "_contact.png")).string();
@@ -118,7 +119,8 @@ std::vector<ImageJob> strip_jobs(const JobContext& ctx) {
   for (int c = 0; c < cells; ++c) {
     sheet_frames.push_back(cells > 1 ? (ctx.walk.frame_count() - 1) * c / (cells - 1) : 0);
   }
-  const PlateLayout sheet_layout = plate_layout(cells, ctx.width, 0);
+  const PlateLayout sheet_layout =
+      plate_layout(cells, ctx.width, ctx.options.size_given ? ctx.height : 0);
   std::vector<Panel> sheet_panels = plate_panels(ctx, sheet_frames, sheet_layout);
   const std::function<SceneDesc()> sheet_first = sheet_panels.front().scene;
   jobs.push_back({1, sheet_first, {sheet}, std::move(sheet_panels), sheet_layout});

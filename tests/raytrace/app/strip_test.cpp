@@ -482,6 +482,31 @@ TEST_CASE("walk-render strip: the EXR, which has no captions drawn, says them in
   std::filesystem::remove_all(folder);
 }
 
+TEST_CASE("walk-render strip: the contact sheet is the --size asked, as the strip is") {
+  // The sheet took --size's width only and its own height (1280x654 for --size 1280x600).
+  const std::filesystem::path folder = walk::testing::scratch_folder("walk-render-strip", "size");
+  const std::string render = std::string(WALK_BINARY_DIR) + "/walk-render";
+  const walk::testing::ShellRun run = walk::testing::run_in(
+      folder, render + " strip --figure stick --steps 2 --poses 4 --size 640x300 --spp 1 " +
+                  "--noise 0 -q -o s.png");
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  for (const char* name : {"s.png", "s_contact.png"}) {
+    INFO(name);
+    int w = 0, h = 0;
+    REQUIRE(walk::rt::read_srgb8((folder / name).string(), &w, &h).has_value());
+    CHECK(w == 640);
+    CHECK(h == 300);
+  }
+  // The sheet's 12 panels fill that size: two rows of six, the last one's caption inside.
+  const PlateLayout twelve = plate_layout(12, 640, 300);
+  CHECK(twelve.rows == 2);
+  const auto [x0, y0] = twelve.origin(11);
+  CHECK(y0 + twelve.panel_height + twelve.caption_height <= 300);
+  CHECK(x0 + twelve.panel_width <= 640);
+  std::filesystem::remove_all(folder.parent_path());
+}
+
 TEST_CASE("walk-render strip: too small a --size for the poses there is room for is one line") {
   // The notice "room for 1 pose ..., not --poses 4" came before the refusal of the size:
   // a refusal in two lines, the first of which read as if the strip were drawn.
