@@ -54,9 +54,8 @@ Vec3f Camera::travel_at(float time) const {
   return glm::mix(travel_[size_t(i)], travel_[size_t(i) + 1], f);
 }
 
-CameraDesc frame_box(const std::array<Vec3f, 2>& box, const ViewAngles& view, float aspect,
-                     float vfov_degrees, float margin) {
-  const Vec3f target = 0.5f * (box[0] + box[1]);
+CameraDesc frame_points(std::span<const Vec3f> points, const Vec3f& target, const ViewAngles& view,
+                        float aspect, float vfov_degrees, float margin) {
   const Vec3f back = view_direction(view);
   const Vec3f forward = -back;
   const Vec3f right = glm::normalize(glm::cross(forward, Vec3f(0.0f, 1.0f, 0.0f)));
@@ -64,10 +63,9 @@ CameraDesc frame_box(const std::array<Vec3f, 2>& box, const ViewAngles& view, fl
   const float tan_v = std::tan(glm::radians(vfov_degrees) * 0.5f) / margin;
   const float tan_h = tan_v * aspect;
   float distance = 0.0f;
-  for (int corner = 0; corner < 8; ++corner) {
-    const Vec3f p{box[corner & 1].x, box[(corner >> 1) & 1].y, box[(corner >> 2) & 1].z};
+  for (const Vec3f& p : points) {
     const Vec3f q = p - target;
-    // The corner at depth d + q·f must satisfy |q·r| ≤ (d + q·f) tan_h, likewise for up.
+    // The point at depth d + q·f must satisfy |q·r| ≤ (d + q·f) tan_h, likewise for up.
     const float depth = glm::dot(q, forward);
     distance = std::max(distance, std::abs(glm::dot(q, right)) / tan_h - depth);
     distance = std::max(distance, std::abs(glm::dot(q, up)) / tan_v - depth);
@@ -77,6 +75,15 @@ CameraDesc frame_box(const std::array<Vec3f, 2>& box, const ViewAngles& view, fl
   camera.eye = target + back * std::max(distance, 0.1f);
   camera.vfov_degrees = vfov_degrees;
   return camera;
+}
+
+CameraDesc frame_box(const std::array<Vec3f, 2>& box, const ViewAngles& view, float aspect,
+                     float vfov_degrees, float margin) {
+  std::array<Vec3f, 8> corners;
+  for (int c = 0; c < 8; ++c) {
+    corners[size_t(c)] = {box[c & 1].x, box[(c >> 1) & 1].y, box[(c >> 2) & 1].z};
+  }
+  return frame_points(corners, 0.5f * (box[0] + box[1]), view, aspect, vfov_degrees, margin);
 }
 
 }  // namespace walk::rt

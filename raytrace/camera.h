@@ -6,6 +6,7 @@
 
 #include <array>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "raytrace/scene.h"
@@ -65,8 +66,14 @@ struct ViewAngles {
   float elevation_degrees = 12.0f;
 };
 
-// A camera looking at the centre of `box` from `view`, far enough back that the box fills
-// the frame up to `margin` (1.1: a tenth spare), with the ground below it in view.
+// A camera looking at `target` from `view`, far enough back that every one of `points` is
+// in the frame up to `margin` (1.15: each within 1/1.15 of the way from the middle to an
+// edge).
+CameraDesc frame_points(std::span<const Vec3f> points, const Vec3f& target, const ViewAngles& view,
+                        float aspect, float vfov_degrees, float margin = 1.15f);
+
+// frame_points on the centre of `box` and its eight corners, with the ground below it in
+// view.
 CameraDesc frame_box(const std::array<Vec3f, 2>& box, const ViewAngles& view, float aspect,
                      float vfov_degrees, float margin = 1.15f);
 

@@ -41,6 +41,15 @@ int JobContext::chosen_frame() const {
   return walk.timeline.at_state(at.state, at.fraction, at.step).index;
 }
 
+CameraDesc JobContext::frame(const std::array<Vec3f, 2>& box, const ViewAngles& view) const {
+  const float ground = static_cast<float>(walk.shapes.front().ground.height);
+  const std::vector<Vec3f> points = figure_and_shadow(box, options.look, ground);
+  Vec3f low = points.front(), high = points.front();
+  for (const Vec3f& p : points) low = glm::min(low, p), high = glm::max(high, p);
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  return frame_points(points, 0.5f * (low + high), view, aspect, options.vfov_degrees);
+}
+
 SceneDesc JobContext::scene_with(std::vector<PoseDesc> poses, const std::array<Vec3f, 2>& box,
                                  const ViewAngles& view, float distance) const {
   const Vec3f centre = 0.5f * (box[0] + box[1]);
@@ -51,8 +60,7 @@ SceneDesc JobContext::scene_with(std::vector<PoseDesc> poses, const std::array<V
     desc.ground.footprints = footprints_of(walk.timeline, radius);
   }
   desc.poses = std::move(poses);
-  const float aspect = static_cast<float>(width) / static_cast<float>(height);
-  desc.camera = frame_box(box, view, aspect, options.vfov_degrees);
+  desc.camera = frame(box, view);
   if (distance > 0.0f) {
     // A fixed distance (turntables, sequences): the zoom stays put while the view moves.
     const Vec3f back = glm::normalize(desc.camera.eye - desc.camera.target);

@@ -54,7 +54,10 @@ struct JobContext {
 
   // The frame --frame or --at names (default: the middle of the first step).
   int chosen_frame() const;
-  // A scene of these poses, the camera framing `box` from `view`; a fixed distance
+  // A camera from `view` on the figure in `box` and its shadow (figure_and_shadow), at
+  // their middle, as near as keeps them all in the frame.
+  CameraDesc frame(const std::array<Vec3f, 2>& box, const ViewAngles& view) const;
+  // A scene of these poses, the camera framing `box` and its shadow from `view`; a fixed distance
   // (turntables, sequences) keeps the zoom put while the view moves.
   SceneDesc scene_with(std::vector<PoseDesc> poses, const std::array<Vec3f, 2>& box,
                        const ViewAngles& view, float distance = 0.0f) const;

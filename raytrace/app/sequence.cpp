@@ -6,9 +6,7 @@ std::vector<ImageJob> sequence_jobs(const JobContext& ctx) {
   std::vector<ImageJob> jobs;
   const std::string folder =
       ctx.options.output.empty() ? default_folder(Driver::Sequence) : ctx.options.output;
-  const float aspect = static_cast<float>(ctx.width) / static_cast<float>(ctx.height);
-  const CameraDesc c =
-      frame_box(ctx.tracking_box(0), ctx.options.view, aspect, ctx.options.vfov_degrees);
+  const CameraDesc c = ctx.frame(ctx.tracking_box(0), ctx.options.view);
   const float distance = glm::length(c.eye - c.target);
   for (int f = 0; f < ctx.walk.frame_count(); ++f) {
     jobs.push_back({f,

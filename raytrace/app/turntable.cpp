@@ -8,13 +8,14 @@ std::vector<ImageJob> turntable_jobs(const JobContext& ctx) {
   std::vector<ImageJob> jobs;
   const int frame = ctx.chosen_frame();
   const std::array<Vec3f, 2> box = box_of(ctx.walk.shapes[frame]);
-  // One distance for the whole orbit: the farthest any view needs.
-  const float aspect = static_cast<float>(ctx.width) / static_cast<float>(ctx.height);
+  // One distance for the whole orbit: the farthest any of its frames needs (the shadow
+  // makes the frames towards the sun need more).
   float distance = 0.0f;
-  for (int a = 0; a < 360; a += 10) {
+  for (int i = 0; i < ctx.options.turntable_frames; ++i) {
     ViewAngles v = ctx.options.view;
-    v.azimuth_degrees += static_cast<float>(a);
-    const CameraDesc c = frame_box(box, v, aspect, ctx.options.vfov_degrees);
+    v.azimuth_degrees +=
+        360.0f * static_cast<float>(i) / static_cast<float>(ctx.options.turntable_frames);
+    const CameraDesc c = ctx.frame(box, v);
     distance = std::max(distance, glm::length(c.eye - c.target));
   }
   const std::string folder =

@@ -33,6 +33,28 @@ Vec3f direction_from(float azimuth_degrees, float elevation_degrees) {
 }
 }  // namespace
 
+Vec3f sun_direction(const LookSettings& look) {
+  return direction_from(look.sun_azimuth_degrees, look.sun_elevation_degrees);
+}
+
+std::vector<Vec3f> figure_and_shadow(const std::array<Vec3f, 2>& box, const LookSettings& look,
+                                     float ground_height) {
+  std::vector<Vec3f> points;
+  for (int c = 0; c < 8; ++c)
+    points.push_back({box[c & 1].x, box[(c >> 1) & 1].y, box[(c >> 2) & 1].z});
+  if (look.sun_irradiance <= 0.0f) return points;
+  const Vec3f sun = sun_direction(look);
+  // Ground metres of shadow per metre of height, capped (kMaxFramedShadow).
+  Vec3f along = Vec3f(-sun.x, 0.0f, -sun.z) / sun.y;
+  if (const float l = glm::length(along); l > kMaxFramedShadow) along *= kMaxFramedShadow / l;
+  for (int c = 0; c < 8; ++c) {
+    const Vec3f p = points[size_t(c)];
+    const float above = std::max(p.y - ground_height, 0.0f);
+    points.push_back(Vec3f(p.x, ground_height, p.z) + above * along);
+  }
+  return points;
+}
+
 SceneDesc base_scene(FigureKind figure, const LookSettings& look, float ground_height,
                      const Vec3f& centre) {
   SceneDesc desc;
@@ -42,7 +64,7 @@ SceneDesc base_scene(FigureKind figure, const LookSettings& look, float ground_h
   desc.ground.material_a = kGroundMaterialA;
   desc.ground.material_b = kGroundMaterialB;
 
-  const Vec3f sun_direction = direction_from(look.sun_azimuth_degrees, look.sun_elevation_degrees);
+  const Vec3f sun_direction = walk::rt::sun_direction(look);
   desc.sky.kind = look.sky;
   desc.sky.turbidity = look.turbidity;
   desc.sky.sun_direction = sun_direction;

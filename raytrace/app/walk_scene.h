@@ -36,6 +36,21 @@ PoseDesc to_pose(const Shapes& shapes, int material_offset = 0);
 std::array<Vec3f, 2> box_of(const Shapes& shapes);
 std::array<Vec3f, 2> box_union(const std::array<Vec3f, 2>& a, const std::array<Vec3f, 2>& b);
 
+// Towards the sun of `look`, unit.
+Vec3f sun_direction(const LookSettings& look);
+
+// A sun this low casts a shadow of at most this many figure heights into the frame: lower,
+// the frame would be mostly shadow (at 1 degree it is 57 heights long), whose far end the
+// sun's penumbra has blurred away anyway.
+inline constexpr float kMaxFramedShadow = 3.0f;
+
+// What a camera frames: the eight corners of the figure's `box` and, when `look` has a sun,
+// those corners cast along the sun onto the ground at `ground_height`. The shadow of
+// anything in the box lies in the hull of the cast corners, so a frame (convex) holding
+// them holds the shadow.
+std::vector<Vec3f> figure_and_shadow(const std::array<Vec3f, 2>& box, const LookSettings& look,
+                                     float ground_height);
+
 // Materials, ground, sky, sun and lights for a figure; no poses and no camera yet.
 // `centre` is where the figure stands (the fill light is placed relative to it).
 SceneDesc base_scene(FigureKind figure, const LookSettings& look, float ground_height,
