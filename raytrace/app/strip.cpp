@@ -119,8 +119,14 @@ std::vector<ImageJob> strip_jobs(const JobContext& ctx) {
   for (int c = 0; c < cells; ++c) {
     sheet_frames.push_back(cells > 1 ? (ctx.walk.frame_count() - 1) * c / (cells - 1) : 0);
   }
-  const PlateLayout sheet_layout =
-      plate_layout(cells, ctx.width, ctx.options.size_given ? ctx.height : 0);
+  // Its 12 panels need more room than the strip's few: a refusal says which plate.
+  const PlateLayout sheet_layout = [&] {
+    try {
+      return plate_layout(cells, ctx.width, ctx.options.size_given ? ctx.height : 0);
+    } catch (const InputError& e) {
+      throw InputError(std::string("strip: the contact sheet: ") + e.what());
+    }
+  }();
   std::vector<Panel> sheet_panels = plate_panels(ctx, sheet_frames, sheet_layout);
   const std::function<SceneDesc()> sheet_first = sheet_panels.front().scene;
   jobs.push_back({1, sheet_first, {sheet}, std::move(sheet_panels), sheet_layout});

@@ -225,7 +225,8 @@ TEST_CASE("onto a full disk: one line 'no space left writing', no temporary, the
       {"still -o " + (disk.root / "old.exr").string(), "old.exr"},
       // Two steps hold two poses without a notice on stderr.
       {"strip --poses 2 -o " + (disk.root / "strip.png").string(), "strip.png",
-       " --size 64x64 --spp 1 --noise 0 --steps 2"},  // two 29 x 32 panels, captioned
+       // two 45 x 58 panels, captioned; the contact sheet's 12 are 13 x 9
+       " --size 96x100 --spp 1 --noise 0 --steps 2"},
       {"sequence --frames 0-0 -o " + (disk.root / "seq").string(), "seq/frame_0000.png"},
   };
   if (walk::testing::have_tools({"ffmpeg"}, "ffmpeg")) {
