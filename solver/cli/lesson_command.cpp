@@ -4,6 +4,7 @@
 
 #include <ostream>
 
+#include "solver/base/input_error.h"
 #include "solver/cli/option_checks.h"
 #include "solver/course/handout.h"
 #include "solver/course/lesson.h"
@@ -30,7 +31,7 @@ int run_lesson_command(const LessonCommand& command, const Lesson& lesson, const
   report << format_report(lesson, checked);
   if (!command.handout.empty()) {
     const std::string page = write_handout(lesson, checked, timeline, command.handout);
-    report << "handout: " << page << "\n";
+    report << "handout: " << escaped_text(page, kMaxPathShown) << "\n";
   }
   return checked.ok() ? 0 : 1;
 }

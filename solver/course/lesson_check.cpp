@@ -72,22 +72,27 @@ LessonReport check_lesson(const Lesson& lesson, const std::string& only) {
 }
 
 std::string format_report(const Lesson& lesson, const LessonReport& report) {
+  // Every string from the lesson file is escaped as an error message's are: a unit of
+  // "\x1b[2J…\nwalk-solve: all passed" must not clear the terminal or forge a line here.
+  auto shown = [](std::string_view text) { return escaped_text(text, kMaxMessageLength); };
   std::string text;
   for (const ExampleResult& r : report.results) {
     const LessonExample& e = *r.example;
-    const std::string unit = e.unit.empty() ? "" : " " + e.unit;
+    const std::string unit = e.unit.empty() ? "" : " " + shown(e.unit);
     text += r.passed ? "passed  " : "FAILED  ";
-    text += e.id + "  " + e.probe;
+    text += shown(e.id) + "  " + shown(e.probe);
     if (!r.error.empty()) {
-      text += ": " + r.error;
+      text += ": " + shown(r.error);
     } else {
       text += " = " + full_number(r.actual) + unit + " (expected " + full_number(e.expected) +
               unit + ", tolerance " + full_number(e.tolerance) + ")";
     }
-    if (!r.passed && !e.solver_bug.empty()) text += " [known solver bug: " + e.solver_bug + "]";
+    if (!r.passed && !e.solver_bug.empty()) {
+      text += " [known solver bug: " + shown(e.solver_bug) + "]";
+    }
     text += "\n";
   }
-  text += lesson.path + ": " + std::to_string(report.passed) + " of " +
+  text += escaped_text(lesson.path, kMaxPathShown) + ": " + std::to_string(report.passed) + " of " +
           std::to_string(report.results.size()) + " worked examples passed";
   text += report.failed ? ", " + std::to_string(report.failed) + " failed\n" : "\n";
   return text;
