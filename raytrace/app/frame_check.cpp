@@ -1,7 +1,11 @@
 #include "raytrace/app/frame_check.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <array>
-#include <filesystem>
+#include <optional>
 
 #include "raytrace/app/image_io.h"
 
@@ -9,9 +13,12 @@ namespace walk::rt {
 
 namespace {
 
-constexpr std::array<FrameStateInfo, 6> kFrameStates{{
+constexpr std::array<FrameStateInfo, 7> kFrameStates{{
     {FrameState::Complete, "complete", "complete"},
     {FrameState::Missing, "missing", "missing"},
+    {FrameState::NotAFile, "not a file",
+     "not a file (a symbolic link, FIFO, device or folder: walk-render never follows or reads "
+     "one at a frame's name)"},
     {FrameState::Unreadable, "unreadable",
      "not a frame of walk-render's (no walk:partial in metadata that reads)"},
     {FrameState::Partial, "partial", "partial (walk:partial is not 0: an interrupted render)"},
@@ -32,17 +39,60 @@ const FrameStateInfo& frame_state_info(FrameState state) {
   return kFrameStates[static_cast<size_t>(state)];
 }
 
+namespace {
+
+// A frame's file opened for reading without trusting its name: O_NOFOLLOW (a link is not
+// followed), O_NONBLOCK (a FIFO cannot hold the open), then fstat says it is a regular
+// file. The codecs read it by name, as /proc/self/fd/N: the file checked, whatever is
+// renamed onto `path` meanwhile.
+class OpenedFrame {
+ public:
+  explicit OpenedFrame(const std::string& path) {
+    fd_ = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    struct stat info {};
+    if (fd_ >= 0 && (::fstat(fd_, &info) != 0 || !S_ISREG(info.st_mode))) close();
+    if (fd_ < 0) return;
+    const std::string by_fd = "/proc/self/fd/" + std::to_string(fd_);
+    struct stat named {};
+    // Without /proc the name is read: checked a moment ago, which is the best there is.
+    const bool proc = ::stat(by_fd.c_str(), &named) == 0 && named.st_ino == info.st_ino &&
+                      named.st_dev == info.st_dev;
+    name_ = proc ? by_fd : path;
+  }
+  ~OpenedFrame() { close(); }
+  OpenedFrame(const OpenedFrame&) = delete;
+  OpenedFrame& operator=(const OpenedFrame&) = delete;
+
+  bool is_file() const { return fd_ >= 0; }
+  const std::string& name() const { return name_; }
+
+ private:
+  void close() {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+  }
+  int fd_ = -1;
+  std::string name_;
+};
+
+}  // namespace
+
 FrameState frame_state(const std::string& path, const std::function<std::string()>& expected) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return FrameState::Missing;
-  const std::optional<Metadata> m = read_metadata(path);
+  struct stat info {};
+  if (::lstat(path.c_str(), &info) != 0) return FrameState::Missing;
+  if (!S_ISREG(info.st_mode)) return FrameState::NotAFile;
+  const OpenedFrame file(path);
+  if (!file.is_file()) return FrameState::NotAFile;  // swapped since the lstat
+  const ImageCodec* codec = find_codec_of(path);     // by the frame's name, not the fd's
+  if (!codec) return FrameState::Unreadable;
+  const std::optional<Metadata> m = codec->read_metadata(file.name());
   const auto partial = m ? m->find("walk:partial") : Metadata::const_iterator{};
   if (!m || partial == m->end()) return FrameState::Unreadable;
   if (partial->second != "0") return FrameState::Partial;
   const auto made = m->find("walk:fingerprint");
   if (made == m->end() || made->second != expected()) return FrameState::Foreign;
   // The header and metadata come first in the file: a truncated frame still has them.
-  if (!reads_whole(path)) return FrameState::CutShort;
+  if (!codec->reads_whole(file.name())) return FrameState::CutShort;
   return FrameState::Complete;
 }
 

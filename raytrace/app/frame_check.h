@@ -11,7 +11,7 @@
 
 namespace walk::rt {
 
-enum class FrameState { Complete, Missing, Unreadable, Partial, Foreign, CutShort };
+enum class FrameState { Complete, Missing, NotAFile, Unreadable, Partial, Foreign, CutShort };
 
 struct FrameStateInfo {
   FrameState state;
@@ -22,7 +22,9 @@ struct FrameStateInfo {
 std::span<const FrameStateInfo> frame_state_infos();
 const FrameStateInfo& frame_state_info(FrameState state);
 
-// What the file at `path` is: missing, no image of ours (its metadata does not read),
+// What the file at `path` is: missing, not a file (a symbolic link, FIFO, device, socket or
+// folder someone put at the frame's name: never followed nor opened, so a FIFO cannot hold
+// the run), no image of ours (its metadata does not read),
 // partial (walk:partial is not 0: Ctrl-C stopped it), foreign (its walk:fingerprint is not
 // `expected()`: another walk or other settings made it), cut short (its header and
 // metadata are whole but its pixels do not all read back: a full disk, a killed copy), or

@@ -188,7 +188,7 @@ class FileSink {
 // through the module before it may replace anything (solver/io/image_file.h's
 // write_checked_with, the one checked writer); the caller puts it in place.
 std::unique_ptr<AtomicFile> write_checked(const std::string& path, const Layout& layout,
-                                          const void* pixels) {
+                                          const void* pixels, Naming naming) {
   std::vector<const char*> names, attributes;
   for (const std::string& name : layout.channel_names) names.push_back(name.c_str());
   for (const auto& [key, value] : layout.metadata) {
@@ -214,7 +214,7 @@ std::unique_ptr<AtomicFile> write_checked(const std::string& path, const Layout&
         sink.check();
         if (status != 0) throw InputError("cannot write " + path + ": " + error.data());
       },
-      [&](const std::string& written) { return read_back_error(written, layout, pixels); });
+      [&](const std::string& written) { return read_back_error(written, layout, pixels); }, naming);
 }
 
 // A PNG's text as OpenImageIO wrote it before, so every reader finds the same keys:
@@ -246,13 +246,15 @@ std::optional<std::string> file_bytes(const std::string& path) {
 // PNG, without a module: libspng loads in well under a millisecond, and OpenImageIO, which
 // wrote it once, cost more than a small still takes to render.
 std::unique_ptr<AtomicFile> png_srgb8(const std::string& path, int width, int height,
-                                      const std::vector<uint8_t>& rgb, const Metadata& metadata) {
-  return write_checked_png(path, width, height, rgb, png_text_of(metadata));
+                                      const std::vector<uint8_t>& rgb, const Metadata& metadata,
+                                      Naming naming) {
+  return write_checked_png(path, width, height, rgb, png_text_of(metadata), naming);
 }
 
 std::unique_ptr<AtomicFile> png_image(const std::string& path, const Image& image,
-                                      const ToneSettings& tone, const Metadata& metadata) {
-  return png_srgb8(path, image.width, image.height, to_srgb8(image, tone), metadata);
+                                      const ToneSettings& tone, const Metadata& metadata,
+                                      Naming naming) {
+  return png_srgb8(path, image.width, image.height, to_srgb8(image, tone), metadata, naming);
 }
 
 std::optional<PngImage> png_of(const std::string& path, bool pixels) {
@@ -288,18 +290,20 @@ std::optional<std::vector<uint8_t>> png_read_srgb8(const std::string& path, int*
 }
 
 std::unique_ptr<AtomicFile> exr_srgb8(const std::string& path, int width, int height,
-                                      const std::vector<uint8_t>& rgb, const Metadata& metadata) {
+                                      const std::vector<uint8_t>& rgb, const Metadata& metadata,
+                                      Naming naming) {
   Layout layout;  // an EXR of 8-bit values (stored as halves)
   layout.width = width;
   layout.height = height;
   layout.metadata = metadata;
-  return write_checked(path, layout, rgb.data());
+  return write_checked(path, layout, rgb.data(), naming);
 }
 
 // EXR: colour, then the auxiliary layers under their conventional names; linear, so the
 // tone map is not applied.
 std::unique_ptr<AtomicFile> exr_image(const std::string& path, const Image& image,
-                                      const ToneSettings& /*tone*/, const Metadata& metadata) {
+                                      const ToneSettings& /*tone*/, const Metadata& metadata,
+                                      Naming naming) {
   constexpr int kChannels = 10;
   Layout layout;
   layout.width = image.width;
@@ -319,7 +323,7 @@ std::unique_ptr<AtomicFile> exr_image(const std::string& path, const Image& imag
     }
     p[9] = image.depth[i];
   }
-  return write_checked(path, layout, pixels.data());
+  return write_checked(path, layout, pixels.data(), naming);
 }
 
 std::optional<Metadata> exr_metadata(const std::string& path) {
@@ -413,17 +417,18 @@ OutputBatch::OutputBatch() = default;
 OutputBatch::~OutputBatch() = default;
 
 void OutputBatch::add_image(const std::string& path, const Image& image, const ToneSettings& tone,
-                            const Metadata& metadata) {
-  files_.push_back(codec_of(path).write_image(path, image, tone, metadata));
+                            const Metadata& metadata, Naming naming) {
+  files_.push_back(codec_of(path).write_image(path, image, tone, metadata, naming));
 }
 
 void OutputBatch::add_srgb8(const std::string& path, int width, int height,
-                            const std::vector<uint8_t>& rgb, const Metadata& metadata) {
-  files_.push_back(codec_of(path).write_srgb8(path, width, height, rgb, metadata));
+                            const std::vector<uint8_t>& rgb, const Metadata& metadata,
+                            Naming naming) {
+  files_.push_back(codec_of(path).write_srgb8(path, width, height, rgb, metadata, naming));
 }
 
-void OutputBatch::add_text(const std::string& path, std::string_view text) {
-  auto file = std::make_unique<AtomicFile>(path);
+void OutputBatch::add_text(const std::string& path, std::string_view text, Naming naming) {
+  auto file = std::make_unique<AtomicFile>(path, naming);
   write_or_say_disk_full(*file, text);
   files_.push_back(std::move(file));
 }
@@ -437,14 +442,14 @@ void OutputBatch::commit() {
 void write_srgb8(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb,
                  const Metadata& metadata) {
   OutputBatch batch;
-  batch.add_srgb8(path, width, height, rgb, metadata);
+  batch.add_srgb8(path, width, height, rgb, metadata, Naming::User);
   batch.commit();
 }
 
 void write_image(const std::string& path, const Image& image, const ToneSettings& tone,
                  const Metadata& metadata) {
   OutputBatch batch;
-  batch.add_image(path, image, tone, metadata);
+  batch.add_image(path, image, tone, metadata, Naming::User);
   batch.commit();
 }
 

@@ -16,10 +16,7 @@
 
 #include "raytrace/image.h"
 #include "raytrace/tonemap.h"
-
-namespace walk {
-class AtomicFile;
-}
+#include "solver/io/atomic_file.h"
 
 namespace walk::rt {
 
@@ -39,11 +36,13 @@ struct ImageCodec {
   double library_bytes;  // what its library holds while it writes (Run's memory estimate)
   // The file of `image` (or of 8-bit sRGB pixels, top row first) at `path`, written under a
   // temporary name and read back, not yet in place. Throws InputError naming the path.
+  // `naming` says who chose the path (solver/io/atomic_file.h).
   std::unique_ptr<AtomicFile> (*write_image)(const std::string& path, const Image& image,
-                                             const ToneSettings& tone, const Metadata& metadata);
+                                             const ToneSettings& tone, const Metadata& metadata,
+                                             Naming naming);
   std::unique_ptr<AtomicFile> (*write_srgb8)(const std::string& path, int width, int height,
                                              const std::vector<uint8_t>& rgb,
-                                             const Metadata& metadata);
+                                             const Metadata& metadata, Naming naming);
   // The file's metadata, or nothing when it cannot be read.
   std::optional<Metadata> (*read_metadata)(const std::string& path);
   // Whether every pixel of the file reads back.
@@ -75,7 +74,8 @@ std::vector<std::string> image_paths(const std::string& path, std::string_view f
 // Files written and checked under temporary names, then put in place together by
 // commit(): a run that fails on one of its outputs (the EXR of --format both, the image
 // beside --dump-scene) leaves none of them, and the old files untouched. Destroying an
-// uncommitted batch removes its temporaries. Each add_* throws InputError naming the path.
+// uncommitted batch removes its temporaries. Each add_* throws InputError naming the path;
+// a path of Naming::Program's that is not a regular file or a free name is refused.
 class OutputBatch {
  public:
   OutputBatch();
@@ -84,10 +84,10 @@ class OutputBatch {
   OutputBatch& operator=(const OutputBatch&) = delete;
 
   void add_image(const std::string& path, const Image& image, const ToneSettings& tone,
-                 const Metadata& metadata);
+                 const Metadata& metadata, Naming naming = Naming::User);
   void add_srgb8(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb,
-                 const Metadata& metadata);
-  void add_text(const std::string& path, std::string_view text);
+                 const Metadata& metadata, Naming naming = Naming::User);
+  void add_text(const std::string& path, std::string_view text, Naming naming = Naming::User);
   void commit();
 
  private:

@@ -71,6 +71,8 @@ class Run {
   std::string fingerprint(const SceneDesc& desc, const std::string& more = "") const;
   bool render_job(const ImageJob& job, int position, ProgressBar& bar, const std::string& dump);
   bool render_plate(const ImageJob& job, int position, ProgressBar& bar, const std::string& dump);
+  Naming naming_of(const std::string& path) const;
+  void refuse_planted(const std::vector<ImageJob>& jobs) const;
   void prepare_folder(const std::string& folder) const;
   void remove_stale_temporaries(const std::string& folder) const;
   void check_memory(const std::vector<ImageJob>& jobs) const;
@@ -92,6 +94,23 @@ class Run {
 std::vector<ImageJob> Run::make_jobs() const {
   if (options_.driver == Driver::Bench) return {};
   return info_.jobs(ctx_);
+}
+
+// Only -o FILE (and --dump-scene, --video) is a name the user gave; a frame in an -o
+// folder, the second file of --format both, a contact sheet or NAME.partial.EXT is one the
+// program made up, which anyone who may write into the folder can plant (atomic_file.h).
+Naming Run::naming_of(const std::string& path) const {
+  return path == options_.output ? Naming::User : Naming::Program;
+}
+
+// Before any work: a symlink, FIFO, device or folder at a name the program made up is
+// refused in one line naming it (the writer refuses one planted later, too).
+void Run::refuse_planted(const std::vector<ImageJob>& jobs) const {
+  for (const ImageJob& job : jobs) {
+    for (const std::string& path : job.paths) {
+      if (naming_of(path) == Naming::Program) require_own_name(path);
+    }
+  }
 }
 
 void Run::prepare_folder(const std::string& folder) const {
@@ -350,6 +369,15 @@ FrameRate Run::video_rate() const {
 // The video of `frames`, numbered from the first, in the folder of the first's PNG.
 void Run::make_video_of(const std::vector<ImageJob>& frames) const {
   if (frames.empty()) return;
+  // ffmpeg opens the frames by name: one swapped for a FIFO since would hold it.
+  for (const ImageJob& job : frames) {
+    for (const std::string& path : job.paths) {
+      if (const std::string_view kind = planted_kind(path); !kind.empty()) {
+        throw InputError("--video: " + quoted_text(path, kMaxPathShown) + " is " +
+                         std::string(kind) + ", not a frame walk-render wrote; no video made");
+      }
+    }
+  }
   const fs::path first(frames.front().paths.front());
   const std::string pattern = (first.parent_path() / "frame_%04d.png").string();
   make_video(pattern, frames.front().number, static_cast<int>(frames.size()), video_rate(),
@@ -421,7 +449,8 @@ bool Run::render_job(const ImageJob& job, int position, ProgressBar& bar, const 
   std::vector<std::string> written;
   for (const std::string& path : job.paths) {
     written.push_back(result.partial ? partial_path(path) : path);
-    outputs.add_image(written.back(), result.image, ToneSettings{options_.exposure}, md);
+    outputs.add_image(written.back(), result.image, ToneSettings{options_.exposure}, md,
+                      naming_of(written.back()));
   }
   if (!dump.empty()) outputs.add_text(dump, scene_to_json(desc, ctx_.width, ctx_.height));
   outputs.commit();
@@ -484,9 +513,11 @@ bool Run::render_plate(const ImageJob& job, int position, ProgressBar& bar,
   for (const std::string& path : job.paths) {
     written.push_back(total.partial ? partial_path(path) : path);
     if (codec_of(path).linear) {
-      outputs.add_image(written.back(), linear, ToneSettings{options_.exposure}, md);
+      outputs.add_image(written.back(), linear, ToneSettings{options_.exposure}, md,
+                        naming_of(written.back()));
     } else {
-      outputs.add_srgb8(written.back(), layout.width, layout.height, paper.rgb, md);
+      outputs.add_srgb8(written.back(), layout.width, layout.height, paper.rgb, md,
+                        naming_of(written.back()));
     }
   }
   if (!dump.empty()) {
@@ -531,6 +562,7 @@ int Run::execute() {
     }
   }
   for (const std::string& folder : folders) remove_stale_temporaries(folder);
+  refuse_planted(jobs);
   if (!jobs.empty()) {
     for (const std::string& path : jobs.front().paths) check_writable("-o", path);
   }

@@ -75,18 +75,58 @@ auto retry(Call call) {
 
 }  // namespace
 
+std::string_view planted_kind(const std::string& path) {
+  struct stat info {};
+  if (::lstat(path.c_str(), &info) != 0) return "";  // a free name (or one we cannot see)
+  switch (info.st_mode & S_IFMT) {
+    case S_IFREG:
+      return "";
+    case S_IFLNK:
+      return "a symbolic link";
+    case S_IFIFO:
+      return "a FIFO";
+    case S_IFCHR:
+    case S_IFBLK:
+      return "a device";
+    case S_IFSOCK:
+      return "a socket";
+    case S_IFDIR:
+      return "a folder";
+    default:
+      return "not a regular file";
+  }
+}
+
+void require_own_name(const std::string& path) {
+  const std::string_view kind = planted_kind(path);
+  if (kind.empty()) return;
+  throw InputError("cannot write " + quoted_text(path, kMaxPathShown) + ": it is " +
+                   std::string(kind) +
+                   ", not a file; a name the program chose is never followed or written "
+                   "into (remove it, or choose another folder)");
+}
+
 void AtomicFile::fail(const std::string& reason) const {
   throw InputError("cannot write '" + target_ + "': " + reason);
 }
 
-AtomicFile::AtomicFile(std::string target, NameSource names) : target_(std::move(target)) {
+AtomicFile::AtomicFile(std::string target, NameSource names)
+    : AtomicFile(std::move(target), Naming::User, std::move(names)) {}
+
+AtomicFile::AtomicFile(std::string target, Naming naming, NameSource names)
+    : target_(std::move(target)) {
   if (target_.empty()) throw InputError("cannot write a file with an empty name");
   if (!names) names = random_suffix;
-  const Resolved resolved = resolve(target_, target_);
+  // The program's name: the entry itself, a regular file or none, renamed over (rename(2)
+  // replaces a link planted later as the link, never what it points to).
+  if (naming == Naming::Program) require_own_name(target_);
+  const Resolved resolved =
+      naming == Naming::Program ? Resolved{target_, false} : resolve(target_, target_);
   final_ = resolved.path;
 
   struct stat existing {};
-  const bool exists = ::stat(target_.c_str(), &existing) == 0;
+  const bool exists = naming == Naming::Program ? ::lstat(target_.c_str(), &existing) == 0
+                                                : ::stat(target_.c_str(), &existing) == 0;
   if (exists && S_ISDIR(existing.st_mode)) fail("it is a folder");
   direct_ = exists && (resolved.magic || !S_ISREG(existing.st_mode));
   if (direct_ && ::access(target_.c_str(), W_OK) != 0) fail(std::strerror(errno));
@@ -253,10 +293,13 @@ void AtomicFile::commit() {
 }
 
 bool remove_abandoned_temporary(const std::string& path) {
-  const int fd = retry([&] { return ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC); });
+  // O_NONBLOCK: a FIFO swapped in under the name must not hold the run (it is no temporary).
+  const int fd =
+      retry([&] { return ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC); });
   if (fd < 0) return false;
   bool removed = false;
-  if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
+  struct stat type {};
+  if (::fstat(fd, &type) == 0 && S_ISREG(type.st_mode) && ::flock(fd, LOCK_EX | LOCK_NB) == 0) {
     // Unlocked: its writer is gone (or has just created it and not yet locked it, and will
     // find it unlinked and take another name). The name must still be this file: a writer
     // that committed renamed it onto its target, which is no temporary.

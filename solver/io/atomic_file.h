@@ -12,6 +12,23 @@
 
 namespace walk {
 
+// Who made up an output's name. The user's (-o FILE, --video FILE) is written as the
+// shell's `>` would: a symlink followed, a device or FIFO written into. The program's (a
+// frame in an -o folder, a contact sheet beside a strip, NAME.partial.EXT) may be planted
+// by anyone who can write into the folder, so it is replaced only when it is a regular
+// file or nothing: a symlink, FIFO, device, socket or folder there is refused, never
+// followed or opened.
+enum class Naming { User, Program };
+
+// What is at `path` when it is neither a regular file nor nothing, as a message names it
+// ("a symbolic link", "a FIFO", "a device", "a socket", "a folder"); "" for a regular
+// file or a free name. lstat(2): a link is never followed.
+std::string_view planted_kind(const std::string& path);
+
+// Throws InputError "cannot write 'PATH': it is a symbolic link, …" unless `path` is a
+// regular file or a free name (planted_kind).
+void require_own_name(const std::string& path);
+
 // An output file in the making. Writers that need a file name (ffmpeg) write
 // to path(); others call write(). commit() puts the result in place; destroying an
 // uncommitted AtomicFile removes what was written, so an exception or an error return
@@ -37,6 +54,9 @@ class AtomicFile {
   // Throws InputError (one line naming `target` and why) when it cannot be written: a
   // missing folder, a folder as target, no permission.
   explicit AtomicFile(std::string target, NameSource names = {});
+  // A target of `naming`'s: Naming::Program refuses anything but a regular file or a free
+  // name (require_own_name) and renames over the name itself, never a link's target.
+  AtomicFile(std::string target, Naming naming, NameSource names = {});
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;

@@ -35,8 +35,8 @@ void write_or_say_disk_full(AtomicFile& file, std::string_view bytes) {
 
 std::unique_ptr<AtomicFile> write_checked_with(
     const std::string& path, const std::function<void(AtomicFile& file)>& fill,
-    const std::function<std::string(const std::string& written)>& read_back) {
-  auto file = std::make_unique<AtomicFile>(path);
+    const std::function<std::string(const std::string& written)>& read_back, Naming naming) {
+  auto file = std::make_unique<AtomicFile>(path, naming);
   fill(*file);
   std::error_code ec;
   std::string error = fs::file_size(file->path(), ec) == 0 || ec ? "the image writer wrote nothing"
@@ -47,9 +47,9 @@ std::unique_ptr<AtomicFile> write_checked_with(
 
 std::unique_ptr<AtomicFile> write_checked(
     const std::string& path, std::string_view bytes,
-    const std::function<std::string(const std::string& written)>& read_back) {
+    const std::function<std::string(const std::string& written)>& read_back, Naming naming) {
   return write_checked_with(
-      path, [&](AtomicFile& file) { write_or_say_disk_full(file, bytes); }, read_back);
+      path, [&](AtomicFile& file) { write_or_say_disk_full(file, bytes); }, read_back, naming);
 }
 
 namespace {
@@ -221,20 +221,25 @@ std::optional<PngImage> decode_png(std::string_view bytes, std::string* why, boo
 }
 
 std::unique_ptr<AtomicFile> write_checked_png(const std::string& path, int width, int height,
-                                              const std::vector<uint8_t>& rgb,
-                                              const PngText& text) {
-  return write_checked(path, encode_png(width, height, rgb, text), [&](const std::string& written) {
-    std::ifstream in(written, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::optional<PngImage> back = decode_png(bytes);
-    if (!back) return std::string("the written file does not read back");
-    if (back->width != width || back->height != height || back->channels != 3) {
-      return std::string("the written file reads back as a different image");
-    }
-    if (back->pixels != rgb) return std::string("the written file reads back with other pixels");
-    if (back->text != text) return std::string("the written file reads back with other text");
-    return std::string();
-  });
+                                              const std::vector<uint8_t>& rgb, const PngText& text,
+                                              Naming naming) {
+  return write_checked(
+      path, encode_png(width, height, rgb, text),
+      [&](const std::string& written) {
+        std::ifstream in(written, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
+        const std::optional<PngImage> back = decode_png(bytes);
+        if (!back) return std::string("the written file does not read back");
+        if (back->width != width || back->height != height || back->channels != 3) {
+          return std::string("the written file reads back as a different image");
+        }
+        if (back->pixels != rgb)
+          return std::string("the written file reads back with other pixels");
+        if (back->text != text) return std::string("the written file reads back with other text");
+        return std::string();
+      },
+      naming);
 }
 
 }  // namespace walk

@@ -38,14 +38,16 @@ void write_or_say_disk_full(AtomicFile& file, std::string_view bytes);
 // Has `fill` write an AtomicFile for `path` (an encoder streaming into it), then asks
 // `read_back` (given the written file's name) why it is not the image meant, "" when it
 // is. Returns the file written but not committed. Throws `fill`'s InputError, or
-// "cannot write PATH: WHY".
+// "cannot write PATH: WHY". `naming` says who chose `path` (atomic_file.h).
 std::unique_ptr<AtomicFile> write_checked_with(
     const std::string& path, const std::function<void(AtomicFile& file)>& fill,
-    const std::function<std::string(const std::string& written)>& read_back);
+    const std::function<std::string(const std::string& written)>& read_back,
+    Naming naming = Naming::User);
 // The same with `bytes` written whole (write_or_say_disk_full).
 std::unique_ptr<AtomicFile> write_checked(
     const std::string& path, std::string_view bytes,
-    const std::function<std::string(const std::string& written)>& read_back);
+    const std::function<std::string(const std::string& written)>& read_back,
+    Naming naming = Naming::User);
 
 // 8-bit RGB (`rgb`, top row first) as a PNG: IHDR, one tEXt chunk per `text` entry in key
 // order, IDAT, IEND. Keywords must be 1–79 Latin-1 characters without a leading, trailing
@@ -73,6 +75,7 @@ std::optional<PngImage> decode_png(std::string_view bytes, std::string* why = nu
 // write_checked of encode_png's bytes, read back pixel for pixel (and its text).
 std::unique_ptr<AtomicFile> write_checked_png(const std::string& path, int width, int height,
                                               const std::vector<std::uint8_t>& rgb,
-                                              const PngText& text = {});
+                                              const PngText& text = {},
+                                              Naming naming = Naming::User);
 
 }  // namespace walk

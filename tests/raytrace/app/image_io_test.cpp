@@ -331,7 +331,7 @@ TEST_CASE("image codecs: every row writes its file and reads it back, pixels and
   for (const walk::rt::ImageCodec& codec : walk::rt::image_codecs()) {
     INFO(codec.name);
     const std::string path = (folder / ("a" + std::string(codec.extension))).string();
-    codec.write_srgb8(path, width, height, rgb, metadata)->commit();
+    codec.write_srgb8(path, width, height, rgb, metadata, walk::Naming::User)->commit();
     CHECK(codec.reads_whole(path));
     int w = 0, h = 0;
     CHECK(codec.read_srgb8(path, &w, &h) == rgb);
@@ -347,7 +347,7 @@ TEST_CASE("image codecs: every row writes its file and reads it back, pixels and
     CHECK_FALSE(codec.reads_whole(path));
     CHECK_FALSE(walk::rt::reads_whole(path));
     const walk::rt::Image image = pattern();
-    codec.write_image(path, image, {}, metadata)->commit();
+    codec.write_image(path, image, {}, metadata, walk::Naming::User)->commit();
     CHECK(walk::rt::reads_whole(path));
   }
 }

@@ -19,6 +19,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include "solver/base/input_error.h"
 
@@ -137,6 +138,61 @@ TEST_CASE("a symlink's file is replaced and the link stays a link") {
     CHECK(fs::is_symlink(s.dir / "dangling.csv"));
     CHECK(read_file(s.dir / "real" / "new.csv") == "created");
   }
+}
+
+// Naming::Program: a name the program made up (a frame in an -o folder) is the entry
+// itself, never a link's target, never a FIFO or device opened (issue 30).
+std::string program_error(const fs::path& path) {
+  try {
+    AtomicFile file(path.string(), Naming::Program);
+    file.write("new");
+    file.commit();
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST_CASE("a name the program made up is refused when it is a link, FIFO or folder") {
+  const Scratch s("program-named");
+  write_plain(s.dir / "outside.png", "keep");
+  fs::create_symlink("outside.png", s.dir / "link.png");
+  fs::create_symlink("nowhere.png", s.dir / "dangling.png");
+  REQUIRE(::mkfifo((s.dir / "fifo.png").c_str(), 0644) == 0);
+  fs::create_directories(s.dir / "folder.png");
+  const std::pair<const char*, const char*> planted[] = {{"link.png", "a symbolic link"},
+                                                         {"dangling.png", "a symbolic link"},
+                                                         {"fifo.png", "a FIFO"},
+                                                         {"folder.png", "a folder"}};
+  for (const auto& [name, kind] : planted) {
+    INFO(name);
+    const std::string error = program_error(s.dir / name);
+    CHECK(error.find((s.dir / name).string()) != std::string::npos);
+    CHECK(error.find(std::string("it is ") + kind) != std::string::npos);
+    CHECK(error.find('\n') == std::string::npos);
+  }
+  CHECK(read_file(s.dir / "outside.png") == "keep");
+  CHECK_FALSE(fs::exists(s.dir / "nowhere.png"));
+  CHECK(names_in(s.dir) ==
+        std::set<std::string>{"outside.png", "link.png", "dangling.png", "fifo.png", "folder.png"});
+  // A regular file or a free name is written as ever.
+  write_plain(s.dir / "old.png", "old");
+  CHECK(program_error(s.dir / "old.png").empty());
+  CHECK(read_file(s.dir / "old.png") == "new");
+  CHECK(program_error(s.dir / "free.png").empty());
+  CHECK(read_file(s.dir / "free.png") == "new");
+}
+
+TEST_CASE("a link planted at a program's name after the check is replaced, not followed") {
+  const Scratch s("program-named-late");
+  write_plain(s.dir / "outside.png", "keep");
+  AtomicFile file((s.dir / "frame.png").string(), Naming::Program);
+  file.write("frame");
+  fs::create_symlink("outside.png", s.dir / "frame.png");  // while the frame is written
+  file.commit();
+  CHECK_FALSE(fs::is_symlink(s.dir / "frame.png"));
+  CHECK(read_file(s.dir / "frame.png") == "frame");
+  CHECK(read_file(s.dir / "outside.png") == "keep");
 }
 
 TEST_CASE("a FIFO is written straight into, not renamed over") {
