@@ -226,7 +226,8 @@ void Run::remove_stale_temporaries(const std::string& folder) const {
   }
   if (removed > 0 && !options_.quiet) {
     std::fprintf(stderr, "walk-render: removed %d stale temporar%s in %s\n", removed,
-                 removed == 1 ? "y" : "ies", folder.empty() ? "." : folder.c_str());
+                 removed == 1 ? "y" : "ies",
+                 escaped_text(folder.empty() ? "." : folder, kMaxPathShown).c_str());
   }
 }
 
@@ -420,7 +421,7 @@ int Run::assemble(const std::vector<ImageJob>& frames) const {
   make_video_of(frames);
   if (!options_.quiet) {
     std::fprintf(stderr, "walk-render: %zu frames checked; wrote %s at %s fps\n", frames.size(),
-                 options_.video.c_str(), video_rate().text().c_str());
+                 escaped_text(options_.video, kMaxPathShown).c_str(), video_rate().text().c_str());
   }
   return 0;
 }
@@ -459,10 +460,12 @@ bool Run::render_job(const ImageJob& job, int position, ProgressBar& bar, const 
     const std::string& wrote = written.front();
     const std::string& kept = job.paths.front();
     if (wrote == kept) {
-      std::fprintf(stderr, "walk-render: interrupted; wrote %s marked partial\n", wrote.c_str());
+      std::fprintf(stderr, "walk-render: interrupted; wrote %s marked partial\n",
+                   escaped_text(wrote, kMaxPathShown).c_str());
     } else {
       std::fprintf(stderr, "walk-render: interrupted; kept %s, wrote the partial image to %s\n",
-                   kept.c_str(), wrote.c_str());
+                   escaped_text(kept, kMaxPathShown).c_str(),
+                   escaped_text(wrote, kMaxPathShown).c_str());
     }
   }
   return !result.partial;
@@ -528,7 +531,7 @@ bool Run::render_plate(const ImageJob& job, int position, ProgressBar& bar,
   if (total.partial) {
     bar.finish();
     std::fprintf(stderr, "walk-render: interrupted; wrote %s marked partial\n",
-                 written.front().c_str());
+                 escaped_text(written.front(), kMaxPathShown).c_str());
   }
   return !total.partial;
 }

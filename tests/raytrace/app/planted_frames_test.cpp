@@ -40,6 +40,19 @@ void check_refused(const walk::testing::ShellRun& run, const std::string& frame,
   CHECK(run.out.empty());
 }
 
+// `sequence --frames FRAMES -o seq` refused as check_refused says, with and without --resume,
+// the last frame's node named and left what it was (`still_there`). FRAMES is "0-N", N < 10.
+void check_sequence_refused(const fs::path& dir, const std::string& frames, const std::string& kind,
+                            const std::function<bool(const fs::path&)>& still_there) {
+  for (const char* more : {"", " --resume"}) {
+    INFO("sequence" << more);
+    const std::string last = "seq/frame_000" + frames.substr(frames.size() - 1) + ".png";
+    check_refused(render_in(dir, "sequence --frames " + frames + " -o seq" + kTiny + more), last,
+                  kind);
+    CHECK(still_there(dir / last));
+  }
+}
+
 // A folder `name` holding seq/ and a file outside it that a link may point at.
 fs::path folder_with_outside(const std::string& name) {
   const fs::path dir = walk::testing::scratch_folder("walk-render-planted", name);
@@ -72,23 +85,14 @@ TEST_CASE("sequence refuses a dangling symbolic link at a frame's name and creat
 TEST_CASE("sequence and --resume refuse a FIFO at a frame's name without blocking on it") {
   const fs::path dir = folder_with_outside("fifo");
   REQUIRE(::mkfifo((dir / "seq" / "frame_0001.png").c_str(), 0644) == 0);
-  for (const char* more : {"", " --resume"}) {
-    INFO("sequence" << more);
-    check_refused(render_in(dir, "sequence --frames 0-1 -o seq" + std::string(kTiny) + more),
-                  "seq/frame_0001.png", "FIFO");
-    CHECK(fs::is_fifo(dir / "seq" / "frame_0001.png"));
-  }
+  check_sequence_refused(dir, "0-1", "FIFO", [](const fs::path& p) { return fs::is_fifo(p); });
 }
 
 TEST_CASE("sequence refuses a folder at a frame's name in one line") {
   const fs::path dir = folder_with_outside("folder");
   fs::create_directories(dir / "seq" / "frame_0000.png");
-  for (const char* more : {"", " --resume"}) {
-    INFO("sequence" << more);
-    check_refused(render_in(dir, "sequence --frames 0-0 -o seq" + std::string(kTiny) + more),
-                  "seq/frame_0000.png", "a folder");
-    CHECK(fs::is_directory(dir / "seq" / "frame_0000.png"));
-  }
+  check_sequence_refused(dir, "0-0", "a folder",
+                         [](const fs::path& p) { return fs::is_directory(p); });
 }
 
 TEST_CASE("sequence refuses a device at a frame's name (a null device made as root)") {
@@ -100,14 +104,10 @@ TEST_CASE("sequence refuses a device at a frame's name (a null device made as ro
   // The null device's numbers, in the test's own folder (never /dev itself).
   const fs::path node = dir / "seq" / "frame_0000.png";
   REQUIRE(::mknod(node.c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0);
-  for (const char* more : {"", " --resume"}) {
-    INFO("sequence" << more);
-    check_refused(render_in(dir, "sequence --frames 0-0 -o seq" + std::string(kTiny) + more),
-                  "seq/frame_0000.png", "a device");
+  check_sequence_refused(dir, "0-0", "a device", [](const fs::path& p) {
     struct stat info {};
-    REQUIRE(::lstat(node.c_str(), &info) == 0);
-    CHECK(S_ISCHR(info.st_mode));
-  }
+    return ::lstat(p.c_str(), &info) == 0 && S_ISCHR(info.st_mode);
+  });
 }
 
 TEST_CASE("a turntable's folder refuses a symbolic link at a frame's name") {
