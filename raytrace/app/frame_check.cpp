@@ -13,12 +13,15 @@ namespace walk::rt {
 
 namespace {
 
-constexpr std::array<FrameStateInfo, 7> kFrameStates{{
+constexpr std::array<FrameStateInfo, 8> kFrameStates{{
     {FrameState::Complete, "complete", "complete"},
     {FrameState::Missing, "missing", "missing"},
     {FrameState::NotAFile, "not a file",
      "not a file (a symbolic link, FIFO, device or folder: walk-render never follows or reads "
      "one at a frame's name)"},
+    {FrameState::NotOurs, "not ours",
+     "not ours (another user's file, or one with a second hard link: its other name may "
+     "change it)"},
     {FrameState::Unreadable, "unreadable",
      "not a frame of walk-render's (no walk:partial in metadata that reads)"},
     {FrameState::Partial, "partial", "partial (walk:partial is not 0: an interrupted render)"},
@@ -52,6 +55,8 @@ class OpenedFrame {
     struct stat info {};
     if (fd_ >= 0 && (::fstat(fd_, &info) != 0 || !S_ISREG(info.st_mode))) close();
     if (fd_ < 0) return;
+    uid_ = info.st_uid;
+    links_ = info.st_nlink;
     const std::string by_fd = "/proc/self/fd/" + std::to_string(fd_);
     struct stat named {};
     // Without /proc the name is read: checked a moment ago, which is the best there is.
@@ -64,6 +69,8 @@ class OpenedFrame {
   OpenedFrame& operator=(const OpenedFrame&) = delete;
 
   bool is_file() const { return fd_ >= 0; }
+  // Ours to trust: this user's, and no other name (a hard link) through which it may change.
+  bool is_own() const { return uid_ == ::geteuid() && links_ == 1; }
   const std::string& name() const { return name_; }
 
  private:
@@ -72,6 +79,8 @@ class OpenedFrame {
     fd_ = -1;
   }
   int fd_ = -1;
+  uid_t uid_ = 0;
+  nlink_t links_ = 0;
   std::string name_;
 };
 
@@ -83,7 +92,8 @@ FrameState frame_state(const std::string& path, const std::function<std::string(
   if (!S_ISREG(info.st_mode)) return FrameState::NotAFile;
   const OpenedFrame file(path);
   if (!file.is_file()) return FrameState::NotAFile;  // swapped since the lstat
-  const ImageCodec* codec = find_codec_of(path);     // by the frame's name, not the fd's
+  if (!file.is_own()) return FrameState::NotOurs;
+  const ImageCodec* codec = find_codec_of(path);  // by the frame's name, not the fd's
   if (!codec) return FrameState::Unreadable;
   const std::optional<Metadata> m = codec->read_metadata(file.name());
   const auto partial = m ? m->find("walk:partial") : Metadata::const_iterator{};

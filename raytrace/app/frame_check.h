@@ -11,7 +11,16 @@
 
 namespace walk::rt {
 
-enum class FrameState { Complete, Missing, NotAFile, Unreadable, Partial, Foreign, CutShort };
+enum class FrameState {
+  Complete,
+  Missing,
+  NotAFile,
+  NotOurs,
+  Unreadable,
+  Partial,
+  Foreign,
+  CutShort
+};
 
 struct FrameStateInfo {
   FrameState state;
@@ -24,7 +33,9 @@ const FrameStateInfo& frame_state_info(FrameState state);
 
 // What the file at `path` is: missing, not a file (a symbolic link, FIFO, device, socket or
 // folder someone put at the frame's name: never followed nor opened, so a FIFO cannot hold
-// the run), no image of ours (its metadata does not read),
+// the run), not ours (another user's file, or a file with a second name, a hard link, whose
+// other name anyone may write through: --resume keeps only what it can prove it wrote), no
+// image of ours (its metadata does not read),
 // partial (walk:partial is not 0: Ctrl-C stopped it), foreign (its walk:fingerprint is not
 // `expected()`: another walk or other settings made it), cut short (its header and
 // metadata are whole but its pixels do not all read back: a full disk, a killed copy), or

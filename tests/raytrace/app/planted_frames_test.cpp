@@ -151,3 +151,19 @@ TEST_CASE("a still's -o FILE that the user names still follows its link") {
   CHECK(fs::is_symlink(dir / "link.png"));
   CHECK(fs::file_size(dir / "real.png") > 0);
 }
+
+TEST_CASE("sequence --resume renders again a frame hard-linked to a complete frame elsewhere") {
+  // Its other name may change it after the check: no frame --resume can prove it wrote.
+  const fs::path dir = folder_with_outside("hard-link");
+  const std::string args = "sequence --frames 0-0" + std::string(kTiny);
+  REQUIRE(render_in(dir, args + " -o elsewhere").status == 0);
+  const fs::path theirs = dir / "elsewhere" / "frame_0000.png";
+  const std::string before = walk::testing::read_text(theirs);
+  fs::create_hard_link(theirs, dir / "seq" / "frame_0000.png");
+  const walk::testing::ShellRun run = render_in(dir, args + " --resume -o seq");
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  CHECK(fs::hard_link_count(dir / "seq" / "frame_0000.png") == 1);  // replaced, not kept
+  CHECK(fs::hard_link_count(theirs) == 1);
+  CHECK(walk::testing::read_text(theirs) == before);
+}
