@@ -345,7 +345,10 @@ std::optional<RenderOptions> parse_options(int argc, char** argv) {
     if (o.output.empty()) throw InputError("assemble needs the sequence's folder: assemble DIR");
     if (o.shard.count > 1)
       throw InputError("assemble checks every frame; --shard is for rendering");
-    if (o.video.empty()) o.video = video_beside(o.output);
+    if (o.video.empty()) {
+      o.video = video_beside(o.output);
+      o.video_made_up = true;
+    }
   }
   if (!o.video.empty()) {
     if (o.driver == Driver::Bench || !driver_info(o.driver).video) {

@@ -65,6 +65,7 @@ struct RenderOptions {
   std::string dump_scene;
   std::string scene;  // --scene FILE.json: render this dumped scene instead of a walk
   std::string video;
+  bool video_made_up = false;        // assemble's default DIR.mp4: a name the program chose
   std::string format = "png";        // an ImageCodec's name, or kEveryFormat (image_io.h)
   std::optional<FrameRange> frames;  // --frames A-B
   Shard shard;

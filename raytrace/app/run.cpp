@@ -126,10 +126,10 @@ namespace {
 
 // Probes `path` as the writer will open it (its folder exists, is a folder, may be written
 // into; the path is not a folder), so a bad output is refused before any work. "" is none.
-void check_writable(const char* option, const std::string& path) {
+void check_writable(const char* option, const std::string& path, Naming naming = Naming::User) {
   if (path.empty()) return;
   try {
-    const AtomicFile probe(path);  // destroyed uncommitted: its temporary is removed
+    const AtomicFile probe(path, naming);  // destroyed uncommitted: its temporary is removed
   } catch (const InputError& e) {
     throw InputError(std::string(option) + " " + e.what());
   }
@@ -382,7 +382,7 @@ void Run::make_video_of(const std::vector<ImageJob>& frames) const {
   const fs::path first(frames.front().paths.front());
   const std::string pattern = (first.parent_path() / "frame_%04d.png").string();
   make_video(pattern, frames.front().number, static_cast<int>(frames.size()), video_rate(),
-             options_.video);
+             options_.video, options_.video_made_up ? Naming::Program : Naming::User);
 }
 
 // assemble: every frame's files against the frames `sequence` would render with these
@@ -551,7 +551,8 @@ int Run::execute() {
     if (!fs::is_directory(options_.output, ec)) {
       throw InputError("assemble " + escaped_text(options_.output) + ": no such folder");
     }
-    check_writable("--video", options_.video);
+    check_writable("--video", options_.video,
+                   options_.video_made_up ? Naming::Program : Naming::User);
     return assemble(jobs);
   }
   check_memory(jobs);

@@ -117,11 +117,11 @@ long decoded_frames(const std::string& video) {
 }  // namespace
 
 void make_video(const std::string& pattern, int first_number, int frames, FrameRate rate,
-                const std::string& video) {
+                const std::string& video, Naming naming) {
   require_ffmpeg();
   // ffmpeg writes the temporary (it has the video's extension, which picks the container);
   // -y because the temporary exists already, created empty and exclusively.
-  AtomicFile file(video);
+  AtomicFile file(video, naming);
   std::vector<std::string> args = {
       "ffmpeg",     "-y",        "-loglevel",     "error",
       "-framerate", rate.text(), "-start_number", std::to_string(first_number),

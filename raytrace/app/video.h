@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "solver/io/atomic_file.h"
+
 namespace walk::rt {
 
 // A video's frames per second as ffmpeg takes it, num/den: a walk's frame rate is 1/dt,
@@ -30,8 +32,8 @@ void require_ffmpeg();
 // .gif: with its own palette) of `frames` frames from `first_number` atomically. Throws
 // InputError when ffmpeg fails, or when the video it wrote does not decode to `frames`
 // frames (ffprobe, before it is put in place): ffmpeg stops at the first frame missing
-// and exits 0.
+// and exits 0. `naming` says who chose `video` (solver/io/atomic_file.h).
 void make_video(const std::string& pattern, int first_number, int frames, FrameRate rate,
-                const std::string& video);
+                const std::string& video, Naming naming = Naming::User);
 
 }  // namespace walk::rt

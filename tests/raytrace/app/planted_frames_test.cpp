@@ -167,3 +167,14 @@ TEST_CASE("sequence --resume renders again a frame hard-linked to a complete fra
   CHECK(fs::hard_link_count(theirs) == 1);
   CHECK(walk::testing::read_text(theirs) == before);
 }
+
+TEST_CASE("assemble refuses a symbolic link at its default video's name, DIR.mp4") {
+  // DIR.mp4 beside the folder is a name assemble made up; --video FILE the user's own.
+  const fs::path dir = folder_with_outside("default-video");
+  const std::string args = "--frames 0-1" + std::string(kTiny);
+  REQUIRE(render_in(dir, "sequence -o seq " + args).status == 0);
+  fs::create_symlink("outside.txt", dir / "seq.mp4");
+  check_refused(render_in(dir, "assemble seq " + args), "seq.mp4", "symbolic link");
+  CHECK(walk::testing::read_text(dir / "outside.txt") == "keep\n");
+  CHECK(fs::is_symlink(dir / "seq.mp4"));
+}
