@@ -71,6 +71,8 @@ class Run {
   std::string fingerprint(const SceneDesc& desc, const std::string& more = "") const;
   bool render_job(const ImageJob& job, int position, ProgressBar& bar, const std::string& dump);
   bool render_plate(const ImageJob& job, int position, ProgressBar& bar, const std::string& dump);
+  Naming naming_of(const std::string& path) const;
+  void refuse_planted(const std::vector<ImageJob>& jobs) const;
   void prepare_folder(const std::string& folder) const;
   void remove_stale_temporaries(const std::string& folder) const;
   void check_memory(const std::vector<ImageJob>& jobs) const;
@@ -94,6 +96,23 @@ std::vector<ImageJob> Run::make_jobs() const {
   return info_.jobs(ctx_);
 }
 
+// Only -o FILE (and --dump-scene, --video) is a name the user gave; a frame in an -o
+// folder, the second file of --format both, a contact sheet or NAME.partial.EXT is one the
+// program made up, which anyone who may write into the folder can plant (atomic_file.h).
+Naming Run::naming_of(const std::string& path) const {
+  return path == options_.output ? Naming::User : Naming::Program;
+}
+
+// Before any work: a symlink, FIFO, device or folder at a name the program made up is
+// refused in one line naming it (the writer refuses one planted later, too).
+void Run::refuse_planted(const std::vector<ImageJob>& jobs) const {
+  for (const ImageJob& job : jobs) {
+    for (const std::string& path : job.paths) {
+      if (naming_of(path) == Naming::Program) require_own_name(path);
+    }
+  }
+}
+
 void Run::prepare_folder(const std::string& folder) const {
   std::error_code ec;
   fs::create_directories(folder.empty() ? "." : folder, ec);
@@ -107,10 +126,10 @@ namespace {
 
 // Probes `path` as the writer will open it (its folder exists, is a folder, may be written
 // into; the path is not a folder), so a bad output is refused before any work. "" is none.
-void check_writable(const char* option, const std::string& path) {
+void check_writable(const char* option, const std::string& path, Naming naming = Naming::User) {
   if (path.empty()) return;
   try {
-    const AtomicFile probe(path);  // destroyed uncommitted: its temporary is removed
+    const AtomicFile probe(path, naming);  // destroyed uncommitted: its temporary is removed
   } catch (const InputError& e) {
     throw InputError(std::string(option) + " " + e.what());
   }
@@ -207,7 +226,8 @@ void Run::remove_stale_temporaries(const std::string& folder) const {
   }
   if (removed > 0 && !options_.quiet) {
     std::fprintf(stderr, "walk-render: removed %d stale temporar%s in %s\n", removed,
-                 removed == 1 ? "y" : "ies", folder.empty() ? "." : folder.c_str());
+                 removed == 1 ? "y" : "ies",
+                 escaped_text(folder.empty() ? "." : folder, kMaxPathShown).c_str());
   }
 }
 
@@ -350,10 +370,19 @@ FrameRate Run::video_rate() const {
 // The video of `frames`, numbered from the first, in the folder of the first's PNG.
 void Run::make_video_of(const std::vector<ImageJob>& frames) const {
   if (frames.empty()) return;
+  // ffmpeg opens the frames by name: one swapped for a FIFO since would hold it.
+  for (const ImageJob& job : frames) {
+    for (const std::string& path : job.paths) {
+      if (const std::string_view kind = planted_kind(path); !kind.empty()) {
+        throw InputError("--video: " + quoted_text(path, kMaxPathShown) + " is " +
+                         std::string(kind) + ", not a frame walk-render wrote; no video made");
+      }
+    }
+  }
   const fs::path first(frames.front().paths.front());
   const std::string pattern = (first.parent_path() / "frame_%04d.png").string();
   make_video(pattern, frames.front().number, static_cast<int>(frames.size()), video_rate(),
-             options_.video);
+             options_.video, options_.video_made_up ? Naming::Program : Naming::User);
 }
 
 // assemble: every frame's files against the frames `sequence` would render with these
@@ -392,7 +421,7 @@ int Run::assemble(const std::vector<ImageJob>& frames) const {
   make_video_of(frames);
   if (!options_.quiet) {
     std::fprintf(stderr, "walk-render: %zu frames checked; wrote %s at %s fps\n", frames.size(),
-                 options_.video.c_str(), video_rate().text().c_str());
+                 escaped_text(options_.video, kMaxPathShown).c_str(), video_rate().text().c_str());
   }
   return 0;
 }
@@ -421,7 +450,8 @@ bool Run::render_job(const ImageJob& job, int position, ProgressBar& bar, const 
   std::vector<std::string> written;
   for (const std::string& path : job.paths) {
     written.push_back(result.partial ? partial_path(path) : path);
-    outputs.add_image(written.back(), result.image, ToneSettings{options_.exposure}, md);
+    outputs.add_image(written.back(), result.image, ToneSettings{options_.exposure}, md,
+                      naming_of(written.back()));
   }
   if (!dump.empty()) outputs.add_text(dump, scene_to_json(desc, ctx_.width, ctx_.height));
   outputs.commit();
@@ -430,10 +460,12 @@ bool Run::render_job(const ImageJob& job, int position, ProgressBar& bar, const 
     const std::string& wrote = written.front();
     const std::string& kept = job.paths.front();
     if (wrote == kept) {
-      std::fprintf(stderr, "walk-render: interrupted; wrote %s marked partial\n", wrote.c_str());
+      std::fprintf(stderr, "walk-render: interrupted; wrote %s marked partial\n",
+                   escaped_text(wrote, kMaxPathShown).c_str());
     } else {
       std::fprintf(stderr, "walk-render: interrupted; kept %s, wrote the partial image to %s\n",
-                   kept.c_str(), wrote.c_str());
+                   escaped_text(kept, kMaxPathShown).c_str(),
+                   escaped_text(wrote, kMaxPathShown).c_str());
     }
   }
   return !result.partial;
@@ -484,9 +516,11 @@ bool Run::render_plate(const ImageJob& job, int position, ProgressBar& bar,
   for (const std::string& path : job.paths) {
     written.push_back(total.partial ? partial_path(path) : path);
     if (codec_of(path).linear) {
-      outputs.add_image(written.back(), linear, ToneSettings{options_.exposure}, md);
+      outputs.add_image(written.back(), linear, ToneSettings{options_.exposure}, md,
+                        naming_of(written.back()));
     } else {
-      outputs.add_srgb8(written.back(), layout.width, layout.height, paper.rgb, md);
+      outputs.add_srgb8(written.back(), layout.width, layout.height, paper.rgb, md,
+                        naming_of(written.back()));
     }
   }
   if (!dump.empty()) {
@@ -497,7 +531,7 @@ bool Run::render_plate(const ImageJob& job, int position, ProgressBar& bar,
   if (total.partial) {
     bar.finish();
     std::fprintf(stderr, "walk-render: interrupted; wrote %s marked partial\n",
-                 written.front().c_str());
+                 escaped_text(written.front(), kMaxPathShown).c_str());
   }
   return !total.partial;
 }
@@ -517,7 +551,8 @@ int Run::execute() {
     if (!fs::is_directory(options_.output, ec)) {
       throw InputError("assemble " + escaped_text(options_.output) + ": no such folder");
     }
-    check_writable("--video", options_.video);
+    check_writable("--video", options_.video,
+                   options_.video_made_up ? Naming::Program : Naming::User);
     return assemble(jobs);
   }
   check_memory(jobs);
@@ -531,6 +566,7 @@ int Run::execute() {
     }
   }
   for (const std::string& folder : folders) remove_stale_temporaries(folder);
+  refuse_planted(jobs);
   if (!jobs.empty()) {
     for (const std::string& path : jobs.front().paths) check_writable("-o", path);
   }
