@@ -103,12 +103,7 @@ void draw_text_panel(const TextRenderer& text, const TextPanel& panel) {
   glColor4f(colours::kTextDim[0], colours::kTextDim[1], colours::kTextDim[2], 0.9f);
   const double top = track_y + track_h * scroll.first / scroll.total;
   const double height = std::max(0.5 * px, track_h * scroll.shown / scroll.total);
-  glBegin(GL_QUADS);
-  glVertex2d(track_x, top);
-  glVertex2d(track_x + track_w, top);
-  glVertex2d(track_x + track_w, top + height);
-  glVertex2d(track_x, top + height);
-  glEnd();
+  fill_rect(track_x, top, track_w, height);
 }
 
 void draw_param_panel(const TextRenderer& text, const ViewState& state,
