@@ -1,6 +1,7 @@
 # The base under the model: what every layer needs to speak to a user and nothing of walks.
 # Input errors and the escaping of user text in them, enum tables, the one UTF-8 decoder,
-# numbers as text, XML escaping and plain-text tables. The standard library and fmt only.
+# numbers as text, XML escaping, plain-text tables, and the one correlation the reports and
+# tests share. The standard library and fmt only.
 add_library(walk_base STATIC
   input_error.cpp
   enum_names.cpp
@@ -8,6 +9,7 @@ add_library(walk_base STATIC
   number_text.cpp
   xml.cpp
   text_table.cpp
+  correlation.cpp
 )
 walk_layer(walk_base solver/base)
 target_link_libraries(walk_base PRIVATE fmt::fmt)

@@ -11,7 +11,6 @@ add_library(walk_io STATIC
   svg_writer.cpp
   gait_report.cpp
   gait_compare.cpp
-  correlation.cpp
   gait_lab_angles.cpp
   gait_norms.cpp
   gait_cycle.cpp

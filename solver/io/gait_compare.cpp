@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
+#include "solver/base/correlation.h"
 #include "solver/base/text_table.h"
-#include "solver/io/correlation.h"
 #include "solver/io/gait_cycle.h"
 #include "solver/io/gait_lab_score.h"
 #include "solver/io/gait_report.h"
@@ -226,20 +226,20 @@ std::string format_gait_comparison(const Timeline& seed, const std::optional<Tim
 }
 
 namespace {
-// The report of a natural walk whose seed counterpart is refused: the gait lab's scores
-// alone, with the refusal said in place of the comparison.
-std::string natural_report_alone(const WalkSpec& spec, const std::string& seed_refusal) {
-  WalkSpec natural_spec = spec;
-  natural_spec.steps = std::max(spec.steps, 6);
-  const Timeline natural = solve_walk(natural_spec);
-  std::string out = "Gait report: " + std::string(figure_name(spec.figure)) +
-                    ", the natural walk; no comparison with the seed's walk, which these "
-                    "parameters do not let walk:\n  " +
-                    seed_refusal + "\n\n";
-  if (const auto score = score_gait(natural, schwartz2008_norms())) {
-    out += format_gait_lab(natural, *score, schwartz2008_norms()) + "\n";
-  }
-  return out;
+// The natural walk a report measures: the spec's, exact, over at least 6 steps (a steady
+// cycle and its neighbours).
+WalkSpec natural_walk_of(const WalkSpec& spec) {
+  WalkSpec natural = spec;
+  natural.gait = Gait::Natural;
+  natural.ik = IkMode::Exact;
+  natural.steps = std::max(spec.steps, 6);
+  return natural;
+}
+
+// The gait lab's scores of a natural walk (empty when it has no steady cycle to score).
+std::string gait_lab_section(const Timeline& natural) {
+  const auto score = score_gait(natural, schwartz2008_norms());
+  return score ? format_gait_lab(natural, *score, schwartz2008_norms()) + "\n" : std::string();
 }
 }  // namespace
 
@@ -253,30 +253,25 @@ std::string compare_gaits(const WalkSpec& spec) {
     // A natural walk is reported on its own when the seed's walk with its parameters (a
     // finer dt, a longer stride) is refused; a seed walk's refusal is the walk's own.
     if (spec.gait != Gait::Natural) throw;
-    return natural_report_alone(spec, e.what());
+    return "Gait report: " + std::string(figure_name(spec.figure)) +
+           ", the natural walk; no comparison with the seed's walk, which these parameters "
+           "do not let walk:\n  " +
+           e.what() + "\n\n" + gait_lab_section(solve_walk(natural_walk_of(spec)));
   }
   std::optional<Timeline> natural;
   std::string why;
   if (!traits(spec.figure).left_knee) {
     why = "none: the phase-1 monster has one knee (--gait natural needs two)";
   } else {
-    WalkSpec natural_spec = spec;
-    natural_spec.gait = Gait::Natural;
-    natural_spec.ik = IkMode::Exact;
-    natural_spec.steps = std::max(spec.steps, 6);
     try {
-      natural = solve_walk(natural_spec);
+      natural = solve_walk(natural_walk_of(spec));
     } catch (const InputError& e) {
       why = std::string("refused: ") + e.what();
     }
   }
   std::string out = format_gait_comparison(*seed, natural, why) + "\n";
   // A natural walk's report scores it as a gait lab does; the seed's report stays as it was.
-  if (spec.gait == Gait::Natural && natural) {
-    if (const auto score = score_gait(*natural, schwartz2008_norms())) {
-      out += format_gait_lab(*natural, *score, schwartz2008_norms()) + "\n";
-    }
-  }
+  if (spec.gait == Gait::Natural && natural) out += gait_lab_section(*natural);
   return out + format_gait_report(*seed, measure_gait(*seed));
 }
 

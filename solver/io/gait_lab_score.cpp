@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
+#include "solver/base/correlation.h"
 #include "solver/base/text_table.h"
-#include "solver/io/correlation.h"
 
 namespace walk {
 

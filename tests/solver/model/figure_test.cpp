@@ -15,6 +15,7 @@
 #include <set>
 #include <string>
 
+#include "solver/base/correlation.h"
 #include "solver/model/shapes.h"
 #include "solver/model/state_machine.h"
 #include "tests/support/invariants.h"
@@ -28,22 +29,6 @@ constexpr auto kFigures = [] {
   for (size_t i = 0; i < all.size(); ++i) all[i] = kFigureTraits[i].value;
   return all;
 }();
-
-double correlation(const std::vector<double>& a, const std::vector<double>& b) {
-  const auto n = static_cast<double>(a.size());
-  double ma = 0, mb = 0;
-  for (size_t i = 0; i < a.size(); ++i) {
-    ma += a[i] / n;
-    mb += b[i] / n;
-  }
-  double ab = 0, aa = 0, bb = 0;
-  for (size_t i = 0; i < a.size(); ++i) {
-    ab += (a[i] - ma) * (b[i] - mb);
-    aa += (a[i] - ma) * (a[i] - ma);
-    bb += (b[i] - mb) * (b[i] - mb);
-  }
-  return ab / std::sqrt(aa * bb);
-}
 
 // The figure-specific checks beyond the shared invariants.
 void check_figure(const Timeline& tl) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/base/correlation.h"
 #include "solver/base/input_error.h"
 #include "solver/model/natural_gait.h"
 #include "solver/model/natural_timing.h"
@@ -43,19 +44,6 @@ std::vector<int> heel_strikes(const Timeline& tl, Side side) {
     }
   }
   return out;
-}
-
-double correlation(const std::vector<double>& a, const std::vector<double>& b) {
-  const double n = static_cast<double>(a.size());
-  const double ma = std::accumulate(a.begin(), a.end(), 0.0) / n;
-  const double mb = std::accumulate(b.begin(), b.end(), 0.0) / n;
-  double ab = 0, aa = 0, bb = 0;
-  for (size_t i = 0; i < a.size(); ++i) {
-    ab += (a[i] - ma) * (b[i] - mb);
-    aa += (a[i] - ma) * (a[i] - ma);
-    bb += (b[i] - mb) * (b[i] - mb);
-  }
-  return ab / std::sqrt(aa * bb);
 }
 
 // Local maxima of a cyclic curve that stand out by at least `prominence` from the lowest

@@ -1,4 +1,4 @@
-#include "solver/io/correlation.h"
+#include "solver/base/correlation.h"
 
 #include <cmath>
 #include <numeric>

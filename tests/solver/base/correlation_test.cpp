@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "solver/io/correlation.h"
+#include "solver/base/correlation.h"
 
 namespace walk {
 
